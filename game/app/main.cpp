@@ -1,0 +1,59 @@
+// Entry point of the `deixis` binary: `deixis <command> [args]`, commands registered by cmd_*.cpp.
+#include "app/command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace deixis::app {
+
+static std::vector<Command>& registry() {
+    static std::vector<Command> all;  // function-local: safe from static-initialization order
+    return all;
+}
+
+void registerCommand(const Command& command) {
+    auto& all = registry();
+    all.push_back(command);
+    std::sort(all.begin(), all.end(),
+              [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
+}
+
+const std::vector<Command>& commands() { return registry(); }
+
+static void printUsage(std::FILE* out) {
+    std::fprintf(out,
+                 "deixis %s - an arcade game whose monsters think with role passing\n\n"
+                 "usage: deixis <command> [options]      (deixis <command> --help for its options)\n\n"
+                 "commands:\n",
+                 DEIXIS_BUILD_ID);
+    for (const Command& c : commands()) std::fprintf(out, "  %-8s %s\n", c.name, c.summary);
+    std::fprintf(out,
+                 "  %-8s %s\n  %-8s %s\n\n"
+                 "exit codes: 0 success, 1 a check failed (invalid file, desync), 2 bad usage or unreadable input\n",
+                 "test", "build and run the test suite (launcher only: ./deixis test)", "bench",
+                 "kernel and frame benchmarks (launcher only: ./deixis bench ...)");
+}
+
+}  // namespace deixis::app
+
+int main(int argc, char** argv) {
+    using namespace deixis::app;
+    if (argc < 2) {
+        printUsage(stderr);
+        return kExitUsage;
+    }
+    const char* name = argv[1];
+    if (!std::strcmp(name, "--help") || !std::strcmp(name, "-h") || !std::strcmp(name, "help")) {
+        printUsage(stdout);
+        return kExitOk;
+    }
+    if (!std::strcmp(name, "--version")) {
+        std::printf("%s\n", DEIXIS_BUILD_ID);
+        return kExitOk;
+    }
+    for (const Command& c : commands())
+        if (!std::strcmp(c.name, name)) return c.run(argc - 1, argv + 1);
+    std::fprintf(stderr, "deixis: unknown command '%s' (try deixis --help)\n", name);
+    return kExitUsage;
+}
