@@ -3,6 +3,7 @@
 # deixis_cli_test(NAME EXIT CODE [STDERR_RE re] [STDOUT_RE re] COMMAND args...) checks the exact exit
 # code (a crash or abort never passes, unlike WILL_FAIL) and optional regexes on the output.
 set(DEIXIS_BIN ${PROJECT_BINARY_DIR}/deixis)
+set(DEIXIS_CLI_EXPECT ${CMAKE_CURRENT_LIST_DIR}/expect.cmake)
 
 function(deixis_cli_test name)
   cmake_parse_arguments(T "" "EXIT;STDERR_RE;STDOUT_RE;WORKDIR" "COMMAND" ${ARGN})
@@ -18,7 +19,7 @@ function(deixis_cli_test name)
   endif()
   string(REPLACE ";" "\\;" cmd "${T_COMMAND}")
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${args} -DWORKDIR=${T_WORKDIR}
-                                -P ${CMAKE_CURRENT_LIST_DIR}/expect.cmake)
+                                -P ${DEIXIS_CLI_EXPECT})
 endfunction()
 
 # --- app: dispatch ------------------------------------------------------------------------------
