@@ -27,3 +27,215 @@ deixis_cli_test(cli.help EXIT 0 STDOUT_RE "usage: deixis <command>" COMMAND ${DE
 deixis_cli_test(cli.unknown_command EXIT 2 STDERR_RE "unknown command 'frobnicate'"
                 COMMAND ${DEIXIS_BIN} frobnicate)
 deixis_cli_test(cli.no_command EXIT 2 COMMAND ${DEIXIS_BIN})
+
+# --- bench: kernel benchmark smoke (benchkernel) --------------------------------------------------
+# Tiny sizes, every engine incl. CLIPS and SWI-Prolog; exit 0 means every engine ran and computed the
+# reference closure. No timing asserts: numbers belong to `./deixis bench kernel`, not to tests.
+# add_test directly with an unescaped list: with CMake 3.25, "-DCMD=a\;b" reaches expect.cmake as the
+# single argument "a;b" (checked in a scratch project), so the command is never found.
+if(TARGET deixis-bench)
+  set(DEIXIS_BENCH_BIN ${PROJECT_BINARY_DIR}/deixis-bench)
+  add_test(NAME bench.kernel_quick COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};kernel;--quick;--json"
+    -DEXIT=0
+    "-DSTDOUT_RE=engine.: .batched.*engine.: .scalar.*engine.: .naive.*engine.: .clips.*engine.: .clips_incremental.*engine.: .swipl.*ai_state_bytes_per_npc.*goals.*ns_per_npc_tick.*correct.: true"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.kernel_bad_slots COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${DEIXIS_BENCH_BIN};kernel;--quick;--slots;65" -DEXIT=2 "-DSTDERR_RE=--slots must be between 1 and 64"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.unknown COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};frobnicate" -DEXIT=2
+    "-DSTDERR_RE=unknown benchmark 'frobnicate'" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+endif()
+
+# --- render: play in a window (Xvfb) and headless, screenshots ------------------------------------
+# deixis_play_test(NAME PNG file [WIDTH w HEIGHT h] [STDOUT_RE re] [UNSET_DISPLAY] COMMAND args...):
+# exit 0 and a real PNG at `file` (relative to the test's own work directory under test-out/).
+# The command list goes through unescaped, as in the bench block above.
+set(DEIXIS_PLAY_CHECK ${CMAKE_CURRENT_LIST_DIR}/play_screenshot.cmake)
+function(deixis_play_test name)
+  cmake_parse_arguments(T "UNSET_DISPLAY" "PNG;WIDTH;HEIGHT;STDOUT_RE" "COMMAND" ${ARGN})
+  set(args "-DPNG=${T_PNG}" "-DWORKDIR=${PROJECT_BINARY_DIR}/test-out/${name}")
+  if(DEFINED T_WIDTH)
+    list(APPEND args "-DWIDTH=${T_WIDTH}" "-DHEIGHT=${T_HEIGHT}")
+  endif()
+  if(DEFINED T_STDOUT_RE)
+    list(APPEND args "-DSTDOUT_RE=${T_STDOUT_RE}")
+  endif()
+  if(T_UNSET_DISPLAY)
+    list(APPEND args "-DUNSET_DISPLAY=ON")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${T_COMMAND}" ${args} -P ${DEIXIS_PLAY_CHECK})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
+endfunction()
+
+deixis_play_test(cli.play_headless_screenshot PNG shot.png WIDTH 1280 HEIGHT 720
+  STDOUT_RE "play .*tutorial.lvl \\(headless, autopilot\\): 300 ticks"
+  COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl --headless --autopilot --ticks 300
+          --screenshot shot.png)
+# No display, no arguments: the default level, autopilot, out/last.png + out/last.replay, and how to replay it.
+deixis_play_test(cli.play_no_display_defaults PNG out/last.png UNSET_DISPLAY
+  STDOUT_RE "no display: played levels/tutorial.lvl headless.*out/last.replay.*replay it: "
+  COMMAND ${DEIXIS_BIN} play)
+find_program(DEIXIS_XVFB_RUN xvfb-run)
+if(DEIXIS_XVFB_RUN)
+  # A real SDL2 window with a GLX (llvmpipe) context under Xvfb: 60 autopilot ticks, then a screenshot.
+  deixis_play_test(cli.play_window_xvfb PNG window.png WIDTH 1280 HEIGHT 720
+    STDOUT_RE "\\(window\\): 60 ticks"
+    COMMAND ${DEIXIS_XVFB_RUN} -a -s "-screen 0 1280x720x24" ${DEIXIS_BIN} play
+            ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl --autopilot --ticks 60 --screenshot window.png)
+endif()
+add_test(NAME cli.play_help COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};play;--help" -DEXIT=0
+  "-DSTDOUT_RE=--screenshot" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.play_bad_ticks COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};play;--ticks;abc" -DEXIT=2
+  "-DSTDERR_RE=deixis play: .*ticks" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.play_missing_level COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};play;no/such.lvl;--headless;--ticks;1" -DEXIT=2
+  "-DSTDERR_RE=no/such.lvl: error: cannot read level file" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+
+# --- sim: level check (gamesim) -------------------------------------------------------------------
+add_test(NAME cli.level_check_shipped COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};level;check;${PROJECT_SOURCE_DIR}/levels/tutorial.lvl;${PROJECT_SOURCE_DIR}/levels/dungeon.lvl;${PROJECT_SOURCE_DIR}/levels/icefield.lvl"
+  -DEXIT=0 "-DSTDOUT_RE=tutorial.lvl: ok .*dungeon.lvl: ok .*icefield.lvl: ok "
+  -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.level_check_unknown_char COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};level;check;${PROJECT_SOURCE_DIR}/tests/levels/bad_char.lvl" -DEXIT=1
+  "-DSTDERR_RE=bad_char.lvl:7:5: error: unknown map character '\\?'"
+  -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.level_check_many_errors COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};level;check;${PROJECT_SOURCE_DIR}/tests/levels/bad_many.lvl;${PROJECT_SOURCE_DIR}/levels/tutorial.lvl"
+  -DEXIT=1
+  "-DSTDERR_RE=bad_many.lvl:3:1: error: unknown key 'speeed'.*bad_many.lvl:4:14: error: bad number 'fast'.*bad_many.lvl:6:1: error: duplicate key 'seed'.*bad_many.lvl:10:6: error: ragged map row"
+  "-DSTDOUT_RE=tutorial.lvl: ok" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.level_check_unreadable COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};level;check;no/such/level.lvl" -DEXIT=2
+  "-DSTDERR_RE=no/such/level.lvl: error: cannot read file" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+add_test(NAME cli.level_check_usage COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};level;check" -DEXIT=2
+  "-DSTDERR_RE=expected at least one FILE" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+
+# --- ai rules: brain check / brain eval (airules) -----------------------------------------------
+set(DEIXIS_BRAINS ${PROJECT_SOURCE_DIR}/tests/brains)
+add_test(NAME cli.brain.check_ok COMMAND ${DEIXIS_BIN} brain check ${DEIXIS_BRAINS}/sit.pl)
+add_test(NAME cli.brain.check_cycle_fails COMMAND ${DEIXIS_BIN} brain check ${DEIXIS_BRAINS}/bad_cycle.pl)
+set_tests_properties(cli.brain.check_cycle_fails PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.brain.check_cycle_position COMMAND ${DEIXIS_BIN} brain check ${DEIXIS_BRAINS}/bad_cycle.pl)
+set_tests_properties(cli.brain.check_cycle_position PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_cycle.pl:3:23: error: recursion through negation: win/1 -> \\\\\\+ lose/1 -> win/1")
+add_test(NAME cli.brain.check_syntax_position COMMAND ${DEIXIS_BIN} brain check ${DEIXIS_BRAINS}/bad_syntax.pl)
+set_tests_properties(cli.brain.check_syntax_position PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_syntax.pl:3:1: error: expected an operator or '\\.'")
+add_test(NAME cli.brain.eval COMMAND ${DEIXIS_BIN} brain eval ${DEIXIS_BRAINS}/eval_rules.pl ${DEIXIS_BRAINS}/eval_facts.pl)
+set_tests_properties(cli.brain.eval PROPERTIES PASS_REGULAR_EXPRESSION "flee\\('the hero'\\)\\.\nflee\\(h2\\)\\.")
+# --stats on the render fixture (no health drain, one grunt): 2 ticks, before the autopilot shoots anything.
+add_test(NAME cli.play_stats COMMAND ${CMAKE_COMMAND}
+  "-DCMD=${DEIXIS_BIN};play;${PROJECT_SOURCE_DIR}/tests/levels/render_small.lvl;--headless;--ticks;2;--stats;${PROJECT_BINARY_DIR}/test-out/play_stats.json"
+  "-DJSON=${PROJECT_BINARY_DIR}/test-out/play_stats.json" -DTICKS=2 -DGRUNTS=1
+  -P ${CMAKE_CURRENT_LIST_DIR}/play_stats.cmake)
+
+# --- replay: record, verify, tamper, truncate, changed level, frames, timedemo, golden replays ---------
+# deixis_replay_test: deixis_cli_test's arguments, passing the command list unescaped (see the bench block).
+function(deixis_replay_test name)
+  cmake_parse_arguments(T "" "EXIT;STDERR_RE;STDOUT_RE;WORKDIR" "COMMAND" ${ARGN})
+  set(args -DEXIT=${T_EXIT})
+  if(DEFINED T_STDERR_RE)
+    list(APPEND args "-DSTDERR_RE=${T_STDERR_RE}")
+  endif()
+  if(DEFINED T_STDOUT_RE)
+    list(APPEND args "-DSTDOUT_RE=${T_STDOUT_RE}")
+  endif()
+  if(NOT DEFINED T_WORKDIR)
+    set(T_WORKDIR ${PROJECT_BINARY_DIR})
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${T_COMMAND}" ${args} -DWORKDIR=${T_WORKDIR} -P ${DEIXIS_CLI_EXPECT})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
+endfunction()
+set(DEIXIS_REPLAY_OUT ${PROJECT_BINARY_DIR}/test-out/replay)
+set(DEIXIS_ARENA ${PROJECT_SOURCE_DIR}/tests/levels/replay_arena.lvl)
+file(MAKE_DIRECTORY ${DEIXIS_REPLAY_OUT})
+# Golden replays: every tests/replays/*.replay must verify bit for bit (Release and Debug+sanitizers).
+# Re-record after a deliberate behaviour change with tests/replays/rerecord.sh (see its README).
+file(GLOB DEIXIS_GOLDEN_REPLAYS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/replays/*.replay)
+foreach(replay IN LISTS DEIXIS_GOLDEN_REPLAYS)
+  get_filename_component(name ${replay} NAME_WE)
+  deixis_replay_test(replay.golden.${name} EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, [0-9]+ checkpoints, final hash 0x"
+                  COMMAND ${DEIXIS_BIN} replay ${replay} --verify)
+  set_tests_properties(replay.golden.${name} PROPERTIES TIMEOUT 300)
+endforeach()
+# Record in one process, verify in fresh ones (from another working directory: the level path resolves).
+deixis_replay_test(replay.record EXIT 0 STDOUT_RE "recorded [0-9]+ ticks of .*replay_arena.lvl .* bytes/tick"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot --ticks 600 --out ${DEIXIS_REPLAY_OUT}/arena.replay)
+deixis_replay_test(replay.record_script EXIT 0 STDOUT_RE "recorded 300 ticks"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --input ${PROJECT_SOURCE_DIR}/tests/replays/arena_fight.input
+                        --ticks 300 --out ${DEIXIS_REPLAY_OUT}/script.replay)
+deixis_replay_test(replay.verify_fresh_process EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, 10 checkpoints" WORKDIR ${PROJECT_SOURCE_DIR}
+                COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify)
+deixis_replay_test(replay.verify_script EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
+                COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay --verify)
+# Drawing frames during playback reads a const world: every hash still matches.
+deixis_replay_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
+                COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify --render ${DEIXIS_REPLAY_OUT}/frames --every 100)
+deixis_replay_test(replay.timedemo EXIT 0 STDOUT_RE "^[0-9]+ ticks in [0-9.]+ s \\([0-9]+ ticks/s\\)"
+                COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --timedemo)
+# Damaged files: a byte flipped without re-sealing (checksum), and a truncated copy.
+deixis_replay_test(replay.flipped_byte EXIT 1 STDERR_RE "flipped.replay: error: corrupt replay: checksum mismatch"
+                COMMAND sh -c "cp '${DEIXIS_REPLAY_OUT}/arena.replay' '${DEIXIS_REPLAY_OUT}/flipped.replay' && printf Z | dd of='${DEIXIS_REPLAY_OUT}/flipped.replay' bs=1 seek=120 conv=notrunc 2>/dev/null && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/flipped.replay' --verify")
+deixis_replay_test(replay.truncated EXIT 1 STDERR_RE "cut.replay: error: truncated replay: 200 bytes, the header says [0-9]+"
+                COMMAND sh -c "head -c 200 '${DEIXIS_REPLAY_OUT}/arena.replay' > '${DEIXIS_REPLAY_OUT}/cut.replay' && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/cut.replay' --verify")
+# A level edited after recording is refused; --force tries and reports where it desyncs; a deleted one is missing.
+set(_lvl ${DEIXIS_REPLAY_OUT}/edited.lvl)
+set(_rec "cp '${DEIXIS_ARENA}' '${_lvl}' && '${DEIXIS_BIN}' record '${_lvl}' --autopilot --ticks 600 --out '${DEIXIS_REPLAY_OUT}/edited.replay' >/dev/null && sed -i 's/generator_interval = 2/generator_interval = 3/' '${_lvl}'")
+deixis_replay_test(replay.changed_level EXIT 1 STDERR_RE "edited.replay: error: level .*edited.lvl has changed since recording"
+                COMMAND sh -c "${_rec} && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/edited.replay' --verify")
+deixis_replay_test(replay.changed_level_force EXIT 1 STDERR_RE "warning: level .* has changed.*error: desync at tick [0-9]+: "
+                COMMAND sh -c "${_rec} && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/edited.replay' --verify --force")
+deixis_replay_test(replay.missing_level EXIT 2 STDERR_RE "gone.replay: error: level .*gone.lvl is missing"
+                COMMAND sh -c "cp '${DEIXIS_ARENA}' '${DEIXIS_REPLAY_OUT}/gone.lvl' && '${DEIXIS_BIN}' record '${DEIXIS_REPLAY_OUT}/gone.lvl' --autopilot --ticks 60 --out '${DEIXIS_REPLAY_OUT}/gone.replay' >/dev/null && rm '${DEIXIS_REPLAY_OUT}/gone.lvl' && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/gone.replay' --verify")
+deixis_replay_test(replay.unreadable EXIT 2 STDERR_RE "no/such.replay: error: cannot read replay file"
+                COMMAND ${DEIXIS_BIN} replay no/such.replay --verify)
+deixis_replay_test(replay.not_a_replay EXIT 1 STDERR_RE "tutorial.lvl: error: not a Deixis replay \\(bad magic\\)"
+                COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl --verify)
+deixis_replay_test(replay.usage EXIT 2 STDERR_RE "deixis replay: " COMMAND ${DEIXIS_BIN} replay)
+deixis_replay_test(record.usage_no_input EXIT 2 STDERR_RE "one of --autopilot or --input"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --out ${DEIXIS_REPLAY_OUT}/x.replay)
+deixis_replay_test(record.bad_script EXIT 1 STDERR_RE "bad_script.input.txt:3:3: error: unknown direction 'NNE'"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --input ${PROJECT_SOURCE_DIR}/tests/replays/bad_script.input.txt
+                        --out ${DEIXIS_REPLAY_OUT}/x.replay)
+set_tests_properties(replay.record replay.record_script PROPERTIES FIXTURES_SETUP replay_recorded)
+set_tests_properties(replay.verify_fresh_process replay.verify_script replay.render_keeps_hashes replay.timedemo
+                     replay.flipped_byte replay.truncated PROPERTIES FIXTURES_REQUIRED replay_recorded)
+set_tests_properties(replay.changed_level replay.changed_level_force PROPERTIES RESOURCE_LOCK replay_edited_level)
+# Without --headless and with a display, the replay plays in an SDL2 window at 60 Hz (Xvfb here).
+find_program(DEIXIS_REPLAY_XVFB xvfb-run)
+if(DEIXIS_REPLAY_XVFB)
+  deixis_replay_test(replay.window_xvfb EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
+                     COMMAND ${DEIXIS_REPLAY_XVFB} -a -s "-screen 0 1280x720x24" ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay)
+  set_tests_properties(replay.window_xvfb PROPERTIES FIXTURES_REQUIRED replay_recorded)
+endif()
+# A Release recording verifies in the Debug+ASan/UBSan build: runs when build-debug/deixis exists and was
+# built after this binary (an older one may predate today's sources), skipped otherwise.
+if(NOT DEIXIS_SANITIZE)
+  set(_debug ${PROJECT_SOURCE_DIR}/build-debug/deixis)
+  add_test(NAME replay.release_recording_verifies_in_debug COMMAND sh -c
+    "[ -x '${_debug}' ] && [ ! '${_debug}' -ot '${DEIXIS_BIN}' ] || { echo 'no fresh build-debug/deixis: skipped'; exit 77; }; '${DEIXIS_BIN}' record '${DEIXIS_ARENA}' --autopilot --ticks 600 --out '${DEIXIS_REPLAY_OUT}/for_debug.replay' >/dev/null && exec '${_debug}' replay '${DEIXIS_REPLAY_OUT}/for_debug.replay' --verify")
+  set_tests_properties(replay.release_recording_verifies_in_debug PROPERTIES SKIP_RETURN_CODE 77
+                       PASS_REGULAR_EXPRESSION "^verified 600 ticks" TIMEOUT 300)
+endif()
+
+# --- npc: frame benchmark smoke and the shipped brains (npc) ----------------------------------------
+# A few seconds of small arenas: exit 0 and the JSON shape of the issue. No timing asserts.
+if(TARGET deixis-bench)
+  add_test(NAME bench.frame_quick COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--json"
+    -DEXIT=0
+    "-DSTDOUT_RE=^\\{.scenarios.:\\[\\{.npcs.:100,.world_objects.:1000,.ms_per_tick.:\\{.sense.:[0-9.]+,.think.:[0-9.]+,.act.:[0-9.]+,.physics.:[0-9.]+,.rules.:[0-9.]+,.total.:[0-9.]+\\}"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.frame_quick_table COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--out;${PROJECT_BINARY_DIR}/test-out/bench"
+    -DEXIT=0 "-DSTDOUT_RE=npcs +objects.*sense +think +act +physics +rules +total.*wrote .*frame.csv"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.frame_bad_interval COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--sense-interval;0" -DEXIT=2
+    "-DSTDERR_RE=--sense-interval 1..64" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+endif()
+foreach(kind grunt ghost thief snobee)
+  deixis_cli_test(cli.brain.check_shipped_${kind} EXIT 0
+                  COMMAND ${DEIXIS_BIN} brain check ${PROJECT_SOURCE_DIR}/assets/brains/${kind}.pl)
+endforeach()

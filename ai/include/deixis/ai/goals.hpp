@@ -1,0 +1,206 @@
+// Prioritized goals (paper sections 6 and 8.1.2): per-slot strength vectors passed down ordered preconditions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "deixis/ai/diagnostic.hpp"
+#include "deixis/ai/working_memory.hpp"
+
+namespace deixis::ai {
+
+/// Where a declaration came from in the brain file, so build errors point at it. 0 = unknown.
+struct SourcePos {
+    int line = 0;
+    int col = 0;
+};
+
+/// One entry of a goal predicate's ordered precondition list. `negated` = `\+ Q`: the precondition holds
+/// when Q is false, and achieving it means achieving not-Q (a negative strength on Q).
+struct Precondition {
+    int predicate = -1;  // predicate index in the brain
+    bool negated = false;
+};
+
+/// A predicate that can be a goal: its ordered preconditions and the behavior (action) that achieves it.
+/// Predicates used as preconditions need no spec of their own; without one they have no preconditions
+/// and no behavior (their strength is still computed and shown by introspection).
+struct GoalPredicateSpec {
+    int predicate = -1;
+    std::vector<Precondition> preconditions;  // in order: strength goes to the first unsatisfied one
+    int behavior = -1;                        // behavior index achieving this predicate, -1 = none
+    SourcePos pos;
+};
+
+/// A goal asserted on a predicate every tick, with a strength per slot:
+/// strength * (function value of the slot, when scaleFunction >= 0) on each slot where `whenPredicate`
+/// holds (or does not hold, when whenNegated). whenPredicate = -1 means the host asserts it instead,
+/// through GoalNetwork::evaluate's hostGoals input (the spec then only declares the predicate a goal).
+struct GoalAssertionSpec {
+    int predicate = -1;
+    float strength = 0.0f;    // may be negative: achieve the negation. Usually -10..10
+    int whenPredicate = -1;   // slots the goal applies to; -1 = host-asserted
+    bool whenNegated = false;
+    int scaleFunction = -1;   // index into the NPC's float functions, -1 = unscaled
+    SourcePos pos;
+};
+
+/// Everything a GoalNetwork is built from, all by index. Names are optional and only used in messages.
+struct GoalNetworkSpec {
+    int predicateCount = 0;   // size of the brain's predicate table (masks arrays are this long)
+    int behaviorCount = 0;
+    int functionCount = 0;    // float functions per slot the NPC has (FloatFunctions::count)
+    int slots = kDefaultSlots;
+    std::vector<GoalPredicateSpec> goals;
+    std::vector<GoalAssertionSpec> assertions;
+    std::string file;                         // brain file name for diagnostics
+    std::vector<std::string> predicateNames;  // optional, for messages (index -> name)
+};
+
+/// The chosen target of one behavior: the slot with the largest |strength|. slot = -1: inactive.
+struct BehaviorChoice {
+    int slot = -1;
+    float strength = 0.0f;  // > 0 achieve the predicate, < 0 achieve its negation
+    bool active() const { return slot >= 0; }
+};
+
+struct GoalNetworkBuild;
+
+/// Per-call working arrays of GoalNetwork::evaluate (strength per network node and per behavior, one float
+/// per slot). Make one with GoalNetwork::makeScratch and reuse it: evaluate never allocates.
+/// The active masks record which slots received a contribution; strengths outside them are exactly 0, so
+/// a call only clears and scans what the previous one touched (most goals are idle most of the time).
+struct GoalScratch {
+    std::vector<float> nodeStrength;      // [node][slot]
+    std::vector<float> behaviorStrength;  // [behavior][slot]
+    std::vector<SlotMask> nodeActive;     // [node]: slots with a contribution
+    std::vector<SlotMask> behaviorActive; // [behavior]: slots with a contribution
+    std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks: one NPC's masks, widened
+};
+
+/// Inputs and outputs of GoalNetwork::evaluateBatch (all NPCs sharing a brain). Pointers not marked
+/// "required" may be null. Exactly one of masks / byteMasks must be given.
+struct GoalBatch {
+    int npcs = 0;                           // in
+    const SlotMask* masks = nullptr;        // in: NPC n's predicate p mask at masks[n * maskStride + p]
+    std::size_t maskStride = 0;             // in: usually predicateCount
+    const std::uint8_t* byteMasks = nullptr;// in: predicate-major bytes, [p * npcs + n] (slots <= 8 only)
+    const Tick* lastUsed = nullptr;         // in: [n * slots + slot] (WorkingMemoryPool layout); null = no recency
+    const SlotMask* occupied = nullptr;     // in: [n] slots holding objects (WorkingMemoryPool::occupiedRow());
+                                            //     null = every slot. Asserted goals never land outside it.
+    const float* hostGoals = nullptr;       // in: [n * nodeCount * slots + node * slots + slot]
+    const float* functions = nullptr;       // in: [n * functionCount * slots + f * slots + slot]
+    BehaviorChoice* choices = nullptr;      // out, required: [n * behaviorCount + b]
+};
+
+/// The compiled goal network of one brain, shared by all NPCs using it (immutable after build).
+///
+/// Per tick and NPC, evaluate() starts from the asserted strengths and walks the goal predicates in
+/// topological order (parents before preconditions). For each slot with nonzero strength s on predicate P:
+/// - *Satisfied*: P is satisfied for the slot when s > 0 and P's bit is set, or s < 0 and it is clear
+///   (a negative strength asks for not-P). A satisfied goal propagates nothing.
+/// - *Positive, unsatisfied*: s goes to the FIRST unsatisfied precondition in order (`Q` unsatisfied when
+///   Q's bit is clear, `\+ Q` when it is set; `\+ Q` passes -s to Q). When all preconditions hold, P's
+///   behavior gets s on that slot.
+/// - *Negative, unsatisfied*: the preconditions are how to achieve P, not how to undo it, so they get
+///   nothing; P's behavior gets s directly (sign negative: "undo P", e.g. look away for LookingAt).
+/// - *Summing*: a predicate that several goals pass strength to receives the SUM, before its own
+///   satisfaction test (so +2 from one parent and -1 from another nets +1). A behavior achieving several
+///   predicates likewise gets the sum.
+/// - *Cycles* among preconditions make the order undefined: build() rejects them, naming the cycle.
+/// - *Empty slots* hold nobody: brain-asserted goals are limited to the occupied slots the host passes
+///   (default: all), since a negated or nullary condition is true of an empty slot too.
+/// - *Layout*: flat arrays, one float row per node and behavior; at 8 slots propagation is branch-free
+///   (masks become 0/1 lane multipliers), other sizes loop over set bits. Both agree bit for bit (tested).
+/// Re-firing when a precondition is clobbered needs no state: every tick recomputes from the masks.
+///
+/// best(): the slot with the highest |strength|; ties by recency (larger lastUsed first), then lower slot
+/// index. Strength exactly 0 on every slot = inactive (slot -1). Summation order is fixed (topological,
+/// then precondition order), so results are bit-for-bit reproducible.
+class GoalNetwork {
+public:
+    /// Validate and compile. Errors: index out of range, a predicate with two precondition specs,
+    /// precondition cycles (message names the predicates on the cycle), bad slot count.
+    static GoalNetworkBuild build(const GoalNetworkSpec& spec);
+
+    int slots() const { return slots_; }
+    int predicateCount() const { return predicateCount_; }
+    int behaviorCount() const { return behaviorCount_; }
+    int functionCount() const { return functionCount_; }
+    /// Predicates taking part in the network (goals, preconditions, asserted), in topological order.
+    int nodeCount() const { return static_cast<int>(nodePredicate_.size()); }
+    /// Node of a predicate (for hostGoals indexing and strength()), -1 when it is not in the network.
+    int node(int predicate) const;
+    /// Predicate of a node.
+    int nodePredicate(int node) const { return nodePredicate_[static_cast<std::size_t>(node)]; }
+    /// Behavior achieving a predicate, -1 if none.
+    int behaviorOf(int predicate) const;
+
+    /// Working arrays sized for this network.
+    GoalScratch makeScratch() const;
+
+    /// One NPC. masks: predicateCount masks (bit i = slot i). hostGoals: nodeCount*slots strengths added
+    /// to the asserted ones, or null. functions: functionCount*slots values, or null (scale treated as 1).
+    /// occupied: the slots holding objects (WorkingMemoryPool::occupied); brain-asserted goals are limited
+    /// to them, so `\+ friend` or a nullary condition never sends a behavior to an empty slot.
+    /// Non-finite host strengths or scaled strengths count as 0. Results stay in `scratch` until the next call.
+    void evaluate(const SlotMask* masks, const float* hostGoals, const float* functions, GoalScratch& scratch,
+                  SlotMask occupied = ~SlotMask{0}) const;
+
+    /// Goal strength vector of a predicate after evaluate (slots floats), empty if not in the network.
+    std::span<const float> strength(const GoalScratch& scratch, int predicate) const;
+    /// Strength vector of a behavior after evaluate (slots floats).
+    std::span<const float> behaviorStrength(const GoalScratch& scratch, int behavior) const;
+    /// The behavior's target after evaluate; lastUsed = the NPC's slots recency ticks, or null.
+    BehaviorChoice best(const GoalScratch& scratch, int behavior, const Tick* lastUsed) const;
+
+    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices.
+    void evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const;
+
+private:
+    GoalNetwork() = default;
+    void propagate(const SlotMask* masks, const float* hostGoals, const float* functions, SlotMask occupied,
+                   GoalScratch& scratch) const;
+    template <int S>  // S = slots known at compile time (8, the default), or 0 = any
+    void propagateFor(const SlotMask* masks, const float* hostGoals, const float* functions, SlotMask occupied,
+                      GoalScratch& scratch) const;
+
+    struct Node {
+        int predicate = -1;
+        int firstPre = 0;  // range into prePredicate_/preNegated_
+        int preCount = 0;
+        int behavior = -1;
+    };
+    struct Assertion {
+        int node = -1;
+        float strength = 0.0f;
+        int whenPredicate = -1;
+        bool whenNegated = false;
+        int scaleFunction = -1;
+    };
+
+    int slots_ = kDefaultSlots;
+    int predicateCount_ = 0;
+    int behaviorCount_ = 0;
+    int functionCount_ = 0;
+    std::vector<Node> nodes_;              // topological order
+    std::vector<int> nodePredicate_;       // node -> predicate
+    std::vector<int> predicateNode_;       // predicate -> node or -1
+    std::vector<int> prePredicate_;        // flattened preconditions: predicate index
+    std::vector<int> preNode_;             // flattened preconditions: node index
+    std::vector<std::uint8_t> preNegated_; // flattened preconditions: 1 = \+
+    std::vector<Assertion> assertions_;    // brain-asserted goals (whenPredicate >= 0)
+    std::vector<int> usedPredicates_;      // every predicate whose mask propagate() reads, ascending
+};
+
+/// Result of GoalNetwork::build: a network, or the reasons there is none (positioned when the specs carry pos).
+struct GoalNetworkBuild {
+    std::optional<GoalNetwork> network;
+    std::vector<Diagnostic> diagnostics;
+};
+
+}  // namespace deixis::ai

@@ -1,0 +1,191 @@
+// The batched executor: every instruction is a branch-free loop over a block of NPC lanes (SSE2-vectorized).
+#include <cstring>
+
+#include "deixis/ai/rules.hpp"
+
+namespace deixis::ai {
+namespace {
+
+constexpr int kBlock = BatchedExecutor::kBatchBlock;
+
+template <class L>
+using Kernel = void (*)(L* base, const std::uint32_t* off, std::uint32_t dst, int lanes);
+
+// Lanes per inner chunk: 64 bytes, four SSE2 vectors. Blocks are processed in whole chunks.
+template <class L>
+constexpr int kChunk = 64 / static_cast<int>(sizeof(L));
+
+// dst (|)= p0 & ... & p{NP-1} & ~(n0 | ... | n{NN-1}) over `lanes` lanes (a multiple of kChunk). The
+// fixed operand counts and chunk length let GCC unroll the operand loops and vectorize across lanes;
+// ivdep because dst may be an operand (recursive rules), which is harmless: lane v only reads lane v.
+// Defined twice: SSE2 (the x86-64 baseline) and AVX2, picked at run time. Only bitwise integer
+// operations, so both give identical bits (determinism does not depend on the CPU).
+#define DEIXIS_CONJ_KERNEL(NAME, ATTR)                                                     \
+    template <class L, int NP, int NN, bool Acc>                                           \
+    ATTR void NAME(L* base, const std::uint32_t* off, std::uint32_t dst, int lanes) {      \
+        const L* p[NP > 0 ? NP : 1];                                                       \
+        const L* q[NN > 0 ? NN : 1];                                                       \
+        for (int i = 0; i < NP; ++i) p[i] = base + off[i];                                 \
+        for (int i = 0; i < NN; ++i) q[i] = base + off[NP + i];                            \
+        L* d = base + dst;                                                                 \
+        for (int v0 = 0; v0 < lanes; v0 += kChunk<L>) {                                    \
+            _Pragma("GCC ivdep") for (int v = v0; v < v0 + kChunk<L>; ++v) {               \
+                L acc = static_cast<L>(~L{0});                                             \
+                for (int i = 0; i < NP; ++i) acc = static_cast<L>(acc & p[i][v]);          \
+                L neg = 0;                                                                 \
+                for (int i = 0; i < NN; ++i) neg = static_cast<L>(neg | q[i][v]);          \
+                acc = static_cast<L>(acc & static_cast<L>(~neg));                          \
+                if constexpr (Acc) d[v] = static_cast<L>(d[v] | acc);                      \
+                else d[v] = acc;                                                           \
+            }                                                                              \
+        }                                                                                  \
+    }
+
+DEIXIS_CONJ_KERNEL(conjKernel, )
+#if defined(__x86_64__) && defined(__GNUC__)
+DEIXIS_CONJ_KERNEL(conjKernelAvx2, __attribute__((target("avx2"))))
+#define DEIXIS_HAVE_AVX2_KERNELS 1
+#endif
+#undef DEIXIS_CONJ_KERNEL
+
+template <class L>
+struct KernelSet {
+    Kernel<L> k[2][kMaxInstrOperands + 1][kMaxInstrOperands + 1] = {};  // [accumulate][positives][negatives]
+};
+
+template <class L, bool Avx2>
+struct KernelTable : KernelSet<L> {
+    template <int NP, int NN>
+    constexpr void put() {
+        if constexpr (NP + NN <= kMaxInstrOperands) {
+#ifdef DEIXIS_HAVE_AVX2_KERNELS
+            if constexpr (Avx2) {
+                this->k[0][NP][NN] = &conjKernelAvx2<L, NP, NN, false>;
+                this->k[1][NP][NN] = &conjKernelAvx2<L, NP, NN, true>;
+            } else
+#endif
+            {
+                this->k[0][NP][NN] = &conjKernel<L, NP, NN, false>;
+                this->k[1][NP][NN] = &conjKernel<L, NP, NN, true>;
+            }
+        }
+        if constexpr (NN < kMaxInstrOperands) put<NP, NN + 1>();
+        else if constexpr (NP < kMaxInstrOperands) put<NP + 1, 0>();
+    }
+    constexpr KernelTable() { put<0, 0>(); }
+};
+
+bool cpuHasAvx2() {
+#ifdef DEIXIS_HAVE_AVX2_KERNELS
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
+#else
+    return false;
+#endif
+}
+
+template <class L>
+void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* storage, int npcs) {
+    static constexpr KernelTable<L, false> sse2;
+    static constexpr KernelTable<L, true> avx2;
+    const KernelSet<L>& table = cpuHasAvx2() ? static_cast<const KernelSet<L>&>(avx2) : sse2;
+    const std::size_t regs = static_cast<std::size_t>(prog.numRegisters);
+    const int numBlocks = (npcs + kBlock - 1) / kBlock;
+    std::vector<L> before;
+    for (int b = 0; b < numBlocks; ++b) {
+        L* base = reinterpret_cast<L*>(storage) + static_cast<std::size_t>(b) * regs * kBlock;
+        // A partial last block only runs the lanes it uses, rounded up to whole chunks.
+        int lanes = std::min(kBlock, npcs - b * kBlock);
+        lanes = (lanes + kChunk<L> - 1) / kChunk<L> * kChunk<L>;
+        auto runInstr = [&](const Instr& in) {
+            const std::uint32_t dst = in.dst * static_cast<std::uint32_t>(kBlock);
+            if (in.clear) {
+                std::memset(base + dst, 0, sizeof(L) * static_cast<std::size_t>(lanes));
+                return;
+            }
+            table.k[in.accumulate][in.numPositive][in.numNegative](base, offsets + in.firstOperand, dst, lanes);
+        };
+        for (const ProgramBlock& blk : prog.blocks) {
+            const Instr* first = prog.instrs.data() + blk.firstInstr;
+            if (!blk.recursive) {
+                for (std::uint32_t i = 0; i < blk.numInstrs; ++i) runInstr(first[i]);
+                continue;
+            }
+            // Fixpoint per block of NPCs: monotone, so each pass adds a bit or ends the loop.
+            const std::size_t maxPasses = blk.heads.size() * kMaxRuleSlots + 2;
+            before.resize(blk.heads.size() * kBlock);
+            bool changed = true;
+            for (std::size_t pass = 0; changed && pass < maxPasses; ++pass) {
+                for (std::size_t h = 0; h < blk.heads.size(); ++h)
+                    std::memcpy(before.data() + h * kBlock, base + blk.heads[h] * kBlock, sizeof(L) * kBlock);
+                for (std::uint32_t i = 0; i < blk.numInstrs; ++i)
+                    if (pass == 0 || !first[i].clear) runInstr(first[i]);
+                changed = pass == 0;
+                for (std::size_t h = 0; h < blk.heads.size() && !changed; ++h)
+                    changed = std::memcmp(before.data() + h * kBlock, base + blk.heads[h] * kBlock,
+                                          sizeof(L) * static_cast<std::size_t>(lanes)) != 0;
+            }
+        }
+    }
+}
+
+}  // namespace
+
+BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots)
+    : program_(&program),
+      npcs_(npcs < 0 ? 0 : npcs),
+      slots_(slots < 1 ? 1 : (slots > kMaxRuleSlots ? kMaxRuleSlots : slots)),
+      laneBytes_(slots_ <= 8 ? 1 : slots_ <= 16 ? 2 : slots_ <= 32 ? 4 : 8),
+      numBlocks_((npcs_ + kBlock - 1) / kBlock) {
+    const std::size_t bytes = static_cast<std::size_t>(numBlocks_) * static_cast<std::size_t>(program.numRegisters) *
+                              kBlock * static_cast<std::size_t>(laneBytes_);
+    storage_.assign(bytes, 0);
+    offsets_.reserve(program.operands.size());
+    for (std::uint32_t r : program.operands) offsets_.push_back(r * static_cast<std::uint32_t>(kBlock));
+}
+
+namespace {
+inline RuleMask lowBits(int slots) { return slots >= 64 ? ~RuleMask{0} : (RuleMask{1} << slots) - 1; }
+}  // namespace
+
+void BatchedExecutor::setMask(int npc, int predicate, RuleMask mask) {
+    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(program_->numRegisters) +
+                           static_cast<std::size_t>(predicate)) * kBlock + static_cast<std::size_t>(npc % kBlock);
+    mask &= lowBits(slots_);
+    unsigned char* bytes = storage_.data();
+    switch (laneBytes_) {
+        case 1: bytes[i] = static_cast<std::uint8_t>(mask); break;
+        case 2: reinterpret_cast<std::uint16_t*>(bytes)[i] = static_cast<std::uint16_t>(mask); break;
+        case 4: reinterpret_cast<std::uint32_t*>(bytes)[i] = static_cast<std::uint32_t>(mask); break;
+        default: reinterpret_cast<std::uint64_t*>(bytes)[i] = mask; break;
+    }
+}
+
+RuleMask BatchedExecutor::mask(int npc, int predicate) const {
+    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(program_->numRegisters) +
+                           static_cast<std::size_t>(predicate)) * kBlock + static_cast<std::size_t>(npc % kBlock);
+    const unsigned char* bytes = storage_.data();
+    RuleMask m = 0;
+    switch (laneBytes_) {
+        case 1: m = bytes[i]; break;
+        case 2: m = reinterpret_cast<const std::uint16_t*>(bytes)[i]; break;
+        case 4: m = reinterpret_cast<const std::uint32_t*>(bytes)[i]; break;
+        default: m = reinterpret_cast<const std::uint64_t*>(bytes)[i]; break;
+    }
+    return m & lowBits(slots_);
+}
+
+void BatchedExecutor::run() {
+    switch (laneBytes_) {
+        case 1: runAll<std::uint8_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
+        case 2: runAll<std::uint16_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
+        case 4: runAll<std::uint32_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
+        default: runAll<std::uint64_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
+    }
+}
+
+std::size_t BatchedExecutor::bytesPerNpc() const {
+    return static_cast<std::size_t>(program_->numRegisters) * static_cast<std::size_t>(laneBytes_);
+}
+
+}  // namespace deixis::ai

@@ -1,0 +1,17 @@
+// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame ...`, run by `./deixis bench`).
+#pragma once
+
+namespace deixis::bench {
+
+/// Exit codes, as in DESIGN.md: 0 ok, 1 a check failed (an engine computed a wrong closure), 2 bad usage.
+enum BenchExit : int { kBenchOk = 0, kBenchCheckFailed = 1, kBenchUsage = 2 };
+
+/// `kernel`: role-passing executors vs naive, CLIPS and SWI-Prolog on one rule workload (bench/kernel.cpp).
+/// argv[0] is "kernel".
+int runKernelBench(int argc, char** argv);
+
+/// `frame`: whole-game ticks per frame (bench/frame.cpp, written separately). argv[0] is "frame".
+/// bench/CMakeLists.txt defines DEIXIS_HAVE_FRAME_BENCH when bench/frame.cpp exists.
+int runFrameBench(int argc, char** argv);
+
+}  // namespace deixis::bench

@@ -1,0 +1,253 @@
+// `deixis-bench frame`: whole-game ticks of arena scenarios with many thinking NPCs, per-phase ms per tick.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench.hpp"
+#include "sim/npc_arena.hpp"
+#include "sim/npc_system.hpp"
+#include "sim/world.hpp"
+#include "timer.hpp"
+
+namespace deixis::bench {
+
+namespace {
+
+using game::World;
+
+struct FrameOptions {
+    int ticks = 300;
+    int warmup = 60;
+    int senseInterval = 8;
+    std::uint64_t seed = 1;
+    std::vector<int> npcSweep{100, 1000, 5000, 10000};
+    int fixedObjects = 1000;
+    std::vector<int> objectSweep{1000, 10000, 100000};
+    int fixedNpcs = 1000;
+    std::string outDir = "out/bench";
+    bool json = false;
+    bool quick = false;
+};
+
+enum Phase { kInput, kSense, kThink, kAct, kPhysics, kRules, kHash, kPhaseCount };
+
+struct Result {
+    int npcs = 0;
+    int worldObjects = 0;
+    int liveNpcsEnd = 0;
+    int arenaSide = 0;
+    double ms[kPhaseCount] = {};  // mean per tick
+    double total = 0;
+    double wallTotal = 0;         // wall-clock ms per tick (includes time lost to other processes)
+    double aiUsPerNpc = 0;        // (sense + think + act) / NPCs alive
+    std::vector<std::pair<std::string, std::uint64_t>> behaviors;
+};
+
+// Phases are timed on this thread's CPU clock: the machine is shared, and wall time would charge this
+// run for other processes' time slices. The wall-clock total is reported beside it.
+double nowNs() { return Stopwatch::threadCpuNs(); }
+double wallNs() {
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Result runScenario(const FrameOptions& o, int npcs, int objects) {
+    game::ArenaSpec spec;
+    spec.npcs = npcs;
+    spec.worldObjects = objects;
+    spec.seed = o.seed;
+    const game::Level level = game::buildArena(spec);
+    World world(level);
+    game::NpcOptions no;
+    no.senseInterval = o.senseInterval;
+    const auto diags = game::installNpcBrains(world, game::loadBrainFiles(level).brains, no);
+    for (const auto& d : diags) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    Result r;
+    r.npcs = npcs;
+    r.worldObjects = objects;
+    r.arenaSide = level.width;
+    if (ai::hasErrors(diags)) return r;
+    double sum[kPhaseCount] = {};
+    double npcTicks = 0;
+    const game::TickInput idle{};
+    double wall = 0;
+    for (int t = 0; t < o.warmup + o.ticks; ++t) {
+        const double w0 = wallNs();
+        double mark[kPhaseCount + 1];
+        mark[0] = nowNs();
+        world.applyInput(idle);
+        mark[1] = nowNs();
+        world.sense();
+        mark[2] = nowNs();
+        world.think();
+        mark[3] = nowNs();
+        world.act();
+        mark[4] = nowNs();
+        world.physics();
+        mark[5] = nowNs();
+        world.rules();
+        mark[6] = nowNs();
+        world.hash();
+        mark[7] = nowNs();
+        if (t < o.warmup) continue;
+        wall += wallNs() - w0;
+        for (int p = 0; p < kPhaseCount; ++p) sum[p] += mark[p + 1] - mark[p];
+        npcTicks += static_cast<double>(world.monsters().size());
+    }
+    for (int p = 0; p < kPhaseCount; ++p) {
+        r.ms[p] = sum[p] / o.ticks / 1e6;
+        r.total += r.ms[p];
+    }
+    r.wallTotal = wall / o.ticks / 1e6;
+    const double aiNs = sum[kSense] + sum[kThink] + sum[kAct];
+    r.aiUsPerNpc = npcTicks > 0 ? aiNs / npcTicks / 1e3 : 0;
+    r.liveNpcsEnd = static_cast<int>(world.monsters().size());
+    if (const game::NpcSystem* sys = game::npcSystemOf(world)) r.behaviors = sys->behaviorTicks();
+    return r;
+}
+
+std::string fmt(double v, const char* f = "%.3f") {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    const std::string csv = o.outDir + "/frame.csv";
+    {
+        std::ofstream out(csv);
+        out << "npcs,world_objects,sense_ms,think_ms,act_ms,physics_ms,rules_ms,total_ms,ai_us_per_npc\n";
+        for (const Result& r : rs)
+            out << r.npcs << ',' << r.worldObjects << ',' << fmt(r.ms[kSense], "%.4f") << ',' << fmt(r.ms[kThink], "%.4f")
+                << ',' << fmt(r.ms[kAct], "%.4f") << ',' << fmt(r.ms[kPhysics], "%.4f") << ',' << fmt(r.ms[kRules], "%.4f")
+                << ',' << fmt(r.total, "%.4f") << ',' << fmt(r.aiUsPerNpc, "%.4f") << '\n';
+    }
+    // Plot ms per tick against NPCs for the NPC sweep (fixed world objects).
+    const std::string dat = o.outDir + "/frame_npcs.dat";
+    {
+        std::ofstream out(dat);
+        for (const Result& r : rs)
+            if (r.worldObjects == o.fixedObjects)
+                out << r.npcs << ' ' << r.ms[kSense] << ' ' << r.ms[kThink] << ' ' << r.ms[kAct] << ' ' << r.ms[kPhysics]
+                    << ' ' << r.ms[kRules] << ' ' << r.total << '\n';
+    }
+    const std::string gp = o.outDir + "/frame.gp";
+    {
+        std::ofstream out(gp);
+        out << "set terminal pngcairo size 900,600\n"
+            << "set output '" << o.outDir << "/frame.png'\n"
+            << "set title 'deixis frame benchmark: ms per tick (" << o.fixedObjects << " world objects)'\n"
+            << "set xlabel 'NPCs'\nset ylabel 'ms per tick'\nset logscale x\nset key left top\nset grid\n"
+            << "set arrow from graph 0, first 16.6 to graph 1, first 16.6 nohead dt 2\n"
+            << "plot '" << dat << "' u 1:7 w lp t 'total', '' u 1:2 w lp t 'sense', '' u 1:3 w lp t 'think', "
+            << "'' u 1:4 w lp t 'act', '' u 1:5 w lp t 'physics', '' u 1:6 w lp t 'rules'\n";
+    }
+    const std::string cmd = "gnuplot '" + gp + "' 2>/dev/null";
+    const int rc = std::system(cmd.c_str());
+    std::printf("wrote %s%s\n", csv.c_str(), rc == 0 ? (" and " + o.outDir + "/frame.png").c_str() : " (gnuplot failed: no PNG)");
+}
+
+}  // namespace
+
+int runFrameBench(int argc, char** argv) {
+    FrameOptions o;
+    CLI::App app{"deixis-bench frame: whole-game ticks (input, sense, think, act, physics, rules, hash) of arena "
+                 "scenarios with many role-passing NPCs, mean ms per tick per phase",
+                 "deixis-bench frame"};
+    app.add_option("--ticks", o.ticks, "timed ticks per scenario")->capture_default_str();
+    app.add_option("--warmup", o.warmup, "untimed ticks first")->capture_default_str();
+    app.add_option("--sense-interval", o.senseInterval, "ticks between two full senses of one NPC (1..64)")
+        ->capture_default_str();
+    app.add_option("--npcs", o.npcSweep, "NPC counts of the NPC sweep")->capture_default_str();
+    app.add_option("--objects", o.fixedObjects, "world objects in the NPC sweep")->capture_default_str();
+    app.add_option("--object-sweep", o.objectSweep, "world-object counts of the object sweep")->capture_default_str();
+    app.add_option("--sweep-npcs", o.fixedNpcs, "NPCs in the object sweep")->capture_default_str();
+    app.add_option("--seed", o.seed, "arena seed")->capture_default_str();
+    app.add_option("--out", o.outDir, "directory for frame.csv and frame.png")->capture_default_str();
+    app.add_flag("--json", o.json, "print one JSON object instead of the table");
+    app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", app.help().c_str());
+        return kBenchOk;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "deixis-bench frame: %s\n", e.what());
+        return kBenchUsage;
+    }
+    if (o.quick) {
+        auto unless = [&](const char* name, auto& field, auto value) {
+            if (app.count(name) == 0) field = value;
+        };
+        unless("--ticks", o.ticks, 20);
+        unless("--warmup", o.warmup, 5);
+        unless("--npcs", o.npcSweep, std::vector<int>{100, 500});
+        unless("--object-sweep", o.objectSweep, std::vector<int>{1000, 4000});
+        unless("--sweep-npcs", o.fixedNpcs, 200);
+    }
+    if (o.ticks < 1 || o.warmup < 0 || o.senseInterval < 1 || o.senseInterval > 64) {
+        std::fprintf(stderr, "deixis-bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
+        return kBenchUsage;
+    }
+    for (int n : o.npcSweep)
+        if (n < 1) {
+            std::fprintf(stderr, "deixis-bench frame: --npcs values must be >= 1\n");
+            return kBenchUsage;
+        }
+    struct Job {
+        int npcs, objects;
+    };
+    std::vector<Job> jobs;
+    for (int n : o.npcSweep) jobs.push_back({n, o.fixedObjects});
+    for (int m : o.objectSweep)
+        if (std::none_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j.npcs == o.fixedNpcs && j.objects == m; }))
+            jobs.push_back({o.fixedNpcs, std::max(0, m)});
+    std::vector<Result> results;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d ticks...   ", i + 1, jobs.size(),
+                     jobs[i].npcs, jobs[i].objects, o.warmup + o.ticks);
+        std::fflush(stderr);
+        results.push_back(runScenario(o, jobs[i].npcs, jobs[i].objects));
+    }
+    std::fprintf(stderr, "\rframe: %zu scenarios done.%40s\n", jobs.size(), "");
+
+    if (o.json) {
+        std::string out = "{\"scenarios\":[";
+        for (std::size_t i = 0; i < results.size(); ++i) {
+            const Result& r = results[i];
+            out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
+                   ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
+                   fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
+                   fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"rules\":" +
+                   fmt(r.ms[kRules], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
+                   fmt(r.wallTotal, "%.6f") + ",\"ai_us_per_npc\":" +
+                   fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
+        }
+        out += "],\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
+               ",\"sense_interval\":" + std::to_string(o.senseInterval) + "}";
+        std::printf("%s\n", out.c_str());
+        return kBenchOk;
+    }
+    std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks\n", o.ticks,
+                o.warmup, o.senseInterval);
+    std::printf("%7s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "objects", "side", "sense", "think",
+                "act", "physics", "rules", "total", "AI us/npc", "wall", "");
+    for (const Result& r : results) {
+        std::printf("%7d %8d %6d | %7.3f %7.3f %7.3f %8.3f %7.3f %8.3f | %9.3f %8.3f %s\n", r.npcs, r.worldObjects,
+                    r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kRules], r.total,
+                    r.aiUsPerNpc, r.wallTotal, r.total <= 16.6 ? "" : "(over 16.6 ms)");
+    }
+    std::printf("(thread CPU ms per tick, mean; 'wall' = wall-clock ms per tick; 'side' = arena side in cells;\n"
+                " AI = sense + think + act per live NPC; total includes input and hash)\n");
+    writeCsvAndPlot(o, results);
+    return kBenchOk;
+}
+
+}  // namespace deixis::bench

@@ -1,0 +1,41 @@
+// Entry point of deixis-bench: dispatches `kernel` and `frame` (see bench.hpp).
+#include "bench.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+void printUsage(std::FILE* out) {
+    std::fprintf(out,
+                 "usage: deixis-bench <benchmark> [options]   (deixis-bench <benchmark> --help for options)\n\n"
+                 "benchmarks:\n"
+                 "  kernel   rule executors (batched, scalar, naive) vs CLIPS and SWI-Prolog, ns per NPC tick\n"
+                 "  frame    whole game ticks with many NPCs\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace deixis::bench;
+    if (argc < 2) {
+        printUsage(stderr);
+        return kBenchUsage;
+    }
+    const char* name = argv[1];
+    if (!std::strcmp(name, "--help") || !std::strcmp(name, "-h") || !std::strcmp(name, "help")) {
+        printUsage(stdout);
+        return kBenchOk;
+    }
+    if (!std::strcmp(name, "kernel")) return runKernelBench(argc - 1, argv + 1);
+    if (!std::strcmp(name, "frame")) {
+#ifdef DEIXIS_HAVE_FRAME_BENCH
+        return runFrameBench(argc - 1, argv + 1);
+#else
+        std::fprintf(stderr, "deixis-bench: the frame benchmark is not built yet (bench/frame.cpp does not exist)\n");
+        return kBenchUsage;
+#endif
+    }
+    std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
+    return kBenchUsage;
+}

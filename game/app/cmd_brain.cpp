@@ -1,0 +1,154 @@
+// `deixis brain check|eval|dump`: thin CLI wrappers over the deixis_ai rule compiler (the app reads the files).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/command.hpp"
+#include "deixis/ai/brain.hpp"
+
+namespace deixis::app {
+namespace {
+
+const char* const kBrainHelp =
+    "usage: deixis brain check FILE...\n"
+    "       deixis brain eval RULES FACTS [--engine batched|scalar|naive]\n"
+    "       deixis brain dump FILE\n\n"
+    "check  validate brain files (rules + declarations); one line per diagnostic on stderr,\n"
+    "       `file:line:col: error|warning: message`; exit 1 if any error.\n"
+    "eval   RULES: a rule file (no declarations needed); FACTS: ground facts `p(obj).` and `q.`.\n"
+    "       The universe is every constant of FACTS. Prints every true atom of the closure (input\n"
+    "       facts included), one `pred(obj).` per line, sorted by the byte order of the whole line.\n"
+    "       --engine picks the executor (all give identical output; default batched).\n"
+    "dump   print the compiled straight-line program of a brain file.\n\n"
+    "exit codes: 0 ok, 1 invalid file, 2 bad usage or unreadable file\n";
+
+bool readFile(const char* path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        std::fprintf(stderr, "%s: error: cannot read file: %s\n", path, std::strerror(errno));
+        return false;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) {
+        std::fprintf(stderr, "%s: error: cannot read file\n", path);
+        return false;
+    }
+    out = ss.str();
+    return true;
+}
+
+void print(const std::vector<ai::Diagnostic>& ds) {
+    for (const ai::Diagnostic& d : ds) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+}
+
+int check(int argc, char** argv) {
+    if (argc < 1) {
+        std::fprintf(stderr, "deixis brain check: no FILE given\n%s", kBrainHelp);
+        return kExitUsage;
+    }
+    bool unreadable = false, invalid = false;
+    for (int i = 0; i < argc; ++i) {
+        std::string text;
+        if (!readFile(argv[i], text)) {
+            unreadable = true;
+            continue;
+        }
+        ai::CompileOptions opt;
+        opt.fileName = argv[i];
+        ai::Brain b = ai::loadBrain(text, opt);  // rules and goal network: catches precondition cycles too
+        print(b.diagnostics);
+        if (!b.ok()) {
+            invalid = true;
+            continue;
+        }
+        std::printf("%s: ok (%zu predicates, %zu rules, %zu instructions, %zu goals, %zu behaviors)\n", argv[i],
+                    b.spec.predicates.size(), b.program.rules.size(), b.program.instrs.size(), b.spec.goals.size(),
+                    b.spec.behaviors.size());
+    }
+    return unreadable ? kExitUsage : invalid ? kExitCheckFailed : kExitOk;
+}
+
+int eval(int argc, char** argv) {
+    ai::EvalEngine engine = ai::EvalEngine::Batched;
+    std::vector<const char*> files;
+    for (int i = 0; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--engine" && i + 1 < argc) {
+            std::string e = argv[++i];
+            if (e == "batched") engine = ai::EvalEngine::Batched;
+            else if (e == "scalar") engine = ai::EvalEngine::Scalar;
+            else if (e == "naive") engine = ai::EvalEngine::Naive;
+            else {
+                std::fprintf(stderr, "deixis brain eval: unknown engine '%s' (batched, scalar, naive)\n", e.c_str());
+                return kExitUsage;
+            }
+        } else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "deixis brain eval: unknown option '%s'\n%s", a.c_str(), kBrainHelp);
+            return kExitUsage;
+        } else {
+            files.push_back(argv[i]);
+        }
+    }
+    if (files.size() != 2) {
+        std::fprintf(stderr, "deixis brain eval: expected RULES FACTS\n%s", kBrainHelp);
+        return kExitUsage;
+    }
+    std::string rules, facts;
+    if (!readFile(files[0], rules) || !readFile(files[1], facts)) return kExitUsage;
+    ai::EvalResult r = ai::evalRulesAndFacts(rules, files[0], facts, files[1], engine);
+    print(r.diagnostics);
+    if (!r.ok()) return kExitCheckFailed;
+    std::string out;
+    for (const std::string& l : r.lines) {
+        out += l;
+        out += '\n';
+    }
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return kExitOk;
+}
+
+int dump(int argc, char** argv) {
+    if (argc != 1) {
+        std::fprintf(stderr, "deixis brain dump: expected one FILE\n%s", kBrainHelp);
+        return kExitUsage;
+    }
+    std::string text;
+    if (!readFile(argv[0], text)) return kExitUsage;
+    ai::CompileOptions opt;
+    opt.fileName = argv[0];
+    ai::CompiledBrain b = ai::compileBrain(text, opt);
+    print(b.diagnostics);
+    if (!b.ok()) return kExitCheckFailed;
+    std::printf("%% %zu live rules (%d dead removed), %zu instructions, %d shared prefixes, %d registers\n",
+                b.program.rules.size(), b.program.deadRules, b.program.instrs.size(), b.program.sharedPrefixes,
+                b.program.numRegisters);
+    std::fputs(b.program.dump(b.spec).c_str(), stdout);
+    return kExitOk;
+}
+
+int run(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        std::fputs(kBrainHelp, argc < 2 ? stderr : stdout);
+        return argc < 2 ? kExitUsage : kExitOk;
+    }
+    std::string sub = argv[1];
+    for (int i = 2; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+            std::fputs(kBrainHelp, stdout);
+            return kExitOk;
+        }
+    if (sub == "check") return check(argc - 2, argv + 2);
+    if (sub == "eval") return eval(argc - 2, argv + 2);
+    if (sub == "dump") return dump(argc - 2, argv + 2);
+    std::fprintf(stderr, "deixis brain: unknown subcommand '%s'\n%s", sub.c_str(), kBrainHelp);
+    return kExitUsage;
+}
+
+const CommandRegistration kRegistration{{"brain", "check brain files, evaluate rules over facts (brain --help)", &run}};
+
+}  // namespace
+}  // namespace deixis::app

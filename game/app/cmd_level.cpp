@@ -1,0 +1,68 @@
+// `deixis level check FILE...`: validates level files, one diagnostic per line, a summary per valid file.
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/command.hpp"
+#include "sim/level.hpp"
+
+namespace deixis::app {
+namespace {
+
+void printHelp(std::FILE* out) {
+    std::fprintf(out,
+                 "usage: deixis level check FILE...\n\n"
+                 "Parses each level file and prints every problem as file:line:col: error|warning: message.\n"
+                 "Prints 'FILE: ok (W x H, N objects)' for each valid file.\n"
+                 "Exit code: 0 all valid, 1 a file is invalid, 2 bad usage or an unreadable file.\n\n"
+                 "Map legend (override with 'legend <char> = <name>' header lines):\n%s",
+                 game::defaultLegendHelp());
+}
+
+int runLevel(int argc, char** argv) {
+    if (argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
+        printHelp(stdout);
+        return kExitOk;
+    }
+    if (argc < 2 || std::strcmp(argv[1], "check") != 0) {
+        std::fprintf(stderr, "deixis level: expected 'check FILE...' (try deixis level --help)\n");
+        return kExitUsage;
+    }
+    if (argc >= 3 && (!std::strcmp(argv[2], "--help") || !std::strcmp(argv[2], "-h"))) {
+        printHelp(stdout);
+        return kExitOk;
+    }
+    if (argc < 3) {
+        std::fprintf(stderr, "deixis level check: expected at least one FILE\n");
+        return kExitUsage;
+    }
+    int code = kExitOk;
+    for (int a = 2; a < argc; ++a) {
+        const char* path = argv[a];
+        std::ifstream in(path, std::ios::binary);
+        if (!in) {
+            std::fprintf(stderr, "%s: error: cannot read file\n", path);
+            code = kExitUsage;
+            continue;
+        }
+        std::ostringstream buf;
+        buf << in.rdbuf();
+        const std::string text = buf.str();
+        const game::LevelParse parsed = game::parseLevel(text, path);
+        for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+        if (!parsed.level) {
+            if (code == kExitOk) code = kExitCheckFailed;
+            continue;
+        }
+        const game::Level& l = *parsed.level;
+        std::printf("%s: ok (%d x %d, %zu objects)\n", path, l.width, l.height, l.placements.size());
+    }
+    return code;
+}
+
+const CommandRegistration kRegistration({"level", "check level files (deixis level check FILE...)", runLevel});
+
+}  // namespace
+}  // namespace deixis::app

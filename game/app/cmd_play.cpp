@@ -1,0 +1,362 @@
+// `deixis play [LEVEL]`: the game in an SDL2 window (fixed 60 Hz sim, render every frame), or headless via OSMesa.
+#include <CLI/CLI.hpp>
+#include <SDL2/SDL.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/command.hpp"
+#include "app/input_script.hpp"
+#include "app/replay_files.hpp"
+#include "render/context.hpp"
+#include "render/debug_overlay.hpp"
+#include "render/renderer.hpp"
+#include "render/scene.hpp"
+#include "render/screenshot.hpp"
+#include "sim/autopilot.hpp"
+#include "sim/replay_run.hpp"
+#include "sim/world.hpp"
+
+namespace deixis::app {
+namespace {
+
+constexpr const char* kDefaultLevel = "levels/tutorial.lvl";
+constexpr std::uint32_t kDefaultHeadlessTicks = 3600;  // 60 s of game time
+constexpr std::uint32_t kMaxTicks = 100'000'000;
+constexpr int kHeadlessWidth = 1280;  // screenshot size of a headless run
+constexpr int kHeadlessHeight = 720;
+
+struct PlayOptions {
+    std::string levelPath = kDefaultLevel;
+    bool headless = false;
+    bool autopilot = false;
+    std::optional<std::uint32_t> ticks;
+    std::string recordPath, screenshotPath, statsPath, inputPath;
+    std::optional<std::uint64_t> seed;
+};
+
+/// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
+enum class InputSource { Keyboard, Autopilot, Script };
+
+/// One run of a level: the world, its optional recorder and the input state. Rebuilt on restart (R).
+struct Run {
+    std::unique_ptr<game::World> world;
+    std::unique_ptr<game::WorldRecorder> recorder;
+    game::AutopilotState pilot;
+    std::optional<game::InputCursor> cursor;
+};
+
+/// Everything a run is rebuilt from on restart.
+struct RunSource {
+    const LoadedLevel& level;
+    const std::vector<game::FileStamp>& brains;
+    bool record;
+    const InputScript& script;
+    /// Extra systems installed on each fresh world before its first tick (the NPC brains). record and
+    /// replay must install the same, or replays of play sessions desync.
+    game::WorldSetup setup;
+};
+
+/// A fresh world at tick 0. A restart (R) while recording starts the recording over: the file holds
+/// the last attempt, which is the one a replay can reproduce from tick 0.
+void startRun(Run& run, const RunSource& src) {
+    const LoadedLevel& level = src.level;
+    run.recorder.reset();
+    run.world = std::make_unique<game::World>(level.level);
+    if (src.setup) src.setup(*run.world);
+    if (src.record) run.recorder = std::make_unique<game::WorldRecorder>(*run.world, level.path, level.bytes, src.brains);
+    run.pilot = {};
+    run.cursor.emplace(src.script.runs);
+}
+
+/// Advances one tick on `raw` input; when recording, the world plays the quantized input that is stored.
+void stepRun(Run& run, game::TickInput raw) {
+    if (run.recorder) {
+        run.world->tick(run.recorder->push(raw));
+        run.recorder->afterTick(*run.world);
+    } else {
+        run.world->tick(raw);
+    }
+}
+
+game::TickInput nextInput(Run& run, InputSource source, const Uint8* keys) {
+    switch (source) {
+        case InputSource::Autopilot: return game::autopilot(*run.world, run.pilot);
+        case InputSource::Script: return run.cursor->next();
+        case InputSource::Keyboard: break;
+    }
+    game::TickInput in;
+    if (!keys) return in;
+    const int dx = (keys[SDL_SCANCODE_RIGHT] || keys[SDL_SCANCODE_D]) - (keys[SDL_SCANCODE_LEFT] || keys[SDL_SCANCODE_A]);
+    const int dy = (keys[SDL_SCANCODE_UP] || keys[SDL_SCANCODE_W]) - (keys[SDL_SCANCODE_DOWN] || keys[SDL_SCANCODE_S]);
+    // TickInput directions counter-clockwise from east; index [dy + 1][dx + 1].
+    constexpr std::uint8_t kDir[3][3] = {{6, 7, 8}, {5, 0, 1}, {4, 3, 2}};
+    in.move = kDir[dy + 1][dx + 1];
+    if (keys[SDL_SCANCODE_SPACE]) in.buttons |= game::TickInput::kFire;
+    if (keys[SDL_SCANCODE_E]) in.buttons |= game::TickInput::kUse;
+    return in;
+}
+
+bool writeStats(const std::string& path, const game::World& world, std::string* error) {
+    nlohmann::json monsters = nlohmann::json::object();
+    const std::array<int, game::kMonsterKindCount> counts = world.monsterCounts();
+    for (int k = 0; k < game::kMonsterKindCount; ++k)
+        monsters[game::monsterKindName(static_cast<game::MonsterKind>(k))] = counts[static_cast<std::size_t>(k)];
+    const game::HeroView hero = world.hero();
+    const nlohmann::json j = {{"level", world.level().file},
+                              {"ticks", world.tickCount()},
+                              {"outcome", game::outcomeName(world.outcome())},
+                              {"score", hero.score},
+                              {"health", hero.health},
+                              {"monsters", monsters},
+                              {"behavior_ticks", nlohmann::json::object()}};
+    const std::string text = j.dump(2) + "\n";
+    if (!writeFileBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
+    return true;
+}
+
+// Writes what the run produced (replay, stats). Returns an exit code.
+int finishRun(Run& run, const PlayOptions& opt) {
+    std::string error;
+    if (run.recorder && !opt.recordPath.empty()) {
+        const std::vector<std::uint8_t> bytes = run.recorder->finish(*run.world);
+        if (!writeFileBytes(opt.recordPath, bytes, &error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return kExitUsage;
+        }
+    }
+    if (!opt.statsPath.empty() && !writeStats(opt.statsPath, *run.world, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return kExitUsage;
+    }
+    return kExitOk;
+}
+
+void printSummary(const Run& run, const PlayOptions& opt, const char* mode) {
+    const game::World& w = *run.world;
+    const game::HeroView hero = w.hero();
+    std::printf("play %s (%s): %u ticks, outcome %s, score %d, health %d, final hash 0x%016llx\n",
+                opt.levelPath.c_str(), mode, w.tickCount(), game::outcomeName(w.outcome()), hero.score, hero.health,
+                static_cast<unsigned long long>(w.stateHash()));
+}
+
+bool saveScreenshot(render::RenderContext& ctx, const std::string& path) {
+    const render::Image image = render::readFramebuffer(ctx.gl(), ctx.width(), ctx.height());
+    std::string error;
+    if (!render::writePng(path, image, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return false;
+    }
+    return true;
+}
+
+// --- Headless: simulate as fast as possible, render only the frame the screenshot needs. ----------------
+int playHeadless(Run& run, const PlayOptions& opt, InputSource source, std::uint32_t ticks) {
+    while (run.world->tickCount() < ticks && run.world->outcome() == game::Outcome::Running)
+        stepRun(run, nextInput(run, source, nullptr));
+
+    bool shotOk = true;
+    if (!opt.screenshotPath.empty()) {
+        std::string error;
+        auto ctx = render::createOsmesaContext(kHeadlessWidth, kHeadlessHeight, &error);
+        std::unique_ptr<render::Renderer> renderer;
+        if (ctx) renderer = render::Renderer::create(ctx->gl(), &error);
+        if (!renderer) {
+            std::fprintf(stderr, "deixis play: cannot render headless: %s\n", error.c_str());
+            shotOk = false;
+        } else {
+            renderer->draw(*run.world, ctx->width(), ctx->height(), {});
+            ctx->present();
+            shotOk = saveScreenshot(*ctx, opt.screenshotPath);
+            renderer.reset();  // before its context
+        }
+    }
+    const int rc = finishRun(run, opt);
+    printSummary(run, opt, source == InputSource::Script ? "headless, scripted input" : "headless, autopilot");
+    if (rc != kExitOk) return rc;
+    return shotOk ? kExitOk : kExitUsage;
+}
+
+// --- Window: fixed 60 Hz simulation on an accumulator, one rendered frame per display refresh. ------------
+int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::optional<std::uint32_t> ticks,
+               render::RenderContext& ctx, const RunSource& src) {
+    std::string error;
+    std::unique_ptr<render::Renderer> renderer = render::Renderer::create(ctx.gl(), &error);
+    if (!renderer) {
+        std::fprintf(stderr, "deixis play: %s\n", error.c_str());
+        return kExitUsage;
+    }
+    const double freq = static_cast<double>(SDL_GetPerformanceFrequency());
+    Uint64 last = SDL_GetPerformanceCounter();
+    Uint64 fpsStart = last;
+    int fpsFrames = 0;
+    float fps = 0;
+    double accumulator = 0;
+    bool paused = false, quit = false, overlay = false;
+    render::Scene scene;
+
+    while (!quit) {
+        // Input events: quitting, pausing, restarting. Movement is sampled per tick below.
+        SDL_Event ev;
+        while (SDL_PollEvent(&ev)) {
+            if (ev.type == SDL_QUIT) quit = true;
+            if (ev.type == SDL_KEYDOWN && !ev.key.repeat) {
+                switch (ev.key.keysym.sym) {
+                    case SDLK_ESCAPE: quit = true; break;
+                    case SDLK_p: paused = !paused; break;
+                    case SDLK_F1: overlay = !overlay; break;
+                    case SDLK_r: startRun(run, src); break;
+                    default: break;
+                }
+            }
+        }
+
+        // Update: as many fixed ticks as real time allows (at most a quarter second of catch-up).
+        const Uint64 now = SDL_GetPerformanceCounter();
+        accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
+        last = now;
+        const Uint8* keys = SDL_GetKeyboardState(nullptr);
+        while (accumulator >= static_cast<double>(game::kTickSeconds)) {
+            accumulator -= static_cast<double>(game::kTickSeconds);
+            if (paused || run.world->outcome() != game::Outcome::Running) continue;
+            if (ticks && run.world->tickCount() >= *ticks) break;
+            stepRun(run, nextInput(run, source, keys));
+        }
+        // A bounded run (tests, demos) ends at its tick count or when the game is decided.
+        if (ticks && (run.world->tickCount() >= *ticks || run.world->outcome() != game::Outcome::Running)) quit = true;
+
+        // Draw
+        render::buildScene(*run.world, scene);
+        if (paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
+        if (overlay) render::debugOverlay()(*run.world, *renderer);
+        renderer->draw(scene, ctx.width(), ctx.height(), {fps, true, -1});
+        if (quit && !opt.screenshotPath.empty()) saveScreenshot(ctx, opt.screenshotPath);
+        ctx.present();
+
+        ++fpsFrames;
+        const double span = static_cast<double>(now - fpsStart) / freq;
+        if (span >= 0.5) {
+            fps = static_cast<float>(fpsFrames / span);
+            fpsFrames = 0;
+            fpsStart = now;
+        }
+    }
+    renderer.reset();
+    const int rc = finishRun(run, opt);
+    printSummary(run, opt, "window");
+    return rc;
+}
+
+int runPlay(int argc, char** argv) {
+    CLI::App cli{"Plays LEVEL (default levels/tutorial.lvl) in a window, or headless when there is no display.\n"
+                 "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P pauses, R restarts, Esc quits,\n"
+                 "F1 shows what the monsters perceive.\n"
+                 "Headless runs use the autopilot unless --input is given, for --ticks (default 3600 = 60 s).",
+                 "deixis play"};
+    PlayOptions opt;
+    cli.add_option("level", opt.levelPath, "level file (*.lvl)");
+    cli.add_flag("--headless", opt.headless, "no window: simulate with OSMesa rendering (automatic without a display)");
+    auto* autoOpt = cli.add_flag("--autopilot", opt.autopilot, "the autopilot plays the hero (also in a window)");
+    auto* inputOpt = cli.add_option("--input", opt.inputPath, "script of per-tick inputs (text, see the README)");
+    autoOpt->excludes(inputOpt);
+    cli.add_option("--ticks", opt.ticks, "stop after N ticks (60 a second; headless default 3600)")
+        ->check(CLI::Range(1u, kMaxTicks));
+    cli.add_option("--record", opt.recordPath, "write a replay of the run to FILE");
+    cli.add_option("--screenshot", opt.screenshotPath, "write a PNG of the last frame to FILE");
+    cli.add_option("--stats", opt.statsPath, "write run statistics as JSON to FILE");
+    cli.add_option("--seed", opt.seed, "world RNG seed (default: the level's seed)");
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", cli.help().c_str());
+        return kExitOk;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "deixis play: %s (try deixis play --help)\n", e.what());
+        return kExitUsage;
+    }
+
+    InputScript script;
+    if (!opt.inputPath.empty()) {
+        const std::optional<std::string> text = readFileBytes(opt.inputPath);
+        if (!text) {
+            std::fprintf(stderr, "%s: error: cannot read input script\n", opt.inputPath.c_str());
+            return kExitUsage;
+        }
+        script = parseInputScript(*text, opt.inputPath);
+        for (const ai::Diagnostic& d : script.errors) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+        if (!script.errors.empty()) return kExitCheckFailed;
+    }
+
+    LoadedLevel level;
+    if (const int rc = loadLevel(opt.levelPath, {}, false, level)) return rc;
+    if (opt.seed) level.level.params.seed = *opt.seed;
+    std::string error;
+    const std::optional<std::vector<game::FileStamp>> brains = stampBrains(level.level, level.found, &error);
+    if (!brains) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return kExitUsage;
+    }
+
+    // Window unless asked not to, or there is no display, or SDL cannot open one.
+    bool autoHeadless = false;
+    std::unique_ptr<render::RenderContext> window;
+    if (!opt.headless) {
+        const char* x11 = std::getenv("DISPLAY");
+        const char* wayland = std::getenv("WAYLAND_DISPLAY");
+        if ((!x11 || !*x11) && (!wayland || !*wayland)) {
+            autoHeadless = true;
+        } else {
+            window = render::createSdlWindowContext({"Deixis - " + level.level.name, 1280, 720, true, true}, &error);
+            if (!window) {
+                std::fprintf(stderr, "deixis play: no window (%s), playing headless\n", error.c_str());
+                autoHeadless = true;
+            }
+        }
+    }
+    const bool headless = opt.headless || autoHeadless;
+    // The headless main job: with no display and nothing asked for, leave a picture and a replay behind.
+    const bool defaultOutputs = autoHeadless && opt.screenshotPath.empty() && opt.recordPath.empty();
+    if (defaultOutputs) {
+        opt.screenshotPath = "out/last.png";
+        opt.recordPath = "out/last.replay";
+    }
+
+    const InputSource source = !opt.inputPath.empty() ? InputSource::Script
+                               : (opt.autopilot || headless) ? InputSource::Autopilot
+                                                             : InputSource::Keyboard;
+    const RunSource src{level, *brains, !opt.recordPath.empty(), script, {}};
+    Run run;
+    startRun(run, src);
+
+    if (!headless) {
+        const int rc = playWindow(run, opt, source, opt.ticks, *window, src);
+        window.reset();
+        SDL_Quit();
+        return rc;
+    }
+    const std::uint32_t ticks =
+        opt.ticks ? *opt.ticks
+                  : (source == InputSource::Script ? static_cast<std::uint32_t>(std::min<std::uint64_t>(script.ticks(), kMaxTicks))
+                                                   : kDefaultHeadlessTicks);
+    const int rc = playHeadless(run, opt, source, std::max<std::uint32_t>(ticks, 1));
+    if (defaultOutputs && rc == kExitOk) {
+        std::printf("no display: played %s headless with the autopilot for %u ticks (%.0f s of game time)\n"
+                    "wrote %s and %s\n"
+                    "replay it: ./deixis replay %s --verify   (or in a window: ./deixis replay %s)\n",
+                    opt.levelPath.c_str(), run.world->tickCount(),
+                    static_cast<double>(run.world->tickCount()) / game::kTickRate, opt.screenshotPath.c_str(),
+                    opt.recordPath.c_str(), opt.recordPath.c_str(), opt.recordPath.c_str());
+    }
+    return rc;
+}
+
+const CommandRegistration kRegistration{{"play", "play a level in a window, or headless with the autopilot", runPlay}};
+
+}  // namespace
+}  // namespace deixis::app

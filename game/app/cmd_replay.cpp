@@ -1,0 +1,268 @@
+// `deixis replay FILE`: play a replay in the window, or verify / render frames / timedemo it headless.
+#include <CLI/CLI.hpp>
+#include <SDL2/SDL.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/command.hpp"
+#include "app/replay_files.hpp"
+#include "render/context.hpp"
+#include "render/renderer.hpp"
+#include "render/screenshot.hpp"
+#include "sim/replay_run.hpp"
+#include "sim/world.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+constexpr int kFrameWidth = 1280;  // --render frame size in pixels
+constexpr int kFrameHeight = 720;
+constexpr std::size_t kMaxListedDifferences = 12;
+
+struct Options {
+    std::string file;
+    std::string levelOverride;
+    bool headless = false, verify = false, timedemo = false, force = false;
+    std::string renderDir;
+    std::uint32_t every = 1;
+};
+
+unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
+
+/// Prints the outcome of a re-simulation; returns the exit code (0 verified, 1 desync).
+int report(const Options& o, const game::ReplayRunner& run) {
+    const game::VerifyReport& r = run.report();
+    if (r.ok && r.ticks == run.totalTicks()) {
+        std::printf("verified %u ticks, %u checkpoints, final hash 0x%016llx\n", r.ticks, r.checkpoints, u(r.finalHash));
+        return kExitOk;
+    }
+    const char* file = o.file.c_str();
+    if (r.what == "outcome")
+        std::fprintf(stderr, "%s: error: desync at tick %u: outcome %s, recorded %s\n", file, r.mismatchTick,
+                     game::outcomeName(static_cast<game::ReplayOutcome>(r.actual)),
+                     game::outcomeName(static_cast<game::ReplayOutcome>(r.expected)));
+    else if (r.what == "score")
+        std::fprintf(stderr, "%s: error: desync at tick %u: %s %lld, recorded %lld\n", file, r.mismatchTick,
+                     r.what.c_str(), static_cast<long long>(r.actual), static_cast<long long>(r.expected));
+    else
+        std::fprintf(stderr, "%s: error: desync at tick %u: %s 0x%016llx, recorded 0x%016llx%s\n", file, r.mismatchTick,
+                     r.what.c_str(), u(r.actual), u(r.expected),
+                     r.mismatchTick ? (" (last match at tick " + std::to_string(r.lastMatchTick) + ")").c_str() : "");
+    if (r.groupsCompared) {
+        std::fprintf(stderr, "%s: tick %u: the hero %s, the monsters %s, the rest (items, blocks, bolts, RNG) %s\n",
+                     file, r.mismatchTick, r.heroDiffers ? "differs" : "matches", r.monstersDiffer ? "differ" : "match",
+                     r.restDiffers ? "differs" : "matches");
+    }
+    if (r.diffed && r.diffTick != r.mismatchTick && !r.differences.empty())
+        std::fprintf(stderr, "%s: tick %u is the first entity digest after the desync (the recording keeps one every "
+                             "few checkpoints on crowded levels); by then the difference may have spread\n",
+                     file, r.diffTick);
+    if (r.diffed && r.differences.empty())
+        std::fprintf(stderr, "%s: tick %u: no entity digest differs (the difference is in hidden state: RNG, "
+                             "monster minds, hero status, or a digest collision)\n", file, r.diffTick);
+    for (std::size_t i = 0; i < r.differences.size() && i < kMaxListedDifferences; ++i)
+        std::fprintf(stderr, "%s: tick %u: %s\n", file, r.diffTick, game::describe(r.differences[i]).c_str());
+    if (r.differences.size() > kMaxListedDifferences)
+        std::fprintf(stderr, "%s: tick %u: ... and %zu more entities differ\n", file, r.diffTick,
+                     r.differences.size() - kMaxListedDifferences);
+    return kExitCheckFailed;
+}
+
+bool hasDisplay() {
+    const char* x = std::getenv("DISPLAY");
+    const char* w = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (w && *w);
+}
+
+/// Headless re-simulation; frames every K ticks into DIR when asked; timing when --timedemo.
+int runHeadless(const Options& o, game::ReplayRunner& run) {
+    std::unique_ptr<render::RenderContext> context;
+    std::unique_ptr<render::Renderer> renderer;
+    int frameIndex = 0;
+    auto frame = [&]() -> bool {
+        renderer->draw(run.world(), context->width(), context->height(), render::FrameInfo{});
+        const render::Image image = render::readFramebuffer(context->gl(), context->width(), context->height());
+        context->present();
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%05d.png", frameIndex++);
+        std::string error;
+        if (!render::writePng(o.renderDir + name, image, &error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return false;
+        }
+        return true;
+    };
+    if (!o.renderDir.empty()) {
+        std::string error;
+        context = render::createOsmesaContext(kFrameWidth, kFrameHeight, &error);
+        if (context) renderer = render::Renderer::create(context->gl(), &error);
+        if (!context || !renderer) {
+            std::fprintf(stderr, "deixis replay: error: cannot render frames: %s\n", error.c_str());
+            return kExitUsage;
+        }
+        if (!frame()) return kExitUsage;  // the initial state is frame 0
+    }
+
+    // The clock is read here, around the re-simulation, never inside it.
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t mostMonsters = run.world().monsters().size();
+    while (!run.done()) {
+        run.step();
+        mostMonsters = std::max(mostMonsters, run.world().monsters().size());
+        if (renderer && (run.report().ticks % o.every == 0 || run.done()))
+            if (!frame()) return kExitUsage;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (o.timedemo) {
+        const std::uint32_t ticks = run.report().ticks;
+        std::printf("%u ticks in %.3f s (%.0f ticks/s)\n", ticks, seconds, seconds > 0 ? ticks / seconds : 0.0);
+        std::printf("monsters alive: %zu at the end, %zu at most\n", run.world().monsters().size(), mostMonsters);
+    }
+    if (renderer) std::printf("wrote %d frames to %s\n", frameIndex, o.renderDir.c_str());
+    return report(o, run);
+}
+
+/// Plays the replay in a window at 60 Hz (P pauses, Esc quits). Returns nullopt when no window can open.
+std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
+    std::string error;
+    render::WindowDef def;
+    def.title = "Deixis replay - " + o.file;
+    std::unique_ptr<render::RenderContext> context = render::createSdlWindowContext(def, &error);
+    std::unique_ptr<render::Renderer> renderer;
+    if (context) renderer = render::Renderer::create(context->gl(), &error);
+    if (!context || !renderer) {
+        std::fprintf(stderr, "deixis replay: no window (%s); re-simulating headless\n", error.c_str());
+        return std::nullopt;
+    }
+    using Clock = std::chrono::steady_clock;
+    const auto tickLength = std::chrono::duration<double>(1.0 / game::kTickRate);
+    auto last = Clock::now();
+    std::chrono::duration<double> accumulator{0};
+    double fps = 0;
+    bool paused = false, quit = false;
+    int holdFrames = 60;  // keep the last frame up for a moment before closing
+    while (!quit && holdFrames > 0) {
+        for (SDL_Event e; SDL_PollEvent(&e);) {
+            if (e.type == SDL_QUIT) quit = true;
+            if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) quit = true;
+            if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_p) paused = !paused;
+        }
+        const auto now = Clock::now();
+        const std::chrono::duration<double> dt = now - last;
+        last = now;
+        if (dt.count() > 0) fps = 0.9 * fps + 0.1 / dt.count();
+        if (!paused) accumulator += dt;
+        // Update: fixed 60 Hz ticks; at most a few per frame so a stall does not freeze the window.
+        for (int n = 0; accumulator >= tickLength && n < 8; ++n) {
+            accumulator -= tickLength;
+            if (!run.done()) run.step();
+        }
+        if (run.done()) --holdFrames;
+        // Draw
+        render::FrameInfo info;
+        info.framesPerSecond = static_cast<float>(fps);
+        renderer->draw(run.world(), context->width(), context->height(), info);
+        context->present();
+    }
+    if (!run.done()) {
+        std::printf("stopped at tick %u of %u\n", run.report().ticks, run.totalTicks());
+        return run.report().ok ? kExitOk : report(o, run);
+    }
+    return report(o, run);
+}
+
+int runReplay(int argc, char** argv) {
+    CLI::App cli{"Plays a replay in the window, or re-simulates it headless to verify, render frames or time it.",
+                 "deixis replay"};
+    Options o;
+    cli.add_option("file", o.file, "replay file (*.replay)")->required();
+    cli.add_flag("--headless", o.headless, "no window: re-simulate and report");
+    cli.add_flag("--verify", o.verify, "re-simulate headless comparing every stored hash (exit 1 on desync)");
+    auto* renderOpt = cli.add_option("--render", o.renderDir, "write PNG frames into DIR (headless, OSMesa)");
+    cli.add_option("--every", o.every, "with --render: one frame every K ticks (default 1)")
+        ->check(CLI::Range(1u, 1'000'000u))
+        ->needs(renderOpt);
+    cli.add_flag("--timedemo", o.timedemo, "re-simulate as fast as possible and print ticks per second");
+    cli.add_flag("--force", o.force, "try a changed level or another build anyway, and report where it desyncs");
+    cli.add_option("--level", o.levelOverride, "use this level file instead of the recorded path");
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::printf("%s", cli.help().c_str());
+        return kExitOk;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "deixis replay: %s (try deixis replay --help)\n", e.what());
+        return kExitUsage;
+    }
+
+    // Initialization: the file, then everything it depends on, each refusal one line.
+    const std::optional<std::string> bytes = readFileBytes(o.file);
+    if (!bytes) {
+        std::fprintf(stderr, "%s: error: cannot read replay file\n", o.file.c_str());
+        return kExitUsage;
+    }
+    const game::ReplayParse parsed = game::parseReplay(
+        std::span(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()), o.file);
+    if (!parsed.replay) {
+        std::fprintf(stderr, "%s\n", ai::format(parsed.error).c_str());
+        return kExitCheckFailed;
+    }
+    const game::Replay& replay = *parsed.replay;
+    const std::string levelPath = o.levelOverride.empty() ? replay.header.levelPath : o.levelOverride;
+    LoadedLevel level;
+    level.found = locate(levelPath, o.levelOverride.empty() ? o.file : std::string{});
+    if (!readFileBytes(level.found)) {
+        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(), levelPath.c_str());
+        return kExitUsage;
+    }
+    if (const int rc = loadLevel(levelPath, o.levelOverride.empty() ? o.file : std::string{}, false, level)) return rc;
+    const game::Compatibility compat = game::checkCompatibility(replay.header, level.bytes);
+    if (!compat.ok) {
+        if (!o.force || !compat.forcible) {
+            std::fprintf(stderr, "%s: error: %s%s\n", o.file.c_str(), compat.message.c_str(),
+                         compat.forcible ? " (--force tries anyway)" : "");
+            return kExitCheckFailed;
+        }
+        std::fprintf(stderr, "%s: warning: %s; trying anyway (--force)\n", o.file.c_str(), compat.message.c_str());
+    }
+    const game::BrainFiles brains = game::loadBrainFiles(level.level);
+    for (const ai::Diagnostic& d : brains.diagnostics)
+        if (d.severity == ai::Severity::Error) {
+            std::fprintf(stderr, "%s: error: brain file missing: %s\n", o.file.c_str(), ai::format(d).c_str());
+            return kExitUsage;
+        }
+    const std::vector<game::FileStamp> stamps = brainStamps(brains);
+    for (std::size_t i = 0; i < std::max(stamps.size(), replay.header.brains.size()); ++i) {
+        const bool same = i < stamps.size() && i < replay.header.brains.size() &&
+                          stamps[i].hash == replay.header.brains[i].hash;
+        if (same) continue;
+        const std::string name = i < replay.header.brains.size() ? replay.header.brains[i].path : stamps[i].path;
+        if (!o.force) {
+            std::fprintf(stderr, "%s: error: brain file %s has changed since recording (--force tries anyway)\n",
+                         o.file.c_str(), name.c_str());
+            return kExitCheckFailed;
+        }
+        std::fprintf(stderr, "%s: warning: brain file %s has changed; trying anyway (--force)\n", o.file.c_str(),
+                     name.c_str());
+    }
+
+    const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
+    game::ReplayRunner run(replay, level.level, setupWorld, /*stopAtMismatch=*/headless);
+    if (!headless)
+        if (const std::optional<int> rc = runWindow(o, run)) return *rc;
+    return runHeadless(o, run);
+}
+
+const CommandRegistration kRegistration{
+    {"replay", "play, verify, render or timedemo a replay file", runReplay}};
+
+}  // namespace
+
+}  // namespace deixis::app

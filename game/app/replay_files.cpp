@@ -1,0 +1,117 @@
+// File-side helpers of the replay commands: the only place replays touch the filesystem.
+#include "app/replay_files.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+#include "sim/brain_files.hpp"
+
+namespace deixis::app {
+
+namespace fs = std::filesystem;
+
+std::optional<std::string> readFileBytes(const std::string& path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) return std::nullopt;
+    return bytes;
+}
+
+bool writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error) {
+    std::error_code ec;
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (out) out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) {
+        if (error) *error = path + ": error: cannot write the file";
+        return false;
+    }
+    return true;
+}
+
+std::string locate(const std::string& path, const std::string& near) {
+    std::error_code ec;
+    if (path.empty() || fs::exists(path, ec) || fs::path(path).is_absolute()) return path;
+    // The binary lives in <source>/build*/deixis: its parent's parent is the source tree.
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const fs::path candidate = exe.parent_path().parent_path() / path;
+        if (fs::exists(candidate, ec)) return candidate.string();
+    }
+    if (!near.empty()) {
+        fs::path dir = fs::absolute(near, ec).parent_path();
+        for (int depth = 0; depth < 8 && !dir.empty(); ++depth) {
+            const fs::path candidate = dir / path;
+            if (fs::exists(candidate, ec)) return candidate.string();
+            if (dir == dir.parent_path()) break;
+            dir = dir.parent_path();
+        }
+    }
+    return path;
+}
+
+std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files) {
+    std::vector<game::FileStamp> stamps;
+    std::error_code ec;
+    const fs::path root = fs::weakly_canonical(game::repoRoot(), ec);
+    for (const game::BrainSource& b : files.brains) {
+        // Stored relative to the repository so a replay names the same file on another checkout.
+        std::string path = b.path;
+        const fs::path full = fs::weakly_canonical(b.path, ec);
+        if (!ec && !root.empty()) {
+            const fs::path rel = full.lexically_relative(root);
+            if (!rel.empty() && *rel.begin() != "..") path = rel.generic_string();
+        }
+        stamps.push_back({path, b.hash});
+    }
+    return stamps;
+}
+
+std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level, const std::string& levelPath,
+                                                        std::string* error) {
+    (void)levelPath;  // the level remembers its own file name; brain paths resolve from it
+    const game::BrainFiles files = game::loadBrainFiles(level);
+    if (!files.ok()) {
+        for (const ai::Diagnostic& d : files.diagnostics)
+            if (d.severity == ai::Severity::Error) {
+                if (error) *error = ai::format(d);
+                break;
+            }
+        return std::nullopt;
+    }
+    return brainStamps(files);
+}
+
+void setupWorld(game::World& world) {
+    // Today's worlds run the default SimpleMonsters controller that World(level) installs, exactly as
+    // `deixis play` does. When play switches to the NPC brains, this switches with it (one call:
+    // game::installLevelBrains(world)), so recordings and their re-simulations stay the same world.
+    (void)world;
+}
+
+int loadLevel(const std::string& path, const std::string& near, bool warnings, LoadedLevel& out) {
+    out.path = path;
+    out.found = locate(path, near);
+    std::optional<std::string> bytes = readFileBytes(out.found);
+    if (!bytes) {
+        std::fprintf(stderr, "%s: error: cannot read level file\n", path.c_str());
+        return 2;
+    }
+    out.bytes = std::move(*bytes);
+    game::LevelParse parsed = game::parseLevel(out.bytes, out.found);  // brains resolve next to it
+    for (const ai::Diagnostic& d : parsed.diagnostics)
+        if (warnings || d.severity == ai::Severity::Error) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    if (!parsed.level) return 1;
+    out.level = std::move(*parsed.level);
+    return 0;
+}
+
+}  // namespace deixis::app

@@ -1,0 +1,50 @@
+// File-side helpers shared by `record`, `replay` and `play --record`: read/write bytes, find levels, stamp brains.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/brain_files.hpp"
+#include "sim/level.hpp"
+#include "sim/replay.hpp"
+#include "sim/world.hpp"
+
+namespace deixis::app {
+
+/// The whole file, or nullopt when it cannot be opened or read.
+std::optional<std::string> readFileBytes(const std::string& path);
+/// Writes bytes, creating missing parent directories. false + a one-line reason on failure.
+bool writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error);
+
+/// Finds a file a replay or level names by a relative path: as given (relative to the current
+/// directory), then relative to the source tree the binary was built from, then relative to each
+/// ancestor directory of `near` (e.g. the replay file). Returns the first that exists, else the path.
+std::string locate(const std::string& path, const std::string& near = {});
+
+/// Replay-header stamps of loaded brain files: path (relative to the repository when inside it) and hash.
+std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files);
+
+/// Content stamps of every brain the level uses (game::loadBrainFiles resolves and reads them).
+/// On a missing/unreadable brain returns nullopt and the one-line reason in *error.
+std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level, const std::string& levelPath,
+                                                        std::string* error);
+
+/// Builds what a world needs beyond World(level) before its first tick, the same way for record and
+/// replay (and so the same recorded hashes). This is where the NPC brains get installed.
+void setupWorld(game::World& world);
+
+/// A level as read from disk: the path as the user gave it, the exact bytes, and the parsed level.
+struct LoadedLevel {
+    std::string path;   // as given (what a replay header records)
+    std::string found;  // where it was found (locate)
+    std::string bytes;
+    game::Level level;
+};
+/// Reads and parses a level, printing its diagnostics to stderr one per line (warnings only when
+/// `warnings`). Returns 0, 1 when the level is invalid, 2 when it cannot be read.
+int loadLevel(const std::string& path, const std::string& near, bool warnings, LoadedLevel& out);
+
+}  // namespace deixis::app

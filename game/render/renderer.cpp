@@ -1,0 +1,765 @@
+// The GL 3.3 core renderer: one instanced-quad shader draws terrain, entities, HUD and text; a line shader
+// draws the debug layer. Shapes are signed-distance functions in the fragment shader, so 10,000 monsters
+// cost one draw call and one 48-byte instance each.
+#include "render/renderer.hpp"
+
+#include "render/font.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace deixis::render {
+namespace {
+
+constexpr const char* kQuadVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 aCorner;  // unit quad corner, -1..1
+layout(location = 1) in vec4 aRect;    // centre.xy, half.xy
+layout(location = 2) in vec4 aColour;
+layout(location = 3) in vec4 aStyle;   // shape, angle, flags, param
+uniform vec2 uScale;                   // world (or pixel) units -> clip space
+uniform vec2 uOffset;
+out vec2 vLocal;
+out vec4 vColour;
+flat out vec4 vStyle;
+void main() {
+    float c = cos(aStyle.y), s = sin(aStyle.y);
+    vec2 p = aCorner * aRect.zw;
+    p = vec2(c * p.x - s * p.y, s * p.x + c * p.y);
+    gl_Position = vec4((aRect.xy + p) * uScale + uOffset, 0.0, 1.0);
+    vLocal = aCorner;
+    vColour = aColour;
+    vStyle = aStyle;
+}
+)";
+
+// Shape ids mirror render::Shape; flag bits mirror InstanceFlag. Output is premultiplied alpha.
+// Compiled once per GROUP: 0 terrain, 1 walkers (hero, monsters), 2 items, 3 blocks and generators,
+// 4 bolts, 5 HUD/text. llvmpipe runs every branch of an if-chain for every fragment, so one shader with
+// all shapes cost 300+ ms a frame at 1280 x 720 on this machine class; split by group, each pixel only
+// pays for the few shapes its batch can contain.
+constexpr const char* kQuadFragmentShader = R"(
+in vec2 vLocal;
+in vec4 vColour;
+flat in vec4 vStyle;
+uniform sampler2D uFont;
+uniform float uTime;
+out vec4 fragColour;
+
+const int kFloor = 0, kWall = 1, kDoor = 2, kExit = 3;
+const int kHero = 10, kGrunt = 11, kGhost = 12, kThief = 13, kSnoBee = 14, kGenerator = 15;
+const int kTreasure = 16, kFood = 17, kKey = 18, kPotion = 19, kIce = 20, kEgg = 21, kBolt = 22;
+const int kPanel = 30, kGlyph = 31;
+const int kPowered = 1, kAfraid = 2, kSliding = 4, kCarrying = 8, kHurt = 16;
+
+vec4 acc = vec4(0.0);
+void put(vec3 c, float a) { acc = vec4(c, 1.0) * a + acc * (1.0 - a); }
+float cover(float d) { float w = max(fwidth(d), 1e-4); return clamp(0.5 - d / w, 0.0, 1.0); }
+float sdCircle(vec2 p, float r) { return length(p) - r; }
+float sdBox(vec2 p, vec2 b) { vec2 q = abs(p) - b; return length(max(q, 0.0)) + min(max(q.x, q.y), 0.0); }
+float sdRoundBox(vec2 p, vec2 b, float r) { return sdBox(p, b - vec2(r)) - r; }
+float sdSegment(vec2 p, vec2 a, vec2 b) {
+    vec2 pa = p - a, ba = b - a;
+    float h = clamp(dot(pa, ba) / dot(ba, ba), 0.0, 1.0);
+    return length(pa - ba * h);
+}
+float sdHexagon(vec2 p, float r) {
+    const vec3 k = vec3(-0.866025404, 0.5, 0.577350269);
+    p = abs(p);
+    p -= 2.0 * min(dot(k.xy, p), 0.0) * k.xy;
+    p -= vec2(clamp(p.x, -k.z * r, k.z * r), r);
+    return length(p) * sign(p.y);
+}
+// Body colour with light from the top-left; exactly the palette colour at the centre.
+vec3 lit(vec3 c, vec2 p) { return c * (1.0 + 0.22 * dot(p, vec2(-0.7071, 0.7071))); }
+
+void eyes(vec2 p, vec2 look, float spread, float y, float r, bool pupils) {
+    for (int i = -1; i <= 1; i += 2) {
+        vec2 c = vec2(float(i) * spread, y);
+        put(vec3(1.0), cover(sdCircle(p - c, r)));
+        if (pupils) put(vec3(0.04), cover(sdCircle(p - c - look * r * 0.45, r * 0.5)));
+    }
+}
+void frightenedFace(vec2 p) {
+    eyes(p, vec2(0.0), 0.22, 0.16, 0.09, false);
+    float zig = abs(p.y + 0.28 - 0.06 * sin(p.x * 28.0)) - 0.035;
+    put(vec3(1.0), cover(max(zig, abs(p.x) - 0.36)));
+}
+
+void main() {
+    int shape = int(vStyle.x + 0.5);
+    int flags = int(vStyle.z + 0.5);
+    float param = vStyle.w;
+    vec2 p = vLocal;
+    vec3 base = vColour.rgb;
+    vec3 dark = base * 0.28;
+    bool afraid = (flags & kAfraid) != 0;
+    vec2 look = vec2(cos(param), sin(param));
+
+#if GROUP == 0
+    if (shape == kFloor) {
+        float edge = max(abs(p.x), abs(p.y));
+        put(base * (edge > 0.94 ? 0.82 : 1.0), 1.0);
+    } else if (shape == kWall) {
+        // Three courses of bricks; the centre of a tile is always brick face (tests sample it).
+        vec3 c = base;
+        float course = p.y * 1.5;
+        float row = floor(course + 0.5);
+        float fy = fract(course + 0.5);
+        float jointX = (row == 0.0) ? 0.6 : 0.0;
+        bool mortar = fy < 0.06 || fy > 0.94 || abs(abs(p.x) - jointX) < 0.04;
+        if (mortar) c = base * 0.55;
+        else if (p.y > 0.9) c = base * 1.25;
+        else if (p.y < -0.9) c = base * 0.7;
+        put(c, 1.0);
+    } else if (shape == kDoor) {
+        vec3 c = base;
+        if (abs(abs(p.x) - 0.33) < 0.035) c = base * 0.6;
+        if (abs(abs(p.y) - 0.55) < 0.09) c = vec3(0.55, 0.55, 0.6);
+        if (max(abs(p.x), abs(p.y)) > 0.9) c = base * 0.45;
+        put(c, 1.0);
+        put(vec3(0.08), cover(min(sdCircle(p - vec2(0.0, 0.08), 0.1), sdBox(p - vec2(0.0, -0.08), vec2(0.04, 0.12)))));
+    } else if (shape == kExit) {
+        float r = length(p);
+        float ring = 0.5 + 0.5 * sin(r * 14.0 - uTime * 5.0);
+        vec3 c = mix(base * 0.25, base, ring * (1.0 - 0.6 * r));
+        if (max(abs(p.x), abs(p.y)) > 0.86) c = base * 0.8;
+        put(c, 1.0);
+    }
+#elif GROUP == 1
+    if (shape == kHero) {
+        if ((flags & kPowered) != 0) {
+            float pulse = 0.6 + 0.4 * sin(uTime * 10.0);
+            float halo = abs(length(p) - 0.86) - 0.1;
+            put(vec3(1.0, 0.85, 0.25), cover(halo) * pulse);
+        }
+        put(dark, cover(sdCircle(p, 0.76)));
+        put(lit(base, p), cover(sdCircle(p, 0.7)));
+        put(base * 0.6, cover(abs(length(p) - 0.62) - 0.035));
+        // visor towards the facing direction (+x in the rotated quad)
+        put(vec3(0.95, 0.98, 1.0), cover(sdCircle(p - vec2(0.38, 0.0), 0.17)));
+        put(vec3(0.05, 0.1, 0.2), cover(sdCircle(p - vec2(0.44, 0.0), 0.08)));
+    } else if (shape == kGrunt) {
+        vec3 bone = vec3(0.93, 0.88, 0.75);
+        for (int i = -1; i <= 1; i += 2) {
+            float horn = sdSegment(p, vec2(float(i) * 0.33, 0.45), vec2(float(i) * 0.58, 0.88)) - 0.09;
+            put(dark, cover(horn - 0.05));
+            put(bone, cover(horn));
+        }
+        put(dark, cover(sdCircle(p, 0.76)));
+        put(lit(base, p), cover(sdCircle(p, 0.7)));
+        if (afraid) {
+            frightenedFace(p);
+        } else {
+            eyes(p, look, 0.24, 0.16, 0.14, true);
+            for (int i = -1; i <= 1; i += 2)
+                put(vec3(0.1), cover(sdSegment(p, vec2(float(i) * 0.4, 0.38), vec2(float(i) * 0.1, 0.28)) - 0.045));
+            put(vec3(0.12), cover(sdBox(p - vec2(0.0, -0.33), vec2(0.28, 0.06))));
+        }
+    } else if (shape == kGhost) {
+        vec2 q = p - vec2(0.0, 0.05);
+        float hem = -(q.y + 0.62 + 0.08 * sin(q.x * 14.0 + uTime * 8.0));
+        float body = max(min(sdCircle(q - vec2(0.0, 0.08), 0.58), sdBox(q - vec2(0.0, -0.3), vec2(0.58, 0.38))), hem);
+        put(dark, cover(body - 0.06) * vColour.a);
+        put(lit(base, p), cover(body) * vColour.a);
+        if (afraid) {
+            frightenedFace(p);
+        } else {
+            for (int i = -1; i <= 1; i += 2) {
+                vec2 e = (q - vec2(float(i) * 0.24, 0.2)) * vec2(1.0, 0.7);
+                put(vec3(0.1, 0.08, 0.2), cover(sdCircle(e, 0.12)));
+                put(vec3(0.6, 0.9, 1.0), cover(sdCircle(e - look * 0.05, 0.05)));
+            }
+        }
+    } else if (shape == kThief) {
+        put(dark, cover(sdCircle(p, 0.76)));
+        float bodyD = sdCircle(p, 0.7);
+        put(lit(base, p), cover(bodyD));
+        put(vec3(0.07), cover(max(sdBox(p - vec2(0.0, 0.18), vec2(0.8, 0.11)), bodyD)));
+        if (afraid) frightenedFace(p);
+        else eyes(p, look, 0.24, 0.18, 0.085, true);
+        if (!afraid) put(vec3(0.1), cover(sdSegment(p, vec2(-0.2, -0.3), vec2(0.2, -0.26)) - 0.035));
+        if ((flags & kCarrying) != 0) {
+            vec2 g = p - vec2(0.5, -0.48);
+            float gem = (abs(g.x) + abs(g.y)) - 0.26;
+            put(vec3(0.2, 0.15, 0.0), cover(gem - 0.06));
+            put(vec3(1.0, 0.84, 0.2), cover(gem));
+        }
+    } else if (shape == kSnoBee) {
+        for (int i = -1; i <= 1; i += 2) {
+            put(vec3(0.1), cover(sdSegment(p, vec2(float(i) * 0.2, 0.5), vec2(float(i) * 0.42, 0.88)) - 0.035));
+            put(base * 1.2, cover(sdCircle(p - vec2(float(i) * 0.42, 0.88), 0.1)));
+        }
+        float a = atan(p.y, p.x);
+        float fuzz = 0.025 * sin(a * 12.0 + uTime * 6.0);
+        float hex = sdHexagon(p, 0.62) - fuzz;
+        put(dark, cover(hex - 0.06));
+        put(lit(base, p), cover(hex));
+        if (afraid) frightenedFace(p);
+        else {
+            eyes(p, look, 0.22, 0.14, 0.13, true);
+            put(vec3(0.1), cover(sdCircle(p - vec2(0.0, -0.3), 0.1)));
+        }
+    }
+    if ((flags & kHurt) != 0 && shape >= kHero && shape <= kSnoBee) acc.rgb = mix(acc.rgb, vec3(acc.a), 0.55);
+#elif GROUP == 2
+    if (shape == kTreasure) {
+        float gem = (abs(p.x) * 0.9 + abs(p.y)) - 0.62;
+        put(vec3(0.25, 0.17, 0.0), cover(gem - 0.08));
+        vec3 c = base;
+        if (p.y > 0.0 && p.x < 0.0) c = base * 1.2;
+        if (p.y < 0.0 && p.x > 0.0) c = base * 0.72;
+        put(c, cover(gem));
+        float tw = 0.5 + 0.5 * sin(uTime * 3.0 + 0.7);
+        put(vec3(1.0), cover(sdCircle(p - vec2(-0.18, 0.2), 0.07)) * tw);
+    } else if (shape == kFood) {
+        put(vec3(0.25, 0.16, 0.05), cover(sdSegment(p, vec2(0.0, 0.3), vec2(0.08, 0.7)) - 0.05));
+        vec2 l = (p - vec2(0.26, 0.58)) * vec2(1.0, 1.8);
+        put(vec3(0.25, 0.7, 0.2), cover(sdCircle(l, 0.18)));
+        float apple = min(sdCircle(p - vec2(-0.2, -0.08), 0.46), sdCircle(p - vec2(0.2, -0.08), 0.46));
+        put(base * 0.3, cover(apple - 0.07));
+        put(lit(base, p), cover(apple));
+        put(vec3(1.0, 0.85, 0.85), cover(sdCircle(p - vec2(-0.25, 0.12), 0.08)));
+    } else if (shape == kKey) {
+        float ring = abs(sdCircle(p - vec2(-0.38, 0.0), 0.24)) - 0.1;
+        float shaft = sdSegment(p, vec2(-0.15, 0.0), vec2(0.7, 0.0)) - 0.08;
+        float teeth = min(sdBox(p - vec2(0.45, -0.16), vec2(0.05, 0.14)), sdBox(p - vec2(0.62, -0.14), vec2(0.05, 0.12)));
+        float key = min(min(ring, shaft), teeth);
+        put(vec3(0.25, 0.2, 0.0), cover(key - 0.07));
+        put(lit(base, p), cover(key));
+    } else if (shape == kPotion) {
+        float flask = min(sdCircle(p - vec2(0.0, -0.2), 0.48), sdBox(p - vec2(0.0, 0.36), vec2(0.14, 0.22)));
+        put(vec3(0.1), cover(flask - 0.07));
+        put(vec3(0.85, 0.9, 0.95), cover(flask));
+        float liquid = max(flask + 0.06, p.y + 0.05 - 0.04 * sin(p.x * 10.0 + uTime * 3.0));
+        put(lit(base, p), cover(liquid));
+        put(vec3(0.45, 0.28, 0.1), cover(sdBox(p - vec2(0.0, 0.62), vec2(0.18, 0.08))));
+        float bubble = fract(uTime * 0.7);
+        put(vec3(1.0), cover(sdCircle(p - vec2(0.12, -0.45 + 0.35 * bubble), 0.05)) * (1.0 - bubble));
+    } else if (shape == kEgg) {
+        float t = clamp(param, 0.0, 1.0);
+        vec2 q = p - vec2(0.05 * t * t * sin(uTime * 40.0), 0.0);
+        float egg = sdCircle(q * vec2(1.0 / 0.55, 1.0 / 0.68) * vec2(1.0, q.y > 0.0 ? 0.92 : 1.0), 1.0) * 0.55;
+        put(vec3(0.3, 0.25, 0.15), cover(egg - 0.07));
+        put(lit(base, p), cover(egg));
+        put(vec3(0.85, 0.55, 0.3), cover(sdCircle(q - vec2(-0.18, 0.2), 0.07)));
+        put(vec3(0.85, 0.55, 0.3), cover(sdCircle(q - vec2(0.2, -0.15), 0.06)));
+        if (t > 0.6) {
+            float crack = abs(q.y - 0.08 * sin(q.x * 20.0)) - 0.025;
+            put(vec3(0.2), cover(max(crack, egg + 0.05)));
+        }
+    }
+#elif GROUP == 3
+    if (shape == kGenerator) {
+        // A spawner pit: a frame in its kind's colour around a dark core that dims as it takes damage.
+        put(vec3(0.05), cover(sdBox(p, vec2(0.95))));
+        put(base * 0.85, cover(abs(sdBox(p, vec2(0.78))) - 0.13));
+        float core = 0.35 + 0.65 * clamp(param, 0.0, 1.0);
+        float pulse = 0.75 + 0.25 * sin(uTime * 4.0);
+        put(base * core * pulse, cover(sdCircle(p, 0.36)));
+        put(vec3(0.05), cover(abs(p.x) - 0.04) * cover(sdCircle(p, 0.5)));
+        put(vec3(0.05), cover(abs(p.y) - 0.04) * cover(sdCircle(p, 0.5)));
+        for (int i = 0; i < 4; ++i) {
+            vec2 c = vec2(i < 2 ? -0.78 : 0.78, (i % 2) == 0 ? -0.78 : 0.78);
+            put(base * 1.3, cover(sdCircle(p - c, 0.09)));
+        }
+    } else if (shape == kIce) {
+        bool sliding = (flags & kSliding) != 0;
+        vec3 c = sliding ? min(base * 1.15, vec3(1.0)) : base;
+        put(c * 0.45, cover(sdRoundBox(p, vec2(0.96), 0.14)));
+        put(c, cover(sdRoundBox(p, vec2(0.88), 0.1)));
+        put(min(c * 1.18, vec3(1.0)), cover(sdRoundBox(p - vec2(-0.08, 0.08), vec2(0.62), 0.08)));
+        float glint = abs(p.x + p.y - 0.5) - 0.05;
+        put(vec3(1.0), cover(max(glint, sdRoundBox(p, vec2(0.7), 0.08))) * 0.8);
+        if (sliding) {
+            float streak = abs(fract((p.x - p.y) * 3.0 - uTime * 6.0) - 0.5) - 0.06;
+            put(vec3(1.0), cover(max(streak, sdRoundBox(p, vec2(0.88), 0.1))) * 0.35);
+        }
+    }
+#elif GROUP == 4
+    if (shape == kBolt) {
+        float r = length(p);
+        put(base, clamp(1.0 - r, 0.0, 1.0) * 0.8);
+        put(vec3(1.0), cover(length(p * vec2(1.0, 1.6)) - 0.4));
+    }
+#else
+    if (shape == kPanel) {
+        put(base, vColour.a);
+    } else if (shape == kGlyph) {
+        // Screen space: corner y = -1 is the top of the glyph.
+        int gx = clamp(int((p.x * 0.5 + 0.5) * 5.0), 0, 4);
+        int gy = clamp(int((p.y * 0.5 + 0.5) * 7.0), 0, 6);
+        float ink = texelFetch(uFont, ivec2(int(param + 0.5) * 5 + gx, gy), 0).r;
+        put(base, ink * vColour.a);
+    }
+#endif
+    fragColour = acc;
+}
+)";
+
+constexpr const char* kLineVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 aPos;
+layout(location = 1) in vec4 aColour;
+uniform vec2 uScale;
+uniform vec2 uOffset;
+out vec4 vColour;
+void main() {
+    gl_Position = vec4(aPos * uScale + uOffset, 0.0, 1.0);
+    vColour = aColour;
+}
+)";
+
+constexpr const char* kLineFragmentShader = R"(#version 330 core
+in vec4 vColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(vColour.rgb * vColour.a, vColour.a); }
+)";
+
+unsigned compileShader(const GlApi& gl, GLenum type, const char* source, std::string* error) {
+    const GLuint shader = gl.CreateShader(type);
+    gl.ShaderSource(shader, 1, &source, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+        for (char& c : log)
+            if (c == '\n') c = ' ';
+        if (error) *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
+        gl.DeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+unsigned linkProgram(const GlApi& gl, const char* vs, const char* fs, std::string* error) {
+    const unsigned v = compileShader(gl, GL_VERTEX_SHADER, vs, error);
+    if (!v) return 0;
+    const unsigned f = compileShader(gl, GL_FRAGMENT_SHADER, fs, error);
+    if (!f) {
+        gl.DeleteShader(v);
+        return 0;
+    }
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, v);
+    gl.AttachShader(program, f);
+    gl.LinkProgram(program);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    GLint ok = 0;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+        if (error) *error = std::string("shader link: ") + log;
+        gl.DeleteProgram(program);
+        return 0;
+    }
+    return program;
+}
+
+// Shader groups (the GROUP define of kQuadFragmentShader).
+constexpr int kGroupTerrain = 0, kGroupWalkers = 1, kGroupItems = 2, kGroupBlocks = 3, kGroupBolts = 4,
+              kGroupOverlay = 5;
+
+int shaderGroup(float shape) {
+    switch (static_cast<Shape>(static_cast<int>(shape))) {
+        case Shape::Floor:
+        case Shape::Wall:
+        case Shape::Door:
+        case Shape::Exit: return kGroupTerrain;
+        case Shape::Hero:
+        case Shape::Grunt:
+        case Shape::Ghost:
+        case Shape::Thief:
+        case Shape::SnoBee: return kGroupWalkers;
+        case Shape::Treasure:
+        case Shape::Food:
+        case Shape::Key:
+        case Shape::Potion:
+        case Shape::Egg: return kGroupItems;
+        case Shape::Generator:
+        case Shape::IceBlock: return kGroupBlocks;
+        case Shape::Bolt: return kGroupBolts;
+        case Shape::Panel:
+        case Shape::Glyph: return kGroupOverlay;
+    }
+    return kGroupOverlay;
+}
+
+const void* byteOffset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+
+// uScale/uOffset mapping world metres through `camera` to clip space.
+void worldTransform(const Camera& cam, float scale[2], float offset[2]) {
+    const float w = static_cast<float>(cam.viewportWidth), h = static_cast<float>(cam.viewportHeight);
+    scale[0] = 2.0f * cam.pixelsPerMetre / w;
+    scale[1] = 2.0f * cam.pixelsPerMetre / h;
+    offset[0] = (cam.originX - cam.viewLeft * cam.pixelsPerMetre) * 2.0f / w - 1.0f;
+    offset[1] = 1.0f - (cam.originY + cam.viewTop * cam.pixelsPerMetre) * 2.0f / h;
+}
+
+Instance panel(float x, float y, float w, float h, Colour colour) {
+    Instance inst;
+    inst.x = x + w * 0.5f;
+    inst.y = y + h * 0.5f;
+    inst.halfW = w * 0.5f;
+    inst.halfH = h * 0.5f;
+    inst.colour = colour;
+    inst.shape = static_cast<float>(Shape::Panel);
+    return inst;
+}
+
+float textWidth(std::string_view text, int scale) {
+    return text.empty() ? 0.0f : static_cast<float>((static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale);
+}
+
+}  // namespace
+
+int hudFontScale(int viewportHeight) { return std::clamp(viewportHeight / 270, 1, 4); }
+int hudHeight(int viewportHeight) { return hudFontScale(viewportHeight) * 13; }
+
+Camera cameraFor(const Scene& scene, int width, int height) {
+    Camera cam;
+    cam.viewportWidth = std::max(1, width);
+    cam.viewportHeight = std::max(1, height);
+    const float top = static_cast<float>(hudHeight(cam.viewportHeight));
+    const float areaW = static_cast<float>(cam.viewportWidth);
+    const float areaH = std::max(1.0f, static_cast<float>(cam.viewportHeight) - top);
+    const float mapW = static_cast<float>(std::max(1, scene.mapWidth));
+    const float mapH = static_cast<float>(std::max(1, scene.mapHeight));
+    const float fit = std::min(areaW / mapW, areaH / mapH);
+    if (fit >= Camera::kMinTilePixels) {
+        cam.pixelsPerMetre = fit;
+        cam.viewLeft = 0;
+        cam.viewTop = mapH;
+        cam.originX = std::floor((areaW - mapW * fit) * 0.5f);
+        cam.originY = top + std::floor((areaH - mapH * fit) * 0.5f);
+        return cam;
+    }
+    // Follow the hero; on each axis the map is larger than the view, clamp to the map's edges,
+    // otherwise centre the map on that axis.
+    cam.following = true;
+    const float ppm = Camera::kMinTilePixels;
+    cam.pixelsPerMetre = ppm;
+    const float viewW = areaW / ppm, viewH = areaH / ppm;
+    const Point focus = scene.hasHero ? scene.hero : Point{mapW * 0.5f, mapH * 0.5f};
+    if (viewW >= mapW) {
+        cam.viewLeft = 0;
+        cam.originX = std::floor((areaW - mapW * ppm) * 0.5f);
+    } else {
+        cam.viewLeft = std::clamp(focus.x - viewW * 0.5f, 0.0f, mapW - viewW);
+        cam.originX = 0;
+    }
+    if (viewH >= mapH) {
+        cam.viewTop = mapH;
+        cam.originY = top + std::floor((areaH - mapH * ppm) * 0.5f);
+    } else {
+        cam.viewTop = std::clamp(focus.y + viewH * 0.5f, viewH, mapH);
+        cam.originY = top;
+    }
+    return cam;
+}
+
+std::unique_ptr<Renderer> Renderer::create(const GlApi& gl, std::string* error) {
+    std::unique_ptr<Renderer> r(new Renderer(gl));
+    if (!r->init(error)) return nullptr;
+    return r;
+}
+
+bool Renderer::init(std::string* error) {
+    const GlApi& gl = gl_;
+    for (int g = 0; g < kGroupCount; ++g) {
+        const std::string fs = "#version 330 core\n#define GROUP " + std::to_string(g) + "\n" + kQuadFragmentShader;
+        QuadProgram& q = quad_[g];
+        q.program = linkProgram(gl, kQuadVertexShader, fs.c_str(), error);
+        if (!q.program) return false;
+        q.uScale = gl.GetUniformLocation(q.program, "uScale");
+        q.uOffset = gl.GetUniformLocation(q.program, "uOffset");
+        q.uTime = gl.GetUniformLocation(q.program, "uTime");
+        q.uFont = gl.GetUniformLocation(q.program, "uFont");
+    }
+    lineProgram_ = linkProgram(gl, kLineVertexShader, kLineFragmentShader, error);
+    if (!lineProgram_) return false;
+    uLineScale_ = gl.GetUniformLocation(lineProgram_, "uScale");
+    uLineOffset_ = gl.GetUniformLocation(lineProgram_, "uOffset");
+
+    // The quad VAO: a 4-corner strip per instance; instance attributes point into instanceBuffer_
+    // and are re-pointed per batch (tiles, entities, overlay share one buffer per frame).
+    gl.GenVertexArrays(1, &quadVao_);
+    gl.BindVertexArray(quadVao_);
+    const float corners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    gl.GenBuffers(1, &cornerBuffer_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, cornerBuffer_);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), byteOffset(0));
+    gl.GenBuffers(1, &instanceBuffer_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+    for (unsigned a = 1; a <= 3; ++a) {
+        gl.EnableVertexAttribArray(a);
+        gl.VertexAttribDivisor(a, 1);
+    }
+
+    gl.GenVertexArrays(1, &lineVao_);
+    gl.BindVertexArray(lineVao_);
+    gl.GenBuffers(1, &lineBuffer_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, lineBuffer_);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(LineVertex), byteOffset(0));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex), byteOffset(offsetof(LineVertex, colour)));
+    gl.BindVertexArray(0);
+
+    const std::vector<std::uint8_t> atlas = fontAtlas();
+    gl.GenTextures(1, &fontTexture_);
+    gl.BindTexture(GL_TEXTURE_2D, fontTexture_);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGlyphCount * kGlyphWidth, kGlyphHeight, 0, GL_RED, GL_UNSIGNED_BYTE,
+                  atlas.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    const GLenum err = gl.GetError();
+    if (err != GL_NO_ERROR) {
+        if (error) *error = std::string("renderer setup failed: ") + glErrorName(err);
+        return false;
+    }
+    return true;
+}
+
+Renderer::~Renderer() {
+    const GlApi& gl = gl_;
+    if (fontTexture_) gl.DeleteTextures(1, &fontTexture_);
+    if (lineBuffer_) gl.DeleteBuffers(1, &lineBuffer_);
+    if (instanceBuffer_) gl.DeleteBuffers(1, &instanceBuffer_);
+    if (cornerBuffer_) gl.DeleteBuffers(1, &cornerBuffer_);
+    if (lineVao_) gl.DeleteVertexArrays(1, &lineVao_);
+    if (quadVao_) gl.DeleteVertexArrays(1, &quadVao_);
+    if (lineProgram_) gl.DeleteProgram(lineProgram_);
+    for (const QuadProgram& q : quad_)
+        if (q.program) gl.DeleteProgram(q.program);
+}
+
+void Renderer::addLine(Point a, Point b, Colour colour) {
+    lines_.push_back({a.x, a.y, colour});
+    lines_.push_back({b.x, b.y, colour});
+}
+
+void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
+    labels_.push_back({pos, std::string(text), colour});
+}
+
+void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text,
+                        Colour colour) const {
+    const float s = static_cast<float>(scale);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == ' ') continue;
+        Instance g;
+        g.x = x + (static_cast<float>(i) * kGlyphAdvance + kGlyphWidth * 0.5f) * s;
+        g.y = y + kGlyphHeight * 0.5f * s;
+        g.halfW = kGlyphWidth * 0.5f * s;
+        g.halfH = kGlyphHeight * 0.5f * s;
+        g.colour = colour;
+        g.shape = static_cast<float>(Shape::Glyph);
+        const int code = static_cast<unsigned char>(c);
+        g.param = static_cast<float>((code >= kFirstGlyph && code <= kLastGlyph ? code : '?') - kFirstGlyph);
+        out.push_back(g);
+    }
+}
+
+void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, int height) {
+    const int s = hudFontScale(height);
+    const float fs = static_cast<float>(s);
+    const float barH = static_cast<float>(hudHeight(height));
+    const float textY = std::floor((barH - kGlyphHeight * fs) * 0.5f);
+    const float w = static_cast<float>(width);
+    const Hud& hud = scene.hud;
+    char buf[96];
+
+    // Debug labels first, so the HUD bar stays readable above them.
+    // Labels at the HUD's scale when tiles are large enough to leave room for them.
+    const int ls = camera_.pixelsPerMetre >= 32.0f ? s : std::max(1, s - 1);
+    const float lfs = static_cast<float>(ls);
+    for (const Label& label : labels_) {
+        const Point at = camera_.worldToScreen(label.pos);
+        const float tw = textWidth(label.text, ls);
+        const float x = std::floor(at.x - tw * 0.5f), y = std::floor(at.y - (kGlyphHeight + 2) * lfs);
+        overlay_.push_back(panel(x - lfs, y - lfs, tw + 2 * lfs, (kGlyphHeight + 2) * lfs, Colour{0, 0, 0, 0.6f}));
+        pushText(overlay_, x, y, ls, label.text, label.colour);
+    }
+    if (!frame.showHud) return;
+
+    overlay_.push_back(panel(0, 0, w, barH, palette::kHudPanel));
+    float x = 4.0f * fs;
+    std::snprintf(buf, sizeof buf, "SCORE %d", hud.score);
+    pushText(overlay_, x, textY, s, buf, palette::kHudText);
+    x += textWidth(buf, s) + 12.0f * fs;
+
+    pushText(overlay_, x, textY, s, "HEALTH", palette::kHudText);
+    x += textWidth("HEALTH", s) + 4.0f * fs;
+    const float barW = 60.0f * fs;
+    const float frac = std::clamp(static_cast<float>(hud.health) / static_cast<float>(std::max(1, hud.maxHealth)), 0.0f, 1.0f);
+    overlay_.push_back(panel(x, textY, barW, kGlyphHeight * fs, Colour{0.25f, 0.25f, 0.28f, 1}));
+    overlay_.push_back(panel(x, textY, std::round(barW * frac), kGlyphHeight * fs,
+                             frac < 0.25f ? palette::kHudHealthLow : palette::kHudHealth));
+    x += barW + 3.0f * fs;
+    std::snprintf(buf, sizeof buf, "%d", hud.health);
+    pushText(overlay_, x, textY, s, buf, palette::kHudText);
+    x += textWidth(buf, s) + 12.0f * fs;
+
+    std::snprintf(buf, sizeof buf, "KEYS %d", hud.keys);
+    pushText(overlay_, x, textY, s, buf, palette::kKey);
+    x += textWidth(buf, s) + 12.0f * fs;
+    if (hud.poweredTicks > 0) {
+        std::snprintf(buf, sizeof buf, "POWER %.1fs", static_cast<double>(hud.poweredTicks) / 60.0);
+        pushText(overlay_, x, textY, s, buf, Colour{1.0f, 0.85f, 0.25f, 1});
+    }
+
+    // Right-aligned: level name, tick, frame rate.
+    if (frame.framesPerSecond > 0)
+        std::snprintf(buf, sizeof buf, "%s  TICK %u  %.0f FPS", hud.levelName.c_str(), hud.tick,
+                      static_cast<double>(frame.framesPerSecond));
+    else
+        std::snprintf(buf, sizeof buf, "%s  TICK %u", hud.levelName.c_str(), hud.tick);
+    pushText(overlay_, w - textWidth(buf, s) - 4.0f * fs, textY, s, buf, Colour{0.7f, 0.7f, 0.78f, 1});
+
+    if (!hud.status.empty()) {
+        const int big = s * 3;
+        const float tw = textWidth(hud.status, big);
+        const float bx = std::floor((w - tw) * 0.5f);
+        const float by = std::floor((static_cast<float>(height) - kGlyphHeight * big) * 0.5f);
+        overlay_.push_back(panel(bx - 8.0f * fs, by - 8.0f * fs, tw + 16.0f * fs, kGlyphHeight * big + 16.0f * fs,
+                                 Colour{0, 0, 0, 0.75f}));
+        pushText(overlay_, bx, by, big, hud.status, Colour{1.0f, 0.9f, 0.4f, 1});
+    }
+}
+
+void Renderer::draw(const game::World& world, int width, int height, const FrameInfo& frame) {
+    buildScene(world, scene_);
+    draw(scene_, width, height, frame);
+}
+
+void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& frame) {
+    const GlApi& gl = gl_;
+    stats_ = {};
+    camera_ = cameraFor(scene, width, height);
+    overlay_.clear();
+    buildHud(scene, frame, camera_.viewportWidth, camera_.viewportHeight);
+
+    gl.Viewport(0, 0, camera_.viewportWidth, camera_.viewportHeight);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ClearColor(palette::kBackground.r, palette::kBackground.g, palette::kBackground.b, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // shaders output premultiplied alpha
+
+    // Entities regrouped by shader group, in draw order items < blocks < walkers < bolts, keeping the
+    // scene's order inside a group (deterministic pictures). 10,000 monsters are one walker batch.
+    constexpr int kEntityGroups[4] = {kGroupItems, kGroupBlocks, kGroupWalkers, kGroupBolts};
+    sortedEntities_.clear();
+    sortedEntities_.reserve(scene.entities.size());
+    std::size_t groupCount[4] = {};
+    for (int i = 0; i < 4; ++i) {
+        const std::size_t before = sortedEntities_.size();
+        for (const Instance& inst : scene.entities)
+            if (shaderGroup(inst.shape) == kEntityGroups[i]) sortedEntities_.push_back(inst);
+        groupCount[i] = sortedEntities_.size() - before;
+    }
+
+    struct Batch {
+        const Instance* data;
+        std::size_t count;
+        int group;
+        std::size_t start;  // in instances, into the frame's buffer
+    };
+    Batch batches[6] = {{scene.tiles.data(), scene.tiles.size(), kGroupTerrain, 0}};
+    std::size_t first = 0;
+    for (int i = 0; i < 4; ++i) {
+        batches[1 + i] = {sortedEntities_.data() + first, groupCount[i], kEntityGroups[i], 0};
+        first += groupCount[i];
+    }
+    batches[5] = {overlay_.data(), overlay_.size(), kGroupOverlay, 0};
+
+    // One upload of every instance of the frame (orphaning the buffer), then one draw per batch.
+    const std::size_t total = scene.tiles.size() + sortedEntities_.size() + overlay_.size();
+    gl.BindVertexArray(quadVao_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+    if (total > instanceCapacity_) instanceCapacity_ = std::max<std::size_t>(total, instanceCapacity_ * 2);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instanceCapacity_ * sizeof(Instance)), nullptr, GL_STREAM_DRAW);
+    std::size_t at = 0;
+    for (Batch& batch : batches) {
+        batch.start = at;
+        if (batch.count)
+            gl.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(at * sizeof(Instance)),
+                             static_cast<GLsizeiptr>(batch.count * sizeof(Instance)), batch.data);
+        at += batch.count;
+    }
+
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, fontTexture_);
+    const float seconds = frame.animationSeconds >= 0 ? frame.animationSeconds
+                                                      : static_cast<float>(scene.hud.tick) / 60.0f;
+    float scale[2], offset[2];
+    worldTransform(camera_, scale, offset);
+
+    // Each batch is drawn by its shader group's program, in world or pixel coordinates.
+    auto drawBatch = [&](const Batch& batch, const float* sc, const float* off) {
+        const std::size_t n = batch.count;
+        if (n == 0) return;
+        const QuadProgram& q = quad_[batch.group];
+        gl.UseProgram(q.program);
+        gl.Uniform1i(q.uFont, 0);
+        gl.Uniform1f(q.uTime, seconds);
+        gl.Uniform2f(q.uScale, sc[0], sc[1]);
+        gl.Uniform2f(q.uOffset, off[0], off[1]);
+        const std::size_t base = batch.start * sizeof(Instance);
+        gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, x)));
+        gl.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, colour)));
+        gl.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, shape)));
+        gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+        ++stats_.drawCalls;
+    };
+
+    for (int b = 0; b < 5; ++b) {
+        drawBatch(batches[b], scale, offset);
+        if (b > 0 && batches[b].count) ++stats_.entityDrawCalls;
+    }
+
+    if (!lines_.empty()) {
+        gl.UseProgram(lineProgram_);
+        gl.Uniform2f(uLineScale_, scale[0], scale[1]);
+        gl.Uniform2f(uLineOffset_, offset[0], offset[1]);
+        gl.BindVertexArray(lineVao_);
+        gl.BindBuffer(GL_ARRAY_BUFFER, lineBuffer_);
+        if (lines_.size() > lineCapacity_) lineCapacity_ = std::max(lines_.size(), lineCapacity_ * 2);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineCapacity_ * sizeof(LineVertex)), nullptr, GL_STREAM_DRAW);
+        gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(lines_.size() * sizeof(LineVertex)), lines_.data());
+        gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_.size()));
+        ++stats_.drawCalls;
+        gl.BindVertexArray(quadVao_);
+        gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+    }
+
+    // Overlay in pixels, y down.
+    const float pixelScale[2] = {2.0f / static_cast<float>(camera_.viewportWidth),
+                                 -2.0f / static_cast<float>(camera_.viewportHeight)};
+    const float pixelOffset[2] = {-1.0f, 1.0f};
+    drawBatch(batches[5], pixelScale, pixelOffset);
+
+    gl.BindVertexArray(0);
+    stats_.tileInstances = scene.tiles.size();
+    stats_.entityInstances = scene.entities.size();
+    stats_.overlayInstances = overlay_.size();
+    stats_.lineVertices = lines_.size();
+    stats_.glError = gl.GetError();
+    lines_.clear();
+    labels_.clear();
+}
+
+}  // namespace deixis::render

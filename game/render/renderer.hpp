@@ -1,0 +1,137 @@
+// The GL 3.3 core renderer: draws a Scene (built from a const World) with instanced quads, a debug-line
+// layer and a bitmap-font HUD. At most eight draw calls a frame whatever the number of monsters.
+#pragma once
+
+#include "render/gl_api.hpp"
+#include "render/scene.hpp"
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace deixis::game {
+class World;
+}
+
+namespace deixis::render {
+
+/// World metres -> screen pixels (origin top-left, y down, as in screenshots).
+///
+/// The camera fits the whole map into the area below the HUD bar, letterboxed and centred, so a
+/// player sees every monster. When that would make a tile smaller than kMinTilePixels (maps larger
+/// than about 80 x 45 tiles in a 1280 x 720 window) it keeps kMinTilePixels per tile and follows
+/// the hero instead, clamped so it never shows beyond the map's edge on an axis the map fills.
+struct Camera {
+    static constexpr float kMinTilePixels = 16.0f;
+
+    float pixelsPerMetre = 1;  // zoom
+    float viewLeft = 0;        // world x shown at screen x = originX
+    float viewTop = 0;         // world y shown at screen y = originY
+    float originX = 0;         // screen pixel of the view's top-left corner
+    float originY = 0;
+    int viewportWidth = 1, viewportHeight = 1;
+    bool following = false;    // true when the map does not fit and the camera follows the hero
+
+    Point worldToScreen(Point world) const {
+        return {originX + (world.x - viewLeft) * pixelsPerMetre, originY + (viewTop - world.y) * pixelsPerMetre};
+    }
+    Point screenToWorld(Point screen) const {
+        return {viewLeft + (screen.x - originX) / pixelsPerMetre, viewTop - (screen.y - originY) / pixelsPerMetre};
+    }
+};
+
+/// The HUD bar's height in pixels for a viewport height (the font scales with the window).
+int hudHeight(int viewportHeight);
+/// Pixel scale of the 5x7 font for a viewport height: 1 below 540 px, 2 up to 809 px, ... at most 4.
+int hudFontScale(int viewportHeight);
+
+/// The camera a frame of `scene` uses in a viewport of width x height pixels.
+Camera cameraFor(const Scene& scene, int width, int height);
+
+/// Per-frame input the sim cannot give.
+struct FrameInfo {
+    float framesPerSecond = 0;  // measured by the caller (the sim has no clock); <= 0 hides it
+    bool showHud = true;
+    float animationSeconds = -1;  // cosmetic pulse phase; < 0 derives it from the HUD tick
+};
+
+/// What the last draw did, for tests and the frame benchmark.
+struct RenderStats {
+    int drawCalls = 0;
+    int entityDrawCalls = 0;       // one per kind of shape present (walkers, items, blocks, bolts), not per entity
+    std::size_t tileInstances = 0;
+    std::size_t entityInstances = 0;
+    std::size_t overlayInstances = 0;  // HUD panels, glyphs, labels
+    std::size_t lineVertices = 0;
+    unsigned glError = 0;          // glGetError after the frame (GL_NO_ERROR = 0)
+};
+
+class Renderer {
+public:
+    /// Compiles the shaders and creates buffers in the current context of `gl`. nullptr with a
+    /// one-line reason (shader log included) on failure. The renderer must die before its context.
+    static std::unique_ptr<Renderer> create(const GlApi& gl, std::string* error);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // --- Debug layer (the F1 overlay): in world metres, drawn on top of the next frame only. ---------
+    /// A one-pixel line from a to b.
+    void addLine(Point a, Point b, Colour colour);
+    /// A short text label centred above `pos` (in the HUD font).
+    void addLabel(Point pos, std::string_view text, Colour colour = palette::kHudText);
+
+    /// Draws one frame of `scene` into a viewport of width x height pixels (the whole drawable),
+    /// then clears the debug layer. Never changes the scene.
+    void draw(const Scene& scene, int width, int height, const FrameInfo& frame);
+    /// Builds the scene from a const world into the renderer's own buffer and draws it.
+    void draw(const game::World& world, int width, int height, const FrameInfo& frame);
+
+    /// Camera and statistics of the last draw.
+    const Camera& camera() const { return camera_; }
+    const RenderStats& stats() const { return stats_; }
+    /// The scene of the last draw(World, ...) call.
+    const Scene& scene() const { return scene_; }
+
+private:
+    explicit Renderer(const GlApi& gl) : gl_(gl) {}
+    bool init(std::string* error);
+    void pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text, Colour colour) const;
+    void buildHud(const Scene& scene, const FrameInfo& frame, int width, int height);
+    void drawInstances(const std::vector<Instance>& instances, unsigned buffer, std::size_t& capacity);
+
+    const GlApi& gl_;
+    // One quad program per shader group: terrain, walkers, items, blocks, bolts, HUD/text (renderer.cpp).
+    static constexpr int kGroupCount = 6;
+    struct QuadProgram {
+        unsigned program = 0;
+        int uScale = -1, uOffset = -1, uTime = -1, uFont = -1;
+    };
+    QuadProgram quad_[kGroupCount];
+    unsigned lineProgram_ = 0;
+    int uLineScale_ = -1, uLineOffset_ = -1;
+    unsigned quadVao_ = 0, cornerBuffer_ = 0, instanceBuffer_ = 0;
+    unsigned lineVao_ = 0, lineBuffer_ = 0;
+    unsigned fontTexture_ = 0;
+    std::size_t instanceCapacity_ = 0, lineCapacity_ = 0;
+
+    struct LineVertex {
+        float x, y;
+        Colour colour;
+    };
+    struct Label {
+        Point pos;
+        std::string text;
+        Colour colour;
+    };
+    std::vector<LineVertex> lines_;
+    std::vector<Label> labels_;
+    std::vector<Instance> overlay_;         // screen-space HUD + labels, rebuilt every frame
+    std::vector<Instance> sortedEntities_;  // the scene's entities regrouped by shader group
+    Scene scene_;
+    Camera camera_;
+    RenderStats stats_;
+};
+
+}  // namespace deixis::render

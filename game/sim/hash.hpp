@@ -1,0 +1,50 @@
+// 64-bit state hashing (FNV-1a over exact bit patterns): what replays compare tick by tick.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+
+namespace deixis::game {
+
+/// Incremental 64-bit hash: FNV-1a for byte strings, a word-wise variant for numbers. Floats are hashed by their bit pattern, so -0.0f and 0.0f differ and
+/// nothing goes through decimal text; the same values in the same order give the same hash on
+/// every build that follows the determinism rules.
+class Hasher {
+public:
+    static constexpr std::uint64_t kOffset = 0xcbf29ce484222325ull;
+    static constexpr std::uint64_t kPrime = 0x100000001b3ull;
+
+    void bytes(const void* data, std::size_t size) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < size; ++i) {
+            state_ ^= p[i];
+            state_ *= kPrime;
+        }
+    }
+    /// Mixes a whole word at once (FNV-style xor-multiply plus a rotation so high bits feed back):
+    /// the per-tick state hash covers hundreds of entities, and byte-wise FNV there costs 8x more.
+    void u64(std::uint64_t v) {
+        state_ ^= v * 0x9e3779b97f4a7c15ull;
+        state_ = ((state_ << 27) | (state_ >> 37)) * kPrime + 0x632be59bd9b4e019ull;
+    }
+    void u32(std::uint32_t v) { u64(v); }
+    void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
+    void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+    void text(std::string_view s) { bytes(s.data(), s.size()); }
+
+    std::uint64_t value() const { return state_; }
+
+private:
+    std::uint64_t state_ = kOffset;
+};
+
+/// FNV-1a 64 of a byte buffer (level and brain file content hashes in replay headers).
+inline std::uint64_t hashBytes(std::string_view data) {
+    Hasher h;
+    h.text(data);
+    return h.value();
+}
+
+}  // namespace deixis::game

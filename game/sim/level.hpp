@@ -1,0 +1,109 @@
+// Level files (*.lvl): the parsed form of a level and the parser that turns text into it or into diagnostics.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "deixis/ai/diagnostic.hpp"
+
+namespace deixis::game {
+
+/// The four monster kinds. Order is stable: it indexes per-kind arrays and is hashed.
+enum class MonsterKind : std::uint8_t { Grunt, Ghost, Thief, SnoBee };
+inline constexpr int kMonsterKindCount = 4;
+/// "grunt", "ghost", "thief", "snobee" (the names used in level keys such as brain.grunt).
+const char* monsterKindName(MonsterKind kind);
+
+/// Static terrain of one map cell. Everything else on the map (items, monsters, blocks) is an entity.
+enum class Tile : std::uint8_t { Floor, Wall, Door, Exit };
+
+/// What a map character stands for (the legend's right-hand side).
+enum class Cell : std::uint8_t {
+    Floor, Wall, Door, Exit, HeroStart, Key, Treasure, Food, Potion, Block, Egg, Monster, Generator
+};
+
+/// One legend entry: a cell meaning plus the monster kind for Monster/Generator cells.
+struct LegendEntry {
+    Cell cell = Cell::Floor;
+    MonsterKind kind = MonsterKind::Grunt;
+};
+
+/// Every tunable number of the game, with defaults. A level header may override each one with
+/// `key = value` (the key is in the comment). Units: metres (1 tile = 1 m), seconds, ticks at 60 Hz.
+struct GameParams {
+    float timeLimit = 180.0f;          // time_limit: seconds until TimeUp (0 = no limit)
+    float heroSpeed = 5.0f;            // hero_speed: m/s
+    float heroAccel = 40.0f;           // hero_accel: m/s^2, how fast velocity follows the stick
+    float heroRadius = 0.35f;          // hero_radius: m
+    int heroHealth = 100;              // hero_health: starting hit points
+    int heroMaxHealth = 200;           // hero_max_health: food cannot raise health above this
+    float healthDrain = 1.0f;          // health_drain: hit points lost per second, just for living
+    float monsterSpeed = 3.0f;         // monster_speed: m/s (grunt; other kinds scale it)
+    float monsterRadius = 0.35f;       // monster_radius: m
+    float perceptionRadius = 8.0f;     // perception_radius: m, how far monsters notice things
+    int wmSlots = 8;                   // wm_slots: working-memory slots per NPC (1..64)
+    int monsterDamage = 5;             // monster_damage: hit points per melee hit
+    float monsterHitInterval = 0.5f;   // monster_hit_interval: seconds between hits of one monster
+    int ghostDamage = 10;              // ghost_damage: hit points when a ghost touches the hero (it dies)
+    float boltSpeed = 12.0f;           // bolt_speed: m/s
+    float boltRange = 9.0f;            // bolt_range: m before a bolt fizzles
+    float fireInterval = 0.2f;         // fire_interval: seconds between two shots
+    int boltDamage = 1;                // bolt_damage: hit points per bolt
+    int treasureScore = 100;           // treasure_score
+    int killScore = 10;                // kill_score: per monster shot or crushed
+    int generatorScore = 50;           // generator_score: per generator destroyed
+    int foodHealth = 30;               // food_health: hit points a food item restores
+    float potionTime = 10.0f;          // potion_time: seconds the hero stays powered
+    float generatorInterval = 4.0f;    // generator_interval: seconds between two spawns of a generator
+    int generatorCap = 8;              // generator_cap: live monsters per generator at most
+    int generatorHealth = 5;           // generator_health: bolts to destroy a generator
+    float blockSpeed = 10.0f;          // block_speed: m/s of a sliding ice block
+    float eggHatch = 12.0f;            // egg_hatch: seconds until an egg hatches a sno-bee
+    std::uint64_t seed = 1;            // seed: the world RNG seed
+};
+
+/// An object placed on the map (anything but plain terrain), in file order: rows top to bottom,
+/// columns left to right. The world creates bodies in exactly this order.
+struct Placement {
+    Cell cell = Cell::Floor;
+    MonsterKind kind = MonsterKind::Grunt;  // for Monster and Generator
+    int x = 0, y = 0;                       // tile coordinates, y = 0 is the bottom row
+};
+
+/// A parsed, valid level. Tile (x, y) has its centre at world position (x + 0.5, y + 0.5) metres;
+/// the map's top text row is y = height - 1 (north is +y, as in TickInput).
+struct Level {
+    std::string file;                   // the name the level was parsed under
+    std::string name;                   // name: shown in the HUD
+    int width = 0, height = 0;          // in tiles
+    std::vector<Tile> tiles;            // width * height, index y * width + x
+    std::vector<Placement> placements;  // file order
+    int heroX = 0, heroY = 0;           // hero start tile
+    GameParams params;
+    /// brain.<kind> = path, empty when the level does not name one (the NPC system picks its default).
+    std::array<std::string, kMonsterKindCount> brains;
+
+    Tile tile(int x, int y) const {
+        return x < 0 || y < 0 || x >= width || y >= height ? Tile::Wall : tiles[static_cast<std::size_t>(y * width + x)];
+    }
+};
+
+/// What parsing produced: a level when there is no error, and every diagnostic (warnings too), in
+/// file order.
+struct LevelParse {
+    std::optional<Level> level;
+    std::vector<ai::Diagnostic> diagnostics;
+};
+
+/// Parses a level file's text. `file` is only used to label diagnostics and is stored in Level::file.
+/// Never throws on bad input: every problem is a Diagnostic with line:col and what was expected.
+LevelParse parseLevel(std::string_view text, std::string_view file);
+
+/// The default legend as "char  meaning" lines (for --help and the README).
+const char* defaultLegendHelp();
+
+}  // namespace deixis::game

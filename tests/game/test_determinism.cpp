@@ -1,0 +1,107 @@
+// Determinism: same level + same inputs give the same hash at every tick; one changed input changes it.
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+#include "sim/autopilot.hpp"
+#include "sim_fixture.hpp"
+
+using namespace deixis::game;
+
+namespace {
+
+/// A scripted input stream with plenty of turning, firing and pushing (own RNG, not the world's).
+std::vector<TickInput> scriptedInputs(int ticks, std::uint64_t seed) {
+    Rng r(seed);
+    std::vector<TickInput> in;
+    TickInput cur;
+    for (int t = 0; t < ticks; ++t) {
+        if (r.below(20) == 0) cur.move = static_cast<std::uint8_t>(r.below(9));
+        const std::uint32_t b = r.below(4);
+        cur.buttons = static_cast<std::uint8_t>(b == 0 ? TickInput::kFire : b == 1 ? TickInput::kUse : 0);
+        in.push_back(cur);
+    }
+    return in;
+}
+
+std::vector<std::uint64_t> hashes(const Level& level, const std::vector<TickInput>& inputs) {
+    World w(level);
+    std::vector<std::uint64_t> out;
+    for (const TickInput& in : inputs) out.push_back(w.tick(in));
+    return out;
+}
+
+Level shipped(const char* name) { return testing::levelFrom(testing::readSource(name), name); }
+
+}  // namespace
+
+TEST_CASE("two runs of the same level and inputs give identical hashes at every tick", "[determinism]") {
+    for (const char* name : {"levels/dungeon.lvl", "levels/icefield.lvl"}) {
+        INFO(name);
+        const Level level = shipped(name);
+        const auto inputs = scriptedInputs(900, 11);
+        const auto a = hashes(level, inputs);
+        const auto b = hashes(level, inputs);
+        REQUIRE(a.size() == b.size());
+        int firstDiff = -1;
+        for (std::size_t t = 0; t < a.size() && firstDiff < 0; ++t)
+            if (a[t] != b[t]) firstDiff = static_cast<int>(t);
+        CHECK(firstDiff == -1);
+        // The hash really moves: the game is not standing still.
+        CHECK(a.front() != a.back());
+    }
+}
+
+TEST_CASE("one different input changes the hash from that tick on", "[determinism]") {
+    const Level level = shipped("levels/tutorial.lvl");
+    auto inputs = scriptedInputs(300, 5);
+    const auto a = hashes(level, inputs);
+    inputs[120].move = static_cast<std::uint8_t>(inputs[120].move % 8 + 1);  // any other direction
+    const auto b = hashes(level, inputs);
+    for (int t = 0; t < 120; ++t) REQUIRE(a[static_cast<std::size_t>(t)] == b[static_cast<std::size_t>(t)]);
+    CHECK(a[120] != b[120]);
+    CHECK(a.back() != b.back());
+}
+
+TEST_CASE("two worlds stepped interleaved in one process stay equal, with the autopilot driving", "[determinism]") {
+    const Level level = shipped("levels/dungeon.lvl");
+    World a(level), b(level);
+    AutopilotState sa, sb;
+    for (int t = 0; t < 1200; ++t) {
+        const TickInput ia = autopilot(a, sa);
+        const TickInput ib = autopilot(b, sb);
+        REQUIRE(ia == ib);
+        const std::uint64_t ha = a.tick(ia);
+        const std::uint64_t hb = b.tick(ib);
+        REQUIRE(ha == hb);
+    }
+    // Generators ran: the dungeon fills with monsters, and per-entity states agree one by one.
+    CHECK(a.monsters().size() >= 20);
+    const auto ea = a.entityStates(), eb = b.entityStates();
+    REQUIRE(ea.size() == eb.size());
+    for (std::size_t i = 0; i < ea.size(); ++i) CHECK(ea[i].hash == eb[i].hash);
+}
+
+TEST_CASE("the state hash covers positions, health, score and the RNG", "[determinism]") {
+    const Level level = shipped("levels/tutorial.lvl");
+    World a(level), b(level);
+    CHECK(a.stateHash() == b.stateHash());
+    b.rng().next();  // only the RNG differs
+    CHECK(a.stateHash() != b.stateHash());
+    World c(level);
+    c.addScore(1);
+    CHECK(a.stateHash() != c.stateHash());
+    World d(level);
+    d.tick(TickInput{3, 0});
+    World e(level);
+    e.tick(TickInput{1, 0});
+    CHECK(d.stateHash() != e.stateHash());
+    // entityStates names which entity differs: only the hero moved differently.
+    const auto sd = d.entityStates(), se = e.entityStates();
+    REQUIRE(sd.size() == se.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < sd.size(); ++i) differing += sd[i].hash != se[i].hash;
+    CHECK(differing >= 1);
+    CHECK(sd[0].view.kind == EntityKind::Hero);
+    CHECK(sd[0].hash != se[0].hash);
+}

@@ -1,0 +1,306 @@
+// World rule tests: movement and walls, doors and keys, pickups, bolts, ice blocks, drain, generators, eggs, endings.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "sim_fixture.hpp"
+
+using namespace deixis::game;
+using deixis::game::testing::countOf;
+using deixis::game::testing::firstOf;
+using deixis::game::testing::levelFrom;
+using deixis::game::testing::run;
+
+namespace {
+
+constexpr TickInput kEast{1, 0};
+constexpr TickInput kFire{0, TickInput::kFire};
+constexpr TickInput kUse{0, TickInput::kUse};
+
+}  // namespace
+
+TEST_CASE("the hero walks east into a wall and stops against it", "[world]") {
+    World w(levelFrom("health_drain = 0\nmap:\n#######\n#@....#\n#######\n"));
+    const Vec2 start = w.hero().position;
+    CHECK(start.x == 1.5f);
+    CHECK(start.y == 1.5f);
+    run(w, 120, kEast);
+    const HeroView h = w.hero();
+    // The wall's face is at x = 6; the hero's radius keeps its centre just short of it.
+    CHECK(h.position.x > 6.0f - w.params().heroRadius - 0.05f);
+    CHECK(h.position.x <= 6.0f - w.params().heroRadius + 0.01f);
+    CHECK(std::fabs(h.position.y - 1.5f) < 0.01f);
+    run(w, 30, TickInput{});
+    CHECK(std::fabs(w.hero().velocity.x) < 0.01f);  // stops when the stick is let go
+}
+
+TEST_CASE("the hero moves in all eight directions at hero speed", "[world]") {
+    const std::string map = "health_drain = 0\nhero_speed = 4\nmap:\n"
+                            "###########\n#.........#\n#.........#\n#.........#\n#.........#\n#....@....#\n"
+                            "#.........#\n#.........#\n#.........#\n#.........#\n###########\n";
+    const Level level = levelFrom(map);
+    for (std::uint8_t dir = 1; dir <= 8; ++dir) {
+        INFO("direction " << int(dir));
+        World w(level);
+        const Vec2 a = w.hero().position;
+        run(w, 30, TickInput{dir, 0});
+        const Vec2 b = w.hero().position;
+        const MoveVector m = moveVector(dir);
+        const float dx = b.x - a.x, dy = b.y - a.y;
+        const float dist = std::sqrt(dx * dx + dy * dy);
+        CHECK(dist > 1.5f);   // half a second at 4 m/s, minus the short acceleration
+        CHECK(dist < 2.05f);
+        CHECK((dx * m.x + dy * m.y) / dist > 0.999f);
+        CHECK(w.hero().facing.x == m.x);
+        CHECK(w.hero().facing.y == m.y);
+        const Vec2 v = w.hero().velocity;
+        CHECK(std::sqrt(v.x * v.x + v.y * v.y) == Approx(4.0f).epsilon(0.01));
+    }
+}
+
+TEST_CASE("a door blocks the hero until a key opens it, and the key is used up", "[world][doors]") {
+    SECTION("no key: the door is a wall") {
+        World w(levelFrom("health_drain = 0\nmap:\n#########\n#@..D..$#\n#########\n"));
+        run(w, 120, kEast);
+        CHECK(w.hero().position.x < 4.0f - w.params().heroRadius + 0.02f);
+        CHECK(w.tile(4, 1) == Tile::Door);
+        CHECK(w.hero().score == 0);
+    }
+    SECTION("with a key: the door opens on touch and the treasure behind it is reachable") {
+        World w(levelFrom("health_drain = 0\nmap:\n##########\n#@k..D.$.#\n##########\n"));
+        run(w, 20, kEast);
+        CHECK(w.hero().keys == 1);
+        CHECK(w.stats().keysCollected == 1);
+        run(w, 100, kEast);
+        CHECK(w.tile(5, 1) == Tile::Floor);
+        CHECK(w.hero().keys == 0);
+        CHECK(w.stats().doorsOpened == 1);
+        CHECK(countOf(w, EntityKind::Door) == 0);
+        CHECK(w.hero().score == w.params().treasureScore);
+    }
+    SECTION("one key opens a whole door run") {
+        World w(levelFrom("health_drain = 0\nmap:\n######\n#@k.D#\n#...D#\n#...D#\n######\n"));
+        run(w, 90, kEast);
+        CHECK(w.stats().doorsOpened == 3);
+        CHECK(w.tile(4, 1) == Tile::Floor);
+        CHECK(w.tile(4, 3) == Tile::Floor);
+    }
+}
+
+TEST_CASE("pickups: treasure scores, food heals up to the cap, a potion powers the hero", "[world][pickups]") {
+    World w(levelFrom("health_drain = 0\nhero_health = 50\nfood_health = 30\nhero_max_health = 100\npotion_time = 2\n"
+                      "map:\n#########\n#@$f!ff.#\n#########\n"));
+    run(w, 12, kEast);
+    CHECK(w.hero().score == w.params().treasureScore);
+    CHECK(w.stats().treasureCollected == 1);
+    run(w, 12, kEast);
+    CHECK(w.hero().health == 80);
+    run(w, 12, kEast);
+    CHECK(w.hero().poweredTicks > 100);
+    CHECK((w.entity(w.hero().id).flags & kFlagPowered) != 0);
+    run(w, 40, kEast);
+    CHECK(w.hero().health == 100);  // 80 + 30 + 30 capped at hero_max_health
+    CHECK(w.stats().foodEaten == 3);
+    CHECK(countOf(w, EntityKind::Food) == 0);
+    run(w, 120);
+    CHECK(w.hero().poweredTicks == 0);  // potion_time = 2 s has run out
+    CHECK((w.entity(w.hero().id).flags & kFlagPowered) == 0);
+}
+
+TEST_CASE("bolts fly in the facing direction and damage then kill a monster", "[world][bolts]") {
+    World w(levelFrom("health_drain = 0\nmonster_speed = 0\nfire_interval = 0.5\nmap:\n###########\n#@.......g#\n###########\n"));
+    const std::uint32_t m = firstOf(w, EntityKind::Monster);
+    REQUIRE(m != EntityId::kNone);
+    const EntityId monster = w.idAt(m);
+    const std::int32_t full = w.healthAt(m);
+    REQUIRE(full == 2);
+    w.tick(kFire);
+    CHECK(countOf(w, EntityKind::Bolt) == 1);
+    CHECK(w.entity(firstOf(w, EntityKind::Bolt)).velocity.x > 10.0f);
+    bool wounded = false;
+    for (int i = 0; i < 90 && w.alive(monster); ++i) {
+        w.tick(kFire);
+        if (w.alive(monster) && w.healthAt(m) == full - 1) wounded = true;
+    }
+    CHECK(wounded);
+    CHECK_FALSE(w.alive(monster));
+    CHECK(w.stats().monstersKilled == 1);
+    CHECK(w.hero().score == w.params().killScore);
+    run(w, 60);
+    CHECK(countOf(w, EntityKind::Bolt) == 0);  // spent on the wall or fizzled
+}
+
+TEST_CASE("bolts fizzle at their range and respect the fire interval", "[world][bolts]") {
+    World w(levelFrom("health_drain = 0\nbolt_range = 3\nfire_interval = 1\nmap:\n####################\n#@.................#\n####################\n"));
+    for (int i = 0; i < 30; ++i) w.tick(kFire);
+    CHECK(w.stats().boltsFired == 1);  // one shot per second
+    run(w, 30);
+    CHECK(countOf(w, EntityKind::Bolt) == 0);  // 3 m at 12 m/s is 15 ticks
+}
+
+TEST_CASE("a bolt damages and finally destroys a generator, which then stops spawning", "[world][bolts][generators]") {
+    World w(levelFrom("health_drain = 0\ngenerator_health = 2\ngenerator_interval = 100\nfire_interval = 0.3\n"
+                      "map:\n########\n#@....G#\n########\n"));
+    for (int i = 0; i < 120 && countOf(w, EntityKind::Generator) > 0; ++i) w.tick(kFire);
+    CHECK(countOf(w, EntityKind::Generator) == 0);
+    CHECK(w.stats().generatorsDestroyed == 1);
+    CHECK(w.hero().score == w.params().generatorScore);
+    CHECK_FALSE(w.grid().occupied(6, 1));
+}
+
+TEST_CASE("a pushed ice block slides, crushes a monster in its way and stops at the wall", "[world][blocks]") {
+    World w(levelFrom("health_drain = 0\nmonster_speed = 0\nmap:\n###########\n#@=....s..#\n###########\n"));
+    const std::uint32_t b = firstOf(w, EntityKind::Block);
+    REQUIRE(w.grid().occupied(2, 1));
+    w.tick(kUse);
+    CHECK((w.flagsAt(b) & kFlagSliding) != 0);
+    CHECK_FALSE(w.grid().occupied(2, 1));
+    run(w, 90);
+    CHECK(w.stats().monstersCrushed == 1);
+    CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::SnoBee)] == 0);
+    CHECK((w.flagsAt(b) & kFlagSliding) == 0);
+    CHECK(w.positionAt(b).x == 9.5f);  // the last cell before the wall
+    CHECK(w.positionAt(b).y == 1.5f);
+    CHECK(w.grid().occupied(9, 1));
+    CHECK(w.hero().score == 5 * w.params().killScore);
+}
+
+TEST_CASE("a block pushed by a hero leaning on it slides away", "[world][blocks]") {
+    World w(levelFrom("health_drain = 0\nmap:\n##########\n#@=......#\n##########\n"));
+    run(w, 30, kEast);  // lean on the block
+    const std::uint32_t b = firstOf(w, EntityKind::Block);
+    CHECK(w.positionAt(b).x == 2.5f);
+    w.tick(TickInput{1, TickInput::kUse});
+    run(w, 60);
+    CHECK(w.positionAt(b).x == 8.5f);
+
+}
+
+TEST_CASE("a block pushed against another block shatters; an unfaced block does not move", "[world][blocks]") {
+    World w(levelFrom("health_drain = 0\nmap:\n######\n#@==.#\n#....#\n######\n"));
+    w.tick(TickInput{7, 0});  // face south: nothing to push there
+    w.tick(kUse);
+    CHECK(countOf(w, EntityKind::Block) == 2);
+    w.tick(TickInput{1, 0});  // face east
+    w.tick(kUse);
+    CHECK(countOf(w, EntityKind::Block) == 1);
+    CHECK_FALSE(w.grid().occupied(2, 2));
+    CHECK(w.grid().occupied(3, 2));
+    CHECK(w.stats().blocksPushed == 1);
+}
+
+TEST_CASE("a sliding block crushes eggs it passes over", "[world][blocks]") {
+    World w(levelFrom("health_drain = 0\negg_hatch = 100\nmap:\n#########\n#@=..e..#\n#########\n"));
+    w.tick(kUse);
+    run(w, 60);
+    CHECK(countOf(w, EntityKind::Egg) == 0);
+    CHECK(w.positionAt(firstOf(w, EntityKind::Block)).x == 7.5f);
+}
+
+TEST_CASE("health drains over time and food restores it; running out of health ends the run", "[world][health]") {
+    World w(levelFrom("hero_health = 20\nhealth_drain = 6\nfood_health = 10\nmap:\n#######\n#@...f#\n#######\n"));
+    run(w, 60);
+    CHECK(w.hero().health == 14);  // 6 points per second
+    run(w, 50, kEast);
+    CHECK(w.stats().foodEaten == 1);
+    CHECK(w.hero().health == 14 - 5 + 10);
+    run(w, 60 * 4);
+    CHECK(w.outcome() == Outcome::Died);
+    CHECK(w.hero().health == 0);
+    const std::uint32_t t = w.tickCount();
+    const std::uint64_t h = w.lastHash();
+    CHECK(w.tick(kEast) == h);  // a finished run no longer changes
+    CHECK(w.tickCount() == t);
+}
+
+TEST_CASE("monsters touching the hero hurt it; while powered the hero tramples them", "[world][monsters]") {
+    SECTION("melee hits repeat at the hit interval") {
+        World w(levelFrom("health_drain = 0\nmonster_damage = 5\nmonster_hit_interval = 0.5\nhero_health = 100\n"
+                          "map:\n#######\n#@g...#\n#######\n"));
+        run(w, 60);
+        CHECK(w.hero().health <= 90);
+        CHECK(w.hero().health >= 80);
+        CHECK(w.stats().damageTaken == 100 - w.hero().health);
+    }
+    SECTION("a ghost hits once and is gone") {
+        World w(levelFrom("health_drain = 0\nghost_damage = 10\nmap:\n#######\n#@o...#\n#######\n"));
+        run(w, 60);
+        CHECK(w.hero().health == w.params().heroHealth - 10);
+        CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::Ghost)] == 0);
+    }
+    SECTION("powered") {
+        World w(levelFrom("health_drain = 0\nmonster_speed = 0\nmap:\n########\n#@!..g.#\n########\n"));
+        run(w, 60, kEast);
+        CHECK(w.stats().potionsTaken == 1);
+        CHECK(w.stats().monstersKilled == 1);
+        CHECK(w.hero().health == w.params().heroHealth);
+    }
+}
+
+TEST_CASE("generators spawn their kind at the interval up to the cap", "[world][generators]") {
+    World w(levelFrom("health_drain = 0\nmonster_speed = 0\ngenerator_interval = 0.25\ngenerator_cap = 3\n"
+                      "map:\n#########\n#@......#\n#...T...#\n#.......#\n#########\n"));
+    CHECK(w.monsters().empty());
+    run(w, 15);
+    CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::Thief)] == 1);
+    run(w, 300);
+    CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::Thief)] == 3);
+    CHECK(w.stats().monstersSpawned == 3);
+    // The cap counts live children: kill one and the generator replaces it.
+    w.requestKill(w.monsters().front());
+    run(w, 30);
+    CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::Thief)] == 3);
+    CHECK(w.stats().monstersSpawned == 4);
+}
+
+TEST_CASE("eggs hatch sno-bees after their time", "[world][eggs]") {
+    World w(levelFrom("health_drain = 0\negg_hatch = 1\nmap:\n#######\n#@..e.#\n#######\n"));
+    run(w, 59);
+    CHECK(countOf(w, EntityKind::Egg) == 1);
+    run(w, 40);  // hatch time plus up to half of it again
+    CHECK(countOf(w, EntityKind::Egg) == 0);
+    CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::SnoBee)] == 1);
+}
+
+TEST_CASE("reaching the exit completes the level; the time limit ends it otherwise", "[world][outcome]") {
+    World done(levelFrom("map:\n#####\n#@.X#\n#####\n"));
+    for (int i = 0; i < 60 && done.outcome() == Outcome::Running; ++i) done.tick(kEast);
+    CHECK(done.outcome() == Outcome::Completed);
+    CHECK(std::string(outcomeName(done.outcome())) == "completed");
+
+    World slow(levelFrom("time_limit = 1\nmap:\n#####\n#@.X#\n#####\n"));
+    run(slow, 100);
+    CHECK(slow.outcome() == Outcome::TimeUp);
+    CHECK(slow.tickCount() == 60);
+}
+
+TEST_CASE("queries: radius results sorted by distance then id, line of sight blocked by walls and blocks", "[world][queries]") {
+    World w(levelFrom("health_drain = 0\nmonster_speed = 0\nmap:\n#########\n#@.$.g..#\n#...#...#\n#$..=.g.#\n#########\n"));
+    std::vector<Neighbor> near;
+    w.queryRadius(w.hero().position, 10.0f, kAllKinds & ~kindBit(EntityKind::Hero), near);
+    REQUIRE(near.size() >= 5);
+    for (std::size_t i = 1; i < near.size(); ++i) {
+        CHECK((near[i - 1].distance < near[i].distance ||
+               (near[i - 1].distance == near[i].distance && near[i - 1].id < near[i].id)));
+    }
+    w.queryRadius(w.hero().position, 2.5f, kindBit(EntityKind::Treasure), near);
+    REQUIRE(near.size() == 2);  // (3,3) at 2 m, (1,1) at 2 m: equal distance, id order
+    CHECK(near[0].distance == near[1].distance);
+    CHECK(near[0].id < near[1].id);
+    const Vec2 hero = w.hero().position;
+    CHECK(w.lineOfSight(hero, {5.5f, 3.5f}));        // open floor
+    CHECK_FALSE(w.lineOfSight({3.5f, 2.5f}, {5.5f, 2.5f}));  // the wall tile at (4, 2)
+    CHECK_FALSE(w.lineOfSight({3.5f, 1.5f}, {5.5f, 1.5f}));  // the ice block at (4, 1)
+    CHECK(w.lineOfSight(hero, hero));
+}
+
+TEST_CASE("distance fields route around walls and are shared within a tick", "[world][grid]") {
+    World w(levelFrom("health_drain = 0\nmap:\n#######\n#@.#..#\n#..#.$#\n#.....#\n#######\n"));
+    const DistanceField& f = w.field(FieldTarget::Treasure);
+    CHECK(f.at(5, 2) == 0);
+    CHECK(f.at(1, 3) == 5);  // around the wall, no corner cutting past (3, 2)
+    CHECK(f.at(3, 3) == DistanceField::kUnreachable);
+    CHECK(&w.field(FieldTarget::Treasure) == &f);
+    const CellPos next = f.downhill(w.grid(), 1, 3);
+    CHECK(f.at(next.x, next.y) == 4);
+}
