@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kMinTimedNs = 0.3e9;  // keep repeating cheap engines until this much was timed
 constexpr int kMaxRepetitions = 200;
-constexpr int kMinNpcRunsPerItem = 2048;
+constexpr double kItemNs = 50e3;        // shortest measured item (see measureProject)
 
 struct KernelOptions {
     WorkloadSpec spec;
@@ -94,9 +94,12 @@ Row measureProject(const std::string& engine, const std::string& method, const W
     row.r.method = method;
     row.npcs = npcs;
     std::vector<std::uint64_t> ref;
+    double firstRunNs = 0;
     for (int t = 0; t < w.spec.ticks; ++t) {  // warm-up pass, checked
         load(t);
+        const Stopwatch warm;
         run();
+        if (t == w.spec.ticks - 1) firstRunNs = warm.wallNs();
         for (int n = 0; n < npcs; ++n) {
             referenceClosure(w, t, n, ref);
             bool same = true;
@@ -112,10 +115,10 @@ Row measureProject(const std::string& engine, const std::string& method, const W
     // At least `repetitions` passes, more while they are cheap (up to kMinTimedNs of runs): on a shared
     // machine a longer series is likelier to give every tick one undisturbed run.
     const std::size_t ticks = static_cast<std::size_t>(w.spec.ticks);
-    // With few NPCs one run is a microsecond or less, where reading the clocks (the thread CPU clock
-    // is a system call) would dominate: rerun the same tick (idempotent: the closure is recomputed from
-    // the inputs) so each measured item covers at least kMinNpcRunsPerItem NPC ticks.
-    const int inner = std::max(1, kMinNpcRunsPerItem / npcs);
+    // With few NPCs one run can take a microsecond or less, where reading the clocks (the thread CPU
+    // clock is a system call) would dominate: rerun the same tick (idempotent: the closure is recomputed
+    // from the inputs) so each measured item lasts about kItemNs, short enough to fit a time slice.
+    const int inner = static_cast<int>(std::clamp(kItemNs / std::max(firstRunNs, 1.0), 1.0, 4096.0));
     ItemBest bestRun(ticks);
     ItemBest bestLoad(ticks);
     double spent = 0;

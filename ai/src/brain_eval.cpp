@@ -180,7 +180,8 @@ EvalResult evalRulesAndFacts(std::string_view rules, std::string_view rulesFile,
 
     for (std::size_t p = 0; p < np; ++p) {
         const PredicateInfo& info = front.spec.predicates[p];
-        if (info.name.rfind(kFactsPrefix, 0) == 0) continue;
+        // '$facts:p' inputs and the built-in '$true' are the compiler's; functions have no truth value.
+        if (info.name.rfind('$', 0) == 0 || info.kind == PredicateKind::Function) continue;
         const std::string name = detail::quoteAtom(info.name);
         if (info.arity == 0) {
             if (at(result, p, 0) & 1u) out.lines.push_back(name + ".");

@@ -336,8 +336,7 @@ int runPlay(int argc, char** argv) {
 
     if (!headless) {
         const int rc = playWindow(run, opt, source, opt.ticks, *window, src);
-        window.reset();
-        SDL_Quit();
+        window.reset();  // no SDL_Quit: see SdlWindowContext's destructor
         return rc;
     }
     const std::uint32_t ticks =

@@ -56,7 +56,7 @@ int report(const Options& o, const game::ReplayRunner& run) {
                      r.what.c_str(), u(r.actual), u(r.expected),
                      r.mismatchTick ? (" (last match at tick " + std::to_string(r.lastMatchTick) + ")").c_str() : "");
     if (r.groupsCompared) {
-        std::fprintf(stderr, "%s: tick %u: the hero %s, the monsters %s, the rest (items, blocks, bolts, RNG) %s\n",
+        std::fprintf(stderr, "%s: tick %u: the hero %s, the monsters (bodies and minds) %s, the rest (items, blocks, bolts, RNG) %s\n",
                      file, r.mismatchTick, r.heroDiffers ? "differs" : "matches", r.monstersDiffer ? "differ" : "match",
                      r.restDiffers ? "differs" : "matches");
     }
@@ -65,8 +65,8 @@ int report(const Options& o, const game::ReplayRunner& run) {
                              "few checkpoints on crowded levels); by then the difference may have spread\n",
                      file, r.diffTick);
     if (r.diffed && r.differences.empty())
-        std::fprintf(stderr, "%s: tick %u: no entity digest differs (the difference is in hidden state: RNG, "
-                             "monster minds, hero status, or a digest collision)\n", file, r.diffTick);
+        std::fprintf(stderr, "%s: tick %u: no entity digest differs (the difference is in state outside the "
+                             "entities: RNG, monster minds, hero status, or a digest collision)\n", file, r.diffTick);
     for (std::size_t i = 0; i < r.differences.size() && i < kMaxListedDifferences; ++i)
         std::fprintf(stderr, "%s: tick %u: %s\n", file, r.diffTick, game::describe(r.differences[i]).c_str());
     if (r.differences.size() > kMaxListedDifferences)
@@ -232,7 +232,9 @@ int runReplay(int argc, char** argv) {
         }
         std::fprintf(stderr, "%s: warning: %s; trying anyway (--force)\n", o.file.c_str(), compat.message.c_str());
     }
-    const game::BrainFiles brains = game::loadBrainFiles(level.level);
+    // Brains are checked when the recording's world used them (its header lists them).
+    const game::BrainFiles brains =
+        replay.header.brains.empty() ? game::BrainFiles{} : game::loadBrainFiles(level.level);
     for (const ai::Diagnostic& d : brains.diagnostics)
         if (d.severity == ai::Severity::Error) {
             std::fprintf(stderr, "%s: error: brain file missing: %s\n", o.file.c_str(), ai::format(d).c_str());

@@ -23,7 +23,7 @@ const std::vector<Command>& commands() { return registry(); }
 
 static void printUsage(std::FILE* out) {
     std::fprintf(out,
-                 "deixis %s - an arcade game whose monsters think with role passing\n\n"
+                 "%s: an arcade game whose monsters think with role passing\n\n"
                  "usage: deixis <command> [options]      (deixis <command> --help for its options)\n\n"
                  "commands:\n",
                  DEIXIS_BUILD_ID);

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "sim/brain_files.hpp"
+#include "sim/npc_system.hpp"
 
 namespace deixis::app {
 
@@ -78,6 +79,8 @@ std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files) {
 std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level, const std::string& levelPath,
                                                         std::string* error) {
     (void)levelPath;  // the level remembers its own file name; brain paths resolve from it
+    // A replay header lists the brains the world *uses*: none while monsters run SimpleMonsters.
+    if (!kWorldsUseBrains) return std::vector<game::FileStamp>{};
     const game::BrainFiles files = game::loadBrainFiles(level);
     if (!files.ok()) {
         for (const ai::Diagnostic& d : files.diagnostics)
@@ -91,10 +94,11 @@ std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level
 }
 
 void setupWorld(game::World& world) {
-    // Today's worlds run the default SimpleMonsters controller that World(level) installs, exactly as
-    // `deixis play` does. When play switches to the NPC brains, this switches with it (one call:
-    // game::installLevelBrains(world)), so recordings and their re-simulations stay the same world.
-    (void)world;
+    if (kWorldsUseBrains) {
+        // Diagnostics were already reported when the brains were stamped (same files, same resolution).
+        const std::vector<ai::Diagnostic> diagnostics = game::installLevelBrains(world);
+        (void)diagnostics;
+    }
 }
 
 int loadLevel(const std::string& path, const std::string& near, bool warnings, LoadedLevel& out) {

@@ -32,8 +32,15 @@ std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files);
 std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level, const std::string& levelPath,
                                                         std::string* error);
 
+/// The one switch of issue 4: whether the worlds of record/replay (and play, through stampBrains and
+/// setupWorld) think with the NPC brains. Off, monsters run World's default SimpleMonsters and replay
+/// headers list no brains; on, setupWorld installs the level's brains and headers stamp every brain
+/// file, so editing one makes old replays refuse by name. Flip it together with cmd_play, then
+/// re-record the golden replays (tests/replays/rerecord.sh).
+inline constexpr bool kWorldsUseBrains = false;
+
 /// Builds what a world needs beyond World(level) before its first tick, the same way for record and
-/// replay (and so the same recorded hashes). This is where the NPC brains get installed.
+/// replay (and so the same recorded hashes): the NPC brains when kWorldsUseBrains.
 void setupWorld(game::World& world);
 
 /// A level as read from disk: the path as the user gave it, the exact bytes, and the parsed level.

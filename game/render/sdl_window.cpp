@@ -10,17 +10,17 @@ void* sdlLoader(const char* name) { return SDL_GL_GetProcAddress(name); }
 
 class SdlWindowContext final : public RenderContext {
 public:
+    // The video subsystem is deliberately left running until the process exits: quitting it unloads
+    // the GL driver, after which LeakSanitizer can no longer attribute the driver's process-lifetime
+    // allocations to it, so the sanitizer build would report them as ours (.ci/lsan.supp).
     ~SdlWindowContext() override {
         if (glContext_) SDL_GL_DeleteContext(glContext_);
         if (window_) SDL_DestroyWindow(window_);
-        if (ownsVideo_) SDL_QuitSubSystem(SDL_INIT_VIDEO);
     }
 
     bool open(const WindowDef& def, std::string* error) {
-        if (!SDL_WasInit(SDL_INIT_VIDEO)) {
-            if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) return fail(error, "SDL video init failed");
-            ownsVideo_ = true;
-        }
+        if (!SDL_WasInit(SDL_INIT_VIDEO) && SDL_InitSubSystem(SDL_INIT_VIDEO) != 0)
+            return fail(error, "SDL video init failed");
         SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
         SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
         SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
@@ -65,7 +65,6 @@ private:
 
     SDL_Window* window_ = nullptr;
     SDL_GLContext glContext_ = nullptr;
-    bool ownsVideo_ = false;
     GlApi gl_;
     std::string renderer_;
 };

@@ -35,10 +35,7 @@ void SimpleMonsters::sense(const World& world) {
         const Vec2 p = world.positionAt(id.index);
         const float dx = hp.x - p.x, dy = hp.y - p.y;
         m.seesHero = dx * dx + dy * dy <= r * r && world.lineOfSight(p, hp);
-        if (m.seesHero) {
-            m.lastSeenTick = tick;
-            m.lastSeen = World::cellOf(hp);
-        }
+        if (m.seesHero) m.lastSeenTick = tick;
     }
 }
 
@@ -115,8 +112,6 @@ void SimpleMonsters::hashInto(Hasher& hasher) const {
         hasher.u32(m.id.generation);
         hasher.u32(m.seesHero ? 1u : 0u);
         hasher.i32(m.lastSeenTick);
-        hasher.i32(m.lastSeen.x);
-        hasher.i32(m.lastSeen.y);
         hasher.u32(m.wanderDir);
         hasher.i32(m.wanderTicks);
         hasher.u32(static_cast<std::uint32_t>(mode_[i]));

@@ -9,10 +9,11 @@
 namespace deixis::game {
 
 /// A deterministic non-AI controller: a monster that is within perception radius of the hero and has
-/// line of sight chases along the shared hero distance field (and remembers where it last saw the
-/// hero for a few seconds); otherwise it wanders, changing direction at random (world RNG) every so
-/// often; while the hero is powered it flees uphill along the same field. Ghosts fly straight at a
-/// visible hero. The role-passing NPC system replaces it.
+/// line of sight chases along the shared hero distance field; for three seconds after losing sight it
+/// keeps following that field (tracking by scent); otherwise it wanders, changing heading at random
+/// (world RNG, slot order) every so often. While the hero is powered, monsters that saw it recently
+/// flee uphill along the same field. Ghosts fly straight at a visible hero. The role-passing NPC
+/// system replaces it.
 class SimpleMonsters final : public MonsterController {
 public:
     void sense(const World& world) override;
@@ -26,7 +27,6 @@ private:
         EntityId id;
         bool seesHero = false;
         std::int32_t lastSeenTick = -1000000;
-        CellPos lastSeen;
         std::uint8_t wanderDir = 0;  // TickInput direction 1..8 while wandering
         std::int32_t wanderTicks = 0;
     };

@@ -277,6 +277,10 @@ const NpcSystem::Ref* NpcSystem::ref(std::uint32_t entityIndex) const {
 }
 
 void NpcSystem::sync(const World& world) {
+    // Steady state: the same monsters as last tick (one contiguous compare, no lookups per NPC).
+    const std::vector<EntityId>& now = world.monsters();
+    if (now.size() == known_.size() && std::equal(now.begin(), now.end(), known_.begin())) return;
+    known_.assign(now.begin(), now.end());
     // Departures first (their slots free up for arrivals of the same tick), in NPC order.
     for (auto& bp : brains_) {
         if (!bp) continue;
@@ -322,6 +326,10 @@ void NpcSystem::sense(const World& world) {
     // so a block launched between two of their senses does not get a quarter second's head start).
     const bool shove = world.stats().blocksPushed != blocksPushed_;
     blocksPushed_ = world.stats().blocksPushed;
+    // A block slides at block_speed until it hits something; watch for as long as it can take to cross the map.
+    if (shove) shoveWatch_ = static_cast<std::int32_t>(static_cast<float>(std::max(world.width(), world.height())) /
+                                                       std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
+    else if (shoveWatch_ > 0) --shoveWatch_;
     for (auto& bp : brains_) {
         if (!bp) continue;
         NpcBrain& b = *bp;
@@ -331,7 +339,7 @@ void NpcSystem::sense(const World& world) {
             const std::uint32_t e = b.entity[static_cast<std::size_t>(n)].index;
             body.position = world.positionAt(e);
             body.velocity = world.velocityAt(e);
-            body.health = world.healthAt(e);
+            if (b.sensor[kSenseHurt] >= 0) body.health = world.healthAt(e);
             const std::uint32_t phase = static_cast<std::uint32_t>(n) + tick_;
             const bool alarmed = shove && b.sensor[kSenseInPath] >= 0;
             if (body.fresh || alarmed || phase % k == 0) fullSense(world, b, n, body.fresh || alarmed || phase % scan == 0);
@@ -467,7 +475,8 @@ void NpcSystem::updateMasks(const World& world, NpcBrain& b, int npc) {
         if (so.kind == EntityKind::Hero) {
             if (heroAlive_ && so.id == heroId_ && so.distance <= perception_) so.position = heroPos_;
             heroSlot = s;
-        } else if (so.kind == EntityKind::Monster || so.kind == EntityKind::Block) {
+        } else if (so.kind == EntityKind::Monster || (so.kind == EntityKind::Block && (shoveWatch_ > 0 || so.sliding))) {
+            // Resting blocks only move when shoved: look them up only for a while after a shove.
             if (world.alive(so.id)) {
                 so.sliding = (world.flagsAt(so.id.index) & kFlagSliding) ? 1 : 0;
                 if (so.kind == EntityKind::Monster || so.sliding) {
@@ -793,6 +802,7 @@ void NpcSystem::hashInto(Hasher& h) const {
         }
     }
     h.i32(blocksPushed_);
+    h.i32(shoveWatch_);
     h.i32(lootStolen_);
     h.i32(blocksBroken_);
 }
@@ -820,13 +830,10 @@ struct Dump {
     ai::FloatFunctions functions;
 };
 
-}  // namespace
-
-static bool makeDump(const NpcBrain& b, int npc, std::uint32_t tick, Dump& d) {
+// Goal strengths are recomputed for this one NPC (evaluateBatch keeps only the chosen targets).
+bool makeDump(const NpcBrain& b, int npc, std::uint32_t tick, Dump& d) {
     const ai::BrainSpec& spec = b.compiled.spec;
-    for (const ai::PredicateInfo& p : spec.predicates)
-        if (p.kind != ai::PredicateKind::Function) d.names.predicates.push_back(p.name);
-        else d.names.predicates.push_back(p.name);
+    for (const ai::PredicateInfo& p : spec.predicates) d.names.predicates.push_back(p.name);
     for (const ai::BehaviorDecl& bd : spec.behaviors) d.names.behaviors.push_back(bd.name);
     d.names.resources = spec.resources;
     d.names.functions = b.functionNames;
@@ -844,7 +851,7 @@ static bool makeDump(const NpcBrain& b, int npc, std::uint32_t tick, Dump& d) {
             d.functions.set(npc, f, s, v);
         }
     const SlotMask* row = b.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.stride);
-    b.goals->evaluate(row, nullptr, nullptr, const_cast<ai::GoalScratch&>(b.scratch));
+    b.goals->evaluate(row, nullptr, nullptr, b.scratch);
     d.view.npc = npc;
     d.view.tick = tick;
     d.view.memory = &b.memory;
@@ -857,6 +864,8 @@ static bool makeDump(const NpcBrain& b, int npc, std::uint32_t tick, Dump& d) {
     d.view.functions = b.functionCount > 0 ? &d.functions : nullptr;
     return true;
 }
+
+}  // namespace
 
 std::string NpcSystem::traceJson(const World& world, std::uint32_t entityIndex) const {
     const Ref* r = ref(entityIndex);

@@ -48,7 +48,7 @@ struct NpcBrain {
     std::string file;
     ai::CompiledBrain compiled;
     std::optional<ai::GoalNetwork> goals;
-    ai::GoalScratch scratch;  // introspection only (evaluateBatch uses batchScratch)
+    mutable ai::GoalScratch scratch;  // introspection only (traces from const views; evaluateBatch uses batchScratch)
     ai::GoalScratch batchScratch;
     std::unique_ptr<ai::BatchedExecutor> executor;
     ai::WorkingMemoryPool memory;
@@ -149,6 +149,8 @@ private:
     std::vector<Candidate> kept_;
     std::vector<std::uint32_t> claimed_;  // loot taken this tick (two thieves never take one item)
     std::int32_t blocksPushed_ = 0;  // world total seen at the last sense: a shove is heard by sno-bees
+    std::int32_t shoveWatch_ = 0;    // ticks left during which remembered blocks may be sliding
+    std::vector<EntityId> known_;    // world.monsters() at the last sync
     std::int32_t lootStolen_ = 0;
     std::int32_t blocksBroken_ = 0;
 };

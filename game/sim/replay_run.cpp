@@ -79,6 +79,7 @@ std::uint16_t groupDigest(const World& world) {
     hero.i32(v.poweredTicks);
     hero.i32(v.fireCooldown);
     hero.i32(v.health);
+    world.monsterController().hashInto(monsters);  // monster minds (NPC working memory) count as monsters
     rest.u64(world.rng().state());
     rest.u32(static_cast<std::uint32_t>(world.outcome()));
     return static_cast<std::uint16_t>((mix(hero.value()) & 0x3F) | ((mix(monsters.value()) & 0x1F) << 6) |

@@ -38,7 +38,8 @@ std::uint16_t entityDigest(const EntityView& view);
 /// Digests of every live entity, sorted by slot index.
 std::vector<EntityDigest> entityDigests(const World& world);
 /// The checkpoint group digest of the whole world: bits 0-5 the hero (its entity state and status:
-/// score, keys, power, cooldown), 6-10 all monsters, 11-15 everything else (other entities, the RNG).
+/// score, keys, power, cooldown), 6-10 all monsters and the monster controller's memory, 11-15
+/// everything else (other entities, the RNG, the outcome).
 std::uint16_t groupDigest(const World& world);
 
 /// "grunt", "ghost", ... for monsters, the EntityKind name otherwise.

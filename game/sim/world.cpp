@@ -38,8 +38,9 @@ const char* outcomeName(Outcome outcome) {
 
 namespace {
 
-// Collision categories. Sliding ice blocks are kinematic, so they never touch static bodies (walls,
-// doors, generators, eggs): the grid decides where they stop.
+// Collision categories. Ice blocks are static at rest and kinematic while sliding, so a sliding block
+// never touches static bodies (walls, doors, generators, eggs, resting blocks): the grid decides where
+// it stops.
 constexpr std::uint16_t kCatWall = 1u << 0;
 constexpr std::uint16_t kCatHero = 1u << 1;
 constexpr std::uint16_t kCatMonster = 1u << 2;
@@ -111,7 +112,7 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
     physics_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     physics_->SetAllowSleeping(false);  // fixed sleep setting: nothing sleeps, nothing wakes by surprise
     // No continuous collision: nothing here is fast or thin enough to tunnel (walls are 1 m, the
-    // fastest walker moves 0.1 m per tick, bolts are sensors), and the TOI pass was a third of the step.
+    // fastest walker moves 0.1 m per tick, bolts are sensors), so the TOI pass would be pure cost.
     physics_->SetContinuousPhysics(false);
     listener_ = std::make_unique<ContactListener>();
     listener_->world = this;
@@ -124,10 +125,7 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
     heroIndex_ = createEntity(EntityKind::Hero, MonsterKind::Grunt, heroPos);
     for (int y = level.height - 1; y >= 0; --y)
         for (int x = 0; x < level.width; ++x)
-            if (level.tile(x, y) == Tile::Door) {
-                const std::uint32_t d = createEntity(EntityKind::Door, MonsterKind::Grunt, cellCenter({x, y}));
-                (void)d;
-            }
+            if (level.tile(x, y) == Tile::Door) createEntity(EntityKind::Door, MonsterKind::Grunt, cellCenter({x, y}));
     for (const Placement& p : level.placements) {
         const Vec2 pos = cellCenter({p.x, p.y});
         switch (p.cell) {

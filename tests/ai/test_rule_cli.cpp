@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +27,10 @@ std::string slurp(const fs::path& p) {
 }
 
 Run deixis(const std::string& args) {
-    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-tmp" / "rule-cli";
+    // One directory per test process: CTest runs these test cases in parallel.
+    std::string name = "rule-cli-";
+    name += std::to_string(getpid());
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-tmp" / name;
     fs::create_directories(dir);
     const std::string cmd = std::string(DEIXIS_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
                             (dir / "err").string();
@@ -35,6 +39,7 @@ Run deixis(const std::string& args) {
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = slurp(dir / "out");
     r.err = slurp(dir / "err");
+    fs::remove_all(dir);
     return r;
 }
 

@@ -17,8 +17,7 @@ function(deixis_cli_test name)
   if(NOT DEFINED T_WORKDIR)
     set(T_WORKDIR ${PROJECT_BINARY_DIR})
   endif()
-  string(REPLACE ";" "\\;" cmd "${T_COMMAND}")
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${args} -DWORKDIR=${T_WORKDIR}
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${T_COMMAND}" ${args} -DWORKDIR=${T_WORKDIR}
                                 -P ${DEIXIS_CLI_EXPECT})
 endfunction()
 
@@ -207,7 +206,10 @@ find_program(DEIXIS_REPLAY_XVFB xvfb-run)
 if(DEIXIS_REPLAY_XVFB)
   deixis_replay_test(replay.window_xvfb EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
                      COMMAND ${DEIXIS_REPLAY_XVFB} -a -s "-screen 0 1280x720x24" ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay)
-  set_tests_properties(replay.window_xvfb PROPERTIES FIXTURES_REQUIRED replay_recorded)
+  # GLX/X11 libraries dlopened under Xvfb keep unsymbolized process-lifetime allocations that
+  # lsan.supp cannot name: leak checking is off for this one test (ASan still checks memory errors).
+  set_tests_properties(replay.window_xvfb PROPERTIES FIXTURES_REQUIRED replay_recorded
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
 endif()
 # A Release recording verifies in the Debug+ASan/UBSan build: runs when build-debug/deixis exists and was
 # built after this binary (an older one may predate today's sources), skipped otherwise.
@@ -235,7 +237,10 @@ if(TARGET deixis-bench)
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--sense-interval;0" -DEXIT=2
     "-DSTDERR_RE=--sense-interval 1..64" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
 endif()
+# The shipped brains pass `brain check` (exit 0, no warning line).
 foreach(kind grunt ghost thief snobee)
-  deixis_cli_test(cli.brain.check_shipped_${kind} EXIT 0
-                  COMMAND ${DEIXIS_BIN} brain check ${PROJECT_SOURCE_DIR}/assets/brains/${kind}.pl)
+  add_test(NAME cli.brain.check_shipped_${kind}
+           COMMAND ${DEIXIS_BIN} brain check ${PROJECT_SOURCE_DIR}/assets/brains/${kind}.pl)
+  set_tests_properties(cli.brain.check_shipped_${kind} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${kind}.pl: ok" FAIL_REGULAR_EXPRESSION "warning|error")
 endforeach()

@@ -105,3 +105,14 @@ TEST_CASE("the state hash covers positions, health, score and the RNG", "[determ
     CHECK(sd[0].view.kind == EntityKind::Hero);
     CHECK(sd[0].hash != se[0].hash);
 }
+
+TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[determinism]") {
+    // Release and the Debug+ASan/UBSan build must agree bit for bit (replays cross between them).
+    // When a change alters the simulation on purpose, update the constant and say why in the commit.
+    const Level level = shipped("levels/dungeon.lvl");
+    World w(level);
+    std::uint64_t h = 0;
+    for (const TickInput& in : scriptedInputs(600, 99)) h = w.tick(in);
+    INFO("final hash 0x" << std::hex << h);
+    CHECK(h == 0x625c6d20a84081d0ull);
+}

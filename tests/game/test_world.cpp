@@ -237,6 +237,41 @@ TEST_CASE("monsters touching the hero hurt it; while powered the hero tramples t
     }
 }
 
+TEST_CASE("simple monsters chase a visible hero around a corner and flee while it is powered", "[world][monsters]") {
+    SECTION("chase through an L-shaped corridor") {
+        World w(levelFrom("health_drain = 0\nhero_health = 1000\nperception_radius = 20\nmap:\n"
+                          "#########\n#@......#\n#######.#\n#######.#\n#######g#\n#########\n"));
+        // The grunt cannot see round the corner: it wanders until the hero steps into its column.
+        run(w, 1, TickInput{});
+        const EntityId g = w.monsters().front();
+        for (int i = 0; i < 60; ++i) w.tick(kEast);
+        int t = 0;
+        while (t < 300 && w.stats().damageTaken == 0) {
+            w.tick(TickInput{});
+            ++t;
+        }
+        CHECK(w.alive(g));
+        CHECK(w.stats().damageTaken > 0);  // it came up the corridor and hit the hero
+    }
+    SECTION("flee") {
+        World w(levelFrom("health_drain = 0\npotion_time = 5\nmap:\n"
+                          "##################\n#@!..............#\n#................#\n#.....g..........#\n##################\n"));
+        run(w, 12, kEast);  // drink the potion
+        REQUIRE(w.hero().poweredTicks > 0);
+        const EntityId g = w.monsters().front();
+        auto gap = [&] {
+            const Vec2 a = w.hero().position, b = w.positionAt(g.index);
+            return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y));
+        };
+        const float before = gap();
+        run(w, 60);
+        CHECK((w.flagsAt(g.index) & kFlagAfraid) != 0);
+        CHECK(gap() > before + 1.0f);
+        run(w, 300);  // the potion has worn off: it comes back
+        CHECK((w.flagsAt(g.index) & kFlagAfraid) == 0);
+    }
+}
+
 TEST_CASE("generators spawn their kind at the interval up to the cap", "[world][generators]") {
     World w(levelFrom("health_drain = 0\nmonster_speed = 0\ngenerator_interval = 0.25\ngenerator_cap = 3\n"
                       "map:\n#########\n#@......#\n#...T...#\n#.......#\n#########\n"));

@@ -14,6 +14,7 @@ golden=(
   "dungeon             levels/dungeon.lvl               --autopilot                             3600"
   "icefield            levels/icefield.lvl              --autopilot                             3600"
   "tutorial_patrol     levels/tutorial.lvl              --input=$out/tutorial_patrol.input      3600"
+  "icefield_patrol     levels/icefield.lvl              --input=$out/icefield_patrol.input      3600"
   "arena_autopilot     tests/levels/replay_arena.lvl    --autopilot                             1800"
   "arena_fight         tests/levels/replay_arena.lvl    --input=$out/arena_fight.input          900"
 )
