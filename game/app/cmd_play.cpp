@@ -20,6 +20,7 @@
 #include "render/scene.hpp"
 #include "render/screenshot.hpp"
 #include "sim/autopilot.hpp"
+#include "sim/npc_system.hpp"
 #include "sim/replay_run.hpp"
 #include "sim/world.hpp"
 
@@ -39,6 +40,7 @@ struct PlayOptions {
     std::optional<std::uint32_t> ticks;
     std::string recordPath, screenshotPath, statsPath, inputPath;
     std::optional<std::uint64_t> seed;
+    std::vector<std::string> trace;  // --trace NPC_ID FILE
 };
 
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
@@ -48,6 +50,8 @@ enum class InputSource { Keyboard, Autopilot, Script };
 struct Run {
     std::unique_ptr<game::World> world;
     std::unique_ptr<game::WorldRecorder> recorder;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace{nullptr, std::fclose};  // --trace output
+    std::uint32_t traceEntity = 0;
     game::AutopilotState pilot;
     std::optional<game::InputCursor> cursor;
 };
@@ -83,6 +87,14 @@ void stepRun(Run& run, game::TickInput raw) {
     } else {
         run.world->tick(raw);
     }
+    // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
+    if (run.trace) {
+        if (const game::NpcSystem* npcs = game::npcSystemOf(*run.world)) {
+            const std::string line = npcs->traceJson(*run.world, run.traceEntity);
+            if (!line.empty())
+                std::fprintf(run.trace.get(), "{\"tick\":%u,\"npc\":%s}\n", run.world->tickCount(), line.c_str());
+        }
+    }
 }
 
 game::TickInput nextInput(Run& run, InputSource source, const Uint8* keys) {
@@ -103,6 +115,14 @@ game::TickInput nextInput(Run& run, InputSource source, const Uint8* keys) {
     return in;
 }
 
+/// NPC-ticks each behavior was active, by name (empty when the world runs no brains).
+nlohmann::json behaviorTicks(const game::World& world) {
+    nlohmann::json ticks = nlohmann::json::object();
+    if (const game::NpcSystem* npcs = game::npcSystemOf(world))
+        for (const auto& [name, count] : npcs->behaviorTicks()) ticks[name] = count;
+    return ticks;
+}
+
 bool writeStats(const std::string& path, const game::World& world, std::string* error) {
     nlohmann::json monsters = nlohmann::json::object();
     const std::array<int, game::kMonsterKindCount> counts = world.monsterCounts();
@@ -115,7 +135,7 @@ bool writeStats(const std::string& path, const game::World& world, std::string* 
                               {"score", hero.score},
                               {"health", hero.health},
                               {"monsters", monsters},
-                              {"behavior_ticks", nlohmann::json::object()}};
+                              {"behavior_ticks", behaviorTicks(world)}};
     const std::string text = j.dump(2) + "\n";
     if (!writeFileBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
     return true;
@@ -271,6 +291,8 @@ int runPlay(int argc, char** argv) {
     cli.add_option("--screenshot", opt.screenshotPath, "write a PNG of the last frame to FILE");
     cli.add_option("--stats", opt.statsPath, "write run statistics as JSON to FILE");
     cli.add_option("--seed", opt.seed, "world RNG seed (default: the level's seed)");
+    cli.add_option("--trace", opt.trace, "NPC_ID FILE: per-tick JSON lines of that NPC's mind (entity index)")
+        ->expected(2);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -330,9 +352,27 @@ int runPlay(int argc, char** argv) {
     const InputSource source = !opt.inputPath.empty() ? InputSource::Script
                                : (opt.autopilot || headless) ? InputSource::Autopilot
                                                              : InputSource::Keyboard;
-    const RunSource src{level, *brains, !opt.recordPath.empty(), script, {}};
+    // Brains are compiled once up front so that their errors stop the run; every fresh world (restart
+    // included) installs the same ones, exactly as record and replay do.
+    if (const int rc = checkLevelBrains(level.level)) return rc;
+    const RunSource src{level, *brains, !opt.recordPath.empty(), script, setupWorld};
     Run run;
     startRun(run, src);
+    if (!opt.trace.empty()) {
+        const std::string& id = opt.trace[0];
+        char* end = nullptr;
+        const unsigned long entity = std::strtoul(id.c_str(), &end, 10);
+        if (id.empty() || *end != '\0' || entity > 0xffffffffUL) {
+            std::fprintf(stderr, "deixis play: --trace expects an NPC id (entity index), not '%s'\n", id.c_str());
+            return kExitUsage;
+        }
+        run.traceEntity = static_cast<std::uint32_t>(entity);
+        run.trace.reset(std::fopen(opt.trace[1].c_str(), "w"));
+        if (!run.trace) {
+            std::fprintf(stderr, "%s: error: cannot write trace file\n", opt.trace[1].c_str());
+            return kExitUsage;
+        }
+    }
 
     if (!headless) {
         const int rc = playWindow(run, opt, source, opt.ticks, *window, src);

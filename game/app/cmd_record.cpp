@@ -79,6 +79,8 @@ int runRecord(int argc, char** argv) {
     const std::uint32_t total =
         ticks ? *ticks : (useAutopilot ? kDefaultTicks : static_cast<std::uint32_t>(std::min<std::uint64_t>(scriptTicks, kMaxTicks)));
 
+    if (const int rc = checkLevelBrains(level.level)) return rc;
+
     // Initialization
     game::World world(level.level);
     setupWorld(world);

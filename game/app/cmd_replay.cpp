@@ -255,6 +255,7 @@ int runReplay(int argc, char** argv) {
                      name.c_str());
     }
 
+    if (const int rc = checkLevelBrains(level.level)) return rc;
     const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
     game::ReplayRunner run(replay, level.level, setupWorld, /*stopAtMismatch=*/headless);
     if (!headless)

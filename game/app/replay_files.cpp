@@ -101,6 +101,18 @@ void setupWorld(game::World& world) {
     }
 }
 
+int checkLevelBrains(const game::Level& level) {
+    if (!kWorldsUseBrains) return 0;
+    // A throwaway world: the brains are compiled against the same level, options and slot count.
+    game::World scratch(level);
+    bool failed = false;
+    for (const ai::Diagnostic& d : game::installLevelBrains(scratch)) {
+        std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+        failed = failed || d.severity == ai::Severity::Error;
+    }
+    return failed ? 1 : 0;
+}
+
 int loadLevel(const std::string& path, const std::string& near, bool warnings, LoadedLevel& out) {
     out.path = path;
     out.found = locate(path, near);

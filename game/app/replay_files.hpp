@@ -37,11 +37,15 @@ std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level
 /// headers list no brains; on, setupWorld installs the level's brains and headers stamp every brain
 /// file, so editing one makes old replays refuse by name. Flip it together with cmd_play, then
 /// re-record the golden replays (tests/replays/rerecord.sh).
-inline constexpr bool kWorldsUseBrains = false;
+inline constexpr bool kWorldsUseBrains = true;
 
 /// Builds what a world needs beyond World(level) before its first tick, the same way for record and
 /// replay (and so the same recorded hashes): the NPC brains when kWorldsUseBrains.
 void setupWorld(game::World& world);
+
+/// Compiles the brains `level` uses exactly as setupWorld will install them, printing their diagnostics
+/// (file:line:col) to stderr. Returns 0, or 1 when a brain has errors. Call once before the first world.
+int checkLevelBrains(const game::Level& level);
 
 /// A level as read from disk: the path as the user gave it, the exact bytes, and the parsed level.
 struct LoadedLevel {
