@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "app/input_script.hpp"
 #include "app/replay_files.hpp"
@@ -293,15 +294,7 @@ int runPlay(int argc, char** argv) {
     cli.add_option("--seed", opt.seed, "world RNG seed (default: the level's seed)");
     cli.add_option("--trace", opt.trace, "NPC_ID FILE: per-tick JSON lines of that NPC's mind (entity index)")
         ->expected(2);
-    try {
-        cli.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::printf("%s", cli.help().c_str());
-        return kExitOk;
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "deixis play: %s (try deixis play --help)\n", e.what());
-        return kExitUsage;
-    }
+    if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "play")) return *rc;
 
     InputScript script;
     if (!opt.inputPath.empty()) {

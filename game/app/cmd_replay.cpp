@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "app/replay_files.hpp"
 #include "render/context.hpp"
@@ -192,15 +193,7 @@ int runReplay(int argc, char** argv) {
     cli.add_flag("--timedemo", o.timedemo, "re-simulate as fast as possible and print ticks per second");
     cli.add_flag("--force", o.force, "try a changed level or another build anyway, and report where it desyncs");
     cli.add_option("--level", o.levelOverride, "use this level file instead of the recorded path");
-    try {
-        cli.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::printf("%s", cli.help().c_str());
-        return kExitOk;
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "deixis replay: %s (try deixis replay --help)\n", e.what());
-        return kExitUsage;
-    }
+    if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
 
     // Initialization: the file, then everything it depends on, each refusal one line.
     const std::optional<std::string> bytes = readFileBytes(o.file);

@@ -19,6 +19,7 @@ function(deixis_cli_test name)
   endif()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${T_COMMAND}" ${args} -DWORKDIR=${T_WORKDIR}
                                 -P ${DEIXIS_CLI_EXPECT})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
 # --- app: dispatch ------------------------------------------------------------------------------
@@ -130,22 +131,6 @@ add_test(NAME cli.play_stats COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_LIST_DIR}/play_stats.cmake)
 
 # --- replay: record, verify, tamper, truncate, changed level, frames, timedemo, golden replays ---------
-# deixis_replay_test: deixis_cli_test's arguments, passing the command list unescaped (see the bench block).
-function(deixis_replay_test name)
-  cmake_parse_arguments(T "" "EXIT;STDERR_RE;STDOUT_RE;WORKDIR" "COMMAND" ${ARGN})
-  set(args -DEXIT=${T_EXIT})
-  if(DEFINED T_STDERR_RE)
-    list(APPEND args "-DSTDERR_RE=${T_STDERR_RE}")
-  endif()
-  if(DEFINED T_STDOUT_RE)
-    list(APPEND args "-DSTDOUT_RE=${T_STDOUT_RE}")
-  endif()
-  if(NOT DEFINED T_WORKDIR)
-    set(T_WORKDIR ${PROJECT_BINARY_DIR})
-  endif()
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${T_COMMAND}" ${args} -DWORKDIR=${T_WORKDIR} -P ${DEIXIS_CLI_EXPECT})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
-endfunction()
 set(DEIXIS_REPLAY_OUT ${PROJECT_BINARY_DIR}/test-out/replay)
 set(DEIXIS_ARENA ${PROJECT_SOURCE_DIR}/tests/levels/replay_arena.lvl)
 file(MAKE_DIRECTORY ${DEIXIS_REPLAY_OUT})
@@ -154,47 +139,47 @@ file(MAKE_DIRECTORY ${DEIXIS_REPLAY_OUT})
 file(GLOB DEIXIS_GOLDEN_REPLAYS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/replays/*.replay)
 foreach(replay IN LISTS DEIXIS_GOLDEN_REPLAYS)
   get_filename_component(name ${replay} NAME_WE)
-  deixis_replay_test(replay.golden.${name} EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, [0-9]+ checkpoints, final hash 0x"
+  deixis_cli_test(replay.golden.${name} EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, [0-9]+ checkpoints, final hash 0x"
                   COMMAND ${DEIXIS_BIN} replay ${replay} --verify)
   set_tests_properties(replay.golden.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 # Record in one process, verify in fresh ones (from another working directory: the level path resolves).
-deixis_replay_test(replay.record EXIT 0 STDOUT_RE "recorded [0-9]+ ticks of .*replay_arena.lvl .* bytes/tick"
+deixis_cli_test(replay.record EXIT 0 STDOUT_RE "recorded [0-9]+ ticks of .*replay_arena.lvl .* bytes/tick"
                 COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot --ticks 600 --out ${DEIXIS_REPLAY_OUT}/arena.replay)
-deixis_replay_test(replay.record_script EXIT 0 STDOUT_RE "recorded 300 ticks"
+deixis_cli_test(replay.record_script EXIT 0 STDOUT_RE "recorded 300 ticks"
                 COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --input ${PROJECT_SOURCE_DIR}/tests/replays/arena_fight.input
                         --ticks 300 --out ${DEIXIS_REPLAY_OUT}/script.replay)
-deixis_replay_test(replay.verify_fresh_process EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, 10 checkpoints" WORKDIR ${PROJECT_SOURCE_DIR}
+deixis_cli_test(replay.verify_fresh_process EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, 10 checkpoints" WORKDIR ${PROJECT_SOURCE_DIR}
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify)
-deixis_replay_test(replay.verify_script EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
+deixis_cli_test(replay.verify_script EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay --verify)
 # Drawing frames during playback reads a const world: every hash still matches.
-deixis_replay_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
+deixis_cli_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify --render ${DEIXIS_REPLAY_OUT}/frames --every 100)
-deixis_replay_test(replay.timedemo EXIT 0 STDOUT_RE "^[0-9]+ ticks in [0-9.]+ s \\([0-9]+ ticks/s\\)"
+deixis_cli_test(replay.timedemo EXIT 0 STDOUT_RE "^[0-9]+ ticks in [0-9.]+ s \\([0-9]+ ticks/s\\)"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --timedemo)
 # Damaged files: a byte flipped without re-sealing (checksum), and a truncated copy.
-deixis_replay_test(replay.flipped_byte EXIT 1 STDERR_RE "flipped.replay: error: corrupt replay: checksum mismatch"
+deixis_cli_test(replay.flipped_byte EXIT 1 STDERR_RE "flipped.replay: error: corrupt replay: checksum mismatch"
                 COMMAND sh -c "cp '${DEIXIS_REPLAY_OUT}/arena.replay' '${DEIXIS_REPLAY_OUT}/flipped.replay' && printf Z | dd of='${DEIXIS_REPLAY_OUT}/flipped.replay' bs=1 seek=120 conv=notrunc 2>/dev/null && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/flipped.replay' --verify")
-deixis_replay_test(replay.truncated EXIT 1 STDERR_RE "cut.replay: error: truncated replay: 200 bytes, the header says [0-9]+"
+deixis_cli_test(replay.truncated EXIT 1 STDERR_RE "cut.replay: error: truncated replay: 200 bytes, the header says [0-9]+"
                 COMMAND sh -c "head -c 200 '${DEIXIS_REPLAY_OUT}/arena.replay' > '${DEIXIS_REPLAY_OUT}/cut.replay' && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/cut.replay' --verify")
 # A level edited after recording is refused; --force tries and reports where it desyncs; a deleted one is missing.
 set(_lvl ${DEIXIS_REPLAY_OUT}/edited.lvl)
 set(_rec "cp '${DEIXIS_ARENA}' '${_lvl}' && '${DEIXIS_BIN}' record '${_lvl}' --autopilot --ticks 600 --out '${DEIXIS_REPLAY_OUT}/edited.replay' >/dev/null && sed -i 's/generator_interval = 2/generator_interval = 3/' '${_lvl}'")
-deixis_replay_test(replay.changed_level EXIT 1 STDERR_RE "edited.replay: error: level .*edited.lvl has changed since recording"
+deixis_cli_test(replay.changed_level EXIT 1 STDERR_RE "edited.replay: error: level .*edited.lvl has changed since recording"
                 COMMAND sh -c "${_rec} && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/edited.replay' --verify")
-deixis_replay_test(replay.changed_level_force EXIT 1 STDERR_RE "warning: level .* has changed.*error: desync at tick [0-9]+: "
+deixis_cli_test(replay.changed_level_force EXIT 1 STDERR_RE "warning: level .* has changed.*error: desync at tick [0-9]+: "
                 COMMAND sh -c "${_rec} && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/edited.replay' --verify --force")
-deixis_replay_test(replay.missing_level EXIT 2 STDERR_RE "gone.replay: error: level .*gone.lvl is missing"
+deixis_cli_test(replay.missing_level EXIT 2 STDERR_RE "gone.replay: error: level .*gone.lvl is missing"
                 COMMAND sh -c "cp '${DEIXIS_ARENA}' '${DEIXIS_REPLAY_OUT}/gone.lvl' && '${DEIXIS_BIN}' record '${DEIXIS_REPLAY_OUT}/gone.lvl' --autopilot --ticks 60 --out '${DEIXIS_REPLAY_OUT}/gone.replay' >/dev/null && rm '${DEIXIS_REPLAY_OUT}/gone.lvl' && exec '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/gone.replay' --verify")
-deixis_replay_test(replay.unreadable EXIT 2 STDERR_RE "no/such.replay: error: cannot read replay file"
+deixis_cli_test(replay.unreadable EXIT 2 STDERR_RE "no/such.replay: error: cannot read replay file"
                 COMMAND ${DEIXIS_BIN} replay no/such.replay --verify)
-deixis_replay_test(replay.not_a_replay EXIT 1 STDERR_RE "tutorial.lvl: error: not a Deixis replay \\(bad magic\\)"
+deixis_cli_test(replay.not_a_replay EXIT 1 STDERR_RE "tutorial.lvl: error: not a Deixis replay \\(bad magic\\)"
                 COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl --verify)
-deixis_replay_test(replay.usage EXIT 2 STDERR_RE "deixis replay: " COMMAND ${DEIXIS_BIN} replay)
-deixis_replay_test(record.usage_no_input EXIT 2 STDERR_RE "one of --autopilot or --input"
+deixis_cli_test(replay.usage EXIT 2 STDERR_RE "deixis replay: " COMMAND ${DEIXIS_BIN} replay)
+deixis_cli_test(record.usage_no_input EXIT 2 STDERR_RE "one of --autopilot or --input"
                 COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --out ${DEIXIS_REPLAY_OUT}/x.replay)
-deixis_replay_test(record.bad_script EXIT 1 STDERR_RE "bad_script.input.txt:3:3: error: unknown direction 'NNE'"
+deixis_cli_test(record.bad_script EXIT 1 STDERR_RE "bad_script.input.txt:3:3: error: unknown direction 'NNE'"
                 COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --input ${PROJECT_SOURCE_DIR}/tests/replays/bad_script.input.txt
                         --out ${DEIXIS_REPLAY_OUT}/x.replay)
 set_tests_properties(replay.record replay.record_script PROPERTIES FIXTURES_SETUP replay_recorded)
@@ -204,7 +189,7 @@ set_tests_properties(replay.changed_level replay.changed_level_force PROPERTIES 
 # Without --headless and with a display, the replay plays in an SDL2 window at 60 Hz (Xvfb here).
 find_program(DEIXIS_REPLAY_XVFB xvfb-run)
 if(DEIXIS_REPLAY_XVFB)
-  deixis_replay_test(replay.window_xvfb EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
+  deixis_cli_test(replay.window_xvfb EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
                      COMMAND ${DEIXIS_REPLAY_XVFB} -a -s "-screen 0 1280x720x24" ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay)
   # GLX/X11 libraries dlopened under Xvfb keep unsymbolized process-lifetime allocations that
   # lsan.supp cannot name: leak checking is off for this one test (ASan still checks memory errors).
