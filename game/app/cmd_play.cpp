@@ -17,6 +17,7 @@
 #include "app/replay_files.hpp"
 #include "render/context.hpp"
 #include "render/debug_overlay.hpp"
+#include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 #include "render/screenshot.hpp"
@@ -220,6 +221,8 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
     float fps = 0;
     double accumulator = 0;
     bool paused = false, quit = false, overlay = false;
+    constexpr std::uint32_t kNobody = game::EntityId::kNone;
+    std::uint32_t inspected = kNobody;  // the monster last clicked: its mind is drawn beside it
     render::Scene scene;
 
     while (!quit) {
@@ -232,9 +235,19 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
                     case SDLK_ESCAPE: quit = true; break;
                     case SDLK_p: paused = !paused; break;
                     case SDLK_F1: overlay = !overlay; break;
-                    case SDLK_r: startRun(run, src); break;
+                    case SDLK_r: startRun(run, src); inspected = kNobody; break;
                     default: break;
                 }
+            }
+            if (ev.type == SDL_MOUSEBUTTONDOWN && ev.button.button == SDL_BUTTON_LEFT) {
+                // Window coordinates -> drawable pixels (high-DPI) -> world metres via the last frame's camera.
+                int winW = 1, winH = 1;
+                SDL_GetWindowSize(SDL_GetWindowFromID(ev.button.windowID), &winW, &winH);
+                const render::Point px{static_cast<float>(ev.button.x) * static_cast<float>(ctx.width()) / static_cast<float>(std::max(winW, 1)),
+                                       static_cast<float>(ev.button.y) * static_cast<float>(ctx.height()) / static_cast<float>(std::max(winH, 1))};
+                inspected = render::pickMonster(*run.world, renderer->camera().screenToWorld(px)).value_or(kNobody);
+                if (inspected != kNobody)
+                    std::printf("tick %u: %s", run.world->tickCount(), render::inspectorText(*run.world, inspected).c_str());
             }
         }
 
@@ -256,6 +269,11 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
         render::buildScene(*run.world, scene);
         if (paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
         if (overlay) render::debugOverlay()(*run.world, *renderer);
+        if (inspected != kNobody) {
+            const float spacing = static_cast<float>(render::hudFontScale(ctx.height()) * 9) /
+                                  std::max(renderer->camera().pixelsPerMetre, 1.0f);
+            if (!render::drawInspector(*run.world, *renderer, inspected, spacing)) inspected = kNobody;
+        }
         renderer->draw(scene, ctx.width(), ctx.height(), {fps, true, -1});
         if (quit && !opt.screenshotPath.empty()) saveScreenshot(ctx, opt.screenshotPath);
         ctx.present();

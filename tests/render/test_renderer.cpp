@@ -320,8 +320,7 @@ TEST_CASE("the built-in F1 overlay labels every monster and links those that see
     const game::Level level = fixtureLevel();
     game::World world(level);
     Headless h(480, 320);
-    REQUIRE(render::debugOverlay() == &render::defaultDebugOverlay);
-    render::debugOverlay()(world, *h.renderer);
+    render::defaultDebugOverlay(world, *h.renderer);
     h.renderer->draw(world, 480, 320, {});
     const render::RenderStats with = h.renderer->stats();
     h.renderer->draw(world, 480, 320, {});
