@@ -10,8 +10,7 @@ enum BenchExit : int { kBenchOk = 0, kBenchCheckFailed = 1, kBenchUsage = 2 };
 /// argv[0] is "kernel".
 int runKernelBench(int argc, char** argv);
 
-/// `frame`: whole-game ticks per frame (bench/frame.cpp, written separately). argv[0] is "frame".
-/// bench/CMakeLists.txt defines DEIXIS_HAVE_FRAME_BENCH when bench/frame.cpp exists.
+/// `frame`: whole-game ticks, mean ms per tick per phase (bench/frame.cpp). argv[0] is "frame".
 int runFrameBench(int argc, char** argv);
 
 }  // namespace deixis::bench

@@ -28,14 +28,7 @@ int main(int argc, char** argv) {
         return kBenchOk;
     }
     if (!std::strcmp(name, "kernel")) return runKernelBench(argc - 1, argv + 1);
-    if (!std::strcmp(name, "frame")) {
-#ifdef DEIXIS_HAVE_FRAME_BENCH
-        return runFrameBench(argc - 1, argv + 1);
-#else
-        std::fprintf(stderr, "deixis-bench: the frame benchmark is not built yet (bench/frame.cpp does not exist)\n");
-        return kBenchUsage;
-#endif
-    }
+    if (!std::strcmp(name, "frame")) return runFrameBench(argc - 1, argv + 1);
     std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
     return kBenchUsage;
 }

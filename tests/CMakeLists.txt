@@ -4,28 +4,19 @@ set(DEIXIS_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 
 function(deixis_test_suite name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  if(NOT _src)
-    return()
-  endif()
   add_executable(${name} ${_src} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} Catch2::Catch2 deixis_warnings)
   target_compile_definitions(${name} PRIVATE
     DEIXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEIXIS_BINARY_DIR="${PROJECT_BINARY_DIR}"
     DEIXIS_EXE="${PROJECT_BINARY_DIR}/deixis")
-  if(TARGET deixis)
-    add_dependencies(${name} deixis)  # tests that drive the command line need it built
-  endif()
+  add_dependencies(${name} deixis)  # tests that drive the command line need it built
   catch_discover_tests(${name} TEST_PREFIX "${dir}." WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                        PROPERTIES TIMEOUT 600)
 endfunction()
 
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
-if(TARGET deixis_game)
-  deixis_test_suite(deixis_game_tests game deixis_game)
-endif()
-if(TARGET deixis_render)
-  deixis_test_suite(deixis_render_tests render deixis_render)
-endif()
+deixis_test_suite(deixis_game_tests   game   deixis_game)
+deixis_test_suite(deixis_render_tests render deixis_render)
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.
-include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
