@@ -132,11 +132,18 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
     // Plot ms per tick against NPCs for the NPC sweep (fixed world objects).
     const std::string dat = o.outDir + "/frame_npcs.dat";
     {
-        std::ofstream out(dat);
+        // The object sweep may repeat an NPC count at the same world size: one point per NPC count,
+        // in increasing order, so the lines run left to right.
+        std::vector<const Result*> points;
         for (const Result& r : rs)
-            if (r.worldObjects == o.fixedObjects)
-                out << r.npcs << ' ' << r.ms[kSense] << ' ' << r.ms[kThink] << ' ' << r.ms[kAct] << ' ' << r.ms[kPhysics]
-                    << ' ' << r.ms[kRules] << ' ' << r.total << '\n';
+            if (r.worldObjects == o.fixedObjects &&
+                std::none_of(points.begin(), points.end(), [&](const Result* p) { return p->npcs == r.npcs; }))
+                points.push_back(&r);
+        std::sort(points.begin(), points.end(), [](const Result* a, const Result* b) { return a->npcs < b->npcs; });
+        std::ofstream out(dat);
+        for (const Result* r : points)
+            out << r->npcs << ' ' << r->ms[kSense] << ' ' << r->ms[kThink] << ' ' << r->ms[kAct] << ' '
+                << r->ms[kPhysics] << ' ' << r->ms[kRules] << ' ' << r->total << '\n';
     }
     const std::string gp = o.outDir + "/frame.gp";
     {
