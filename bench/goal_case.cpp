@@ -1,6 +1,7 @@
 // Goal propagation benchmark: random acyclic precondition network, batched over all NPCs, checked per NPC.
 #include "goal_case.hpp"
 #include "timer.hpp"
+#include "workload.hpp"
 
 #include <deixis/ai/goals.hpp>
 
@@ -10,17 +11,6 @@
 namespace deixis::bench {
 
 namespace {
-
-struct Rng {  // splitmix64, as in workload.cpp: the same numbers on every compiler
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-};
 
 // The documented semantics of GoalNetwork (goals.hpp), written out plainly for one NPC: an independent
 // answer to check the library against. Goal specs are in index order, and the preconditions of a goal

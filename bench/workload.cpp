@@ -6,23 +6,6 @@
 
 namespace deixis::bench {
 
-namespace {
-
-// splitmix64: tiny, fast, and the same stream on every compiler (std distributions are not).
-struct Rng {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-    bool chance(double p) { return static_cast<double>(next() >> 11) * 0x1.0p-53 < p; }
-};
-
-}  // namespace
-
 std::string validateSpec(const WorkloadSpec& s) {
     if (s.slots < 1 || s.slots > 64) return "--slots must be between 1 and 64";
     if (s.npcs < 1) return "--npcs must be at least 1";

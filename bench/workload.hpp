@@ -7,6 +7,20 @@
 
 namespace deixis::bench {
 
+/// splitmix64: tiny, fast, and the same stream on every compiler (std distributions are not). Every
+/// generated workload of the benchmarks draws from one of these.
+struct Rng {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+    bool chance(double p) { return static_cast<double>(next() >> 11) * 0x1.0p-53 < p; }
+};
+
 /// Everything that shapes the workload. Defaults are the seed's headline case (issue 3, "Benchmark").
 struct WorkloadSpec {
     int rules = 1000;            // Horn clauses
