@@ -12,7 +12,10 @@ GoalNetworkSpec goalNetworkSpec(const BrainSpec& spec, int slots, std::string_vi
     g.functionCount = static_cast<int>(spec.functions.size());
     g.slots = slots;
     g.file = std::string(file);
-    for (const PredicateInfo& p : spec.predicates) g.predicateNames.push_back(p.name);
+    for (const PredicateInfo& p : spec.predicates) {
+        g.predicateNames.push_back(p.name);
+        g.nullary.push_back(p.arity == 0 ? 1 : 0);
+    }
     // One GoalPredicateSpec per predicate that has preconditions or a behavior, in predicate order.
     for (int p = 0; p < g.predicateCount; ++p) {
         GoalPredicateSpec gp;

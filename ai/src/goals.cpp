@@ -183,6 +183,9 @@ GoalNetworkBuild GoalNetwork::build(const GoalNetworkSpec& spec) {
         a.whenPredicate = as.whenPredicate;
         a.whenNegated = as.whenNegated;
         a.scaleFunction = as.scaleFunction;
+        auto isNullary = [&](int q) { return q >= 0 && static_cast<std::size_t>(q) < spec.nullary.size() && spec.nullary[static_cast<std::size_t>(q)] != 0; };
+        a.self = isNullary(as.predicate);
+        a.nullaryWhen = isNullary(as.whenPredicate);
         net.assertions_.push_back(a);
         used[static_cast<std::size_t>(as.whenPredicate)] = 1;
     }
@@ -318,7 +321,8 @@ void GoalNetwork::propagateFor(const SlotMask* masks, const float* hostGoals, co
     for (const Assertion& a : assertions_) {
         SlotMask when = masks[a.whenPredicate];
         if (a.whenNegated) when = ~when;
-        when &= universe;
+        if (a.self) when = (when & (a.nullaryWhen ? allSlots(slots) : universe)) != 0 ? SlotMask{1} : 0;
+        else when &= universe;
         nodeActive[a.node] |= when;
         float* target = ns + static_cast<std::ptrdiff_t>(a.node) * slots;
         const float* scale = (a.scaleFunction >= 0 && functions != nullptr)

@@ -158,8 +158,12 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     gs.functionCount = 0;
     gs.slots = b->slots;
     gs.file = source.path;
-    for (const ai::PredicateInfo& info : spec.predicates) gs.predicateNames.push_back(info.name);
+    for (const ai::PredicateInfo& info : spec.predicates) {
+        gs.predicateNames.push_back(info.name);
+        gs.nullary.push_back(info.arity == 0 ? 1 : 0);  // goals on nullary predicates are self goals
+    }
     gs.predicateNames.push_back("true");
+    gs.nullary.push_back(1);
     std::vector<int> specOf(static_cast<std::size_t>(np), -1);
     auto goalSpec = [&](int p, ai::SourcePos pos) -> ai::GoalPredicateSpec& {
         int& g = specOf[static_cast<std::size_t>(p)];
@@ -576,6 +580,7 @@ void NpcSystem::think(const World& world) {
         batch.masks = b.masks.data();
         batch.maskStride = static_cast<std::size_t>(b.stride);
         batch.lastUsed = b.memory.lastUsedRow(0);
+        batch.occupied = b.memory.occupiedRow();  // goals about objects never land on empty slots
         batch.choices = b.choices.data();
         b.goals->evaluateBatch(batch, b.batchScratch);
     }
@@ -851,7 +856,7 @@ bool makeDump(const NpcBrain& b, int npc, std::uint32_t tick, Dump& d) {
             d.functions.set(npc, f, s, v);
         }
     const SlotMask* row = b.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.stride);
-    b.goals->evaluate(row, nullptr, nullptr, b.scratch);
+    b.goals->evaluate(row, nullptr, nullptr, b.scratch, b.memory.occupied(npc));
     d.view.npc = npc;
     d.view.tick = tick;
     d.view.memory = &b.memory;

@@ -309,6 +309,56 @@ TEST_CASE("Negated condition on an assertion: flee from every slot that is not a
     }
 }
 
+TEST_CASE("Self goals on nullary predicates fire with empty memory, on one lane", "[goals]") {
+    // wander achieves the nullary content/0; roam is asserted when \+ busy (nullary) or on any seen hero.
+    enum { kContent, kBusy, kHero, kFar, kN };
+    GoalNetworkSpec s;
+    s.predicateCount = kN;
+    s.behaviorCount = 2;  // 0 wander (achieves content), 1 flee (achieves far)
+    s.slots = 8;
+    s.nullary = {1, 1, 0, 0};
+    s.goals = {{kContent, {}, 0, {}}, {kFar, {}, 1, {}}};
+    s.assertions = {{kContent, 0.3f, kBusy, true, -1, {}}, {kFar, 2.0f, kBusy, true, -1, {}}};
+    const GoalNetwork net = buildOrFail(s);
+    GoalScratch scratch = net.makeScratch();
+    std::array<SlotMask, kN> m{};
+
+    // Nothing in memory: the self goal still fires (slot 0 is its lane), the object goal does not.
+    net.evaluate(m.data(), nullptr, nullptr, scratch, /*occupied=*/0);
+    const std::span<const float> content = net.strength(scratch, kContent);
+    CHECK(std::vector<float>(content.begin(), content.end()) == std::vector<float>{0.3f, 0, 0, 0, 0, 0, 0, 0});
+    CHECK(net.best(scratch, 0, nullptr).slot == 0);
+    CHECK_FALSE(net.best(scratch, 1, nullptr).active());
+
+    // Slots 3 and 5 held: the object goal lands there only; the self goal stays one lane.
+    net.evaluate(m.data(), nullptr, nullptr, scratch, bit(3) | bit(5));
+    CHECK(net.best(scratch, 1, nullptr).slot == 3);
+    const std::span<const float> again = net.strength(scratch, kContent);
+    CHECK(std::vector<float>(again.begin(), again.end()) == std::vector<float>{0.3f, 0, 0, 0, 0, 0, 0, 0});
+
+    // Busy (nullary, all bits): neither fires; content satisfied (its bits set): wander idles.
+    m[kBusy] = ~SlotMask{0};
+    net.evaluate(m.data(), nullptr, nullptr, scratch, 0);
+    CHECK_FALSE(net.best(scratch, 0, nullptr).active());
+    m[kBusy] = 0;
+    m[kContent] = ~SlotMask{0};
+    net.evaluate(m.data(), nullptr, nullptr, scratch, 0);
+    CHECK_FALSE(net.best(scratch, 0, nullptr).active());
+
+    SECTION("a unary condition makes a self goal fire when some occupied slot satisfies it") {
+        GoalNetworkSpec u = s;
+        u.assertions = {{kContent, 1.0f, kHero, false, -1, {}}};
+        const GoalNetwork un = buildOrFail(u);
+        GoalScratch us = un.makeScratch();
+        std::array<SlotMask, kN> mu{};
+        mu[kHero] = bit(6);
+        un.evaluate(mu.data(), nullptr, nullptr, us, /*occupied=*/bit(2));  // the hero bit is on an empty slot
+        CHECK_FALSE(un.best(us, 0, nullptr).active());
+        un.evaluate(mu.data(), nullptr, nullptr, us, bit(2) | bit(6));
+        CHECK(un.best(us, 0, nullptr).slot == 0);
+    }
+}
+
 TEST_CASE("Precondition cycles and bad indices are rejected with positioned errors", "[goals]") {
     GoalNetworkSpec s;
     s.file = "brains/loop.pl";

@@ -59,6 +59,12 @@ struct GoalNetworkSpec {
     std::vector<GoalAssertionSpec> assertions;
     std::string file;                         // brain file name for diagnostics
     std::vector<std::string> predicateNames;  // optional, for messages (index -> name)
+    /// Optional, per predicate: 1 = nullary (a fact about the NPC itself, not about a slot's object).
+    /// A goal asserted on a nullary predicate is a *self goal*: it lands on slot 0 alone, whether or not
+    /// that slot holds an object, whenever its condition holds (a nullary condition: it is true; a unary
+    /// one: it holds for some occupied slot). That is how "nothing in mind: wander" works with empty
+    /// memory. Empty vector = no predicate is nullary.
+    std::vector<std::uint8_t> nullary;
 };
 
 /// The chosen target of one behavior: the slot with the largest |strength|. slot = -1: inactive.
@@ -113,7 +119,9 @@ struct GoalBatch {
 ///   predicates likewise gets the sum.
 /// - *Cycles* among preconditions make the order undefined: build() rejects them, naming the cycle.
 /// - *Empty slots* hold nobody: brain-asserted goals are limited to the occupied slots the host passes
-///   (default: all), since a negated or nullary condition is true of an empty slot too.
+///   (default: all), since a negated or nullary condition is true of an empty slot too. Self goals (on a
+///   nullary predicate, see GoalNetworkSpec::nullary) are about the NPC, not an object: they use slot 0
+///   as their one lane, occupied or not, and their behavior's target slot means nothing.
 /// - *Layout*: flat arrays, one float row per node and behavior; at 8 slots propagation is branch-free
 ///   (masks become 0/1 lane multipliers), other sizes loop over set bits. Both agree bit for bit (tested).
 /// Re-firing when a precondition is clobbered needs no state: every tick recomputes from the masks.
@@ -181,6 +189,8 @@ private:
         int whenPredicate = -1;
         bool whenNegated = false;
         int scaleFunction = -1;
+        bool self = false;           // goal on a nullary predicate: one lane (slot 0), ignores occupancy
+        bool nullaryWhen = false;    // the condition is nullary: it holds on every slot or none
     };
 
     int slots_ = kDefaultSlots;
