@@ -30,6 +30,8 @@ struct FrameOptions {
     int fixedObjects = 1000;
     std::vector<int> objectSweep{1000, 10000, 100000};
     int fixedNpcs = 1000;
+    int threads = 1;          // NPC-phase threads of every sweep scenario (the targets are for one core)
+    int stretchThreads = 2;   // the largest NPC count again with this many threads; 0 = skip
     std::string outDir = "out/bench";
     bool json = false;
     bool quick = false;
@@ -39,6 +41,7 @@ enum Phase { kInput, kSense, kThink, kAct, kPhysics, kRules, kHash, kPhaseCount 
 
 struct Result {
     int npcs = 0;
+    int threads = 1;
     int worldObjects = 0;
     int liveNpcsEnd = 0;
     int arenaSide = 0;
@@ -50,13 +53,14 @@ struct Result {
 };
 
 // Phases are timed on this thread's CPU clock: the machine is shared, and wall time would charge this
-// run for other processes' time slices. The wall-clock total is reported beside it.
-double nowNs() { return Stopwatch::threadCpuNs(); }
+// run for other processes' time slices. The wall-clock total is reported beside it. With several NPC
+// threads the main thread's CPU clock misses the workers' share, so those runs time phases on the wall.
 double wallNs() {
     return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-Result runScenario(const FrameOptions& o, int npcs, int objects) {
+Result runScenario(const FrameOptions& o, int npcs, int objects, int threads) {
+    auto nowNs = [threads] { return threads > 1 ? wallNs() : Stopwatch::threadCpuNs(); };
     game::ArenaSpec spec;
     spec.npcs = npcs;
     spec.worldObjects = objects;
@@ -65,10 +69,12 @@ Result runScenario(const FrameOptions& o, int npcs, int objects) {
     World world(level);
     game::NpcOptions no;
     no.senseInterval = o.senseInterval;
+    no.threads = threads;
     const auto diags = game::installNpcBrains(world, game::loadBrainFiles(level).brains, no);
     for (const auto& d : diags) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     Result r;
     r.npcs = npcs;
+    r.threads = threads;
     r.worldObjects = objects;
     r.arenaSide = level.width;
     if (ai::hasErrors(diags)) return r;
@@ -117,17 +123,55 @@ std::string fmt(double v, const char* f = "%.3f") {
     return b;
 }
 
+// The issue's targets, checked against this run's results (only those the run has the scenarios for).
+struct Target {
+    std::string name;     // JSON key
+    std::string text;     // one line for the table
+    double value = 0, bar = 0;
+    bool met = false;
+};
+
+std::vector<Target> checkTargets(const FrameOptions& o, const std::vector<Result>& rs) {
+    std::vector<Target> out;
+    auto find = [&](int npcs, int objects, int threads) -> const Result* {
+        for (const Result& r : rs)
+            if (r.npcs == npcs && r.worldObjects == objects && r.threads == threads) return &r;
+        return nullptr;
+    };
+    if (const Result* r = find(5000, o.fixedObjects, 1)) {
+        out.push_back({"total_ms_5000_npcs", "5,000 NPCs, total ms per tick (one core)", r->total, 16.6, r->total <= 16.6});
+        out.push_back({"ai_us_per_npc_5000_npcs", "5,000 NPCs, AI us per NPC (one core)", r->aiUsPerNpc, 0.3, r->aiUsPerNpc <= 0.3});
+    }
+    if (!o.objectSweep.empty()) {
+        const int lo = *std::min_element(o.objectSweep.begin(), o.objectSweep.end());
+        const int hi = *std::max_element(o.objectSweep.begin(), o.objectSweep.end());
+        const Result* a = find(o.fixedNpcs, lo, 1);
+        const Result* b = find(o.fixedNpcs, hi, 1);
+        if (a && b && lo != hi && a->aiUsPerNpc > 0) {
+            const double ratio = b->aiUsPerNpc / a->aiUsPerNpc;
+            out.push_back({"ai_per_npc_growth", "AI per NPC, " + std::to_string(hi) + " / " + std::to_string(lo) +
+                                                    " objects (one core)", ratio, 1.25, ratio <= 1.25});
+        }
+    }
+    for (const Result& r : rs)
+        if (r.threads > 1)
+            out.push_back({"stretch_wall_ms_" + std::to_string(r.npcs) + "_npcs_" + std::to_string(r.threads) + "_threads",
+                           std::to_string(r.npcs) + " NPCs on " + std::to_string(r.threads) +
+                               " threads, wall ms per tick (stretch)", r.wallTotal, 16.6, r.wallTotal <= 16.6});
+    return out;
+}
+
 void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
     std::error_code ec;
     std::filesystem::create_directories(o.outDir, ec);
     const std::string csv = o.outDir + "/frame.csv";
     {
         std::ofstream out(csv);
-        out << "npcs,world_objects,sense_ms,think_ms,act_ms,physics_ms,rules_ms,total_ms,ai_us_per_npc\n";
+        out << "npcs,threads,world_objects,sense_ms,think_ms,act_ms,physics_ms,rules_ms,total_ms,wall_ms,ai_us_per_npc\n";
         for (const Result& r : rs)
-            out << r.npcs << ',' << r.worldObjects << ',' << fmt(r.ms[kSense], "%.4f") << ',' << fmt(r.ms[kThink], "%.4f")
+            out << r.npcs << ',' << r.threads << ',' << r.worldObjects << ',' << fmt(r.ms[kSense], "%.4f") << ',' << fmt(r.ms[kThink], "%.4f")
                 << ',' << fmt(r.ms[kAct], "%.4f") << ',' << fmt(r.ms[kPhysics], "%.4f") << ',' << fmt(r.ms[kRules], "%.4f")
-                << ',' << fmt(r.total, "%.4f") << ',' << fmt(r.aiUsPerNpc, "%.4f") << '\n';
+                << ',' << fmt(r.total, "%.4f") << ',' << fmt(r.wallTotal, "%.4f") << ',' << fmt(r.aiUsPerNpc, "%.4f") << '\n';
     }
     // Plot ms per tick against NPCs for the NPC sweep (fixed world objects).
     const std::string dat = o.outDir + "/frame_npcs.dat";
@@ -136,7 +180,7 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
         // in increasing order, so the lines run left to right.
         std::vector<const Result*> points;
         for (const Result& r : rs)
-            if (r.worldObjects == o.fixedObjects &&
+            if (r.worldObjects == o.fixedObjects && r.threads == o.threads &&
                 std::none_of(points.begin(), points.end(), [&](const Result* p) { return p->npcs == r.npcs; }))
                 points.push_back(&r);
         std::sort(points.begin(), points.end(), [](const Result* a, const Result* b) { return a->npcs < b->npcs; });
@@ -178,6 +222,11 @@ int runFrameBench(int argc, char** argv) {
     app.add_option("--sweep-npcs", o.fixedNpcs, "NPCs in the object sweep")->capture_default_str();
     app.add_option("--seed", o.seed, "arena seed")->capture_default_str();
     app.add_option("--out", o.outDir, "directory for frame.csv and frame.png")->capture_default_str();
+    app.add_option("--threads", o.threads, "threads for the NPC phases in the sweeps (1..16; targets are for 1)")
+        ->capture_default_str();
+    app.add_option("--stretch-threads", o.stretchThreads,
+                   "then run the largest NPC count with this many NPC threads (0 = skip)")
+        ->capture_default_str();
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
     try {
@@ -203,25 +252,32 @@ int runFrameBench(int argc, char** argv) {
         std::fprintf(stderr, "deixis-bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
         return kBenchUsage;
     }
+    if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16) {
+        std::fprintf(stderr, "deixis-bench frame: --threads must be 1..16, --stretch-threads 0..16\n");
+        return kBenchUsage;
+    }
     for (int n : o.npcSweep)
         if (n < 1) {
             std::fprintf(stderr, "deixis-bench frame: --npcs values must be >= 1\n");
             return kBenchUsage;
         }
     struct Job {
-        int npcs, objects;
+        int npcs, objects, threads;
     };
     std::vector<Job> jobs;
-    for (int n : o.npcSweep) jobs.push_back({n, o.fixedObjects});
+    for (int n : o.npcSweep) jobs.push_back({n, o.fixedObjects, o.threads});
     for (int m : o.objectSweep)
         if (std::none_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j.npcs == o.fixedNpcs && j.objects == m; }))
-            jobs.push_back({o.fixedNpcs, std::max(0, m)});
+            jobs.push_back({o.fixedNpcs, std::max(0, m), o.threads});
+    const int largest = o.npcSweep.empty() ? 0 : *std::max_element(o.npcSweep.begin(), o.npcSweep.end());
+    if (o.stretchThreads > 0 && o.stretchThreads != o.threads && largest > 0)
+        jobs.push_back({largest, o.fixedObjects, o.stretchThreads});
     std::vector<Result> results;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
-        std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d ticks...   ", i + 1, jobs.size(),
-                     jobs[i].npcs, jobs[i].objects, o.warmup + o.ticks);
+        std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d thread(s), %d ticks...   ", i + 1,
+                     jobs.size(), jobs[i].npcs, jobs[i].objects, jobs[i].threads, o.warmup + o.ticks);
         std::fflush(stderr);
-        results.push_back(runScenario(o, jobs[i].npcs, jobs[i].objects));
+        results.push_back(runScenario(o, jobs[i].npcs, jobs[i].objects, jobs[i].threads));
     }
     std::fprintf(stderr, "\rframe: %zu scenarios done.%40s\n", jobs.size(), "");
 
@@ -230,29 +286,38 @@ int runFrameBench(int argc, char** argv) {
         for (std::size_t i = 0; i < results.size(); ++i) {
             const Result& r = results[i];
             out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
-                   ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
+                   ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" + (r.threads > 1 ? "wall" : "thread_cpu") +
+                   "\",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
                    fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
                    fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"rules\":" +
                    fmt(r.ms[kRules], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
                    fmt(r.wallTotal, "%.6f") + ",\"ai_us_per_npc\":" +
                    fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
         }
-        out += "],\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
+        out += "],\"targets\":{";
+        const std::vector<Target> targets = checkTargets(o, results);
+        for (std::size_t i = 0; i < targets.size(); ++i)
+            out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
+                   ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") + "}";
+        out += "},\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
                ",\"sense_interval\":" + std::to_string(o.senseInterval) + "}";
         std::printf("%s\n", out.c_str());
         return kBenchOk;
     }
     std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks\n", o.ticks,
                 o.warmup, o.senseInterval);
-    std::printf("%7s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "objects", "side", "sense", "think",
-                "act", "physics", "rules", "total", "AI us/npc", "wall", "");
+    std::printf("%7s %3s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "thr", "objects", "side", "sense",
+                "think", "act", "physics", "rules", "total", "AI us/npc", "wall", "");
     for (const Result& r : results) {
-        std::printf("%7d %8d %6d | %7.3f %7.3f %7.3f %8.3f %7.3f %8.3f | %9.3f %8.3f %s\n", r.npcs, r.worldObjects,
-                    r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kRules], r.total,
-                    r.aiUsPerNpc, r.wallTotal, r.total <= 16.6 ? "" : "(over 16.6 ms)");
+        std::printf("%7d %3d %8d %6d | %7.3f %7.3f %7.3f %8.3f %7.3f %8.3f | %9.3f %8.3f %s\n", r.npcs, r.threads,
+                    r.worldObjects, r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kRules],
+                    r.total, r.aiUsPerNpc, r.wallTotal, r.total <= 16.6 ? "" : "(over 16.6 ms)");
     }
-    std::printf("(thread CPU ms per tick, mean; 'wall' = wall-clock ms per tick; 'side' = arena side in cells;\n"
-                " AI = sense + think + act per live NPC; total includes input and hash)\n");
+    std::printf("(ms per tick, mean: thread CPU time with 1 thread, wall clock with several ('thr'); 'wall' =\n"
+                " wall-clock ms per tick; 'side' = arena side in cells; AI = sense + think + act per live NPC;\n"
+                " total includes input and hash)\n");
+    for (const Target& t : checkTargets(o, results))
+        std::printf("target: %-58s %9.3f  bar %6.3f  %s\n", t.text.c_str(), t.value, t.bar, t.met ? "met" : "MISSED");
     writeCsvAndPlot(o, results);
     return kBenchOk;
 }

@@ -6,7 +6,7 @@ file(GLOB DEIXIS_APP_SOURCES    CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ap
 # deixis_game: the simulation. Never reads the clock, keyboard or files during a tick.
 add_library(deixis_game STATIC ${DEIXIS_SIM_SOURCES})
 target_include_directories(deixis_game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(deixis_game PUBLIC deixis_ai box2d::box2d deixis_sanitizers PRIVATE deixis_warnings)
+target_link_libraries(deixis_game PUBLIC deixis_ai box2d::box2d Threads::Threads deixis_sanitizers PRIVATE deixis_warnings)
 target_compile_definitions(deixis_game PUBLIC DEIXIS_BUILD_ID="${DEIXIS_BUILD_ID}")
 
 # deixis_render: one GL 3.3 renderer over a const world, in an SDL2 window or an OSMesa buffer.

@@ -8,10 +8,17 @@ namespace deixis::ai {
 
 ArbiterPool::ArbiterPool(const ArbiterDef& def) : behaviors_(std::max(def.behaviors, 0)), resources_(def.resources) {
     for (ResourceDef& r : resources_) r.quantum = std::max(r.quantum, 1);
-    const std::size_t cells = resources_.size() * static_cast<std::size_t>(behaviors_);
-    reqPriority_.assign(cells, 0.0f);
-    reqSlot_.assign(cells, -1);
+    scratch_ = makeScratch();
     resize(def.npcs);
+}
+
+ArbiterPool::Scratch ArbiterPool::makeScratch() const {
+    const std::size_t cells = resources_.size() * static_cast<std::size_t>(behaviors_);
+    return {std::vector<float>(cells, 0.0f), std::vector<int>(cells, -1)};
+}
+
+void ArbiterPool::arbitrate(int npc, std::span<const ResourceRequest> requests, std::span<ResourceGrant> grants) {
+    arbitrate(npc, requests, grants, scratch_);
 }
 
 void ArbiterPool::resize(int npcs) {
@@ -30,28 +37,29 @@ void ArbiterPool::reset(int npc) {
     }
 }
 
-void ArbiterPool::arbitrate(int npc, std::span<const ResourceRequest> requests, std::span<ResourceGrant> grants) {
+void ArbiterPool::arbitrate(int npc, std::span<const ResourceRequest> requests, std::span<ResourceGrant> grants,
+                            Scratch& scratch) {
     const int nr = resources();
     const std::size_t nb = static_cast<std::size_t>(behaviors_);
-    std::fill(reqPriority_.begin(), reqPriority_.end(), 0.0f);
-    std::fill(reqSlot_.begin(), reqSlot_.end(), -1);
+    std::fill(scratch.priority.begin(), scratch.priority.end(), 0.0f);
+    std::fill(scratch.slot.begin(), scratch.slot.end(), -1);
 
     // One request per (resource, behavior): the highest priority, ties to the lower slot.
     for (const ResourceRequest& q : requests) {
         if (q.resource < 0 || q.resource >= nr || q.behavior < 0 || q.behavior >= behaviors_) continue;
         if (!(q.priority > 0.0f) || !std::isfinite(q.priority)) continue;
         const std::size_t i = static_cast<std::size_t>(q.resource) * nb + static_cast<std::size_t>(q.behavior);
-        const bool better = q.priority > reqPriority_[i] ||
-                            (q.priority == reqPriority_[i] && (reqSlot_[i] < 0 || (q.slot >= 0 && q.slot < reqSlot_[i])));
+        const bool better = q.priority > scratch.priority[i] ||
+                            (q.priority == scratch.priority[i] && (scratch.slot[i] < 0 || (q.slot >= 0 && q.slot < scratch.slot[i])));
         if (better) {
-            reqPriority_[i] = q.priority;
-            reqSlot_[i] = q.slot;
+            scratch.priority[i] = q.priority;
+            scratch.slot[i] = q.slot;
         }
     }
 
     for (int r = 0; r < nr; ++r) {
-        const float* prio = reqPriority_.data() + static_cast<std::size_t>(r) * nb;
-        const int* slot = reqSlot_.data() + static_cast<std::size_t>(r) * nb;
+        const float* prio = scratch.priority.data() + static_cast<std::size_t>(r) * nb;
+        const int* slot = scratch.slot.data() + static_cast<std::size_t>(r) * nb;
         float* credit = credit_.data() + creditIndex(npc, r, 0);
         int& holder = holder_[stateIndex(npc, r)];
         int& held = held_[stateIndex(npc, r)];

@@ -1,4 +1,5 @@
 // The batched executor: every instruction is a branch-free loop over a block of NPC lanes (SSE2-vectorized).
+#include <algorithm>
 #include <cstring>
 
 #include "deixis/ai/rules.hpp"
@@ -85,14 +86,14 @@ bool cpuHasAvx2() {
 }
 
 template <class L>
-void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* storage, int npcs) {
+void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* storage, int npcs, int firstBlock,
+            int lastBlock) {
     static constexpr KernelTable<L, false> sse2;
     static constexpr KernelTable<L, true> avx2;
     const KernelSet<L>& table = cpuHasAvx2() ? static_cast<const KernelSet<L>&>(avx2) : sse2;
     const std::size_t regs = static_cast<std::size_t>(prog.numRegisters);
-    const int numBlocks = (npcs + kBlock - 1) / kBlock;
     std::vector<L> before;
-    for (int b = 0; b < numBlocks; ++b) {
+    for (int b = firstBlock; b < lastBlock; ++b) {
         L* base = reinterpret_cast<L*>(storage) + static_cast<std::size_t>(b) * regs * kBlock;
         // A partial last block only runs the lanes it uses, rounded up to whole chunks.
         int lanes = std::min(kBlock, npcs - b * kBlock);
@@ -175,12 +176,52 @@ RuleMask BatchedExecutor::mask(int npc, int predicate) const {
     return m & lowBits(slots_);
 }
 
-void BatchedExecutor::run() {
+namespace {
+template <typename Lane>
+void copyLanes(const Lane* lanes, int numRegisters, int predicate, RuleMask keep, RuleMask* rows, std::size_t rowStride,
+               int first, int last) {
+    for (int n = first; n < last;) {
+        const int block = n / kBlock;
+        const int end = std::min(last, (block + 1) * kBlock);
+        const Lane* src = lanes + (static_cast<std::size_t>(block) * static_cast<std::size_t>(numRegisters) +
+                                   static_cast<std::size_t>(predicate)) * kBlock;
+        for (; n < end; ++n)
+            rows[static_cast<std::size_t>(n) * rowStride + static_cast<std::size_t>(predicate)] =
+                static_cast<RuleMask>(src[n % kBlock]) & keep;
+    }
+}
+}  // namespace
+
+void BatchedExecutor::copyMasks(std::span<const int> predicates, RuleMask* rows, std::size_t rowStride, int first,
+                                int last) const {
+    first = std::max(first, 0);
+    last = std::min(last, npcs_);
+    const RuleMask keep = lowBits(slots_);
+    const int nr = program_->numRegisters;
+    const unsigned char* bytes = storage_.data();
+    for (int p : predicates) {
+        switch (laneBytes_) {
+            case 1: copyLanes(bytes, nr, p, keep, rows, rowStride, first, last); break;
+            case 2: copyLanes(reinterpret_cast<const std::uint16_t*>(bytes), nr, p, keep, rows, rowStride, first, last); break;
+            case 4: copyLanes(reinterpret_cast<const std::uint32_t*>(bytes), nr, p, keep, rows, rowStride, first, last); break;
+            default: copyLanes(reinterpret_cast<const std::uint64_t*>(bytes), nr, p, keep, rows, rowStride, first, last); break;
+        }
+    }
+}
+
+void BatchedExecutor::run() { run(0, npcs_); }
+
+void BatchedExecutor::run(int first, int last) {
+    first = std::max(first, 0);
+    last = std::min(last, npcs_);
+    if (first >= last) return;
+    const int b0 = first / kBlock, b1 = (last - 1) / kBlock + 1;
+    unsigned char* st = storage_.data();
     switch (laneBytes_) {
-        case 1: runAll<std::uint8_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
-        case 2: runAll<std::uint16_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
-        case 4: runAll<std::uint32_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
-        default: runAll<std::uint64_t>(*program_, offsets_.data(), storage_.data(), npcs_); break;
+        case 1: runAll<std::uint8_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
+        case 2: runAll<std::uint16_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
+        case 4: runAll<std::uint32_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
+        default: runAll<std::uint64_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
     }
 }
 

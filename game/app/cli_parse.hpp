@@ -25,4 +25,11 @@ inline std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv,
     return std::nullopt;
 }
 
+/// `--threads N` (1..16) of the commands that run worlds: the NPC phases' thread count. Any count gives
+/// the same hashes, so replays recorded with one verify with another.
+inline CLI::Option* addThreadsOption(CLI::App& cli, int& threads) {
+    return cli.add_option("--threads", threads, "threads for the NPC phases (1..16, default 1; same results for any count)")
+        ->check(CLI::Range(1, 16));
+}
+
 }  // namespace deixis::app

@@ -41,6 +41,8 @@ struct PlayOptions {
     bool autopilot = false;
     std::optional<std::uint32_t> ticks;
     std::string recordPath, screenshotPath, statsPath, inputPath;
+    int threads = 1;
+    bool overlay = false;  // F1 overlay on from the start (window) / drawn into the screenshot (headless)
     std::optional<std::uint64_t> seed;
     std::vector<std::string> trace;  // --trace NPC_ID FILE
 };
@@ -193,6 +195,7 @@ int playHeadless(Run& run, const PlayOptions& opt, InputSource source, std::uint
             std::fprintf(stderr, "deixis play: cannot render headless: %s\n", error.c_str());
             shotOk = false;
         } else {
+            if (opt.overlay) render::debugOverlay()(*run.world, *renderer);
             renderer->draw(*run.world, ctx->width(), ctx->height(), {});
             ctx->present();
             shotOk = saveScreenshot(*ctx, opt.screenshotPath);
@@ -220,7 +223,7 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
     int fpsFrames = 0;
     float fps = 0;
     double accumulator = 0;
-    bool paused = false, quit = false, overlay = false;
+    bool paused = false, quit = false, overlay = opt.overlay;
     constexpr std::uint32_t kNobody = game::EntityId::kNone;
     std::uint32_t inspected = kNobody;  // the monster last clicked: its mind is drawn beside it
     render::Scene scene;
@@ -312,7 +315,11 @@ int runPlay(int argc, char** argv) {
     cli.add_option("--seed", opt.seed, "world RNG seed (default: the level's seed)");
     cli.add_option("--trace", opt.trace, "NPC_ID FILE: per-tick JSON lines of that NPC's mind (entity index)")
         ->expected(2);
+    cli.add_flag("--overlay", opt.overlay,
+                 "draw what the monsters think (F1: memory lines, behaviour labels), also into --screenshot");
+    addThreadsOption(cli, opt.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "play")) return *rc;
+    setNpcThreads(opt.threads);
 
     InputScript script;
     if (!opt.inputPath.empty()) {

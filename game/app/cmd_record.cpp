@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "app/input_script.hpp"
 #include "app/replay_files.hpp"
@@ -29,6 +30,7 @@ int runRecord(int argc, char** argv) {
     std::uint32_t every = game::kDefaultCheckpointInterval;
     std::uint32_t digestEvery = game::kDefaultDigestInterval;
     std::optional<std::uint64_t> seed;
+    int threads = 1;
     cli.add_option("level", levelPath, "level file (*.lvl)")->required();
     auto* autoOpt = cli.add_flag("--autopilot", useAutopilot, "the autopilot plays the hero");
     auto* inputOpt = cli.add_option("--input", inputPath, "script of per-tick inputs (text)");
@@ -42,6 +44,7 @@ int runRecord(int argc, char** argv) {
                    "ticks between per-entity digests, rounded up to a multiple of --every (default 300, 0 = only at the end)")
         ->check(CLI::Range(0u, 100'000'000u));
     cli.add_option("--seed", seed, "world RNG seed (default: the level's seed)");
+    addThreadsOption(cli, threads);
     try {
         cli.parse(argc, argv);
         if (!useAutopilot && inputPath.empty()) throw CLI::ValidationError("one of --autopilot or --input FILE is required");
@@ -52,6 +55,7 @@ int runRecord(int argc, char** argv) {
         std::fprintf(stderr, "deixis record: %s (try deixis record --help)\n", e.what());
         return kExitUsage;
     }
+    setNpcThreads(threads);
 
     InputScript script;
     if (!inputPath.empty()) {

@@ -14,6 +14,7 @@
 #include "app/command.hpp"
 #include "app/replay_files.hpp"
 #include "render/context.hpp"
+#include "render/debug_overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot.hpp"
 #include "sim/replay_run.hpp"
@@ -33,6 +34,8 @@ struct Options {
     bool headless = false, verify = false, timedemo = false, force = false;
     std::string renderDir;
     std::uint32_t every = 1;
+    int threads = 1;
+    bool overlay = false;  // draw the NPC overlay into frames and the window
 };
 
 unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
@@ -88,6 +91,7 @@ int runHeadless(const Options& o, game::ReplayRunner& run) {
     std::unique_ptr<render::Renderer> renderer;
     int frameIndex = 0;
     auto frame = [&]() -> bool {
+        if (o.overlay) render::debugOverlay()(run.world(), *renderer);
         renderer->draw(run.world(), context->width(), context->height(), render::FrameInfo{});
         const render::Image image = render::readFramebuffer(context->gl(), context->width(), context->height());
         context->present();
@@ -169,6 +173,7 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
         // Draw
         render::FrameInfo info;
         info.framesPerSecond = static_cast<float>(fps);
+        if (o.overlay) render::debugOverlay()(run.world(), *renderer);
         renderer->draw(run.world(), context->width(), context->height(), info);
         context->present();
     }
@@ -193,7 +198,10 @@ int runReplay(int argc, char** argv) {
     cli.add_flag("--timedemo", o.timedemo, "re-simulate as fast as possible and print ticks per second");
     cli.add_flag("--force", o.force, "try a changed level or another build anyway, and report where it desyncs");
     cli.add_option("--level", o.levelOverride, "use this level file instead of the recorded path");
+    cli.add_flag("--overlay", o.overlay, "draw what the monsters think (memory lines, behaviour labels) into frames and the window");
+    addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
+    setNpcThreads(o.threads);
 
     // Initialization: the file, then everything it depends on, each refusal one line.
     const std::optional<std::string> bytes = readFileBytes(o.file);

@@ -93,10 +93,18 @@ std::optional<std::vector<game::FileStamp>> stampBrains(const game::Level& level
     return brainStamps(files);
 }
 
+namespace {
+int npcThreads = 1;  // --threads; set once from the command line before any world exists
+}  // namespace
+
+void setNpcThreads(int threads) { npcThreads = threads; }
+
 void setupWorld(game::World& world) {
     if (kWorldsUseBrains) {
         // Diagnostics were already reported when the brains were stamped (same files, same resolution).
-        const std::vector<ai::Diagnostic> diagnostics = game::installLevelBrains(world);
+        game::NpcOptions options;
+        options.threads = npcThreads;  // any count gives the same hashes: recordings do not store it
+        const std::vector<ai::Diagnostic> diagnostics = game::installLevelBrains(world, options);
         (void)diagnostics;
     }
 }

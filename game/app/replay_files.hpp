@@ -42,6 +42,8 @@ inline constexpr bool kWorldsUseBrains = true;
 /// Builds what a world needs beyond World(level) before its first tick, the same way for record and
 /// replay (and so the same recorded hashes): the NPC brains when kWorldsUseBrains.
 void setupWorld(game::World& world);
+/// Threads for the NPC phases of the worlds setupWorld builds (`--threads`, 1..16; default 1).
+void setNpcThreads(int threads);
 
 /// Compiles the brains `level` uses exactly as setupWorld will install them, printing their diagnostics
 /// (file:line:col) to stderr. Returns 0, or 1 when a brain has errors. Call once before the first world.

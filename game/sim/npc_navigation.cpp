@@ -8,8 +8,9 @@ namespace deixis::game {
 void HeroField::update(const World& world, int radius) {
     const HeroView hero = world.hero();
     const CellPos src = World::cellOf(hero.position);
-    if (tick_ == world.tickCount() && version_ == world.grid().version() && src == source_) return;
-    tick_ = world.tickCount();
+    // Same walls, same hero cell, same window: the same field (it used to be rebuilt every tick).
+    if (version_ == world.grid().version() && src == source_ && alive_ == hero.alive && side_ == 2 * radius + 1) return;
+    alive_ = hero.alive;
     version_ = world.grid().version();
     source_ = src;
     side_ = 2 * radius + 1;

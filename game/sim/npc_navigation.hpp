@@ -10,8 +10,8 @@
 namespace deixis::game {
 
 /// BFS steps to the hero's cell over a square window of the grid centred on the hero (half side
-/// `radius` cells), with the same rules as DistanceField (8-connected, no corner cutting). Built at most
-/// once per tick, on first use, and shared by all NPCs: the NPCs that route on it are the ones that
+/// `radius` cells), with the same rules as DistanceField (8-connected, no corner cutting). Rebuilt only
+/// when the hero changes cell or the grid changes, and shared by all NPCs: the NPCs that route on it are the ones that
 /// perceive the hero, i.e. within perception radius, so a window a few cells wider than that radius
 /// serves them all while its cost stays the same on a 100 x 100 or a 1000 x 1000 map (the World's
 /// full-map field would cost O(map) per tick). Cells outside the window read as unreachable.
@@ -19,7 +19,7 @@ class HeroField {
 public:
     static constexpr std::uint16_t kUnreachable = 0xffff;
 
-    /// Rebuild for this tick if not yet done (tick and grid version unchanged = reuse).
+    /// Rebuild unless the hero's cell, its being alive, the grid version and the window are unchanged.
     void update(const World& world, int radius);
     std::uint16_t at(int x, int y) const;
     /// Neighbour one step closer to the hero, or (x, y) itself (at the hero, outside, unreachable).
@@ -29,7 +29,7 @@ public:
 
 private:
     int x0_ = 0, y0_ = 0, side_ = 0;
-    std::uint32_t tick_ = 0xffffffffu;
+    bool alive_ = false;
     std::uint64_t version_ = ~std::uint64_t{0};
     CellPos source_{-1, -1};
     std::vector<std::uint16_t> dist_;

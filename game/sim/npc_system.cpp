@@ -70,12 +70,19 @@ EntityKind sensorKind(int s) {
 NpcSystem::NpcSystem(const World& world, NpcOptions options) : options_(options) {
     options_.senseInterval = std::clamp(options_.senseInterval, 1, 64);
     options_.scanInterval = std::clamp(options_.scanInterval, 1, 1024);
+    options_.threads = std::clamp(options_.threads, 1, 16);
     options_.scanInterval = (options_.scanInterval + options_.senseInterval - 1) / options_.senseInterval * options_.senseInterval;
     perception_ = world.params().perceptionRadius;
-    neighbors_.reserve(1024);
-    offers_.reserve(kMaxKept + 1);
-    kept_.reserve(kMaxKept + 1);
     claimed_.reserve(64);
+    pool_ = std::make_unique<TaskPool>(options_.threads);
+    parts_.resize(static_cast<std::size_t>(pool_->threads()));
+    for (PartScratch& ps : parts_) {
+        ps.neighbors.reserve(1024);
+        ps.offers.reserve(kMaxKept + 1);
+        ps.kept.reserve(kMaxKept + 1);
+        ps.requests.resize(kMaxRequests);
+        ps.deferred.reserve(256);
+    }
 }
 
 std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSource& source) {
@@ -120,6 +127,7 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
         }
         b->sensor[static_cast<std::size_t>(found)] = p;
         b->sensorsUsed.push_back(p);
+        b->sensorWrites.emplace_back(found, p);
         if (!sensorIsNullary(found) && found <= kSenseGenerator) b->queryKinds |= kindBit(sensorKind(found));
     }
     if (b->sensor[kSenseBlocking] >= 0 || b->sensor[kSenseInPath] >= 0 || b->sensor[kSenseSliding] >= 0)
@@ -211,7 +219,7 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     if (!built.network) return diags;
     b->goals = std::move(built.network);
     b->scratch = b->goals->makeScratch();
-    b->batchScratch = b->goals->makeScratch();
+    b->partGoals.assign(parts_.size(), b->goals->makeScratch());
 
     ai::ArbiterDef ad;
     ad.behaviors = static_cast<int>(spec.behaviors.size());
@@ -223,6 +231,8 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     wd.minWorth = 0.1f;
     b->memory = ai::WorkingMemoryPool(wd);
     b->behaviorTicks.assign(spec.behaviors.size(), 0);
+    b->partTicks.assign(parts_.size() * spec.behaviors.size(), 0);
+    b->partArbiter.assign(parts_.size(), b->arbiter.makeScratch());
     brains_[static_cast<std::size_t>(source.kind)] = std::move(b);
     return diags;
 }
@@ -324,8 +334,6 @@ void NpcSystem::sense(const World& world) {
     heroPos_ = hero.position;
     heroPowered_ = hero.poweredTicks > 0;
     sync(world);
-    const auto k = static_cast<std::uint32_t>(options_.senseInterval);
-    const auto scan = static_cast<std::uint32_t>(options_.scanInterval);
     // A shoved ice block is loud: NPCs that care about sliding blocks look around at once (event-driven,
     // so a block launched between two of their senses does not get a quarter second's head start).
     const bool shove = world.stats().blocksPushed != blocksPushed_;
@@ -334,25 +342,41 @@ void NpcSystem::sense(const World& world) {
     if (shove) shoveWatch_ = static_cast<std::int32_t>(static_cast<float>(std::max(world.width(), world.height())) /
                                                        std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
     else if (shoveWatch_ > 0) --shoveWatch_;
+    pool_->run([&](int part) { senseRange(world, part, shove); });
+}
+
+void NpcSystem::senseRange(const World& world, int part, bool shove) {
+    const auto k = static_cast<std::uint32_t>(options_.senseInterval);
+    const auto scan = static_cast<std::uint32_t>(options_.scanInterval);
+    PartScratch& ps = parts_[static_cast<std::size_t>(part)];
     for (auto& bp : brains_) {
-        if (!bp) continue;
+        if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
-        for (int n = 0; n < b.capacity; ++n) {
+        const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads());
+        // First a tight gather of every NPC's body state: its loads do not depend on each other, so the
+        // CPU overlaps their cache misses (the bodies are spread over a world-sized Box2D heap), where the
+        // per-NPC pass below would take them one at a time.
+        const bool hurt = b.sensor[kSenseHurt] >= 0;
+        for (int n = first; n < last; ++n) {
             if (!b.used[static_cast<std::size_t>(n)]) continue;
             NpcBody& body = b.body[static_cast<std::size_t>(n)];
             const std::uint32_t e = b.entity[static_cast<std::size_t>(n)].index;
             body.position = world.positionAt(e);
             body.velocity = world.velocityAt(e);
-            if (b.sensor[kSenseHurt] >= 0) body.health = world.healthAt(e);
+            if (hurt) body.health = world.healthAt(e);
+        }
+        for (int n = first; n < last; ++n) {
+            if (!b.used[static_cast<std::size_t>(n)]) continue;
+            const NpcBody& body = b.body[static_cast<std::size_t>(n)];
             const std::uint32_t phase = static_cast<std::uint32_t>(n) + tick_;
             const bool alarmed = shove && b.sensor[kSenseInPath] >= 0;
-            if (body.fresh || alarmed || phase % k == 0) fullSense(world, b, n, body.fresh || alarmed || phase % scan == 0);
+            if (body.fresh || alarmed || phase % k == 0) fullSense(world, b, n, body.fresh || alarmed || phase % scan == 0, ps);
             updateMasks(world, b, n);
         }
     }
 }
 
-void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan) {
+void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan, PartScratch& ps) {
     NpcBody& body = b.body[static_cast<std::size_t>(npc)];
     body.fresh = 0;
     const EntityId self = b.entity[static_cast<std::size_t>(npc)];
@@ -360,45 +384,45 @@ void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan) {
     // (grunts, ghosts) skip the Box2D query altogether, which keeps their sensing cost independent of
     // how crowded the room is; the others query for their kinds only, and the hero joins the sorted list.
     const KindMask others = b.queryKinds & ~kindBit(EntityKind::Hero);
-    if (others != 0 && scan) world.queryRadius(body.position, perception_, others, neighbors_);
-    else neighbors_.clear();
+    if (others != 0 && scan) world.queryRadius(body.position, perception_, others, ps.neighbors);
+    else ps.neighbors.clear();
     if ((b.queryKinds & kindBit(EntityKind::Hero)) && heroAlive_) {
         const float hd = len(sub(heroPos_, body.position));
         if (hd <= perception_) {
             const Neighbor hn{heroId_, EntityKind::Hero, hd};
-            auto at = std::lower_bound(neighbors_.begin(), neighbors_.end(), hn, [](const Neighbor& a, const Neighbor& c) {
+            auto at = std::lower_bound(ps.neighbors.begin(), ps.neighbors.end(), hn, [](const Neighbor& a, const Neighbor& c) {
                 return a.distance != c.distance ? a.distance < c.distance : a.id < c.id;
             });
-            neighbors_.insert(at, hn);
+            ps.neighbors.insert(at, hn);
         }
     }
     // Appraise everything in range, keep the kMaxKept most worth-while (ties: the query's distance/id order).
-    kept_.clear();
+    ps.kept.clear();
     const std::size_t keep = static_cast<std::size_t>(std::min(kMaxKept, b.slots + 4));
-    for (const Neighbor& nb : neighbors_) {
+    for (const Neighbor& nb : ps.neighbors) {
         if (nb.id == self) continue;
         const std::uint32_t flags = world.flagsAt(nb.id.index);
         const AppraisalValue a = appraise(b.kind, nb.kind, flags, nb.distance, perception_, heroPowered_);
         const float worth = a.interest + std::fabs(a.valence);
         if (worth < b.memory.minWorth()) continue;
-        if (kept_.size() == keep) {
-            const Candidate& last = kept_.back();
+        if (ps.kept.size() == keep) {
+            const Candidate& last = ps.kept.back();
             if (worth <= last.interest + std::fabs(last.valence)) continue;
-            kept_.pop_back();
+            ps.kept.pop_back();
         }
         Candidate c{nb.id, nb.kind, nb.distance, a.interest, a.valence, 0};
-        auto at = kept_.end();
-        while (at != kept_.begin()) {
+        auto at = ps.kept.end();
+        while (at != ps.kept.begin()) {
             const Candidate& prev = *(at - 1);
             if (prev.interest + std::fabs(prev.valence) >= worth) break;
             --at;
         }
-        kept_.insert(at, c);
+        ps.kept.insert(at, c);
     }
     // Sight: the gaze cone sees to the perception radius, the periphery only close by; walls, doors and
     // ice block the ray. The hero is also heard anywhere in range.
-    offers_.clear();
-    for (Candidate& c : kept_) {
+    ps.offers.clear();
+    for (Candidate& c : ps.kept) {
         const Vec2 p = world.positionAt(c.id.index);
         const Vec2 d = sub(p, body.position);
         const bool inCone = c.distance <= kPeripheral * perception_ || dot(normalized(d), body.facing) >= kGazeCosine;
@@ -406,9 +430,9 @@ void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan) {
         // for the rare object that overlaps a cell edge).
         const float stop = c.distance > 1e-3f ? std::fmin(0.55f, 0.5f * c.distance) / c.distance : 0.0f;
         c.sight = inCone && gridLineOfSight(world.grid(), body.position, {p.x - d.x * stop, p.y - d.y * stop});
-        if (c.sight || c.kind == EntityKind::Hero) offers_.push_back({toHandle(c.id), c.interest, c.valence});
+        if (c.sight || c.kind == EntityKind::Hero) ps.offers.push_back({toHandle(c.id), c.interest, c.valence});
     }
-    b.memory.offer(npc, offers_, tick_);
+    b.memory.offer(npc, ps.offers, tick_);
     // Refresh slot records: changed slots take their new object; every offered object updates its
     // position and visibility.
     const SlotMask changed = b.memory.changed(npc);
@@ -435,7 +459,7 @@ void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan) {
     }
     b.memory.acknowledge(npc);
     SlotMask vis = 0;
-    for (const Candidate& c : kept_) {
+    for (const Candidate& c : ps.kept) {
         const int s = b.memory.find(npc, toHandle(c.id));
         if (s < 0) continue;
         SlotObject& so = b.slot[s0 + static_cast<std::size_t>(s)];
@@ -462,7 +486,13 @@ void NpcSystem::updateMasks(const World& world, NpcBrain& b, int npc) {
     NpcBody& body = b.body[static_cast<std::size_t>(npc)];
     const auto s0 = static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.slots);
     const SlotMask occupied = b.memory.occupied(npc);
-    SlotMask m[kSensorCount] = {};
+    // Zeroed two at a time on purpose: `= {}` compiles to `rep stos`, whose start-up alone cost a fifth
+    // of this function (perf annotate); the pair loop becomes a few vector stores.
+    SlotMask m[kSensorCount + 1];
+    for (int s = 0; s < kSensorCount; s += 2) {
+        m[s] = 0;
+        m[s + 1] = 0;
+    }
     const float far = kFarFraction * perception_;
     float nearestDist[kEntityKindCount];
     int nearestSlot[kEntityKindCount];
@@ -554,9 +584,7 @@ void NpcSystem::updateMasks(const World& world, NpcBrain& b, int npc) {
     for (int s = kFirstNullary; s < kSensorCount; ++s) m[s] = nullary[s - kFirstNullary] ? ~SlotMask{0} : 0;
     SlotMask* row = b.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.stride);
     const SlotMask all = ai::allSlots(b.slots);
-    for (int s = 0; s < kSensorCount; ++s) {
-        const int p = b.sensor[static_cast<std::size_t>(s)];
-        if (p < 0) continue;
+    for (const auto& [s, p] : b.sensorWrites) {
         const SlotMask v = m[s] & all;
         if (row[p] == v) continue;  // most masks do not change from one tick to the next
         row[p] = v;
@@ -566,37 +594,41 @@ void NpcSystem::updateMasks(const World& world, NpcBrain& b, int npc) {
 
 void NpcSystem::think(const World& world) {
     (void)world;
+    pool_->run([&](int part) { thinkRange(part); });
+}
+
+void NpcSystem::thinkRange(int part) {
     for (auto& bp : brains_) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
-        b.executor->run();
-        for (int n = 0; n < b.capacity; ++n) {
-            if (!b.used[static_cast<std::size_t>(n)]) continue;
-            SlotMask* row = b.masks.data() + static_cast<std::size_t>(n) * static_cast<std::size_t>(b.stride);
-            for (int p : b.derivedLive) row[p] = b.executor->mask(n, p);
-        }
+        // Parts split on executor blocks, so each one runs its own blocks' rules, then reads them back.
+        const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads(), ai::BatchedExecutor::kBatchBlock);
+        if (first >= last) continue;
+        b.executor->run(first, last);
+        // Unused NPCs' rows get their (meaningless) derived masks too: cheaper than skipping them.
+        b.executor->copyMasks(b.derivedLive, b.masks.data(), static_cast<std::size_t>(b.stride), first, last);
+        const auto f = static_cast<std::size_t>(first);
         ai::GoalBatch batch;
-        batch.npcs = b.capacity;
-        batch.masks = b.masks.data();
+        batch.npcs = last - first;
+        batch.masks = b.masks.data() + f * static_cast<std::size_t>(b.stride);
         batch.maskStride = static_cast<std::size_t>(b.stride);
-        batch.lastUsed = b.memory.lastUsedRow(0);
-        batch.occupied = b.memory.occupiedRow();  // goals about objects never land on empty slots
-        batch.choices = b.choices.data();
-        b.goals->evaluateBatch(batch, b.batchScratch);
+        batch.lastUsed = b.memory.lastUsedRow(first);
+        batch.occupied = b.memory.occupiedRow() + f;  // goals about objects never land on empty slots
+        batch.choices = b.choices.data() + f * b.leaf.size();
+        b.goals->evaluateBatch(batch, b.partGoals[static_cast<std::size_t>(part)]);
     }
 }
 
-const HeroField& NpcSystem::heroField(const World& world) {
+void NpcSystem::updateHeroField(const World& world) {
     // Window half side: perception radius plus room to route round a pillar or a room's corner.
     heroField_.update(world, static_cast<int>(std::ceil(perception_)) + 8);
-    return heroField_;
 }
 
 Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero) {
     // Along the shared hero field around walls; straight when close or when the field has no answer.
     const Vec2 d = sub(to, from);
     if (!targetIsHero || len(d) < 1.2f) return normalized(d);
-    const HeroField& f = heroField(world);
+    const HeroField& f = heroField_;
     const CellPos c = World::cellOf(from);
     if (f.at(c.x, c.y) == HeroField::kUnreachable) return normalized(d);
     const CellPos n = f.downhill(world.grid(), c.x, c.y);
@@ -614,26 +646,50 @@ void NpcSystem::steer(World& world, NpcBrain& b, int npc, Vec2 dir) {
 }
 
 void NpcSystem::act(World& world) {
+    // Serial first: the shared hero field (read by every part), then the parts, then in NPC order the
+    // steps that draw on the world's one RNG or claim and kill things, exactly as a single pass would.
     claimed_.clear();
+    updateHeroField(world);
+    pool_->run([&](int part) { actRange(world, part); });
     for (auto& bp : brains_) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
-        for (int n = 0; n < b.capacity; ++n)
-            if (b.used[static_cast<std::size_t>(n)]) actNpc(world, b, n);
+        for (PartScratch& ps : parts_) {
+            for (const Deferred& d : ps.deferred)
+                if (d.brain == static_cast<int>(b.kind)) finishNpc(world, b, d);
+        }
+        for (std::size_t p = 0; p < parts_.size(); ++p) {
+            std::uint64_t* ticks = b.partTicks.data() + p * b.leaf.size();
+            for (std::size_t i = 0; i < b.leaf.size(); ++i) {
+                b.behaviorTicks[i] += ticks[i];
+                ticks[i] = 0;
+            }
+        }
     }
 }
 
-void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
+void NpcSystem::actRange(World& world, int part) {
+    PartScratch& ps = parts_[static_cast<std::size_t>(part)];
+    ps.deferred.clear();
+    for (auto& bp : brains_) {
+        if (!bp || bp->live == 0) continue;
+        NpcBrain& b = *bp;
+        const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads());
+        for (int n = first; n < last; ++n)
+            if (b.used[static_cast<std::size_t>(n)]) actNpc(world, b, n, part, ps);
+    }
+}
+
+void NpcSystem::actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch& ps) {
     NpcBody& body = b.body[static_cast<std::size_t>(npc)];
     const EntityId self = b.entity[static_cast<std::size_t>(npc)];
     const int nb = static_cast<int>(b.leaf.size());
     const ai::BehaviorChoice* choice = b.choices.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(nb);
-    const auto s0 = static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.slots);
     const ai::BrainSpec& spec = b.compiled.spec;
 
     // Requests: each active behavior asks for its declared resources at |strength| x declared priority.
     // Fleeing and wandering point the gaze where they run (slot -1); the others at their target.
-    std::array<ai::ResourceRequest, kMaxRequests> req;
+    std::vector<ai::ResourceRequest>& req = ps.requests;  // sized kMaxRequests once: no per-NPC initialization
     int nreq = 0;
     for (int i = 0; i < nb; ++i) {
         if (!choice[i].active()) continue;
@@ -649,7 +705,8 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
     const int nr = b.arbiter.resources();
     std::span<ai::ResourceGrant> grants(b.grants.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(nr),
                                         static_cast<std::size_t>(nr));
-    b.arbiter.arbitrate(npc, std::span<const ai::ResourceRequest>(req.data(), static_cast<std::size_t>(nreq)), grants);
+    b.arbiter.arbitrate(npc, std::span<const ai::ResourceRequest>(req.data(), static_cast<std::size_t>(nreq)), grants,
+                        b.partArbiter[static_cast<std::size_t>(part)]);
 
     std::uint32_t heldMask = 0;  // behaviors holding something this tick
     for (int r = 0; r < nr; ++r) {
@@ -658,17 +715,15 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
         heldMask |= 1u << g.behavior;
         if (g.slot >= 0) b.memory.touch(npc, g.slot, tick_);
     }
+    std::uint64_t* ticks = b.partTicks.data() + static_cast<std::size_t>(part) * b.leaf.size();
     for (int i = 0; i < nb; ++i)
-        if ((heldMask >> i) & 1u) ++b.behaviorTicks[static_cast<std::size_t>(i)];
+        if ((heldMask >> i) & 1u) ++ticks[i];
 
-    auto target = [&](int slot) -> const SlotObject* {
-        if (slot < 0 || slot >= b.slots) return nullptr;
-        const SlotObject& so = b.slot[s0 + static_cast<std::size_t>(slot)];
-        return so.id.valid() && world.alive(so.id) ? &so : nullptr;
-    };
+    auto target = [&](int slot) { return slotTarget(world, b, npc, slot); };
 
     // Legs.
     bool pushing = false;
+    bool reroll = false;
     if (b.legs >= 0 && grants[static_cast<std::size_t>(b.legs)].behavior >= 0) {
         const ai::ResourceGrant& g = grants[static_cast<std::size_t>(b.legs)];
         const LeafBehavior lb = b.leaf[static_cast<std::size_t>(g.behavior)];
@@ -693,7 +748,7 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
                     Vec2 away = normalized(sub(body.position, t->position));
                     if (t->kind == EntityKind::Hero) {
                         // Uphill on the hero field: away along corridors, not into the nearest wall.
-                        const HeroField& f = heroField(world);
+                        const HeroField& f = heroField_;
                         const CellPos c = World::cellOf(body.position);
                         const CellPos u = f.uphill(world.grid(), c.x, c.y);
                         if (!(u == c)) {
@@ -717,50 +772,20 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
                     steer(world, b, npc, open ? perp : Vec2{-perp.x, -perp.y});
                 }
                 break;
-            case LeafBehavior::Wander: {
-                if (--body.wanderTicks <= 0 || len(body.velocity) < 0.2f * world.monsterSpeed(b.kind)) {
-                    body.wanderDir = static_cast<std::uint8_t>(world.rng().below(8));
-                    body.wanderTicks = 60 + static_cast<std::int32_t>(world.rng().below(90));
-                }
-                const Vec2 d{static_cast<float>(kNeighbourDx[body.wanderDir]),
-                             static_cast<float>(kNeighbourDy[body.wanderDir])};
-                const Vec2 dn = normalized(d);
-                steer(world, b, npc, {dn.x * 0.6f, dn.y * 0.6f});
+            case LeafBehavior::Wander:
+                // A new heading draws on the world's RNG, so it waits for the serial pass (finishNpc).
+                if (--body.wanderTicks <= 0 || len(body.velocity) < 0.2f * world.monsterSpeed(b.kind)) reroll = true;
+                else wander(world, b, npc);
                 break;
-            }
         }
     } else if (b.legs >= 0) {
         steer(world, b, npc, {0, 0});  // nothing to do: come to rest instead of drifting on
     }
 
-    // Hands: take loot within reach, or keep breaking the block being pushed.
-    if (b.hands >= 0 && grants[static_cast<std::size_t>(b.hands)].behavior >= 0) {
-        const ai::ResourceGrant& g = grants[static_cast<std::size_t>(b.hands)];
-        const LeafBehavior lb = b.leaf[static_cast<std::size_t>(g.behavior)];
-        const SlotObject* t = target(g.slot);
-        const bool reach = t && t->distance <= body.radius + t->radius + kTouchSlack + 0.1f;
-        if (lb == LeafBehavior::Pickup && reach && !body.carrying &&
-            std::find(claimed_.begin(), claimed_.end(), t->id.index) == claimed_.end()) {
-            claimed_.push_back(t->id.index);
-            world.requestKill(t->id);
-            world.setFlags(self, kFlagCarrying, 0);
-            body.carrying = 1;
-            ++lootStolen_;
-        } else if (lb == LeafBehavior::Push && reach) {
-            if (body.pushTarget != t->id.index) {
-                body.pushTarget = t->id.index;
-                body.pushTicks = 0;
-            }
-            if (++body.pushTicks >= kBreakTicks) {
-                world.requestKill(t->id);
-                body.pushTicks = 0;
-                body.pushTarget = 0xffffffffu;
-                ++blocksBroken_;
-            }
-            pushing = true;
-        }
-    }
-    if (!pushing) body.pushTicks = 0;
+    // Hands (they claim and kill things) and new wander headings (the RNG) run later, in NPC order.
+    const bool hands = b.hands >= 0 && grants[static_cast<std::size_t>(b.hands)].behavior >= 0;
+    if (hands || reroll) ps.deferred.push_back({static_cast<int>(b.kind), npc, reroll, pushing});
+    else if (!pushing) body.pushTicks = 0;
 
     // Gaze: look at the granted target, else where the body is going.
     Vec2 facing = body.facing;
@@ -782,6 +807,59 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc) {
                             LeafBehavior::Flee;
     const std::uint32_t flags = world.flagsAt(self.index);
     if (afraid != ((flags & kFlagAfraid) != 0)) world.setFlags(self, afraid ? kFlagAfraid : 0, afraid ? 0 : kFlagAfraid);
+}
+
+const SlotObject* NpcSystem::slotTarget(const World& world, const NpcBrain& b, int npc, int slot) {
+    if (slot < 0 || slot >= b.slots) return nullptr;
+    const SlotObject& so = b.slot[static_cast<std::size_t>(npc) * static_cast<std::size_t>(b.slots) + static_cast<std::size_t>(slot)];
+    return so.id.valid() && world.alive(so.id) ? &so : nullptr;
+}
+
+void NpcSystem::wander(World& world, NpcBrain& b, int npc) {
+    const NpcBody& body = b.body[static_cast<std::size_t>(npc)];
+    const Vec2 dn = normalized({static_cast<float>(kNeighbourDx[body.wanderDir]), static_cast<float>(kNeighbourDy[body.wanderDir])});
+    steer(world, b, npc, {dn.x * 0.6f, dn.y * 0.6f});
+}
+
+void NpcSystem::finishNpc(World& world, NpcBrain& b, const Deferred& d) {
+    const int npc = d.npc;
+    NpcBody& body = b.body[static_cast<std::size_t>(npc)];
+    if (d.reroll) {
+        body.wanderDir = static_cast<std::uint8_t>(world.rng().below(8));
+        body.wanderTicks = 60 + static_cast<std::int32_t>(world.rng().below(90));
+        wander(world, b, npc);
+    }
+    // Hands: take loot within reach, or keep breaking the block being pushed.
+    bool pushing = d.pushing;
+    const auto nr = static_cast<std::size_t>(b.arbiter.resources());
+    const ai::ResourceGrant* grants = b.grants.data() + static_cast<std::size_t>(npc) * nr;
+    if (b.hands >= 0 && grants[b.hands].behavior >= 0) {
+        const ai::ResourceGrant& g = grants[b.hands];
+        const LeafBehavior lb = b.leaf[static_cast<std::size_t>(g.behavior)];
+        const SlotObject* t = slotTarget(world, b, npc, g.slot);
+        const bool reach = t && t->distance <= body.radius + t->radius + kTouchSlack + 0.1f;
+        if (lb == LeafBehavior::Pickup && reach && !body.carrying &&
+            std::find(claimed_.begin(), claimed_.end(), t->id.index) == claimed_.end()) {
+            claimed_.push_back(t->id.index);
+            world.requestKill(t->id);
+            world.setFlags(b.entity[static_cast<std::size_t>(npc)], kFlagCarrying, 0);
+            body.carrying = 1;
+            ++lootStolen_;
+        } else if (lb == LeafBehavior::Push && reach) {
+            if (body.pushTarget != t->id.index) {
+                body.pushTarget = t->id.index;
+                body.pushTicks = 0;
+            }
+            if (++body.pushTicks >= kBreakTicks) {
+                world.requestKill(t->id);
+                body.pushTicks = 0;
+                body.pushTarget = 0xffffffffu;
+                ++blocksBroken_;
+            }
+            pushing = true;
+        }
+    }
+    if (!pushing) body.pushTicks = 0;
 }
 
 void NpcSystem::hashInto(Hasher& h) const {

@@ -16,6 +16,7 @@
 #include "sim/brain_files.hpp"
 #include "sim/npc_navigation.hpp"
 #include "sim/npc_perception.hpp"
+#include "sim/task_pool.hpp"
 #include "sim/world.hpp"
 
 namespace deixis::game {
@@ -32,6 +33,10 @@ struct NpcOptions {
     /// directly and remembered objects keep their last sighting. Sliding blocks already in memory are
     /// tracked every tick. Rounded up to a multiple of senseInterval. Usually 8..32.
     int scanInterval = 16;
+    /// Threads for sense, think and act (the caller's included; physics stays single-threaded). Each
+    /// phase splits every brain's NPCs into contiguous parts; what touches shared state (the RNG, kills,
+    /// loot claims) runs afterwards in NPC order, so the hashes are the same for any thread count.
+    int threads = 1;
 };
 
 /// The leaf behaviors implemented in C++ that brain files may name in behavior/3.
@@ -49,7 +54,9 @@ struct NpcBrain {
     ai::CompiledBrain compiled;
     std::optional<ai::GoalNetwork> goals;
     mutable ai::GoalScratch scratch;  // introspection only (traces from const views; evaluateBatch uses batchScratch)
-    ai::GoalScratch batchScratch;
+    std::vector<ai::GoalScratch> partGoals;            // one per TaskPool part (think)
+    std::vector<ai::ArbiterPool::Scratch> partArbiter; // one per part (act)
+    std::vector<std::uint64_t> partTicks;              // [part * behaviors + b], summed after act
     std::unique_ptr<ai::BatchedExecutor> executor;
     ai::WorkingMemoryPool memory;
     ai::ArbiterPool arbiter;
@@ -60,6 +67,7 @@ struct NpcBrain {
     std::array<int, kSensorCount> sensor{};    // predicate index of each known sensor, -1 when undeclared
     std::vector<int> derivedLive;              // derived predicates to read back from the executor
     std::vector<int> sensorsUsed;              // declared sensors (written every tick)
+    std::vector<std::pair<int, int>> sensorWrites;  // (Sensor, predicate index) of each declared sensor
     std::vector<LeafBehavior> leaf;            // per behavior index
     std::vector<std::string> functionNames;    // declared function/1 names, in declaration order
     int legs = -1, gaze = -1, hands = -1;      // resource indices, -1 when the brain uses none
@@ -116,6 +124,20 @@ public:
     const NpcBrain* brain(MonsterKind kind) const { return brains_[static_cast<std::size_t>(kind)].get(); }
 
 private:
+    /// Per-part scratch of the parallel phases (no allocation per tick in steady state).
+    struct Deferred {
+        int brain = 0;         // MonsterKind index
+        int npc = 0;
+        bool reroll = false;   // wandering: draw a new heading from the world's RNG
+        bool pushing = false;  // the legs pushed a block this tick
+    };
+    struct PartScratch {
+        std::vector<Neighbor> neighbors;
+        std::vector<ai::Appraisal> offers;
+        std::vector<Candidate> kept;
+        std::vector<ai::ResourceRequest> requests;
+        std::vector<Deferred> deferred;  // NPC order within the part
+    };
     struct Ref {
         std::int8_t brain = -1;
         std::int32_t npc = -1;
@@ -125,12 +147,18 @@ private:
     void sync(const World& world);
     int allocate(NpcBrain& b, EntityId id, const World& world);
     void grow(NpcBrain& b, int capacity);
-    void fullSense(const World& world, NpcBrain& b, int npc, bool scan);
+    void senseRange(const World& world, int part, bool shove);
+    void fullSense(const World& world, NpcBrain& b, int npc, bool scan, PartScratch& ps);
     void updateMasks(const World& world, NpcBrain& b, int npc);
-    void actNpc(World& world, NpcBrain& b, int npc);
+    void thinkRange(int part);
+    void actRange(World& world, int part);
+    void actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch& ps);
+    void finishNpc(World& world, NpcBrain& b, const Deferred& d);
+    void wander(World& world, NpcBrain& b, int npc);
+    static const SlotObject* slotTarget(const World& world, const NpcBrain& b, int npc, int slot);
     void steer(World& world, NpcBrain& b, int npc, Vec2 desired);
     Vec2 routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero);
-    const HeroField& heroField(const World& world);
+    void updateHeroField(const World& world);
 
     NpcOptions options_;
     std::array<std::unique_ptr<NpcBrain>, kMonsterKindCount> brains_{};
@@ -142,11 +170,9 @@ private:
     bool heroAlive_ = false;
     bool heroPowered_ = false;
     float perception_ = 8.0f;
-    HeroField heroField_;  // shared by every chaser/fleer, built once per tick on first use
-    // Scratch, reserved once: no allocation per tick in steady state.
-    std::vector<Neighbor> neighbors_;
-    std::vector<ai::Appraisal> offers_;
-    std::vector<Candidate> kept_;
+    HeroField heroField_;  // shared by every chaser/fleer, brought up to date at the start of act
+    std::unique_ptr<TaskPool> pool_;
+    std::vector<PartScratch> parts_;
     std::vector<std::uint32_t> claimed_;  // loot taken this tick (two thieves never take one item)
     std::int32_t blocksPushed_ = 0;  // world total seen at the last sense: a shove is heard by sno-bees
     std::int32_t shoveWatch_ = 0;    // ticks left during which remembered blocks may be sliding

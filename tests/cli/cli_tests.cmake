@@ -71,6 +71,11 @@ deixis_play_test(cli.play_headless_screenshot PNG shot.png WIDTH 1280 HEIGHT 720
   STDOUT_RE "play .*tutorial.lvl \\(headless, autopilot\\): 300 ticks"
   COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl --headless --autopilot --ticks 300
           --screenshot shot.png)
+# --overlay draws what the monsters think (memory lines, behaviour labels) into the headless screenshot.
+deixis_play_test(cli.play_headless_overlay PNG overlay.png WIDTH 1280 HEIGHT 720
+  STDOUT_RE "play .*npc_thief.lvl \\(headless, autopilot\\): 240 ticks"
+  COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/tests/levels/npc_thief.lvl --headless --autopilot --ticks 240
+          --overlay --screenshot overlay.png)
 # No display, no arguments: the default level, autopilot, out/last.png + out/last.replay, and how to replay it.
 deixis_play_test(cli.play_no_display_defaults PNG out/last.png UNSET_DISPLAY
   STDOUT_RE "no display: played levels/tutorial.lvl headless.*out/last.replay.*replay it: "
@@ -143,6 +148,11 @@ foreach(replay IN LISTS DEIXIS_GOLDEN_REPLAYS)
                   COMMAND ${DEIXIS_BIN} replay ${replay} --verify)
   set_tests_properties(replay.golden.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+# NPC threads change nothing a replay can see: a one-thread recording verifies on two threads.
+deixis_cli_test(replay.golden_dungeon_two_threads EXIT 0 STDOUT_RE "^verified 3600 ticks, 60 checkpoints"
+                COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/tests/replays/dungeon.replay --verify --threads 2)
+deixis_cli_test(cli.threads_out_of_range EXIT 2 STDERR_RE "deixis play: --threads: Value 0 not in range 1 to 16"
+                COMMAND ${DEIXIS_BIN} play --headless --threads 0)
 # Record in one process, verify in fresh ones (from another working directory: the level path resolves).
 deixis_cli_test(replay.record EXIT 0 STDOUT_RE "recorded [0-9]+ ticks of .*replay_arena.lvl .* bytes/tick"
                 COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot --ticks 600 --out ${DEIXIS_REPLAY_OUT}/arena.replay)

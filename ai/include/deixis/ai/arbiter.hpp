@@ -71,6 +71,13 @@ public:
     /// Decide this tick's grants for one NPC. grants must have resources() entries (index = resource).
     /// Requests with an out-of-range behavior or resource, or priority <= 0, are ignored. No allocation.
     void arbitrate(int npc, std::span<const ResourceRequest> requests, std::span<ResourceGrant> grants);
+    /// Per-call working arrays, so threads can arbitrate different NPCs at once (one scratch each).
+    struct Scratch {
+        std::vector<float> priority;  // [resource][behavior]
+        std::vector<int> slot;
+    };
+    Scratch makeScratch() const;
+    void arbitrate(int npc, std::span<const ResourceRequest> requests, std::span<ResourceGrant> grants, Scratch& scratch);
 
     /// Current credit of a behavior on a resource (introspection, tests).
     float credit(int npc, int resource, int behavior) const { return credit_[creditIndex(npc, resource, behavior)]; }
@@ -97,9 +104,7 @@ private:
     std::vector<float> credit_;   // [npc][resource][behavior]
     std::vector<int> holder_;     // [npc][resource]
     std::vector<int> held_;       // [npc][resource]
-    // Scratch for one arbitrate call ([resource][behavior]), sized once.
-    std::vector<float> reqPriority_;
-    std::vector<int> reqSlot_;
+    Scratch scratch_;  // the single-threaded arbitrate's, sized once
 };
 
 }  // namespace deixis::ai

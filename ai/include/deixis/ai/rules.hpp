@@ -57,6 +57,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <span>
 #include <vector>
 
 #include "deixis/ai/diagnostic.hpp"
@@ -266,8 +267,16 @@ public:
     void setNullary(int npc, int predicate, bool value) { setMask(npc, predicate, value ? ~RuleMask{0} : 0); }
     /// Mask of one NPC after run(), restricted to the low `slots` bits.
     RuleMask mask(int npc, int predicate) const;
+    /// Bulk mask(): for NPCs [first, last) and each of `predicates`, rows[npc * rowStride + predicate] =
+    /// mask(npc, predicate). One pass per predicate over contiguous lanes, for hosts that keep an NPC-major
+    /// copy of the derived masks (far cheaper than one mask() call per NPC and predicate).
+    void copyMasks(std::span<const int> predicates, RuleMask* rows, std::size_t rowStride, int first, int last) const;
     /// Compute every derived predicate of every NPC.
     void run();
+    /// The same for the blocks (kBatchBlock NPCs each) holding NPCs [first, last) only. Calls on ranges
+    /// that share no block touch disjoint memory, so threads may run them at once: split on multiples of
+    /// kBatchBlock. Results are identical to run().
+    void run(int first, int last);
     /// AI rule state per NPC in bytes (all registers, temporaries included).
     std::size_t bytesPerNpc() const;
 

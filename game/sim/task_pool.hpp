@@ -1,0 +1,46 @@
+// A small fork-join pool: the NPC phases split their NPCs into parts that run on the caller and workers.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace deixis::game {
+
+/// `threads` workers in all, the calling thread included (1 = everything runs inline, no thread is made).
+/// run(job) calls job(part) once for every part 0..threads()-1, part 0 on the caller, and returns when all
+/// have finished. Jobs must write disjoint data; the simulation stays deterministic because no result
+/// depends on which thread ran which part or in what order (see NpcSystem). Not reentrant.
+class TaskPool {
+public:
+    explicit TaskPool(int threads);
+    ~TaskPool();
+    TaskPool(const TaskPool&) = delete;
+    TaskPool& operator=(const TaskPool&) = delete;
+
+    int threads() const { return static_cast<int>(workers_.size()) + 1; }
+    void run(const std::function<void(int part)>& job);
+
+    /// [begin, end) of part `part` of `count` items split into `parts` contiguous runs whose boundaries
+    /// are multiples of `align` (so two parts never share a cache line of per-item bytes).
+    static std::pair<int, int> range(int count, int part, int parts, int align = 64);
+
+private:
+    void work(int part);
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable done_;
+    const std::function<void(int)>* job_ = nullptr;
+    std::uint64_t generation_ = 0;  // bumped per run(); workers run each generation once
+    int pending_ = 0;               // workers still running the current job
+    bool stop_ = false;
+};
+
+}  // namespace deixis::game

@@ -1,0 +1,87 @@
+// NPC phases on several threads: the same world evolves tick for tick identically to one thread.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "sim/autopilot.hpp"
+#include "sim/npc_arena.hpp"
+#include "sim/npc_system.hpp"
+#include "sim/task_pool.hpp"
+#include "sim_fixture.hpp"
+
+namespace deixis::game {
+namespace {
+
+// Hash after every tick of `ticks` ticks of autopilot play with the NPC phases on `threads` threads.
+std::vector<std::uint64_t> hashes(const Level& level, int threads, int ticks, std::string& stats) {
+    World world(level);
+    NpcOptions options;
+    options.threads = threads;
+    const auto diags = installLevelBrains(world, options);
+    REQUIRE(!ai::hasErrors(diags));
+    AutopilotState pilot;
+    std::vector<std::uint64_t> out;
+    for (int t = 0; t < ticks && world.outcome() == Outcome::Running; ++t) out.push_back(world.tick(autopilot(world, pilot)));
+    for (const auto& [name, n] : npcSystemOf(world)->behaviorTicks()) stats += name + "=" + std::to_string(n) + " ";
+    stats += "stolen=" + std::to_string(npcSystemOf(world)->lootStolen());
+    stats += " broken=" + std::to_string(npcSystemOf(world)->blocksBroken());
+    return out;
+}
+
+Level shipped(const std::string& name) {
+    const std::string rel = "levels/" + name + ".lvl";
+    return testing::levelFrom(testing::readSource(rel), std::string(DEIXIS_SOURCE_DIR) + "/" + rel);
+}
+
+void sameOnTwoThreads(const Level& level, int ticks) {
+    std::string one, two;
+    const std::vector<std::uint64_t> a = hashes(level, 1, ticks, one);
+    const std::vector<std::uint64_t> b = hashes(level, 2, ticks, two);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t t = 0; t < a.size(); ++t) {
+        INFO("first differing tick " << t);
+        REQUIRE(a[t] == b[t]);
+    }
+    CHECK(one == two);
+}
+
+}  // namespace
+
+TEST_CASE("TaskPool ranges cover every item once, on aligned boundaries", "[npc][threads]") {
+    for (int count : {0, 1, 63, 64, 65, 1000, 4096}) {
+        for (int parts : {1, 2, 3}) {
+            int next = 0;
+            for (int p = 0; p < parts; ++p) {
+                const auto [b, e] = TaskPool::range(count, p, parts, 64);
+                CHECK(b == next);
+                CHECK(e >= b);
+                if (e < count) CHECK(e % 64 == 0);
+                next = e;
+            }
+            CHECK(next == count);
+        }
+    }
+    TaskPool pool(2);
+    std::vector<int> hit(2, 0);
+    for (int round = 0; round < 100; ++round) pool.run([&](int part) { ++hit[static_cast<std::size_t>(part)]; });
+    CHECK(hit == std::vector<int>{100, 100});
+}
+
+TEST_CASE("two NPC threads give the same hashes as one, tick for tick", "[npc][threads]") {
+    SECTION("a crowded arena: every kind, treasure and blocks, 1,200 NPCs") {
+        ArenaSpec spec;
+        spec.npcs = 1200;
+        spec.worldObjects = 1500;
+        spec.seed = 7;
+        sameOnTwoThreads(buildArena(spec), 240);
+    }
+    SECTION("the dungeon with generators spawning and thieves stealing") {
+        sameOnTwoThreads(shipped("dungeon"), 1500);
+    }
+    SECTION("the icefield: shoves, sliding blocks, sno-bees breaking ice") {
+        sameOnTwoThreads(shipped("icefield"), 1500);
+    }
+}
+
+}  // namespace deixis::game
