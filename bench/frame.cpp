@@ -286,12 +286,12 @@ int runFrameBench(int argc, char** argv) {
         for (std::size_t i = 0; i < results.size(); ++i) {
             const Result& r = results[i];
             out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
-                   ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" + (r.threads > 1 ? "wall" : "thread_cpu") +
-                   "\",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
+                   ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
                    fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
                    fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"rules\":" +
                    fmt(r.ms[kRules], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
-                   fmt(r.wallTotal, "%.6f") + ",\"ai_us_per_npc\":" +
+                   fmt(r.wallTotal, "%.6f") + ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" +
+                   (r.threads > 1 ? "wall" : "thread_cpu") + "\",\"ai_us_per_npc\":" +
                    fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
         }
         out += "],\"targets\":{";

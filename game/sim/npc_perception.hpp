@@ -58,6 +58,10 @@ struct NpcBody {
     std::int32_t pushTicks = 0;     // ticks pushed against the same block
     std::uint32_t pushTarget = 0xffffffffu;
     std::uint8_t fresh = 1;         // never fully sensed yet
+    std::uint8_t afraid = 0;        // kFlagAfraid as last set on the entity
+    std::uint8_t steering = 0;      // act chose a velocity (steer) to write to the body this tick
+    std::uint8_t turned = 0;        // act changed the facing: write it to the entity this tick
+    Vec2 steer;
 };
 
 /// What the NPC knows about the object in one working-memory slot.

@@ -640,9 +640,9 @@ void NpcSystem::steer(World& world, NpcBrain& b, int npc, Vec2 dir) {
     NpcBody& body = b.body[static_cast<std::size_t>(npc)];
     const float speed = world.monsterSpeed(b.kind);
     const Vec2 want{dir.x * speed, dir.y * speed};
-    const Vec2 v{body.velocity.x + (want.x - body.velocity.x) * kSteerGain,
-                 body.velocity.y + (want.y - body.velocity.y) * kSteerGain};
-    world.setVelocity(b.entity[static_cast<std::size_t>(npc)], v);
+    body.steer = {body.velocity.x + (want.x - body.velocity.x) * kSteerGain,
+                  body.velocity.y + (want.y - body.velocity.y) * kSteerGain};
+    body.steering = 1;  // written to the body at the end of act (nothing reads it before the step)
 }
 
 void NpcSystem::act(World& world) {
@@ -657,6 +657,15 @@ void NpcSystem::act(World& world) {
         for (PartScratch& ps : parts_) {
             for (const Deferred& d : ps.deferred)
                 if (d.brain == static_cast<int>(b.kind)) finishNpc(world, b, d);
+        }
+        // The steering and turning of the whole brain in one tight pass: the writes do not depend on each other,
+        // so their cache misses overlap (as the gather in sense does for the reads).
+        for (int n = 0; n < b.capacity; ++n) {
+            NpcBody& body = b.body[static_cast<std::size_t>(n)];
+            if (!b.used[static_cast<std::size_t>(n)]) continue;
+            if (body.steering) world.setVelocity(b.entity[static_cast<std::size_t>(n)], body.steer);
+            if (body.turned) world.setFacing(b.entity[static_cast<std::size_t>(n)], body.facing);
+            body.steering = body.turned = 0;
         }
         for (std::size_t p = 0; p < parts_.size(); ++p) {
             std::uint64_t* ticks = b.partTicks.data() + p * b.leaf.size();
@@ -800,13 +809,16 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch
     }
     if (!(facing == body.facing)) {
         body.facing = facing;
-        world.setFacing(self, facing);
+        body.turned = 1;  // written with the steering at the end of act
     }
     const bool afraid = b.legs >= 0 && grants[static_cast<std::size_t>(b.legs)].behavior >= 0 &&
                         b.leaf[static_cast<std::size_t>(grants[static_cast<std::size_t>(b.legs)].behavior)] ==
                             LeafBehavior::Flee;
-    const std::uint32_t flags = world.flagsAt(self.index);
-    if (afraid != ((flags & kFlagAfraid) != 0)) world.setFlags(self, afraid ? kFlagAfraid : 0, afraid ? 0 : kFlagAfraid);
+    // The afraid flag is this system's alone (the world never changes it): compare with what was last set.
+    if (afraid != (body.afraid != 0)) {
+        body.afraid = afraid ? 1 : 0;
+        world.setFlags(self, afraid ? kFlagAfraid : 0, afraid ? 0 : kFlagAfraid);
+    }
 }
 
 const SlotObject* NpcSystem::slotTarget(const World& world, const NpcBrain& b, int npc, int slot) {

@@ -119,6 +119,7 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
     physics_->SetContactListener(listener_.get());
     controller_ = std::make_unique<SimpleMonsters>();
     cellOwner_.assign(static_cast<std::size_t>(level.width * level.height), EntityId::kNone);
+    resting_ = StaticIndex(level.width, level.height);
     buildWalls();
 
     const Vec2 heroPos = cellCenter({level.heroX, level.heroY});
@@ -141,6 +142,7 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
         }
     }
     health_[heroIndex_] = level.params.heroHealth;
+    touch(heroIndex_);
     lastHash_ = stateHash();
 }
 
@@ -224,6 +226,8 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
         parent_.push_back({});
         slideDir_.push_back(0);
         cell_.push_back({});
+        hashCache_.push_back(0);
+        hashValid_.push_back(0);
     }
     kind_[i] = kind;
     monsterKind_[i] = monsterKind;
@@ -238,6 +242,7 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
     parent_[i] = {};
     slideDir_[i] = 0;
     cell_[i] = {};
+    touch(i);
     return i;
 }
 
@@ -344,11 +349,35 @@ std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2
     }
     body_[i] = physics_->CreateBody(&bd);
     body_[i]->CreateFixture(&fd);
+    touch(i);  // the switch above wrote health, timer and cell
+    indexIfStatic(i);
     if (kind == EntityKind::Monster) {
-        monsters_.push_back(idAt(i));
-        std::sort(monsters_.begin(), monsters_.end());
+        // Sorted insert: a reused slot can have a lower index than monsters already listed.
+        const EntityId id = idAt(i);
+        monsters_.insert(std::lower_bound(monsters_.begin(), monsters_.end(), id), id);
     }
     return i;
+}
+
+void World::indexIfStatic(std::uint32_t i) {
+    // The index holds a body's position as Box2D reports it, so queries compute bit-identical distances.
+    if (body_[i]->GetType() != b2_staticBody) return;
+    const b2Vec2 p = body_[i]->GetPosition();
+    resting_.insert(i, generation_[i], static_cast<std::uint8_t>(kind_[i]), p.x, p.y);
+}
+
+void World::startSliding(std::uint32_t b) {
+    resting_.remove(b);
+    body_[b]->SetType(b2_kinematicBody);
+    sliding_.push_back(b);
+    touch(b);
+}
+
+void World::stopSliding(std::uint32_t b) {
+    body_[b]->SetType(b2_staticBody);
+    sliding_.erase(std::remove(sliding_.begin(), sliding_.end(), b), sliding_.end());
+    indexIfStatic(b);
+    touch(b);
 }
 
 void World::destroyEntity(std::uint32_t i) {
@@ -365,8 +394,11 @@ void World::destroyEntity(std::uint32_t i) {
     }
     if (k == EntityKind::Monster) {
         const EntityId id = idAt(i);
-        monsters_.erase(std::remove(monsters_.begin(), monsters_.end(), id), monsters_.end());
+        const auto at = std::lower_bound(monsters_.begin(), monsters_.end(), id);
+        if (at != monsters_.end() && *at == id) monsters_.erase(at);
     }
+    if (!resting_.remove(i) && k == EntityKind::Block)
+        sliding_.erase(std::remove(sliding_.begin(), sliding_.end(), i), sliding_.end());
     physics_->DestroyBody(body_[i]);
     body_[i] = nullptr;
     alive_[i] = 0;
@@ -382,6 +414,7 @@ void World::flushPending() {
         if (p.kind == EntityKind::Hero) continue;  // exactly one hero
         const std::uint32_t i = createEntity(p.kind, p.monsterKind, p.position);
         parent_[i] = p.parent;
+        touch(i);
     }
     pendingSpawns_.clear();
 }
@@ -404,6 +437,7 @@ void World::applyInput(TickInput input) {
     b2Body* body = body_[heroIndex_];
     const MoveVector m = moveVector(input.move);
     if (input.move >= 1 && input.move <= 8) facing_[heroIndex_] = {m.x, m.y};
+    touch(heroIndex_);
     // Top-down friction by velocity control: the velocity follows the stick with bounded acceleration,
     // so the hero starts and stops crisply but collisions still push it.
     const b2Vec2 v = body->GetLinearVelocity();
@@ -431,6 +465,7 @@ void World::fireBolt() {
     body_[b]->SetLinearVelocity(b2Vec2(f.x * P.boltSpeed, f.y * P.boltSpeed));
     facing_[b] = f;
     timer_[b] = std::max(1, static_cast<int>(std::lround(static_cast<double>(P.boltRange / P.boltSpeed) * kTickRate)));
+    touch(b);
     fireCooldown_ = std::max(1, secondsToTicks(P.fireInterval));
     ++stats_.boltsFired;
 }
@@ -464,7 +499,7 @@ void World::tryPush() {
     grid_.vacate(bc.x, bc.y);
     cellOwner_[static_cast<std::size_t>(grid_.index(bc.x, bc.y))] = EntityId::kNone;
     flags_[b] |= kFlagSliding;
-    body_[b]->SetType(b2_kinematicBody);
+    startSliding(b);  // before SetLinearVelocity, which a static body ignores; touches b for what follows
     slideDir_[b] = dir;
     timer_[b] = 0;
     facing_[b] = {static_cast<float>(step.x), static_cast<float>(step.y)};
@@ -484,6 +519,8 @@ void World::physics() {
 
 void World::rules() {
     const GameParams& P = level_.params;
+    // Last tick's hurt flash ends. No touch needed: an entity whose hurt flag is set never has a
+    // cached hash (computeStateHash does not cache it), so this pass stays a plain vectorised clear.
     for (std::uint32_t& f : flags_) f &= ~kFlagHurt;
     processContacts();
     heroTouches();
@@ -494,14 +531,17 @@ void World::rules() {
     const std::uint32_t n = entityCapacity();
     for (std::uint32_t i = 0; i < n; ++i) {
         if (!alive_[i]) continue;
-        switch (kind_[i]) {
+        switch (kind_[i]) {  // every case writes a timer or cooldown: touch(i) in each
             case EntityKind::Bolt:
+                touch(i);
                 if (--timer_[i] <= 0) destroyEntity(i);
                 break;
             case EntityKind::Monster:
                 if (cooldown_[i] > 0) --cooldown_[i];
+                touch(i);
                 break;
             case EntityKind::Egg:
+                touch(i);
                 if (--timer_[i] <= 0) {
                     const Vec2 p = positionAt(i);
                     destroyEntity(i);
@@ -510,6 +550,7 @@ void World::rules() {
                 }
                 break;
             case EntityKind::Generator:
+                touch(i);
                 if (--timer_[i] <= 0) {
                     timer_[i] = std::max(1, secondsToTicks(P.generatorInterval));
                     spawnFromGenerator(i);
@@ -539,6 +580,7 @@ void World::rules() {
     } else if (grid_.tile(hc.x, hc.y) == Tile::Exit) {
         outcome_ = Outcome::Completed;
     }
+    touch(heroIndex_);  // flags, health (and in heroTouches: health, hurt) of the hero
     flushPending();
     ++tick_;
     if (outcome_ == Outcome::Running && P.timeLimit > 0.0f && static_cast<int>(tick_) >= secondsToTicks(P.timeLimit))
@@ -604,6 +646,7 @@ void World::processContacts() {
             case EntityKind::Generator:
                 health_[o] -= P.boltDamage;
                 flags_[o] |= kFlagHurt;
+                touch(o);
                 if (health_[o] <= 0) {
                     destroyEntity(o);
                     score_ += P.generatorScore;
@@ -652,6 +695,7 @@ void World::heroTouches() {
                     stats_.damageTaken += P.monsterDamage;
                     flags_[heroIndex_] |= kFlagHurt;
                     cooldown_[o] = std::max(1, secondsToTicks(P.monsterHitInterval));
+                    touch(o);
                 }
                 break;
             case EntityKind::Treasure:
@@ -704,6 +748,7 @@ void World::damageMonster(std::uint32_t i, std::int32_t damage, bool crushed) {
     const GameParams& P = level_.params;
     health_[i] -= std::max(1, damage);
     flags_[i] |= kFlagHurt;
+    touch(i);
     if (health_[i] > 0) return;
     const Vec2 p = positionAt(i);
     const bool carrying = (flags_[i] & kFlagCarrying) != 0;
@@ -745,12 +790,12 @@ void World::updateBlocks() {
         auto stopAt = [&](CellPos at) {
             body_[b]->SetTransform(toB2(cellCenter(at)), 0.0f);
             body_[b]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-            body_[b]->SetType(b2_staticBody);
             flags_[b] &= ~kFlagSliding;
             slideDir_[b] = 0;
             cell_[b] = at;
             grid_.occupy(at.x, at.y);
             cellOwner_[static_cast<std::size_t>(grid_.index(at.x, at.y))] = b;
+            stopSliding(b);  // static again: re-enters the resting index at its final position
         };
         if (hitHero) {
             stopAt(c);
@@ -761,6 +806,7 @@ void World::updateBlocks() {
         if (progress < 1.0f) continue;
         c = {c.x + step.x, c.y + step.y};
         cell_[b] = c;
+        touch(b);
         // Eggs in the way are crushed as the block passes over them.
         if (grid_.inside(c.x, c.y)) {
             const std::uint32_t owner = cellOwner_[static_cast<std::size_t>(grid_.index(c.x, c.y))];
@@ -843,15 +889,31 @@ float World::monsterSpeed(MonsterKind kind) const {
 
 // --- Queries -------------------------------------------------------------------------------------------
 
-void World::queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
-    out.clear();
+namespace {
+
+bool byDistanceThenId(const Neighbor& a, const Neighbor& b) {
+    return a.distance != b.distance ? a.distance < b.distance : a.id < b.id;
+}
+
+// Kinds whose bodies Box2D moves: only these are looked up in its tree by queryRadius.
+constexpr KindMask kMovingKinds = kindBit(EntityKind::Hero) | kindBit(EntityKind::Monster) | kindBit(EntityKind::Bolt);
+constexpr std::uint16_t kMovingCats = kCatHero | kCatMonster | kCatBolt;
+
+}  // namespace
+
+void World::collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_t categories,
+                         std::vector<Neighbor>& out) const {
     struct Collect final : b2QueryCallback {
         const World* world;
         Vec2 c;
         float r2;
         KindMask kinds;
+        std::uint16_t categories;
         std::vector<Neighbor>* out;
         bool ReportFixture(b2Fixture* f) override {
+            // The category sits in the fixture: skipping unwanted ones here saves reading their body
+            // and World's arrays (in a big world most fixtures in range are resting ones).
+            if (!(f->GetFilterData().categoryBits & categories)) return true;
             const std::uint32_t i = entityOf(f);
             if (i == EntityId::kNone || !world->aliveAt(i)) return true;
             const EntityKind k = world->kind_[i];
@@ -867,14 +929,46 @@ void World::queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<N
     cb.c = center;
     cb.r2 = radius * radius;
     cb.kinds = kinds;
+    cb.categories = categories;
     cb.out = &out;
     b2AABB box;
     box.lowerBound.Set(center.x - radius, center.y - radius);
     box.upperBound.Set(center.x + radius, center.y + radius);
     physics_->QueryAABB(&cb, box);
-    std::sort(out.begin(), out.end(), [](const Neighbor& a, const Neighbor& b) {
-        return a.distance != b.distance ? a.distance < b.distance : a.id < b.id;
-    });
+}
+
+void World::queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
+    out.clear();
+    collectBox2D(center, radius, kinds, 0xffff, out);
+    std::sort(out.begin(), out.end(), byDistanceThenId);
+}
+
+void World::queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
+    // A negative or NaN radius gives Box2D an inverted box, whose answer is an artefact of its tree
+    // test; keep exactly that answer rather than imitate it.
+    if (!(radius >= 0.0f)) {
+        queryRadiusBox2D(center, radius, kinds, out);
+        return;
+    }
+    out.clear();
+    const float r2 = radius * radius;
+    // Resting entities (static bodies): the chunked index, at their exact body positions.
+    if (kinds & ~kMovingKinds)
+        resting_.forEachWithin(center.x, center.y, radius, kinds, [&](const StaticIndex::Record& r, float distance) {
+            out.push_back({{r.index, r.generation}, static_cast<EntityKind>(r.kind), distance});
+        });
+    // Sliding ice blocks (kinematic bodies): few at a time, tested directly.
+    if (kinds & kindBit(EntityKind::Block))
+        for (const std::uint32_t b : sliding_) {
+            const b2Vec2 p = body_[b]->GetPosition();
+            const float dx = p.x - center.x, dy = p.y - center.y;
+            const float d2 = dx * dx + dy * dy;
+            if (d2 <= r2) out.push_back({idAt(b), EntityKind::Block, std::sqrt(d2)});
+        }
+    // Hero, monsters and bolts: Box2D's tree, which Step keeps up to date.
+    if (kinds & kMovingKinds) collectBox2D(center, radius, kinds & kMovingKinds, kMovingCats, out);
+    // (distance, id) is a total order on distinct entities, so the merge order above cannot show.
+    std::sort(out.begin(), out.end(), byDistanceThenId);
 }
 
 bool World::lineOfSight(Vec2 from, Vec2 to) const {
@@ -934,11 +1028,15 @@ void World::applyForce(EntityId id, Vec2 force) {
 }
 
 void World::setFacing(EntityId id, Vec2 facing) {
-    if (alive(id)) facing_[id.index] = facing;
+    if (!alive(id)) return;
+    facing_[id.index] = facing;
+    touch(id.index);
 }
 
 void World::setFlags(EntityId id, std::uint32_t set, std::uint32_t clear) {
-    if (alive(id)) flags_[id.index] = (flags_[id.index] & ~clear) | set;
+    if (!alive(id)) return;
+    flags_[id.index] = (flags_[id.index] & ~clear) | set;
+    touch(id.index);
 }
 
 void World::requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position) {
@@ -978,7 +1076,10 @@ std::uint64_t World::entityHash(std::uint32_t i) const {
     return h.value();
 }
 
-std::uint64_t World::stateHash() const {
+std::uint64_t World::stateHash() const { return computeStateHash(true); }
+std::uint64_t World::stateHashUncached() const { return computeStateHash(false); }
+
+std::uint64_t World::computeStateHash(bool useCache) const {
     Hasher h;
     h.u32(tick_);
     h.u32(static_cast<std::uint32_t>(outcome_));
@@ -992,8 +1093,23 @@ std::uint64_t World::stateHash() const {
     h.u32(usePressed_ ? 1u : 0u);
     h.i32(stats_.doorsOpened);
     h.u32(static_cast<std::uint32_t>(entityCapacity()));
-    for (std::uint32_t i = 0; i < entityCapacity(); ++i)
-        if (alive_[i]) h.u64(entityHash(i));
+    for (std::uint32_t i = 0; i < entityCapacity(); ++i) {
+        if (!alive_[i]) continue;
+        if (useCache && hashValid_[i]) {
+            h.u64(hashCache_[i]);
+            continue;
+        }
+        const std::uint64_t e = entityHash(i);
+        // A static body's Box2D state only changes through SetTransform/SetType, which World calls
+        // only when the block leaves or re-enters resting_ (and touches it), so its hash holds until
+        // one of World's own fields for it is written (touch). Moving bodies change every step. A
+        // hurt entity is not cached either: rules() clears that flag on every slot without touching.
+        if (useCache && resting_.contains(i) && !(flags_[i] & kFlagHurt)) {
+            hashCache_[i] = e;
+            hashValid_[i] = 1;
+        }
+        h.u64(e);
+    }
     controller_->hashInto(h);
     return h.value();
 }

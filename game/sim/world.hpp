@@ -10,6 +10,7 @@
 #include "sim/hash.hpp"
 #include "sim/level.hpp"
 #include "sim/rng.hpp"
+#include "sim/static_index.hpp"
 #include "sim/tick_input.hpp"
 
 class b2World;
@@ -212,7 +213,12 @@ public:
     // --- Queries (NPC perception, autopilot) -----------------------------------------------------------
     /// Live entities of the given kinds whose centre lies within `radius` of `center`, sorted by
     /// distance then id. `out` is cleared first (pass a reused vector: no allocation in steady state).
+    /// Resting kinds come from a chunked index of static bodies, moving ones (hero, monsters, bolts)
+    /// from Box2D, sliding blocks from a short list: the cost follows what is near, not the world size.
     void queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const;
+    /// The same query answered by Box2D alone (b2World::QueryAABB over every body): the reference the
+    /// tests hold queryRadius to. Same contract and output.
+    void queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const;
     /// True when the segment from -> to crosses no wall, closed door or ice block (Box2D ray cast).
     bool lineOfSight(Vec2 from, Vec2 to) const;
     /// The shared distance field to a target kind, reused by everyone until its sources (hero cell,
@@ -245,7 +251,11 @@ public:
     /// 64-bit hash of everything that matters: tick, outcome, RNG, hero status, every live entity
     /// (id, generation, kind, position, velocity, angle bit patterns, health, flags, timers), grid
     /// doors, and the monster controller's state.
+    /// Entities at rest reuse their hash from the last call until a field of theirs is written (the
+    /// cache is filled here: call it from one thread at a time, as the tick does).
     std::uint64_t stateHash() const;
+    /// stateHash with every entity rehashed from scratch (tests: the cache must never differ).
+    std::uint64_t stateHashUncached() const;
     /// The per-entity parts of stateHash, in slot order.
     std::vector<EntityState> entityStates() const;
     /// The hash stored by the last hash() phase (0 before the first tick).
@@ -266,6 +276,19 @@ private:
     void flushPending();
     void buildWalls();
     std::uint64_t entityHash(std::uint32_t index) const;
+    std::uint64_t computeStateHash(bool useCache) const;
+    /// Appends (unsorted) the live entities of `kinds` within `radius` found by b2World::QueryAABB,
+    /// skipping fixtures whose collision category is not in `categories`.
+    void collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_t categories, std::vector<Neighbor>& out) const;
+    /// Drops entity `index`'s cached hash. Called by every path that writes a field entityHash reads
+    /// (flags, health, timer, cooldown, facing, parent, slideDir, cell, body type or transform), so a
+    /// cached hash is never stale. The one exception is documented at the hurt-flag clear in rules().
+    void touch(std::uint32_t index) { hashValid_[index] = 0; }
+    /// Moves a block between the resting index (static body) and the sliding list (kinematic body).
+    void startSliding(std::uint32_t block);
+    void stopSliding(std::uint32_t block);
+    /// Adds the entity to resting_ when its body is static, at the body's exact position.
+    void indexIfStatic(std::uint32_t index);
     void fireBolt();
     void tryPush();
     void updateBlocks();
@@ -302,7 +325,15 @@ private:
     std::vector<CellPos> cell_;              // block/generator/egg/door: the cell it occupies
     std::vector<std::uint32_t> cellOwner_;   // per grid cell: slot of the door/block/generator/egg there
     std::vector<std::uint32_t> freeSlots_;   // LIFO; deterministic reuse
-    std::vector<EntityId> monsters_;
+    std::vector<EntityId> monsters_;         // sorted by id
+    // Query acceleration: every live entity with a static body is in resting_ (at its body position);
+    // every block with a kinematic body is in sliding_. Hero, monsters and bolts stay Box2D-only.
+    StaticIndex resting_;
+    std::vector<std::uint32_t> sliding_;
+    // State-hash cache: hashCache_[i] is entityHash(i) while hashValid_[i]; only entities at rest
+    // (in resting_) are ever marked valid, since Box2D changes the others every step.
+    mutable std::vector<std::uint64_t> hashCache_;
+    mutable std::vector<std::uint8_t> hashValid_;
     std::vector<Pending> pendingSpawns_;
     std::vector<EntityId> pendingKills_;
 

@@ -226,7 +226,7 @@ if(TARGET deixis-bench)
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.frame_quick_table COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--out;${PROJECT_BINARY_DIR}/test-out/bench"
-    -DEXIT=0 "-DSTDOUT_RE=npcs +objects.*sense +think +act +physics +rules +total.*wrote .*frame.csv"
+    -DEXIT=0 "-DSTDOUT_RE=npcs +thr +objects.*sense +think +act +physics +rules +total.*target: AI per NPC.*target: 500 NPCs on 2 threads.*wrote .*frame.csv"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.frame_bad_interval COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--sense-interval;0" -DEXIT=2
