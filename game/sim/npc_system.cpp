@@ -42,6 +42,18 @@ Vec2 normalized(Vec2 a) {
 }
 float dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 
+// Gives a per-part scratch vector 128 bytes of unused capacity after its elements, so the next heap
+// block (often another part's scratch, allocated right after) never shares a cache line with the bytes
+// this part writes for every NPC: without it, two cores writing neighbouring small vectors made the
+// parallel phases slower than one thread.
+template <class T>
+void padTail(std::vector<T>& v) {
+    std::vector<T> w;
+    w.reserve(v.size() + 128 / sizeof(T) + 1);
+    w.assign(v.begin(), v.end());
+    v.swap(w);
+}
+
 bool leafByName(std::string_view name, LeafBehavior& out) {
     for (int i = 0; i < kLeafBehaviorCount; ++i)
         if (name == leafBehaviorName(static_cast<LeafBehavior>(i))) {
@@ -81,6 +93,7 @@ NpcSystem::NpcSystem(const World& world, NpcOptions options) : options_(options)
         ps.offers.reserve(kMaxKept + 1);
         ps.kept.reserve(kMaxKept + 1);
         ps.requests.resize(kMaxRequests);
+        padTail(ps.requests);
         ps.deferred.reserve(256);
     }
 }
@@ -139,6 +152,8 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     }
 
     // Behaviors and resources.
+    if (spec.behaviors.size() > 32)  // one bit each in actNpc's held mask
+        err(spec.behaviors[32].line, spec.behaviors[32].col, "a brain may declare at most 32 behaviors");
     for (const ai::BehaviorDecl& d : spec.behaviors) {
         LeafBehavior lb{};
         if (!leafByName(d.name, lb))
@@ -219,7 +234,12 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     if (!built.network) return diags;
     b->goals = std::move(built.network);
     b->scratch = b->goals->makeScratch();
-    b->partGoals.assign(parts_.size(), b->goals->makeScratch());
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+        ai::GoalScratch g = b->goals->makeScratch();
+        for (auto* v : {&g.nodeStrength, &g.behaviorStrength}) padTail(*v);
+        for (auto* v : {&g.nodeActive, &g.behaviorActive, &g.maskRow}) padTail(*v);
+        b->partGoals.push_back(std::move(g));
+    }
 
     ai::ArbiterDef ad;
     ad.behaviors = static_cast<int>(spec.behaviors.size());
@@ -232,7 +252,12 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     b->memory = ai::WorkingMemoryPool(wd);
     b->behaviorTicks.assign(spec.behaviors.size(), 0);
     b->partTicks.assign(parts_.size() * spec.behaviors.size(), 0);
-    b->partArbiter.assign(parts_.size(), b->arbiter.makeScratch());
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+        ai::ArbiterPool::Scratch a = b->arbiter.makeScratch();
+        padTail(a.priority);
+        padTail(a.slot);
+        b->partArbiter.push_back(std::move(a));
+    }
     brains_[static_cast<std::size_t>(source.kind)] = std::move(b);
     return diags;
 }
@@ -342,6 +367,22 @@ void NpcSystem::sense(const World& world) {
     if (shove) shoveWatch_ = static_cast<std::int32_t>(static_cast<float>(std::max(world.width(), world.height())) /
                                                        std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
     else if (shoveWatch_ > 0) --shoveWatch_;
+    // First a tight gather of every NPC's body state, on this thread (the one that stepped the physics,
+    // so the Box2D bodies are in its cache): the loads do not depend on each other, so the CPU overlaps
+    // their misses, where the per-NPC passes would take them one at a time.
+    for (auto& bp : brains_) {
+        if (!bp || bp->live == 0) continue;
+        NpcBrain& b = *bp;
+        const bool hurt = b.sensor[kSenseHurt] >= 0;
+        for (int n = 0; n < b.capacity; ++n) {
+            if (!b.used[static_cast<std::size_t>(n)]) continue;
+            NpcBody& body = b.body[static_cast<std::size_t>(n)];
+            const std::uint32_t e = b.entity[static_cast<std::size_t>(n)].index;
+            body.position = world.positionAt(e);
+            body.velocity = world.velocityAt(e);
+            if (hurt) body.health = world.healthAt(e);
+        }
+    }
     pool_->run([&](int part) { senseRange(world, part, shove); });
 }
 
@@ -353,18 +394,6 @@ void NpcSystem::senseRange(const World& world, int part, bool shove) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
         const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads());
-        // First a tight gather of every NPC's body state: its loads do not depend on each other, so the
-        // CPU overlaps their cache misses (the bodies are spread over a world-sized Box2D heap), where the
-        // per-NPC pass below would take them one at a time.
-        const bool hurt = b.sensor[kSenseHurt] >= 0;
-        for (int n = first; n < last; ++n) {
-            if (!b.used[static_cast<std::size_t>(n)]) continue;
-            NpcBody& body = b.body[static_cast<std::size_t>(n)];
-            const std::uint32_t e = b.entity[static_cast<std::size_t>(n)].index;
-            body.position = world.positionAt(e);
-            body.velocity = world.velocityAt(e);
-            if (hurt) body.health = world.healthAt(e);
-        }
         for (int n = first; n < last; ++n) {
             if (!b.used[static_cast<std::size_t>(n)]) continue;
             const NpcBody& body = b.body[static_cast<std::size_t>(n)];
@@ -658,21 +687,31 @@ void NpcSystem::act(World& world) {
             for (const Deferred& d : ps.deferred)
                 if (d.brain == static_cast<int>(b.kind)) finishNpc(world, b, d);
         }
-        // The steering and turning of the whole brain in one tight pass: the writes do not depend on each other,
-        // so their cache misses overlap (as the gather in sense does for the reads).
-        for (int n = 0; n < b.capacity; ++n) {
-            NpcBody& body = b.body[static_cast<std::size_t>(n)];
-            if (!b.used[static_cast<std::size_t>(n)]) continue;
-            if (body.steering) world.setVelocity(b.entity[static_cast<std::size_t>(n)], body.steer);
-            if (body.turned) world.setFacing(b.entity[static_cast<std::size_t>(n)], body.facing);
-            body.steering = body.turned = 0;
-        }
         for (std::size_t p = 0; p < parts_.size(); ++p) {
             std::uint64_t* ticks = b.partTicks.data() + p * b.leaf.size();
             for (std::size_t i = 0; i < b.leaf.size(); ++i) {
                 b.behaviorTicks[i] += ticks[i];
                 ticks[i] = 0;
             }
+        }
+    }
+    writeBodies(world);
+}
+
+void NpcSystem::writeBodies(World& world) {
+    // The steering and turning of every NPC in one tight pass on the calling thread: the writes do not
+    // depend on each other, so their cache misses overlap (as the gather in sense does for the reads),
+    // and the Box2D bodies stay in the cache of the core that steps the physics (a worker writing them
+    // paid a cross-core transfer per body: five times slower, measured).
+    for (auto& bp : brains_) {
+        if (!bp || bp->live == 0) continue;
+        NpcBrain& b = *bp;
+        for (int n = 0; n < b.capacity; ++n) {
+            NpcBody& body = b.body[static_cast<std::size_t>(n)];
+            if (!b.used[static_cast<std::size_t>(n)]) continue;
+            if (body.steering) world.setVelocity(b.entity[static_cast<std::size_t>(n)], body.steer);
+            if (body.turned) world.setFacing(b.entity[static_cast<std::size_t>(n)], body.facing);
+            body.steering = body.turned = 0;
         }
     }
 }
@@ -684,8 +723,11 @@ void NpcSystem::actRange(World& world, int part) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
         const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads());
+        // Counted on the part's own line and added to the brain's row once: no cache line ping-pong.
+        std::fill(ps.ticks.begin(), ps.ticks.end(), 0);
         for (int n = first; n < last; ++n)
             if (b.used[static_cast<std::size_t>(n)]) actNpc(world, b, n, part, ps);
+        std::copy_n(ps.ticks.begin(), b.leaf.size(), b.partTicks.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(part) * b.leaf.size()));
     }
 }
 
@@ -724,9 +766,8 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch
         heldMask |= 1u << g.behavior;
         if (g.slot >= 0) b.memory.touch(npc, g.slot, tick_);
     }
-    std::uint64_t* ticks = b.partTicks.data() + static_cast<std::size_t>(part) * b.leaf.size();
     for (int i = 0; i < nb; ++i)
-        if ((heldMask >> i) & 1u) ++ticks[i];
+        if ((heldMask >> i) & 1u) ++ps.ticks[static_cast<std::size_t>(i)];
 
     auto target = [&](int slot) { return slotTarget(world, b, npc, slot); };
 

@@ -131,7 +131,9 @@ private:
         bool reroll = false;   // wandering: draw a new heading from the world's RNG
         bool pushing = false;  // the legs pushed a block this tick
     };
-    struct PartScratch {
+    // One cache line apart at least: the parts write their own scratch on different cores.
+    struct alignas(64) PartScratch {
+        std::array<std::uint64_t, 32> ticks{};  // behavior ticks of the brain being acted (behaviors <= 32)
         std::vector<Neighbor> neighbors;
         std::vector<ai::Appraisal> offers;
         std::vector<Candidate> kept;
@@ -152,6 +154,7 @@ private:
     void updateMasks(const World& world, NpcBrain& b, int npc);
     void thinkRange(int part);
     void actRange(World& world, int part);
+    void writeBodies(World& world);
     void actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch& ps);
     void finishNpc(World& world, NpcBrain& b, const Deferred& d);
     void wander(World& world, NpcBrain& b, int npc);
