@@ -110,6 +110,9 @@ struct World::ContactListener final : b2ContactListener {
 
 World::World(const Level& level) : level_(level), grid_(level), rng_(level.params.seed) {
     physics_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    // Box2D's automatic ClearForces walks every body after every step; forces are rare here (steering
+    // sets velocities), so physics() clears them only after a step that had some.
+    physics_->SetAutoClearForces(false);
     physics_->SetAllowSleeping(false);  // fixed sleep setting: nothing sleeps, nothing wakes by surprise
     // No continuous collision: nothing here is fast or thin enough to tunnel (walls are 1 m, the
     // fastest walker moves 0.1 m per tick, bolts are sensors), so the TOI pass would be pure cost.
@@ -515,6 +518,10 @@ void World::physics() {
     flushPending();
     listener_->events.clear();
     physics_->Step(kTickSeconds, kVelocityIterations, kPositionIterations);
+    if (forcesApplied_) {
+        physics_->ClearForces();
+        forcesApplied_ = false;
+    }
 }
 
 void World::rules() {
@@ -761,8 +768,11 @@ void World::damageMonster(std::uint32_t i, std::int32_t damage, bool crushed) {
 
 void World::updateBlocks() {
     const GameParams& P = level_.params;
-    const std::uint32_t n = entityCapacity();
-    for (std::uint32_t b = 0; b < n; ++b) {
+    // Only the sliding blocks, in slot order (as a scan of every slot would visit them); a copy, since
+    // a block that stops or breaks leaves sliding_ during the loop.
+    slidingScan_.assign(sliding_.begin(), sliding_.end());
+    std::sort(slidingScan_.begin(), slidingScan_.end());
+    for (const std::uint32_t b : slidingScan_) {
         if (!alive_[b] || kind_[b] != EntityKind::Block || !(flags_[b] & kFlagSliding)) continue;
         const CellPos step = cardinalStep(slideDir_[b]);
         // Crush monsters it runs into; a hero in front stops it (a block never squeezes the hero into a
@@ -1024,7 +1034,10 @@ void World::setVelocity(EntityId id, Vec2 velocity) {
 }
 
 void World::applyForce(EntityId id, Vec2 force) {
-    if (alive(id) && body_[id.index]->GetType() == b2_dynamicBody) body_[id.index]->ApplyForceToCenter(toB2(force), true);
+    if (alive(id) && body_[id.index]->GetType() == b2_dynamicBody) {
+        body_[id.index]->ApplyForceToCenter(toB2(force), true);
+        forcesApplied_ = true;
+    }
 }
 
 void World::setFacing(EntityId id, Vec2 facing) {

@@ -330,6 +330,8 @@ private:
     // every block with a kinematic body is in sliding_. Hero, monsters and bolts stay Box2D-only.
     StaticIndex resting_;
     std::vector<std::uint32_t> sliding_;
+    std::vector<std::uint32_t> slidingScan_;  // updateBlocks' sorted copy of sliding_ (reused)
+    bool forcesApplied_ = false;              // applyForce since the last step: clear forces after it
     // State-hash cache: hashCache_[i] is entityHash(i) while hashValid_[i]; only entities at rest
     // (in resting_) are ever marked valid, since Box2D changes the others every step.
     mutable std::vector<std::uint64_t> hashCache_;
