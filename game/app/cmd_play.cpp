@@ -133,13 +133,16 @@ bool writeStats(const std::string& path, const game::World& world, std::string* 
     for (int k = 0; k < game::kMonsterKindCount; ++k)
         monsters[game::monsterKindName(static_cast<game::MonsterKind>(k))] = counts[static_cast<std::size_t>(k)];
     const game::HeroView hero = world.hero();
+    const game::NpcSystem* npcs = game::npcSystemOf(world);
     const nlohmann::json j = {{"level", world.level().file},
                               {"ticks", world.tickCount()},
                               {"outcome", game::outcomeName(world.outcome())},
                               {"score", hero.score},
                               {"health", hero.health},
                               {"monsters", monsters},
-                              {"behavior_ticks", behaviorTicks(world)}};
+                              {"behavior_ticks", behaviorTicks(world)},
+                              {"loot_stolen", npcs ? npcs->lootStolen() : 0},
+                              {"blocks_broken", npcs ? npcs->blocksBroken() : 0}};
     const std::string text = j.dump(2) + "\n";
     if (!writeFileBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
     return true;
