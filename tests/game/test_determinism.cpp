@@ -114,5 +114,5 @@ TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[det
     std::uint64_t h = 0;
     for (const TickInput& in : scriptedInputs(600, 99)) h = w.tick(in);
     INFO("final hash 0x" << std::hex << h);
-    CHECK(h == 0x625c6d20a84081d0ull);
+    CHECK(h == 0xf6f0a2a04a716e1aull);  // dungeon.lvl gained treasure in the thieves' room
 }
