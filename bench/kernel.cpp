@@ -250,7 +250,9 @@ int runKernelBench(int argc, char** argv) {
     progress("batched");
     ai::BatchedExecutor batched(program, npcs, o.spec.slots);
     rows.push_back(measureProject(
-        "batched", "ai::BatchedExecutor, all NPCs in 64-NPC predicate-major blocks", w, npcs, o.repetitions,
+        "batched",
+        "ai::BatchedExecutor, all NPCs in " + std::to_string(ai::BatchedExecutor::kBatchBlock) + "-NPC predicate-major blocks",
+        w, npcs, o.repetitions,
         [&](int t) {
             for (int n = 0; n < npcs; ++n)
                 for (int p = 0; p < base; ++p) batched.setMask(n, reg[static_cast<std::size_t>(p)], w.baseMask(t, n, p));
