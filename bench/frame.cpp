@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_parse.hpp"
 #include "bench.hpp"
 #include "sim/npc_arena.hpp"
 #include "sim/npc_system.hpp"
@@ -229,15 +230,8 @@ int runFrameBench(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::printf("%s", app.help().c_str());
-        return kBenchOk;
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "deixis-bench frame: %s\n", e.what());
-        return kBenchUsage;
-    }
+    // The same parse (help, one-line usage errors) as the deixis subcommands: users run `./deixis bench`.
+    if (const std::optional<int> rc = app::parseCommandLine(app, argc, argv, "bench frame")) return *rc;
     if (o.quick) {
         auto unless = [&](const char* name, auto& field, auto value) {
             if (app.count(name) == 0) field = value;
@@ -249,16 +243,16 @@ int runFrameBench(int argc, char** argv) {
         unless("--sweep-npcs", o.fixedNpcs, 200);
     }
     if (o.ticks < 1 || o.warmup < 0 || o.senseInterval < 1 || o.senseInterval > 64) {
-        std::fprintf(stderr, "deixis-bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
+        std::fprintf(stderr, "deixis bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
         return kBenchUsage;
     }
     if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16) {
-        std::fprintf(stderr, "deixis-bench frame: --threads must be 1..16, --stretch-threads 0..16\n");
+        std::fprintf(stderr, "deixis bench frame: --threads must be 1..16, --stretch-threads 0..16\n");
         return kBenchUsage;
     }
     for (int n : o.npcSweep)
         if (n < 1) {
-            std::fprintf(stderr, "deixis-bench frame: --npcs values must be >= 1\n");
+            std::fprintf(stderr, "deixis bench frame: --npcs values must be >= 1\n");
             return kBenchUsage;
         }
     struct Job {

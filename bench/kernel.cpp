@@ -1,4 +1,5 @@
 // `deixis-bench kernel`: the rule kernel of every engine on one workload, in one run, checked, in ns per NPC tick.
+#include "app/cli_parse.hpp"
 #include "bench.hpp"
 #include "goal_case.hpp"
 #include "peers.hpp"
@@ -200,15 +201,8 @@ int runKernelBench(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "tiny sizes for a smoke test (a few seconds); explicit options still win");
     bool noPeers = false;
     app.add_flag("--no-peers", noPeers, "skip CLIPS and SWI-Prolog");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::printf("%s", app.help().c_str());
-        return kBenchOk;
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "deixis-bench kernel: %s\n", e.what());
-        return kBenchUsage;
-    }
+    // The same parse (help, one-line usage errors) as the deixis subcommands: users run `./deixis bench`.
+    if (const std::optional<int> rc = app::parseCommandLine(app, argc, argv, "bench kernel")) return *rc;
     o.peers = !noPeers;
     if (o.quick) {
         auto unless = [&](const char* name, auto& field, auto value) {
@@ -222,11 +216,11 @@ int runKernelBench(int argc, char** argv) {
         unless("--reps", o.repetitions, 2);
     }
     if (std::string err = validateSpec(o.spec); !err.empty()) {
-        std::fprintf(stderr, "deixis-bench kernel: %s\n", err.c_str());
+        std::fprintf(stderr, "deixis bench kernel: %s\n", err.c_str());
         return kBenchUsage;
     }
     if (o.peerNpcTicks < 1 || o.naiveNpcs < 1 || o.repetitions < 1) {
-        std::fprintf(stderr, "deixis-bench kernel: --peer-npcs, --naive-npcs and --reps must be at least 1\n");
+        std::fprintf(stderr, "deixis bench kernel: --peer-npcs, --naive-npcs and --reps must be at least 1\n");
         return kBenchUsage;
     }
     auto progress = [&](const char* what) {
@@ -239,7 +233,7 @@ int runKernelBench(int argc, char** argv) {
     const int base = o.spec.basePredicates;
     CompiledWorkload cw = compileWorkload(w);
     if (!cw.error.empty()) {
-        std::fprintf(stderr, "deixis-bench kernel: %s\n", cw.error.c_str());
+        std::fprintf(stderr, "deixis bench kernel: %s\n", cw.error.c_str());
         return kBenchCheckFailed;
     }
     const ai::Program& program = cw.brain.program;
@@ -486,15 +480,15 @@ int runKernelBench(int argc, char** argv) {
         }
     }
     if (wrong) {
-        std::fprintf(stderr, "deixis-bench kernel: an engine computed a different closure than the reference (see "
+        std::fprintf(stderr, "deixis bench kernel: an engine computed a different closure than the reference (see "
                              "mismatches)\n");
         return kBenchCheckFailed;
     }
     if (failed) {
         for (const Row& r : rows)
-            if (!r.r.ok) std::fprintf(stderr, "deixis-bench kernel: %s: %s\n", r.r.engine.c_str(), r.r.error.c_str());
-        if (!goals.ok) std::fprintf(stderr, "deixis-bench kernel: %s\n", goals.error.c_str());
-        if (small30Bytes == 0) std::fprintf(stderr, "deixis-bench kernel: the 30-predicate brain did not compile\n");
+            if (!r.r.ok) std::fprintf(stderr, "deixis bench kernel: %s: %s\n", r.r.engine.c_str(), r.r.error.c_str());
+        if (!goals.ok) std::fprintf(stderr, "deixis bench kernel: %s\n", goals.error.c_str());
+        if (small30Bytes == 0) std::fprintf(stderr, "deixis bench kernel: the 30-predicate brain did not compile\n");
         return kBenchCheckFailed;
     }
     return kBenchOk;

@@ -1,6 +1,8 @@
 // Tile grid passability and the BFS distance fields that chase, flee and the autopilot share.
 #include "sim/grid.hpp"
 
+#include <functional>
+
 namespace deixis::game {
 
 Grid::Grid(const Level& level)
@@ -82,42 +84,22 @@ void DistanceField::build(const Grid& grid, const std::vector<CellPos>& sources,
     }
 }
 
+bool DistanceField::open(const Grid& grid, int x, int y) const {
+    return at(x, y) != kUnreachable && (throughDoors_ ? grid.walkableThroughDoors(x, y) : grid.walkable(x, y));
+}
+
 CellPos DistanceField::downhill(const Grid& grid, int x, int y) const {
     const std::uint16_t here = at(x, y);
-    CellPos best{x, y};
-    if (here == kUnreachable || here == 0) return best;
-    std::uint16_t bestD = here;
-    auto walk = [&](int cx, int cy) {
-        return at(cx, cy) != kUnreachable && (throughDoors_ ? grid.walkableThroughDoors(cx, cy) : grid.walkable(cx, cy));
-    };
-    for (int k = 0; k < 8; ++k) {
-        if (!stepAllowed(walk, x, y, k)) continue;
-        const std::uint16_t d = at(x + kNeighbourDx[k], y + kNeighbourDy[k]);
-        if (d < bestD) {
-            bestD = d;
-            best = {x + kNeighbourDx[k], y + kNeighbourDy[k]};
-        }
-    }
-    return best;
+    if (here == kUnreachable || here == 0) return {x, y};
+    return bestNeighbour(x, y, here, [&](int cx, int cy) { return at(cx, cy); },
+                         [&](int cx, int cy) { return open(grid, cx, cy); }, std::less<std::uint16_t>());
 }
 
 CellPos DistanceField::uphill(const Grid& grid, int x, int y) const {
     const std::uint16_t here = at(x, y);
-    CellPos best{x, y};
-    if (here == kUnreachable) return best;
-    std::uint16_t bestD = here;
-    auto walk = [&](int cx, int cy) {
-        return at(cx, cy) != kUnreachable && (throughDoors_ ? grid.walkableThroughDoors(cx, cy) : grid.walkable(cx, cy));
-    };
-    for (int k = 0; k < 8; ++k) {
-        if (!stepAllowed(walk, x, y, k)) continue;
-        const std::uint16_t d = at(x + kNeighbourDx[k], y + kNeighbourDy[k]);
-        if (d > bestD) {
-            bestD = d;
-            best = {x + kNeighbourDx[k], y + kNeighbourDy[k]};
-        }
-    }
-    return best;
+    if (here == kUnreachable) return {x, y};
+    return bestNeighbour(x, y, here, [&](int cx, int cy) { return at(cx, cy); },
+                         [&](int cx, int cy) { return open(grid, cx, cy); }, std::greater<std::uint16_t>());
 }
 
 }  // namespace deixis::game

@@ -80,6 +80,7 @@ private:
     // bounds checks: it runs for every target kind every tick the sources move.
     int width_ = 0, height_ = 0, stride_ = 0;
     bool throughDoors_ = false;
+    bool open(const Grid& grid, int x, int y) const;  // reachable and walkable (doors per throughDoors_)
     std::vector<std::uint16_t> dist_;
     std::vector<std::uint8_t> walk_;
     std::vector<int> queue_;  // reused between builds: no allocation per tick
@@ -96,6 +97,25 @@ bool stepAllowed(const Walk& walk, int x, int y, int k) {
     if (!walk(nx, ny)) return false;
     if (k >= 4) return walk(nx, y) && walk(x, ny);
     return true;
+}
+
+/// The allowed neighbour (stepAllowed under `walk`, fixed neighbour order) whose distance at(nx, ny)
+/// `better(d, best)` prefers over the best so far, starting from (x, y)'s own distance `here`; (x, y)
+/// itself when none is. Downhill (better = less) follows a field to its source, uphill away from it;
+/// shared by the full-map DistanceField and the NPCs' windowed HeroField.
+template <class At, class Walk, class Better>
+CellPos bestNeighbour(int x, int y, std::uint16_t here, const At& at, const Walk& walk, const Better& better) {
+    CellPos best{x, y};
+    std::uint16_t bestD = here;
+    for (int k = 0; k < 8; ++k) {
+        if (!stepAllowed(walk, x, y, k)) continue;
+        const std::uint16_t d = at(x + kNeighbourDx[k], y + kNeighbourDy[k]);
+        if (better(d, bestD)) {
+            bestD = d;
+            best = {x + kNeighbourDx[k], y + kNeighbourDy[k]};
+        }
+    }
+    return best;
 }
 
 }  // namespace deixis::game

@@ -1,6 +1,8 @@
 // The NPCs' shared hero field: one BFS per tick over a window around the hero.
 #include "sim/npc_navigation.hpp"
 
+#include <functional>
+
 #include <algorithm>
 
 namespace deixis::game {
@@ -48,36 +50,17 @@ std::uint16_t HeroField::at(int x, int y) const {
 CellPos HeroField::downhill(const Grid& grid, int x, int y) const {
     const std::uint16_t here = at(x, y);
     if (here == kUnreachable || here == 0) return {x, y};
-    auto walk = [&](int cx, int cy) { return grid.walkable(cx, cy); };
-    CellPos best{x, y};
-    std::uint16_t bestD = here;
-    for (int k = 0; k < 8; ++k) {
-        if (!stepAllowed(walk, x, y, k)) continue;
-        const std::uint16_t d = at(x + kNeighbourDx[k], y + kNeighbourDy[k]);
-        if (d < bestD) {
-            bestD = d;
-            best = {x + kNeighbourDx[k], y + kNeighbourDy[k]};
-        }
-    }
-    return best;
+    return bestNeighbour(x, y, here, [&](int cx, int cy) { return at(cx, cy); },
+                         [&](int cx, int cy) { return grid.walkable(cx, cy); }, std::less<std::uint16_t>());
 }
 
 CellPos HeroField::uphill(const Grid& grid, int x, int y) const {
     const std::uint16_t here = at(x, y);
     if (here == kUnreachable) return {x, y};
-    auto walk = [&](int cx, int cy) { return grid.walkable(cx, cy); };
-    CellPos best{x, y};
-    int bestD = here;
-    for (int k = 0; k < 8; ++k) {
-        if (!stepAllowed(walk, x, y, k)) continue;
-        const std::uint16_t d = at(x + kNeighbourDx[k], y + kNeighbourDy[k]);
-        if (d == kUnreachable) continue;  // the window's edge: no information, not "far"
-        if (d > bestD) {
-            bestD = d;
-            best = {x + kNeighbourDx[k], y + kNeighbourDy[k]};
-        }
-    }
-    return best;
+    // Outside the window reads as unreachable: no information there, not "far".
+    return bestNeighbour(x, y, here, [&](int cx, int cy) { return at(cx, cy); },
+                         [&](int cx, int cy) { return grid.walkable(cx, cy); },
+                         [](std::uint16_t d, std::uint16_t best) { return d != kUnreachable && d > best; });
 }
 
 }  // namespace deixis::game
