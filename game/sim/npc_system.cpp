@@ -297,7 +297,7 @@ int NpcSystem::allocate(NpcBrain& b, EntityId id, const World& world) {
     b.arbiter.reset(npc);
     NpcBody body;
     body.position = world.positionAt(id.index);
-    body.radius = world.entity(id.index).radius;
+    body.radius = world.radiusAt(id.index);
     body.startHealth = world.healthAt(id.index);
     body.health = body.startHealth;
     body.wanderDir = static_cast<std::uint8_t>((id.index * 5u + tick_) % 8u);
@@ -475,7 +475,7 @@ void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan, P
                 so.id = fromHandle(h);
                 if (world.alive(so.id)) {
                     so.kind = world.kindAt(so.id.index);
-                    so.radius = world.entity(so.id.index).radius;
+                    so.radius = world.radiusAt(so.id.index);
                     so.position = world.positionAt(so.id.index);
                     so.seenTick = tick_;
                 }

@@ -201,6 +201,7 @@ public:
     Vec2 velocityAt(std::uint32_t index) const;
     std::uint32_t flagsAt(std::uint32_t index) const { return flags_[index]; }
     std::int32_t healthAt(std::uint32_t index) const { return health_[index]; }
+    float radiusAt(std::uint32_t index) const { return radius_[index]; }
     /// Live entities in slot order.
     std::vector<EntityId> entities() const;
     /// Live monsters in slot order (kept up to date between steps; cheap).
