@@ -351,6 +351,19 @@ void NpcSystem::sync(const World& world) {
     }
 }
 
+void NpcSystem::fanOut(const std::function<void(int)>& job) {
+    // Waking the workers costs tens of microseconds a phase: below a few hundred NPCs that is more than
+    // the work, so the parts then run one after another here (the same parts, so the same results).
+    int live = 0;
+    for (const auto& bp : brains_)
+        if (bp) live += bp->live;
+    if (live >= kParallelNpcs) {
+        pool_->run(job);
+        return;
+    }
+    for (int part = 0; part < pool_->threads(); ++part) job(part);
+}
+
 void NpcSystem::sense(const World& world) {
     tick_ = world.tickCount();
     const HeroView hero = world.hero();
@@ -383,7 +396,7 @@ void NpcSystem::sense(const World& world) {
             if (hurt) body.health = world.healthAt(e);
         }
     }
-    pool_->run([&](int part) { senseRange(world, part, shove); });
+    fanOut([&](int part) { senseRange(world, part, shove); });
 }
 
 void NpcSystem::senseRange(const World& world, int part, bool shove) {
@@ -623,7 +636,7 @@ void NpcSystem::updateMasks(const World& world, NpcBrain& b, int npc) {
 
 void NpcSystem::think(const World& world) {
     (void)world;
-    pool_->run([&](int part) { thinkRange(part); });
+    fanOut([&](int part) { thinkRange(part); });
 }
 
 void NpcSystem::thinkRange(int part) {
@@ -679,7 +692,7 @@ void NpcSystem::act(World& world) {
     // steps that draw on the world's one RNG or claim and kill things, exactly as a single pass would.
     claimed_.clear();
     updateHeroField(world);
-    pool_->run([&](int part) { actRange(world, part); });
+    fanOut([&](int part) { actRange(world, part); });
     for (auto& bp : brains_) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -149,6 +150,10 @@ private:
     void sync(const World& world);
     int allocate(NpcBrain& b, EntityId id, const World& world);
     void grow(NpcBrain& b, int capacity);
+    /// Runs job(part) for every part: on the pool's threads with kParallelNpcs live NPCs or more,
+    /// else one after another on this thread.
+    void fanOut(const std::function<void(int)>& job);
+    static constexpr int kParallelNpcs = 512;
     void senseRange(const World& world, int part, bool shove);
     void fullSense(const World& world, NpcBrain& b, int npc, bool scan, PartScratch& ps);
     void updateMasks(const World& world, NpcBrain& b, int npc);
