@@ -98,7 +98,8 @@ AppraisalValue appraise(MonsterKind self, EntityKind kind, std::uint32_t flags, 
 /// the segment crosses, blocked by walls, closed doors and occupied cells (resting ice blocks, also
 /// generators and eggs); the two end cells do not count, so an NPC sees the block it stands next to.
 /// Exact for those tile-aligned blockers at O(cells crossed), where a Box2D ray cast walks the body
-/// tree; sliding blocks (mid-cell, moving) are not sight blockers here.
+/// tree. Sliding blocks (mid-cell, moving) are not on the grid: NpcSystem adds a Box2D ray cast when
+/// one slides near the line (World::slidingBlockNear, World::lineOfSight).
 bool gridLineOfSight(const Grid& grid, Vec2 from, Vec2 to);
 
 /// Whether a block sliding with `blockVelocity` from `blockPos` will run over something at `p` of radius r.

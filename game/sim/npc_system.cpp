@@ -471,7 +471,12 @@ void NpcSystem::fullSense(const World& world, NpcBrain& b, int npc, bool scan, P
         // Stop the ray just short of the object (the end cell is the object's own, so this only matters
         // for the rare object that overlaps a cell edge).
         const float stop = c.distance > 1e-3f ? std::fmin(0.55f, 0.5f * c.distance) / c.distance : 0.0f;
-        c.sight = inCone && gridLineOfSight(world.grid(), body.position, {p.x - d.x * stop, p.y - d.y * stop});
+        const Vec2 end{p.x - d.x * stop, p.y - d.y * stop};
+        // The grid knows walls, doors and resting ice exactly; sliding ice is mid-cell and moving, so
+        // where some slides near the line of sight, Box2D's ray cast decides.
+        c.sight = inCone && gridLineOfSight(world.grid(), body.position, end) &&
+                  (!world.slidingBlockNear(body.position, end, c.id.index) ||
+                   world.lineOfSight(body.position, end, c.id.index));
         if (c.sight || c.kind == EntityKind::Hero) ps.offers.push_back({toHandle(c.id), c.interest, c.valence});
     }
     b.memory.offer(npc, ps.offers, tick_);

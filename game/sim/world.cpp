@@ -981,12 +981,26 @@ void World::queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<N
     std::sort(out.begin(), out.end(), byDistanceThenId);
 }
 
-bool World::lineOfSight(Vec2 from, Vec2 to) const {
+bool World::slidingBlockNear(Vec2 a, Vec2 b, std::uint32_t ignore) const {
+    const float margin = kSquareHalf * 1.5f;  // more than the half diagonal of a block
+    const float x0 = std::fmin(a.x, b.x) - margin, x1 = std::fmax(a.x, b.x) + margin;
+    const float y0 = std::fmin(a.y, b.y) - margin, y1 = std::fmax(a.y, b.y) + margin;
+    for (const std::uint32_t s : sliding_) {
+        if (s == ignore) continue;
+        const b2Vec2 p = body_[s]->GetPosition();
+        if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) return true;
+    }
+    return false;
+}
+
+bool World::lineOfSight(Vec2 from, Vec2 to, std::uint32_t ignore) const {
     const float dx = to.x - from.x, dy = to.y - from.y;
     if (dx * dx + dy * dy < 1e-8f) return true;  // Box2D asserts on zero-length rays
     struct Sight final : b2RayCastCallback {
         bool blocked = false;
+        std::uint32_t ignore = EntityId::kNone;
         float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float) override {
+            if (ignore != EntityId::kNone && entityOf(f) == ignore) return -1.0f;
             if (f->GetFilterData().categoryBits & kSightBlockers) {
                 blocked = true;
                 return 0.0f;  // any blocker settles it: stop the cast
@@ -994,6 +1008,7 @@ bool World::lineOfSight(Vec2 from, Vec2 to) const {
             return -1.0f;  // see through everything else
         }
     } cb;
+    cb.ignore = ignore;
     physics_->RayCast(&cb, toB2(from), toB2(to));
     return !cb.blocked;
 }

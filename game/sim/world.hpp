@@ -221,7 +221,12 @@ public:
     /// tests hold queryRadius to. Same contract and output.
     void queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const;
     /// True when the segment from -> to crosses no wall, closed door or ice block (Box2D ray cast).
-    bool lineOfSight(Vec2 from, Vec2 to) const;
+    /// `ignore`: an entity slot whose own fixture does not block (the thing being looked at).
+    bool lineOfSight(Vec2 from, Vec2 to, std::uint32_t ignore = EntityId::kNone) const;
+    /// Whether a sliding ice block (other than `ignore`) lies near the segment a -> b: within its
+    /// bounding box grown by a block's half diagonal. Cheap (sliding blocks are few); NPC sight asks
+    /// Box2D's ray cast only then, since the tile grid knows resting blocks but not sliding ones.
+    bool slidingBlockNear(Vec2 a, Vec2 b, std::uint32_t ignore = EntityId::kNone) const;
     /// The shared distance field to a target kind, reused by everyone until its sources (hero cell,
     /// item cells) or the grid change. Not thread-safe when it needs a rebuild: call it once from one
     /// thread before fanning out.

@@ -165,6 +165,32 @@ TEST_CASE("a pushed ice block slides, crushes a monster in its way and stops at 
     CHECK(w.hero().score == 5 * w.params().killScore);
 }
 
+TEST_CASE("a sliding block blocks sight while it passes; the tile grid alone cannot see it", "[world][blocks][sight]") {
+    // The block slides east along row 2, between an observer at (5.5, 3.5) and a target at (5.5, 0.5)...
+    World w(levelFrom("health_drain = 0\nmap:\n##########\n#........#\n#@=......#\n#........#\n##########\n"));
+    const std::uint32_t b = firstOf(w, EntityKind::Block);
+    const Vec2 eye{5.5f, 3.5f}, far{5.5f, 1.5f};
+    CHECK_FALSE(w.slidingBlockNear(eye, far));
+    CHECK(w.lineOfSight(eye, far));
+    w.tick(kUse);
+    REQUIRE((w.flagsAt(b) & kFlagSliding) != 0);
+    bool sawBlocked = false;
+    for (int t = 0; t < 60 && (w.flagsAt(b) & kFlagSliding); ++t) {
+        w.tick({});
+        const float x = w.positionAt(b).x;
+        if (std::fabs(x - 5.5f) < 0.3f) {
+            // ...so while it crosses x = 5.5 it is near the line, and Box2D's ray hits it,
+            CHECK(w.slidingBlockNear(eye, far));
+            CHECK_FALSE(w.lineOfSight(eye, far));
+            // unless it is the thing being looked at.
+            CHECK(w.lineOfSight(eye, {5.5f, 2.2f}, b));
+            sawBlocked = true;
+        }
+        if (std::fabs(x - 5.5f) > 2.5f) CHECK_FALSE(w.slidingBlockNear(eye, far));
+    }
+    CHECK(sawBlocked);
+}
+
 TEST_CASE("a block pushed by a hero leaning on it slides away", "[world][blocks]") {
     World w(levelFrom("health_drain = 0\nmap:\n##########\n#@=......#\n##########\n"));
     run(w, 30, kEast);  // lean on the block
