@@ -36,6 +36,7 @@ struct FrameOptions {
     std::string outDir = "out/bench";
     bool json = false;
     bool quick = false;
+    int reps = 3;             // runs per scenario, each in a fresh world; the least disturbed one is kept
 };
 
 enum Phase { kInput, kSense, kThink, kAct, kPhysics, kRules, kHash, kPhaseCount };
@@ -228,6 +229,8 @@ int runFrameBench(int argc, char** argv) {
     app.add_option("--stretch-threads", o.stretchThreads,
                    "then run the largest NPC count with this many NPC threads (0 = skip)")
         ->capture_default_str();
+    app.add_option("--reps", o.reps, "runs per scenario, each in a fresh world; the one with the lowest total is shown")
+        ->capture_default_str();
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
     // The same parse (help, one-line usage errors) as the deixis subcommands: users run `./deixis bench`.
@@ -241,13 +244,14 @@ int runFrameBench(int argc, char** argv) {
         unless("--npcs", o.npcSweep, std::vector<int>{100, 500});
         unless("--object-sweep", o.objectSweep, std::vector<int>{1000, 4000});
         unless("--sweep-npcs", o.fixedNpcs, 200);
+        unless("--reps", o.reps, 1);
     }
     if (o.ticks < 1 || o.warmup < 0 || o.senseInterval < 1 || o.senseInterval > 64) {
         std::fprintf(stderr, "deixis bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
         return kBenchUsage;
     }
-    if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16) {
-        std::fprintf(stderr, "deixis bench frame: --threads must be 1..16, --stretch-threads 0..16\n");
+    if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16 || o.reps < 1) {
+        std::fprintf(stderr, "deixis bench frame: --threads must be 1..16, --stretch-threads 0..16, --reps >= 1\n");
         return kBenchUsage;
     }
     for (int n : o.npcSweep)
@@ -268,10 +272,19 @@ int runFrameBench(int argc, char** argv) {
         jobs.push_back({largest, o.fixedObjects, o.stretchThreads});
     std::vector<Result> results;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
-        std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d thread(s), %d ticks...   ", i + 1,
-                     jobs.size(), jobs[i].npcs, jobs[i].objects, jobs[i].threads, o.warmup + o.ticks);
-        std::fflush(stderr);
-        results.push_back(runScenario(o, jobs[i].npcs, jobs[i].objects, jobs[i].threads));
+        // The machine is shared: of several runs, keep the one other processes disturbed least (lowest
+        // total; wall-clock total for threaded runs), as the kernel bench keeps its best repetition.
+        Result best;
+        for (int r = 0; r < o.reps; ++r) {
+            std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d thread(s), %d ticks, run %d/%d...   ",
+                         i + 1, jobs.size(), jobs[i].npcs, jobs[i].objects, jobs[i].threads, o.warmup + o.ticks, r + 1,
+                         o.reps);
+            std::fflush(stderr);
+            Result run = runScenario(o, jobs[i].npcs, jobs[i].objects, jobs[i].threads);
+            const auto cost = [](const Result& x) { return x.threads > 1 ? x.wallTotal : x.total; };
+            if (r == 0 || cost(run) < cost(best)) best = std::move(run);
+        }
+        results.push_back(std::move(best));
     }
     std::fprintf(stderr, "\rframe: %zu scenarios done.%40s\n", jobs.size(), "");
 
@@ -294,12 +307,13 @@ int runFrameBench(int argc, char** argv) {
             out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
                    ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") + "}";
         out += "},\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
-               ",\"sense_interval\":" + std::to_string(o.senseInterval) + "}";
+               ",\"sense_interval\":" + std::to_string(o.senseInterval) +
+               ",\"reps\":" + std::to_string(o.reps) + "}";
         std::printf("%s\n", out.c_str());
         return kBenchOk;
     }
-    std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks\n", o.ticks,
-                o.warmup, o.senseInterval);
+    std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks, best of %d run(s)\n",
+                o.ticks, o.warmup, o.senseInterval, o.reps);
     std::printf("%7s %3s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "thr", "objects", "side", "sense",
                 "think", "act", "physics", "rules", "total", "AI us/npc", "wall", "");
     for (const Result& r : results) {
