@@ -250,8 +250,6 @@ std::vector<Diagnostic> NpcSystem::addBrain(const World& world, const BrainSourc
     wd.slots = b->slots;
     wd.minWorth = 0.1f;
     b->memory = ai::WorkingMemoryPool(wd);
-    b->behaviorTicks.assign(spec.behaviors.size(), 0);
-    b->partTicks.assign(parts_.size() * spec.behaviors.size(), 0);
     for (std::size_t p = 0; p < parts_.size(); ++p) {
         ai::ArbiterPool::Scratch a = b->arbiter.makeScratch();
         padTail(a.priority);
@@ -705,13 +703,6 @@ void NpcSystem::act(World& world) {
             for (const Deferred& d : ps.deferred)
                 if (d.brain == static_cast<int>(b.kind)) finishNpc(world, b, d);
         }
-        for (std::size_t p = 0; p < parts_.size(); ++p) {
-            std::uint64_t* ticks = b.partTicks.data() + p * b.leaf.size();
-            for (std::size_t i = 0; i < b.leaf.size(); ++i) {
-                b.behaviorTicks[i] += ticks[i];
-                ticks[i] = 0;
-            }
-        }
     }
     writeBodies(world);
 }
@@ -741,11 +732,8 @@ void NpcSystem::actRange(World& world, int part) {
         if (!bp || bp->live == 0) continue;
         NpcBrain& b = *bp;
         const auto [first, last] = TaskPool::range(b.capacity, part, pool_->threads());
-        // Counted on the part's own line and added to the brain's row once: no cache line ping-pong.
-        std::fill(ps.ticks.begin(), ps.ticks.end(), 0);
         for (int n = first; n < last; ++n)
             if (b.used[static_cast<std::size_t>(n)]) actNpc(world, b, n, part, ps);
-        std::copy_n(ps.ticks.begin(), b.leaf.size(), b.partTicks.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(part) * b.leaf.size()));
     }
 }
 
@@ -785,7 +773,7 @@ void NpcSystem::actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch
         if (g.slot >= 0) b.memory.touch(npc, g.slot, tick_);
     }
     for (int i = 0; i < nb; ++i)
-        if ((heldMask >> i) & 1u) ++ps.ticks[static_cast<std::size_t>(i)];
+        if ((heldMask >> i) & 1u) ++ps.ticks[static_cast<std::size_t>(b.kind)][static_cast<std::size_t>(i)];
 
     auto target = [&](int slot) { return slotTarget(world, b, npc, slot); };
 
@@ -968,8 +956,10 @@ std::vector<std::pair<std::string, std::uint64_t>> NpcSystem::behaviorTicks() co
         for (std::size_t i = 0; i < bp->leaf.size(); ++i) {
             const std::string name = bp->compiled.spec.behaviors[i].name;
             auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == name; });
-            if (it == out.end()) out.emplace_back(name, bp->behaviorTicks[i]);
-            else it->second += bp->behaviorTicks[i];
+            std::uint64_t n = 0;  // each part counts its own NPCs (no shared counter across cores)
+            for (const PartScratch& ps : parts_) n += ps.ticks[static_cast<std::size_t>(bp->kind)][i];
+            if (it == out.end()) out.emplace_back(name, n);
+            else it->second += n;
         }
     }
     std::sort(out.begin(), out.end());

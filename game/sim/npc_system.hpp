@@ -57,7 +57,6 @@ struct NpcBrain {
     mutable ai::GoalScratch scratch;  // introspection only (traces from const views; evaluateBatch uses batchScratch)
     std::vector<ai::GoalScratch> partGoals;            // one per TaskPool part (think)
     std::vector<ai::ArbiterPool::Scratch> partArbiter; // one per part (act)
-    std::vector<std::uint64_t> partTicks;              // [part * behaviors + b], summed after act
     std::unique_ptr<ai::BatchedExecutor> executor;
     ai::WorkingMemoryPool memory;
     ai::ArbiterPool arbiter;
@@ -86,7 +85,6 @@ struct NpcBrain {
     // Per slot.
     std::vector<SlotObject> slot;
 
-    std::vector<std::uint64_t> behaviorTicks;  // NPC-ticks each behavior held a resource
     int live = 0;
 };
 
@@ -134,7 +132,8 @@ private:
     };
     // One cache line apart at least: the parts write their own scratch on different cores.
     struct alignas(64) PartScratch {
-        std::array<std::uint64_t, 32> ticks{};  // behavior ticks of the brain being acted (behaviors <= 32)
+        // NPC-ticks each behavior held a resource, per brain kind (behaviors <= 32), for this part's NPCs.
+        std::array<std::array<std::uint64_t, 32>, kMonsterKindCount> ticks{};
         std::vector<Neighbor> neighbors;
         std::vector<ai::Appraisal> offers;
         std::vector<Candidate> kept;
