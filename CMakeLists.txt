@@ -23,9 +23,7 @@ include(Dependencies)  # imported targets of the Debian packages
 
 add_subdirectory(ai)
 add_subdirectory(game)
-if(DEIXIS_BENCH)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)  # deixis-bench when DEIXIS_BENCH; the shared arena scenarios always
 if(DEIXIS_TESTS)
   enable_testing()
   add_subdirectory(tests)

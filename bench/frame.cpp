@@ -11,9 +11,9 @@
 
 #include "app/cli_parse.hpp"
 #include "bench.hpp"
-#include "sim/npc_arena.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/world.hpp"
+#include "scenarios/arena.hpp"
+#include "npc/npc_system.hpp"
+#include "world/world.hpp"
 #include "timer.hpp"
 
 namespace deixis::bench {

@@ -1,13 +1,12 @@
 // `deixis brain check|eval|dump`: thin CLI wrappers over the deixis_ai rule compiler (the app reads the files).
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <string>
 
 #include "app/command.hpp"
 #include "deixis/ai/brain.hpp"
+#include "files/files.hpp"
 
 namespace deixis::app {
 namespace {
@@ -25,19 +24,15 @@ const char* const kBrainHelp =
     "dump   print the compiled straight-line program of a brain file.\n\n"
     "exit codes: 0 ok, 1 invalid file, 2 bad usage or unreadable file\n";
 
-bool readFile(const char* path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::fprintf(stderr, "%s: error: cannot read file: %s\n", path, std::strerror(errno));
+// Reads a whole file for a brain subcommand; unreadable: one line on stderr.
+bool readInput(const char* path, std::string& out) {
+    std::string why;
+    std::optional<std::string> bytes = game::readFile(path, &why);
+    if (!bytes) {
+        std::fprintf(stderr, "%s: error: cannot read file: %s\n", path, why.c_str());
         return false;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) {
-        std::fprintf(stderr, "%s: error: cannot read file\n", path);
-        return false;
-    }
-    out = ss.str();
+    out = std::move(*bytes);
     return true;
 }
 
@@ -53,7 +48,7 @@ int check(int argc, char** argv) {
     bool unreadable = false, invalid = false;
     for (int i = 0; i < argc; ++i) {
         std::string text;
-        if (!readFile(argv[i], text)) {
+        if (!readInput(argv[i], text)) {
             unreadable = true;
             continue;
         }
@@ -98,7 +93,7 @@ int eval(int argc, char** argv) {
         return kExitUsage;
     }
     std::string rules, facts;
-    if (!readFile(files[0], rules) || !readFile(files[1], facts)) return kExitUsage;
+    if (!readInput(files[0], rules) || !readInput(files[1], facts)) return kExitUsage;
     ai::EvalResult r = ai::evalRulesAndFacts(rules, files[0], facts, files[1], engine);
     print(r.diagnostics);
     if (!r.ok()) return kExitCheckFailed;
@@ -117,7 +112,7 @@ int dump(int argc, char** argv) {
         return kExitUsage;
     }
     std::string text;
-    if (!readFile(argv[0], text)) return kExitUsage;
+    if (!readInput(argv[0], text)) return kExitUsage;
     ai::CompileOptions opt;
     opt.fileName = argv[0];
     ai::CompiledBrain b = ai::compileBrain(text, opt);

@@ -1,12 +1,12 @@
 // `deixis level check FILE...`: validates level files, one diagnostic per line, a summary per valid file.
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <string>
 
 #include "app/command.hpp"
-#include "sim/level.hpp"
+#include "files/files.hpp"
+#include "level/level.hpp"
 
 namespace deixis::app {
 namespace {
@@ -41,15 +41,14 @@ int runLevel(int argc, char** argv) {
     int code = kExitOk;
     for (int a = 2; a < argc; ++a) {
         const char* path = argv[a];
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
-            std::fprintf(stderr, "%s: error: cannot read file\n", path);
+        std::string why;
+        const std::optional<std::string> bytes = game::readFile(path, &why);
+        if (!bytes) {
+            std::fprintf(stderr, "%s: error: cannot read file: %s\n", path, why.c_str());
             code = kExitUsage;
             continue;
         }
-        std::ostringstream buf;
-        buf << in.rdbuf();
-        const std::string text = buf.str();
+        const std::string& text = *bytes;
         const game::LevelParse parsed = game::parseLevel(text, path);
         for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
         if (!parsed.level) {

@@ -13,7 +13,7 @@
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
-#include "app/input_script.hpp"
+#include "input/input_script.hpp"
 #include "app/replay_files.hpp"
 #include "render/context.hpp"
 #include "render/debug_overlay.hpp"
@@ -21,10 +21,10 @@
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 #include "render/screenshot.hpp"
-#include "sim/autopilot.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/replay_run.hpp"
-#include "sim/world.hpp"
+#include "input/autopilot.hpp"
+#include "npc/npc_system.hpp"
+#include "replay/replay_run.hpp"
+#include "world/world.hpp"
 
 namespace deixis::app {
 namespace {
@@ -65,7 +65,7 @@ struct RunSource {
     const LoadedLevel& level;
     const std::vector<game::FileStamp>& brains;
     bool record;
-    const InputScript& script;
+    const game::InputScript& script;
     /// Extra systems installed on each fresh world before its first tick (the NPC brains). record and
     /// replay must install the same, or replays of play sessions desync.
     game::WorldSetup setup;
@@ -144,7 +144,7 @@ bool writeStats(const std::string& path, const game::World& world, std::string* 
                               {"loot_stolen", npcs ? npcs->lootStolen() : 0},
                               {"blocks_broken", npcs ? npcs->blocksBroken() : 0}};
     const std::string text = j.dump(2) + "\n";
-    if (!writeFileBytes(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
+    if (!game::writeFile(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
     return true;
 }
 
@@ -153,7 +153,7 @@ int finishRun(Run& run, const PlayOptions& opt) {
     std::string error;
     if (run.recorder && !opt.recordPath.empty()) {
         const std::vector<std::uint8_t> bytes = run.recorder->finish(*run.world);
-        if (!writeFileBytes(opt.recordPath, bytes, &error)) {
+        if (!game::writeFile(opt.recordPath, bytes, &error)) {
             std::fprintf(stderr, "%s\n", error.c_str());
             return kExitUsage;
         }
@@ -324,14 +324,14 @@ int runPlay(int argc, char** argv) {
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "play")) return *rc;
     setNpcThreads(opt.threads);
 
-    InputScript script;
+    game::InputScript script;
     if (!opt.inputPath.empty()) {
-        const std::optional<std::string> text = readFileBytes(opt.inputPath);
+        const std::optional<std::string> text = game::readFile(opt.inputPath);
         if (!text) {
             std::fprintf(stderr, "%s: error: cannot read input script\n", opt.inputPath.c_str());
             return kExitUsage;
         }
-        script = parseInputScript(*text, opt.inputPath);
+        script = game::parseInputScript(*text, opt.inputPath);
         for (const ai::Diagnostic& d : script.errors) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
         if (!script.errors.empty()) return kExitCheckFailed;
     }

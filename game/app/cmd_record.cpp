@@ -7,11 +7,11 @@
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
-#include "app/input_script.hpp"
+#include "input/input_script.hpp"
 #include "app/replay_files.hpp"
-#include "sim/autopilot.hpp"
-#include "sim/replay_run.hpp"
-#include "sim/world.hpp"
+#include "input/autopilot.hpp"
+#include "replay/replay_run.hpp"
+#include "world/world.hpp"
 
 namespace deixis::app {
 
@@ -57,14 +57,14 @@ int runRecord(int argc, char** argv) {
     }
     setNpcThreads(threads);
 
-    InputScript script;
+    game::InputScript script;
     if (!inputPath.empty()) {
-        const std::optional<std::string> text = readFileBytes(inputPath);
+        const std::optional<std::string> text = game::readFile(inputPath);
         if (!text) {
             std::fprintf(stderr, "%s: error: cannot read input script\n", inputPath.c_str());
             return kExitUsage;
         }
-        script = parseInputScript(*text, inputPath);
+        script = game::parseInputScript(*text, inputPath);
         for (const ai::Diagnostic& d : script.errors) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
         if (!script.errors.empty()) return kExitCheckFailed;
     }
@@ -99,7 +99,7 @@ int runRecord(int argc, char** argv) {
         recorder.afterTick(world);
     }
     const std::vector<std::uint8_t> bytes = recorder.finish(world);
-    if (!writeFileBytes(outPath, bytes, &error)) {
+    if (!game::writeFile(outPath, bytes, &error)) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return kExitUsage;
     }

@@ -17,8 +17,8 @@
 #include "render/debug_overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot.hpp"
-#include "sim/replay_run.hpp"
-#include "sim/world.hpp"
+#include "replay/replay_run.hpp"
+#include "world/world.hpp"
 
 namespace deixis::app {
 
@@ -204,7 +204,7 @@ int runReplay(int argc, char** argv) {
     setNpcThreads(o.threads);
 
     // Initialization: the file, then everything it depends on, each refusal one line.
-    const std::optional<std::string> bytes = readFileBytes(o.file);
+    const std::optional<std::string> bytes = game::readFile(o.file);
     if (!bytes) {
         std::fprintf(stderr, "%s: error: cannot read replay file\n", o.file.c_str());
         return kExitUsage;
@@ -218,8 +218,8 @@ int runReplay(int argc, char** argv) {
     const game::Replay& replay = *parsed.replay;
     const std::string levelPath = o.levelOverride.empty() ? replay.header.levelPath : o.levelOverride;
     LoadedLevel level;
-    level.found = locate(levelPath, o.levelOverride.empty() ? o.file : std::string{});
-    if (!readFileBytes(level.found)) {
+    level.found = game::locate(levelPath, o.levelOverride.empty() ? o.file : std::string{});
+    if (!game::readFile(level.found)) {
         std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(), levelPath.c_str());
         return kExitUsage;
     }

@@ -8,56 +8,12 @@
 #include <iterator>
 #include <system_error>
 
-#include "sim/brain_files.hpp"
-#include "sim/npc_system.hpp"
+#include "level/brain_files.hpp"
+#include "npc/npc_system.hpp"
 
 namespace deixis::app {
 
 namespace fs = std::filesystem;
-
-std::optional<std::string> readFileBytes(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) return std::nullopt;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) return std::nullopt;
-    return bytes;
-}
-
-bool writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error) {
-    std::error_code ec;
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty()) fs::create_directories(parent, ec);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (out) out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) {
-        if (error) *error = path + ": error: cannot write the file";
-        return false;
-    }
-    return true;
-}
-
-std::string locate(const std::string& path, const std::string& near) {
-    std::error_code ec;
-    if (path.empty() || fs::exists(path, ec) || fs::path(path).is_absolute()) return path;
-    // The binary lives in <source>/build*/deixis: its parent's parent is the source tree.
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const fs::path candidate = exe.parent_path().parent_path() / path;
-        if (fs::exists(candidate, ec)) return candidate.string();
-    }
-    if (!near.empty()) {
-        fs::path dir = fs::absolute(near, ec).parent_path();
-        for (int depth = 0; depth < 8 && !dir.empty(); ++depth) {
-            const fs::path candidate = dir / path;
-            if (fs::exists(candidate, ec)) return candidate.string();
-            if (dir == dir.parent_path()) break;
-            dir = dir.parent_path();
-        }
-    }
-    return path;
-}
 
 std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files) {
     std::vector<game::FileStamp> stamps;
@@ -123,8 +79,8 @@ int checkLevelBrains(const game::Level& level) {
 
 int loadLevel(const std::string& path, const std::string& near, bool warnings, LoadedLevel& out) {
     out.path = path;
-    out.found = locate(path, near);
-    std::optional<std::string> bytes = readFileBytes(out.found);
+    out.found = game::locate(path, near);
+    std::optional<std::string> bytes = game::readFile(out.found);
     if (!bytes) {
         std::fprintf(stderr, "%s: error: cannot read level file\n", path.c_str());
         return 2;

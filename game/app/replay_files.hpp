@@ -7,22 +7,13 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/brain_files.hpp"
-#include "sim/level.hpp"
-#include "sim/replay.hpp"
-#include "sim/world.hpp"
+#include "files/files.hpp"
+#include "level/brain_files.hpp"
+#include "level/level.hpp"
+#include "replay/replay.hpp"
+#include "world/world.hpp"
 
 namespace deixis::app {
-
-/// The whole file, or nullopt when it cannot be opened or read.
-std::optional<std::string> readFileBytes(const std::string& path);
-/// Writes bytes, creating missing parent directories. false + a one-line reason on failure.
-bool writeFileBytes(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error);
-
-/// Finds a file a replay or level names by a relative path: as given (relative to the current
-/// directory), then relative to the source tree the binary was built from, then relative to each
-/// ancestor directory of `near` (e.g. the replay file). Returns the first that exists, else the path.
-std::string locate(const std::string& path, const std::string& near = {});
 
 /// Replay-header stamps of loaded brain files: path (relative to the repository when inside it) and hash.
 std::vector<game::FileStamp> brainStamps(const game::BrainFiles& files);

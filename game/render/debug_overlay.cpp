@@ -2,7 +2,7 @@
 #include "render/debug_overlay.hpp"
 
 #include "render/renderer.hpp"
-#include "sim/world.hpp"
+#include "world/world.hpp"
 
 #include <string>
 

@@ -6,8 +6,8 @@
 
 #include "render/debug_overlay.hpp"
 #include "render/renderer.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/world.hpp"
+#include "npc/npc_system.hpp"
+#include "world/world.hpp"
 
 namespace deixis::render {
 namespace {

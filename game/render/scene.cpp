@@ -1,7 +1,7 @@
 // Turns a const World into the renderer's instance lists (tiles in row order, entities in draw layers).
 #include "render/scene.hpp"
 
-#include "sim/world.hpp"
+#include "world/world.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "sim/level.hpp"
-#include "sim/world.hpp"
+#include "level/level.hpp"
+#include "world/world.hpp"
 
 namespace deixis::game::testing {
 

@@ -1,7 +1,7 @@
 // Autopilot tests: it collects treasure, opens doors with keys, shoots monsters and finishes the tutorial.
 #include <catch2/catch.hpp>
 
-#include "sim/autopilot.hpp"
+#include "input/autopilot.hpp"
 #include "sim_fixture.hpp"
 
 using namespace deixis::game;

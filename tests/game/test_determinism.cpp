@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "sim/autopilot.hpp"
+#include "input/autopilot.hpp"
 #include "sim_fixture.hpp"
 
 using namespace deixis::game;

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "sim/autopilot.hpp"
-#include "sim/brain_files.hpp"
-#include "sim/npc_arena.hpp"
-#include "sim/npc_system.hpp"
+#include "input/autopilot.hpp"
+#include "level/brain_files.hpp"
+#include "scenarios/arena.hpp"
+#include "npc/npc_system.hpp"
 
 namespace deixis::game {
 namespace {

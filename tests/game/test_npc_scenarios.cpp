@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "sim/brain_files.hpp"
-#include "sim/level.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/world.hpp"
+#include "level/brain_files.hpp"
+#include "level/level.hpp"
+#include "npc/npc_system.hpp"
+#include "world/world.hpp"
 
 namespace deixis::game {
 namespace {

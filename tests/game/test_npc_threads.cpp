@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/autopilot.hpp"
-#include "sim/npc_arena.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/task_pool.hpp"
+#include "input/autopilot.hpp"
+#include "scenarios/arena.hpp"
+#include "npc/npc_system.hpp"
+#include "core/task_pool.hpp"
 #include "sim_fixture.hpp"
 
 namespace deixis::game {

@@ -1,7 +1,7 @@
 // Replay file format: round trip, compact input coding, and refusal of damaged files.
 #include <catch2/catch.hpp>
 
-#include "sim/replay.hpp"
+#include "replay/replay.hpp"
 
 using namespace deixis::game;
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "sim/autopilot.hpp"
-#include "sim/replay_run.hpp"
-#include "sim/world.hpp"
+#include "input/autopilot.hpp"
+#include "replay/replay_run.hpp"
+#include "world/world.hpp"
 
 using namespace deixis::game;
 

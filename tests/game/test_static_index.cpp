@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/npc_arena.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/rng.hpp"
-#include "sim/static_index.hpp"
-#include "sim/world.hpp"
+#include "scenarios/arena.hpp"
+#include "npc/npc_system.hpp"
+#include "core/rng.hpp"
+#include "world/static_index.hpp"
+#include "world/world.hpp"
 #include "sim_fixture.hpp"
 
 namespace deixis::game {

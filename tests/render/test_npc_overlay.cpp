@@ -5,10 +5,10 @@
 #include "render/debug_overlay.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
-#include "sim/autopilot.hpp"
-#include "sim/level.hpp"
-#include "sim/npc_system.hpp"
-#include "sim/world.hpp"
+#include "input/autopilot.hpp"
+#include "level/level.hpp"
+#include "npc/npc_system.hpp"
+#include "world/world.hpp"
 
 #include <fstream>
 #include <memory>

@@ -7,8 +7,8 @@
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 #include "render/screenshot.hpp"
-#include "sim/level.hpp"
-#include "sim/world.hpp"
+#include "level/level.hpp"
+#include "world/world.hpp"
 
 #include <stb/stb_image.h>
 

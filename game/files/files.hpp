@@ -1,0 +1,29 @@
+// Whole-file reading and writing: the one place the product opens files (levels, brains, replays, scripts).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace deixis::game {
+
+/// The file's exact bytes, or nullopt with a short reason in *error ("no such file", "is a directory",
+/// ...; the caller names the file). Reads at start-up and on reload only, never during a tick.
+std::optional<std::string> readFile(const std::string& path, std::string* error = nullptr);
+
+/// Writes `bytes` to `path`, creating missing parent directories. The bytes go to a temporary file
+/// next to it first, renamed over the target when complete, so an interrupted write never leaves a
+/// half-written file (a replay or a converted level) behind. false with a one-line reason on failure.
+bool writeFile(const std::string& path, std::string_view bytes, std::string* error = nullptr);
+inline bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error = nullptr) {
+    return writeFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
+}
+
+/// Finds a file named by a relative path: as given (relative to the working directory), then relative
+/// to the source tree this binary was built from, then relative to each ancestor directory of `near`
+/// (e.g. the replay file that names a level). Returns the first that exists, else `path` unchanged.
+std::string locate(const std::string& path, const std::string& near = {});
+
+}  // namespace deixis::game

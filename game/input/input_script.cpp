@@ -1,0 +1,123 @@
+// Parser of the `--input` script format (see input_script.hpp).
+#include "input/input_script.hpp"
+
+#include <array>
+#include <cctype>
+#include <string>
+
+namespace deixis::game {
+
+namespace {
+
+constexpr std::uint64_t kMaxCount = 10'000'000;
+constexpr std::array<std::string_view, 9> kDirections = {"-", "e", "ne", "n", "nw", "w", "sw", "s", "se"};
+
+std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+bool isDigits(std::string_view s) {
+    if (s.empty()) return false;
+    for (char c : s)
+        if (c < '0' || c > '9') return false;
+    return true;
+}
+
+}  // namespace
+
+std::uint64_t InputScript::ticks() const {
+    std::uint64_t n = 0;
+    for (const InputRun& r : runs) n += r.count;
+    return n;
+}
+
+InputScript parseInputScript(std::string_view text, std::string_view file) {
+    InputScript script;
+    int lineNo = 0;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        const std::size_t eol = std::min(text.find('\n', pos), text.size());
+        std::string_view line = text.substr(pos, eol - pos);
+        ++lineNo;
+        if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+
+        // Split into words, remembering each word's 1-based column.
+        struct Word {
+            std::string_view text;
+            int col;
+        };
+        std::vector<Word> words;
+        for (std::size_t i = 0; i < line.size();) {
+            if (std::isspace(static_cast<unsigned char>(line[i]))) {
+                ++i;
+                continue;
+            }
+            std::size_t j = i;
+            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+            words.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
+            i = j;
+        }
+        auto error = [&](int col, std::string message) {
+            script.errors.push_back({std::string(file), lineNo, col, ai::Severity::Error, std::move(message)});
+        };
+
+        if (!words.empty()) {
+            std::size_t w = 0;
+            std::uint64_t count = 1;
+            bool ok = true;
+            if (isDigits(words[0].text)) {
+                count = 0;
+                for (char c : words[0].text) {
+                    count = count * 10 + static_cast<std::uint64_t>(c - '0');
+                    if (count > kMaxCount) break;
+                }
+                if (count == 0 || count > kMaxCount) {
+                    error(words[0].col, "tick count must be 1.." + std::to_string(kMaxCount));
+                    ok = false;
+                }
+                ++w;
+            }
+            TickInput input;
+            if (w >= words.size()) {
+                error(static_cast<int>(line.size()) + 1, "expected a direction (- E NE N NW W SW S SE)");
+                ok = false;
+            } else {
+                const std::string dir = lower(words[w].text);
+                std::size_t d = 0;
+                while (d < kDirections.size() && kDirections[d] != dir) ++d;
+                if (d == kDirections.size()) {
+                    error(words[w].col, "unknown direction '" + std::string(words[w].text) +
+                                            "', expected one of - E NE N NW W SW S SE");
+                    ok = false;
+                }
+                input.move = static_cast<std::uint8_t>(d);
+                for (++w; w < words.size(); ++w) {
+                    const std::string b = lower(words[w].text);
+                    if (b == "fire") {
+                        input.buttons |= TickInput::kFire;
+                    } else if (b == "use") {
+                        input.buttons |= TickInput::kUse;
+                    } else {
+                        error(words[w].col, "unknown button '" + std::string(words[w].text) + "', expected fire or use");
+                        ok = false;
+                    }
+                }
+            }
+            if (ok) {
+                // Consecutive identical lines merge, so the run list is canonical.
+                if (!script.runs.empty() && script.runs.back().input == input)
+                    script.runs.back().count += static_cast<std::uint32_t>(count);
+                else
+                    script.runs.push_back({input, static_cast<std::uint32_t>(count)});
+            }
+        }
+        if (eol == text.size()) break;
+        pos = eol + 1;
+    }
+    if (!script.errors.empty()) script.runs.clear();
+    return script;
+}
+
+}  // namespace deixis::game

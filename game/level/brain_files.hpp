@@ -1,0 +1,42 @@
+// Brain files of a level: which rule file each monster kind uses, read once at load time, with content hashes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "deixis/ai/diagnostic.hpp"
+#include "level/level.hpp"
+
+namespace deixis::game {
+
+/// One monster kind's brain, read from disk at level start (never during a tick).
+struct BrainSource {
+    MonsterKind kind = MonsterKind::Grunt;
+    std::string path;        // as resolved (diagnostics name the file by this)
+    std::string text;        // the whole file
+    std::uint64_t hash = 0;  // hashBytes(text): goes into replay headers
+};
+
+/// What loadBrainFiles produced: one source per monster kind (in MonsterKind order) when there are no
+/// errors, and a diagnostic per file that could not be read.
+struct BrainFiles {
+    std::vector<BrainSource> brains;
+    std::vector<ai::Diagnostic> diagnostics;
+    bool ok() const { return !ai::hasErrors(diagnostics); }
+};
+
+/// The repository root the default brains live under (`<root>/assets/brains/<kind>.pl`): the source tree
+/// this binary was built from when it still exists, else the nearest ancestor of the working directory
+/// that has `assets/brains`.
+std::string repoRoot();
+
+/// `<repoRoot>/assets/brains/<kind>.pl`.
+std::string defaultBrainPath(MonsterKind kind);
+
+/// Resolves the brain of every monster kind: the level's `brain.<kind>` path when set (absolute, else
+/// relative to the level file's directory, else to the working directory, else to the repo root), or
+/// the default. Reads each file once. Unreadable files are errors at the level's `brain.<kind>` key.
+BrainFiles loadBrainFiles(const Level& level);
+
+}  // namespace deixis::game

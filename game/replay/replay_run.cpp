@@ -1,0 +1,320 @@
+// Recording a live World into a Replay, and re-simulating a Replay with hash and entity checks.
+#include "replay/replay_run.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cstdio>
+
+namespace deixis::game {
+
+namespace {
+
+std::uint64_t mix(std::uint64_t h) {
+    // A finalizer so the few low bits we keep depend on every input bit (FNV alone is weak there).
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    h ^= h >> 33;
+    return h;
+}
+
+ReplayOutcome toReplayOutcome(Outcome o) {
+    switch (o) {
+        case Outcome::Running: return ReplayOutcome::Running;
+        case Outcome::Completed: return ReplayOutcome::Completed;
+        case Outcome::Died: return ReplayOutcome::Died;
+        case Outcome::TimeUp: return ReplayOutcome::TimeUp;
+    }
+    return ReplayOutcome::Running;
+}
+
+std::string hex(std::uint64_t v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+}  // namespace
+
+std::uint16_t entityDigest(const EntityView& v) {
+    Hasher where;
+    where.f32(v.position.x);
+    where.f32(v.position.y);
+    where.f32(v.angle);
+    Hasher motion;
+    motion.f32(v.velocity.x);
+    motion.f32(v.velocity.y);
+    Hasher rest;
+    rest.u32(v.id.generation);
+    rest.u32(static_cast<std::uint32_t>(v.kind));
+    rest.u32(static_cast<std::uint32_t>(v.monsterKind));
+    rest.f32(v.radius);
+    rest.f32(v.facing.x);
+    rest.f32(v.facing.y);
+    rest.i32(v.health);
+    rest.u32(v.flags);
+    rest.i32(v.timer);
+    return static_cast<std::uint16_t>((mix(where.value()) & 0x3F) | ((mix(motion.value()) & 0x1F) << 6) |
+                                      ((mix(rest.value()) & 0x1F) << 11));
+}
+
+std::vector<EntityDigest> entityDigests(const World& world) {
+    std::vector<EntityDigest> out;
+    for (std::uint32_t i = 0; i < world.entityCapacity(); ++i)
+        if (world.aliveAt(i)) out.push_back({i, entityDigest(world.entity(i))});
+    return out;
+}
+
+std::uint16_t groupDigest(const World& world) {
+    Hasher hero, monsters, rest;
+    for (const EntityState& e : world.entityStates()) {
+        Hasher& h = e.view.kind == EntityKind::Hero ? hero : e.view.kind == EntityKind::Monster ? monsters : rest;
+        h.u32(e.view.id.index);
+        h.u64(e.hash);
+    }
+    const HeroView v = world.hero();
+    hero.i32(v.score);
+    hero.i32(v.keys);
+    hero.i32(v.poweredTicks);
+    hero.i32(v.fireCooldown);
+    hero.i32(v.health);
+    world.monsterController().hashInto(monsters);  // monster minds (NPC working memory) count as monsters
+    rest.u64(world.rng().state());
+    rest.u32(static_cast<std::uint32_t>(world.outcome()));
+    return static_cast<std::uint16_t>((mix(hero.value()) & 0x3F) | ((mix(monsters.value()) & 0x1F) << 6) |
+                                      ((mix(rest.value()) & 0x1F) << 11));
+}
+
+std::string entityLabel(const EntityView& v) {
+    if (v.kind == EntityKind::Monster) return monsterKindName(v.monsterKind);
+    return entityKindName(v.kind);
+}
+
+ReplayHeader makeHeader(const World& world, std::string levelPath, std::string_view levelBytes,
+                        std::vector<FileStamp> brains) {
+    ReplayHeader h;
+    h.buildId = DEIXIS_BUILD_ID;
+    h.box2dMajor = static_cast<std::uint16_t>(b2_version.major);
+    h.box2dMinor = static_cast<std::uint16_t>(b2_version.minor);
+    h.box2dRevision = static_cast<std::uint16_t>(b2_version.revision);
+    h.levelPath = std::move(levelPath);
+    h.levelHash = contentHash(levelBytes);
+    h.brains = std::move(brains);
+    h.seed = world.params().seed;
+    h.tickRate = kTickRate;
+    h.velocityIterations = kVelocityIterations;
+    h.positionIterations = kPositionIterations;
+    return h;
+}
+
+WorldRecorder::WorldRecorder(const World& world, std::string levelPath, std::string_view levelBytes,
+                             std::vector<FileStamp> brains, std::uint32_t checkpointInterval,
+                             std::uint32_t digestInterval) {
+    replay_.header = makeHeader(world, std::move(levelPath), levelBytes, std::move(brains));
+    replay_.header.checkpointInterval = checkpointInterval ? checkpointInterval : kDefaultCheckpointInterval;
+    // The digest interval must be a multiple of K (the format says so): round up.
+    const std::uint32_t k = replay_.header.checkpointInterval;
+    replay_.header.digestInterval = digestInterval ? (digestInterval + k - 1) / k * k : 0;
+    replay_.initialHash = world.stateHash();
+    // The tick-0 digest is the baseline later digests are coded against (resting entities then cost nothing).
+    if (replay_.header.digestInterval) replay_.snapshots.push_back({0, entityDigests(world)});
+}
+
+TickInput WorldRecorder::push(TickInput raw) {
+    const TickInput q = quantize(raw);
+    appendInput(replay_.inputs, q);
+    ++replay_.finalTick;
+    return q;
+}
+
+void WorldRecorder::afterTick(const World& world) {
+    const std::uint32_t t = replay_.finalTick;
+    if (t % replay_.header.checkpointInterval == 0) replay_.checkpoints.push_back({world.lastHash(), groupDigest(world)});
+    if (replay_.header.digestInterval && t % replay_.header.digestInterval == 0) {
+        EntitySnapshot s{t, entityDigests(world)};
+        const std::size_t size = encodedSnapshotSize(&replay_.snapshots.back(), s);
+        if (static_cast<double>(digestBytes_ + size) <= kDigestBudget * t) {
+            digestBytes_ += size;
+            replay_.snapshots.push_back(std::move(s));
+        }
+    }
+}
+
+std::vector<std::uint8_t> WorldRecorder::finish(const World& world) {
+    const std::uint32_t t = replay_.finalTick;
+    if (replay_.snapshots.empty() || replay_.snapshots.back().tick != t)
+        replay_.snapshots.push_back({t, entityDigests(world)});
+    replay_.finalHash = t == 0 ? replay_.initialHash : world.lastHash();
+    replay_.outcome = toReplayOutcome(world.outcome());
+    replay_.score = world.hero().score;
+    return encodeReplay(replay_);
+}
+
+std::vector<EntityDifference> diffEntities(const EntitySnapshot& recorded, const World& world) {
+    const std::vector<EntityDigest> now = entityDigests(world);
+    std::vector<EntityDifference> out;
+    // Both lists are sorted by id: merge them.
+    std::size_t a = 0, b = 0;
+    while (a < recorded.entities.size() || b < now.size()) {
+        EntityDifference d;
+        if (b == now.size() || (a < recorded.entities.size() && recorded.entities[a].id < now[b].id)) {
+            d.id = recorded.entities[a++].id;
+            d.missing = true;
+            out.push_back(d);
+            continue;
+        }
+        if (a == recorded.entities.size() || now[b].id < recorded.entities[a].id) {
+            d.id = now[b].id;
+            d.extra = true;
+            d.now = world.entity(now[b++].id);
+            out.push_back(d);
+            continue;
+        }
+        const std::uint16_t x = recorded.entities[a++].digest ^ now[b].digest;
+        if (x) {
+            d.id = now[b].id;
+            d.position = (x & 0x3F) != 0;
+            d.velocity = (x & (0x1F << 6)) != 0;
+            d.other = (x & (0x1F << 11)) != 0;
+            d.now = world.entity(now[b].id);
+            out.push_back(d);
+        }
+        ++b;
+    }
+    return out;
+}
+
+std::string describe(const EntityDifference& d) {
+    const std::string name = "entity " + std::to_string(d.id);
+    if (d.missing) return name + " exists in the recording but not in the re-simulation";
+    const EntityView& v = d.now;
+    char state[160];
+    std::snprintf(state, sizeof state, "now at (%.3f, %.3f) moving (%.3f, %.3f), health %d, flags 0x%x",
+                  static_cast<double>(v.position.x), static_cast<double>(v.position.y),
+                  static_cast<double>(v.velocity.x), static_cast<double>(v.velocity.y), v.health, v.flags);
+    const std::string label = name + " (" + entityLabel(v) + ")";
+    if (d.extra) return label + " exists only in the re-simulation: " + state;
+    std::string parts;
+    auto add = [&](bool on, const char* part) {
+        if (!on) return;
+        if (!parts.empty()) parts += ", ";
+        parts += part;
+    };
+    add(d.position, "position");
+    add(d.velocity, "velocity");
+    add(d.other, "state");
+    return label + " " + parts + " differ" + (parts.find(',') == std::string::npos ? "s" : "") + ": " + state;
+}
+
+ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, const WorldSetup& setup, bool stopAtMismatch)
+    : replay_(&replay), level_(level), cursor_(replay.inputs), stopAtMismatch_(stopAtMismatch) {
+    level_.params.seed = replay.header.seed;
+    world_ = std::make_unique<World>(level_);
+    if (setup) setup(*world_);
+    report_.finalHash = world_->stateHash();
+    if (report_.finalHash != replay.initialHash)
+        mismatch(0, replay.initialHash, report_.finalHash, "initial state hash");
+    if (!replay.snapshots.empty() && replay.snapshots.front().tick == 0) {
+        compareSnapshot(replay.snapshots.front());
+        nextSnapshot_ = 1;
+    }
+    if (replay.finalTick == 0) done_ = true;
+}
+
+ReplayRunner::~ReplayRunner() = default;
+
+void ReplayRunner::mismatch(std::uint32_t tick, std::uint64_t expected, std::uint64_t actual, std::string what) {
+    if (!report_.ok) return;
+    report_.ok = false;
+    report_.mismatchTick = tick;
+    report_.expected = expected;
+    report_.actual = actual;
+    report_.what = std::move(what);
+    // If a digest exists for this very tick, the comparison happens right away in step().
+}
+
+void ReplayRunner::compareSnapshot(const EntitySnapshot& s) {
+    if (report_.ok || report_.diffed) return;
+    report_.diffed = true;
+    report_.diffTick = s.tick;
+    report_.differences = diffEntities(s, *world_);
+    if (stopAtMismatch_) done_ = true;
+}
+
+void ReplayRunner::step() {
+    if (done_) return;
+    const Replay& r = *replay_;
+    world_->tick(cursor_.next());
+    const std::uint32_t t = ++report_.ticks;
+    report_.finalHash = world_->lastHash();
+    const std::uint32_t k = r.header.checkpointInterval;
+    if (t % k == 0 && t / k <= r.checkpoints.size()) {
+        const Checkpoint& expected = r.checkpoints[t / k - 1];
+        if (expected.hash == report_.finalHash) {
+            if (report_.ok) {
+                ++report_.checkpoints;
+                report_.lastMatchTick = t;
+            }
+        } else if (report_.ok) {
+            mismatch(t, expected.hash, report_.finalHash, "state hash");
+            const std::uint16_t x = expected.groups ^ groupDigest(*world_);
+            report_.groupsCompared = true;
+            report_.heroDiffers = (x & 0x3F) != 0;
+            report_.monstersDiffer = (x & (0x1F << 6)) != 0;
+            report_.restDiffers = (x & (0x1F << 11)) != 0;
+        }
+    }
+    if (t == r.finalTick) {
+        if (r.finalHash != report_.finalHash) mismatch(t, r.finalHash, report_.finalHash, "final hash");
+        const ReplayOutcome o = toReplayOutcome(world_->outcome());
+        if (o != r.outcome) mismatch(t, static_cast<std::uint64_t>(r.outcome), static_cast<std::uint64_t>(o), "outcome");
+        const std::int64_t score = world_->hero().score;
+        if (score != r.score)
+            mismatch(t, static_cast<std::uint64_t>(r.score), static_cast<std::uint64_t>(score), "score");
+    }
+    while (nextSnapshot_ < r.snapshots.size() && r.snapshots[nextSnapshot_].tick <= t) {
+        if (r.snapshots[nextSnapshot_].tick == t) compareSnapshot(r.snapshots[nextSnapshot_]);
+        ++nextSnapshot_;
+    }
+    if (t >= r.finalTick) done_ = true;
+}
+
+void ReplayRunner::run() {
+    while (!done_) step();
+}
+
+std::string comparableBuildId(std::string_view buildId) {
+    std::string id(buildId);
+    // Sanitizers instrument memory accesses, not arithmetic: a Release recording must verify under them.
+    for (std::size_t at; (at = id.find("+san")) != std::string::npos;) id.erase(at, 4);
+    return id;
+}
+
+Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBytes) {
+    Compatibility c;
+    auto refuse = [&](bool forcible, std::string message) {
+        if (!c.ok) return;
+        c.ok = false;
+        c.forcible = forcible;
+        c.message = std::move(message);
+    };
+    if (comparableBuildId(h.buildId) != comparableBuildId(DEIXIS_BUILD_ID))
+        refuse(true, "recorded by build '" + h.buildId + "', this is '" + DEIXIS_BUILD_ID + "'");
+    if (h.box2dMajor != b2_version.major || h.box2dMinor != b2_version.minor || h.box2dRevision != b2_version.revision)
+        refuse(true, "recorded with Box2D " + std::to_string(h.box2dMajor) + "." + std::to_string(h.box2dMinor) + "." +
+                         std::to_string(h.box2dRevision) + ", this build uses " + std::to_string(b2_version.major) +
+                         "." + std::to_string(b2_version.minor) + "." + std::to_string(b2_version.revision));
+    if (h.tickRate != kTickRate || h.velocityIterations != kVelocityIterations ||
+        h.positionIterations != kPositionIterations)
+        refuse(false, "recorded at " + std::to_string(h.tickRate) + " Hz with " + std::to_string(h.velocityIterations) +
+                          "/" + std::to_string(h.positionIterations) + " solver iterations, this build runs " +
+                          std::to_string(kTickRate) + " Hz with " + std::to_string(kVelocityIterations) + "/" +
+                          std::to_string(kPositionIterations));
+    if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
+        refuse(true, "level " + h.levelPath + " has changed since recording (content hash " + hex(now) +
+                         ", recorded " + hex(h.levelHash) + ")");
+    return c;
+}
+
+}  // namespace deixis::game

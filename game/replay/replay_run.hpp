@@ -1,0 +1,155 @@
+// Replays against a live World: record a run (WorldRecorder) and re-simulate one tick by tick (ReplayRunner).
+#pragma once
+
+// Recording (render's `play --record`, `out/last.replay`, and `deixis record`):
+//
+//     WorldRecorder rec(world, levelPath, levelBytes, brainStamps);   // brainStamps may be {}
+//     while (...) { TickInput in = rec.push(raw); world.tick(in); rec.afterTick(world); }
+//     std::vector<std::uint8_t> bytes = rec.finish(world);
+//
+// Re-simulation (`deixis replay`): parse the file (replay.hpp), check it against this build and the
+// files on disk (checkCompatibility), parse the level, then
+//
+//     ReplayRunner run(replay, level);
+//     while (!run.done()) { run.step(); draw(run.world()); }   // the app owns the clock and the window
+//     run.report()  ->  verified, or the first mismatching tick and the entities that differ
+//
+// Nothing here reads files or the clock; the app passes bytes in and writes bytes out.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "level/level.hpp"
+#include "replay/replay.hpp"
+#include "world/world.hpp"
+
+namespace deixis::game {
+
+/// Called once on each freshly built World before its first tick, when play installs extra systems
+/// (e.g. the NPC brains' MonsterController). Record and replay must pass the same setup.
+using WorldSetup = std::function<void(World&)>;
+
+/// The compact digest of one entity (see EntityDigest): position/angle, velocity, the rest of its view.
+std::uint16_t entityDigest(const EntityView& view);
+/// Digests of every live entity, sorted by slot index.
+std::vector<EntityDigest> entityDigests(const World& world);
+/// The checkpoint group digest of the whole world: bits 0-5 the hero (its entity state and status:
+/// score, keys, power, cooldown), 6-10 all monsters and the monster controller's memory, 11-15
+/// everything else (other entities, the RNG, the outcome).
+std::uint16_t groupDigest(const World& world);
+
+/// "grunt", "ghost", ... for monsters, the EntityKind name otherwise.
+std::string entityLabel(const EntityView& view);
+
+/// The header a recording of `world` gets on this build (build id, Box2D version, tick settings).
+ReplayHeader makeHeader(const World& world, std::string levelPath, std::string_view levelBytes,
+                        std::vector<FileStamp> brains);
+
+/// Records a live run. The world must be fresh (tick 0) when the recorder is made.
+class WorldRecorder {
+public:
+    WorldRecorder(const World& world, std::string levelPath, std::string_view levelBytes,
+                  std::vector<FileStamp> brains = {}, std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
+                  std::uint32_t digestInterval = kDefaultDigestInterval);
+    /// Stores the input of the next tick and returns its quantized form: play the world on that.
+    TickInput push(TickInput raw);
+    /// After world.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
+    /// when within kDigestBudget).
+    void afterTick(const World& world);
+    /// Ticks recorded so far.
+    std::uint32_t ticks() const { return replay_.finalTick; }
+    /// Seals the recording with the final hash, outcome and score; returns the file's bytes.
+    std::vector<std::uint8_t> finish(const World& world);
+    /// The replay so far (finished after finish()).
+    const Replay& replay() const { return replay_; }
+
+private:
+    Replay replay_;
+    std::size_t digestBytes_ = 0;  // file bytes of the digests after tick 0
+};
+
+/// One entity that differs between a recorded digest and the re-simulated world.
+struct EntityDifference {
+    std::uint32_t id = 0;        // slot index
+    bool missing = false;        // in the recording, not in the re-simulation
+    bool extra = false;          // in the re-simulation, not in the recording
+    bool position = false, velocity = false, other = false;
+    EntityView now;              // the re-simulated state (when !missing)
+};
+
+/// Compares a recorded snapshot with the world's entities now.
+std::vector<EntityDifference> diffEntities(const EntitySnapshot& recorded, const World& world);
+
+/// One line per difference, e.g. "entity 7 (grunt) position differs (now at 3.25, 4.50)".
+std::string describe(const EntityDifference& d);
+
+/// What a re-simulation found.
+struct VerifyReport {
+    bool ok = true;                    // every hash compared so far matched
+    std::uint32_t ticks = 0;           // ticks re-simulated
+    std::uint32_t checkpoints = 0;     // checkpoint hashes that matched
+    std::uint64_t finalHash = 0;       // hash after the last tick re-simulated
+    // First mismatch (when !ok):
+    std::uint32_t mismatchTick = 0;    // tick of the first hash that differs (0 = the initial state)
+    std::uint32_t lastMatchTick = 0;   // the checkpoint before it that matched
+    std::uint64_t expected = 0, actual = 0;
+    std::string what;                  // "state hash", "final hash", "outcome", "score"
+    bool groupsCompared = false;       // the mismatch was at a checkpoint: which parts differ there
+    bool heroDiffers = false, monstersDiffer = false, restDiffers = false;
+    std::uint32_t diffTick = 0;        // tick of the entity comparison (next digest at/after the mismatch)
+    bool diffed = false;               // an entity comparison was made
+    std::vector<EntityDifference> differences;
+};
+
+/// Re-simulates a replay on a level. The level must be the recorded one (the app checks the hash);
+/// the replay's seed replaces the level's.
+class ReplayRunner {
+public:
+    /// stopAtMismatch: stop after the entity comparison that follows the first mismatch (verify);
+    /// false keeps playing to the end (window playback of a desynced file still shows something).
+    ReplayRunner(const Replay& replay, const Level& level, const WorldSetup& setup = {}, bool stopAtMismatch = true);
+    ~ReplayRunner();
+
+    /// True when every recorded tick ran, or a mismatch was reported and stopAtMismatch is set.
+    bool done() const { return done_; }
+    /// Runs one tick with the recorded input and checks what the replay stores for that tick.
+    void step();
+    /// Runs to done().
+    void run();
+    const World& world() const { return *world_; }
+    const VerifyReport& report() const { return report_; }
+    /// Ticks the replay holds.
+    std::uint32_t totalTicks() const { return replay_->finalTick; }
+
+private:
+    void mismatch(std::uint32_t tick, std::uint64_t expected, std::uint64_t actual, std::string what);
+    void compareSnapshot(const EntitySnapshot& s);
+
+    const Replay* replay_;
+    Level level_;
+    std::unique_ptr<World> world_;
+    InputCursor cursor_;
+    std::size_t nextSnapshot_ = 0;
+    bool stopAtMismatch_;
+    bool done_ = false;
+    VerifyReport report_;
+};
+
+/// Reasons a replay cannot be re-simulated on this build with these files, in the order checked.
+struct Compatibility {
+    bool ok = true;
+    bool forcible = false;   // --force may try anyway (changed level, other build)
+    std::string message;     // one line, what differs
+};
+/// Compares the replay's header with this build (build id ignoring sanitizers, Box2D version, tick
+/// rate, iterations) and with the level bytes found on disk. Brain hashes are checked by the app,
+/// which reads the files (checkBrain).
+Compatibility checkCompatibility(const ReplayHeader& header, std::string_view levelBytes);
+/// The build id with the parts that do not change floating-point results removed ("+san").
+std::string comparableBuildId(std::string_view buildId);
+
+}  // namespace deixis::game
