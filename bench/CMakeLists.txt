@@ -9,7 +9,7 @@ target_link_libraries(deixis_scenarios PUBLIC deixis_level PRIVATE deixis_warnin
 if(DEIXIS_BENCH)
   file(GLOB DEIXIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_executable(deixis-bench ${DEIXIS_BENCH_SOURCES})
-  target_link_libraries(deixis-bench PRIVATE deixis_npc deixis_scenarios nlohmann_json::nlohmann_json CLI11::CLI11
+  target_link_libraries(deixis-bench PRIVATE deixis_sim deixis_scenarios nlohmann_json::nlohmann_json CLI11::CLI11
                                              deixis_warnings /usr/lib/libclips.a m Threads::Threads)
   # CLIPS headers are C and not warning-clean under -Wpedantic: system includes.
   target_include_directories(deixis-bench SYSTEM PRIVATE /usr/include/clips)

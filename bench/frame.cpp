@@ -12,15 +12,14 @@
 #include "app/cli_parse.hpp"
 #include "bench.hpp"
 #include "scenarios/arena.hpp"
-#include "npc/npc_system.hpp"
-#include "world/world.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 #include "timer.hpp"
 
 namespace deixis::bench {
 
 namespace {
 
-using game::World;
 
 struct FrameOptions {
     int ticks = 300;
@@ -39,7 +38,7 @@ struct FrameOptions {
     int reps = 3;             // runs per scenario, each in a fresh world; the least disturbed one is kept
 };
 
-enum Phase { kInput, kSense, kThink, kAct, kPhysics, kRules, kHash, kPhaseCount };
+enum Phase { kInput, kSense, kThink, kAct, kPhysics, kMechanics, kHash, kPhaseCount };  // = game::TickPhase
 
 struct Result {
     int npcs = 0;
@@ -61,51 +60,46 @@ double wallNs() {
     return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// Marks the end of every phase of a tick on the chosen clock.
+struct PhaseClock final : game::TickObserver {
+    explicit PhaseClock(int threads) : threads(threads) {}
+    int threads;
+    double mark[kPhaseCount + 1] = {};
+    double now() const { return threads > 1 ? wallNs() : Stopwatch::threadCpuNs(); }
+    void phaseDone(game::TickPhase phase) override { mark[static_cast<int>(phase) + 1] = now(); }
+};
+
 Result runScenario(const FrameOptions& o, int npcs, int objects, int threads) {
-    auto nowNs = [threads] { return threads > 1 ? wallNs() : Stopwatch::threadCpuNs(); };
     game::ArenaSpec spec;
     spec.npcs = npcs;
     spec.worldObjects = objects;
     spec.seed = o.seed;
     const game::Level level = game::buildArena(spec);
-    World world(level);
-    game::NpcOptions no;
-    no.senseInterval = o.senseInterval;
-    no.threads = threads;
-    const auto diags = game::installNpcBrains(world, game::loadBrainFiles(level).brains, no);
-    for (const auto& d : diags) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     Result r;
     r.npcs = npcs;
     r.threads = threads;
     r.worldObjects = objects;
     r.arenaSide = level.width;
-    if (ai::hasErrors(diags)) return r;
+    const game::RunFilesLoad load = game::loadLevelBrains(level);
+    for (const auto& d : load.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    if (!load.files) return r;
+    game::NpcOptions no;
+    no.senseInterval = o.senseInterval;
+    no.threads = threads;
+    game::Simulation sim(level, load.files->brains, no);
     double sum[kPhaseCount] = {};
     double npcTicks = 0;
     const game::TickInput idle{};
     double wall = 0;
+    PhaseClock clock(threads);
     for (int t = 0; t < o.warmup + o.ticks; ++t) {
         const double w0 = wallNs();
-        double mark[kPhaseCount + 1];
-        mark[0] = nowNs();
-        world.applyInput(idle);
-        mark[1] = nowNs();
-        world.sense();
-        mark[2] = nowNs();
-        world.think();
-        mark[3] = nowNs();
-        world.act();
-        mark[4] = nowNs();
-        world.physics();
-        mark[5] = nowNs();
-        world.rules();
-        mark[6] = nowNs();
-        world.hash();
-        mark[7] = nowNs();
+        clock.mark[0] = clock.now();
+        sim.tick(idle, &clock);
         if (t < o.warmup) continue;
         wall += wallNs() - w0;
-        for (int p = 0; p < kPhaseCount; ++p) sum[p] += mark[p + 1] - mark[p];
-        npcTicks += static_cast<double>(world.monsters().size());
+        for (int p = 0; p < kPhaseCount; ++p) sum[p] += clock.mark[p + 1] - clock.mark[p];
+        npcTicks += static_cast<double>(sim.world().monsters().size());
     }
     for (int p = 0; p < kPhaseCount; ++p) {
         r.ms[p] = sum[p] / o.ticks / 1e6;
@@ -114,8 +108,8 @@ Result runScenario(const FrameOptions& o, int npcs, int objects, int threads) {
     r.wallTotal = wall / o.ticks / 1e6;
     const double aiNs = sum[kSense] + sum[kThink] + sum[kAct];
     r.aiUsPerNpc = npcTicks > 0 ? aiNs / npcTicks / 1e3 : 0;
-    r.liveNpcsEnd = static_cast<int>(world.monsters().size());
-    if (const game::NpcSystem* sys = game::npcSystemOf(world)) r.behaviors = sys->behaviorTicks();
+    r.liveNpcsEnd = static_cast<int>(sim.world().monsters().size());
+    r.behaviors = sim.npcs().behaviorTicks();
     return r;
 }
 
@@ -169,10 +163,10 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
     const std::string csv = o.outDir + "/frame.csv";
     {
         std::ofstream out(csv);
-        out << "npcs,threads,world_objects,sense_ms,think_ms,act_ms,physics_ms,rules_ms,total_ms,wall_ms,ai_us_per_npc\n";
+        out << "npcs,threads,world_objects,sense_ms,think_ms,act_ms,physics_ms,mechanics_ms,total_ms,wall_ms,ai_us_per_npc\n";
         for (const Result& r : rs)
             out << r.npcs << ',' << r.threads << ',' << r.worldObjects << ',' << fmt(r.ms[kSense], "%.4f") << ',' << fmt(r.ms[kThink], "%.4f")
-                << ',' << fmt(r.ms[kAct], "%.4f") << ',' << fmt(r.ms[kPhysics], "%.4f") << ',' << fmt(r.ms[kRules], "%.4f")
+                << ',' << fmt(r.ms[kAct], "%.4f") << ',' << fmt(r.ms[kPhysics], "%.4f") << ',' << fmt(r.ms[kMechanics], "%.4f")
                 << ',' << fmt(r.total, "%.4f") << ',' << fmt(r.wallTotal, "%.4f") << ',' << fmt(r.aiUsPerNpc, "%.4f") << '\n';
     }
     // Plot ms per tick against NPCs for the NPC sweep (fixed world objects).
@@ -189,7 +183,7 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
         std::ofstream out(dat);
         for (const Result* r : points)
             out << r->npcs << ' ' << r->ms[kSense] << ' ' << r->ms[kThink] << ' ' << r->ms[kAct] << ' '
-                << r->ms[kPhysics] << ' ' << r->ms[kRules] << ' ' << r->total << '\n';
+                << r->ms[kPhysics] << ' ' << r->ms[kMechanics] << ' ' << r->total << '\n';
     }
     const std::string gp = o.outDir + "/frame.gp";
     {
@@ -200,7 +194,7 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
             << "set xlabel 'NPCs'\nset ylabel 'ms per tick'\nset logscale x\nset key left top\nset grid\n"
             << "set arrow from graph 0, first 16.6 to graph 1, first 16.6 nohead dt 2\n"
             << "plot '" << dat << "' u 1:7 w lp t 'total', '' u 1:2 w lp t 'sense', '' u 1:3 w lp t 'think', "
-            << "'' u 1:4 w lp t 'act', '' u 1:5 w lp t 'physics', '' u 1:6 w lp t 'rules'\n";
+            << "'' u 1:4 w lp t 'act', '' u 1:5 w lp t 'physics', '' u 1:6 w lp t 'mechanics'\n";
     }
     const std::string cmd = "gnuplot '" + gp + "' 2>/dev/null";
     const int rc = std::system(cmd.c_str());
@@ -211,7 +205,7 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
 
 int runFrameBench(int argc, char** argv) {
     FrameOptions o;
-    CLI::App app{"deixis-bench frame: whole-game ticks (input, sense, think, act, physics, rules, hash) of arena "
+    CLI::App app{"deixis-bench frame: whole-game ticks (input, sense, think, act, physics, mechanics, hash) of arena "
                  "scenarios with many role-passing NPCs, mean ms per tick per phase",
                  "deixis-bench frame"};
     app.add_option("--ticks", o.ticks, "timed ticks per scenario")->capture_default_str();
@@ -295,8 +289,8 @@ int runFrameBench(int argc, char** argv) {
             out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
                    ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
                    fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
-                   fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"rules\":" +
-                   fmt(r.ms[kRules], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
+                   fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"mechanics\":" +
+                   fmt(r.ms[kMechanics], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
                    fmt(r.wallTotal, "%.6f") + ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" +
                    (r.threads > 1 ? "wall" : "thread_cpu") + "\",\"ai_us_per_npc\":" +
                    fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
@@ -315,10 +309,10 @@ int runFrameBench(int argc, char** argv) {
     std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks, best of %d run(s)\n",
                 o.ticks, o.warmup, o.senseInterval, o.reps);
     std::printf("%7s %3s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "thr", "objects", "side", "sense",
-                "think", "act", "physics", "rules", "total", "AI us/npc", "wall", "");
+                "think", "act", "physics", "mech", "total", "AI us/npc", "wall", "");
     for (const Result& r : results) {
         std::printf("%7d %3d %8d %6d | %7.3f %7.3f %7.3f %8.3f %7.3f %8.3f | %9.3f %8.3f %s\n", r.npcs, r.threads,
-                    r.worldObjects, r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kRules],
+                    r.worldObjects, r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kMechanics],
                     r.total, r.aiUsPerNpc, r.wallTotal, r.total <= 16.6 ? "" : "(over 16.6 ms)");
     }
     std::printf("(ms per tick, mean: thread CPU time with 1 thread, wall clock with several ('thr'); 'wall' =\n"

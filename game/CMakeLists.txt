@@ -5,6 +5,7 @@ add_subdirectory(core)    # deixis_core:   tick input, hash, RNG, task pool
 add_subdirectory(level)   # deixis_level:  level parser, game parameters, brain files
 add_subdirectory(world)   # deixis_world:  Box2D bodies, game mechanics, queries, grid, events
 add_subdirectory(npc)     # deixis_npc:    role-passing monsters: sense, think, act
+add_subdirectory(sim)     # deixis_sim:    Simulation: one run of a level, owning world, NPCs and brains
 add_subdirectory(replay)  # deixis_replay: the replay format, recording and re-simulation
 add_subdirectory(input)   # deixis_input:  the autopilot and input scripts
 add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or an OSMesa buffer

@@ -153,7 +153,7 @@ int WorkingMemoryPool::load(int npc, Handle handle, Tick tick, bool pinIt) {
     return s;
 }
 
-void WorkingMemoryPool::touch(int npc, int slot, Tick tick) {
+void WorkingMemoryPool::markUsed(int npc, int slot, Tick tick) {
     if (slot < 0 || slot >= slots_) return;
     if (((occupied_[static_cast<std::size_t>(npc)] >> slot) & 1u) == 0) return;
     lastUsed_[index(npc, slot)] = tick;

@@ -14,17 +14,16 @@
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "input/input_script.hpp"
-#include "app/replay_files.hpp"
+#include "app/run_load.hpp"
+#include "files/files.hpp"
 #include "render/context.hpp"
-#include "render/debug_overlay.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 #include "render/screenshot.hpp"
 #include "input/autopilot.hpp"
-#include "npc/npc_system.hpp"
 #include "replay/replay_run.hpp"
-#include "world/world.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::app {
 namespace {
@@ -50,60 +49,52 @@ struct PlayOptions {
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
 enum class InputSource { Keyboard, Autopilot, Script };
 
-/// One run of a level: the world, its optional recorder and the input state. Rebuilt on restart (R).
+/// One run of a level: the simulation, its optional recorder and the input state. Rebuilt on restart (R).
 struct Run {
-    std::unique_ptr<game::World> world;
-    std::unique_ptr<game::WorldRecorder> recorder;
+    std::unique_ptr<game::Simulation> sim;
+    std::unique_ptr<game::Recorder> recorder;
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace{nullptr, std::fclose};  // --trace output
     std::uint32_t traceEntity = 0;
     game::AutopilotState pilot;
     std::optional<game::InputCursor> cursor;
 };
 
-/// Everything a run is rebuilt from on restart.
+/// Everything a run is rebuilt from on restart: the files (read and compiled once) and the settings.
 struct RunSource {
-    const LoadedLevel& level;
-    const std::vector<game::FileStamp>& brains;
+    const game::RunFiles& files;
     bool record;
     const game::InputScript& script;
-    /// Extra systems installed on each fresh world before its first tick (the NPC brains). record and
-    /// replay must install the same, or replays of play sessions desync.
-    game::WorldSetup setup;
+    game::NpcOptions npcOptions;
 };
 
-/// A fresh world at tick 0. A restart (R) while recording starts the recording over: the file holds
-/// the last attempt, which is the one a replay can reproduce from tick 0.
+/// A fresh simulation at tick 0. A restart (R) while recording starts the recording over: the file
+/// holds the last attempt, which is the one a replay can reproduce from tick 0.
 void startRun(Run& run, const RunSource& src) {
-    const LoadedLevel& level = src.level;
     run.recorder.reset();
-    run.world = std::make_unique<game::World>(level.level);
-    if (src.setup) src.setup(*run.world);
-    if (src.record) run.recorder = std::make_unique<game::WorldRecorder>(*run.world, level.path, level.bytes, src.brains);
+    run.sim = std::make_unique<game::Simulation>(src.files.level, src.files.brains, src.npcOptions);
+    if (src.record) run.recorder = std::make_unique<game::Recorder>(*run.sim, src.files);
     run.pilot = {};
     run.cursor.emplace(src.script.runs);
 }
 
-/// Advances one tick on `raw` input; when recording, the world plays the quantized input that is stored.
+/// Advances one tick on `raw` input; when recording, the simulation plays the quantized input that is stored.
 void stepRun(Run& run, game::TickInput raw) {
     if (run.recorder) {
-        run.world->tick(run.recorder->push(raw));
-        run.recorder->afterTick(*run.world);
+        run.sim->tick(run.recorder->push(raw));
+        run.recorder->afterTick(*run.sim);
     } else {
-        run.world->tick(raw);
+        run.sim->tick(raw);
     }
     // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
     if (run.trace) {
-        if (const game::NpcSystem* npcs = game::npcSystemOf(*run.world)) {
-            const std::string line = npcs->traceJson(*run.world, run.traceEntity);
-            if (!line.empty())
-                std::fprintf(run.trace.get(), "{\"tick\":%u,\"npc\":%s}\n", run.world->tickCount(), line.c_str());
-        }
+        const std::string line = run.sim->npcs().traceJson(run.sim->world(), run.traceEntity);
+        if (!line.empty()) std::fprintf(run.trace.get(), "{\"tick\":%u,\"npc\":%s}\n", run.sim->tickCount(), line.c_str());
     }
 }
 
 game::TickInput nextInput(Run& run, InputSource source, const Uint8* keys) {
     switch (source) {
-        case InputSource::Autopilot: return game::autopilot(*run.world, run.pilot);
+        case InputSource::Autopilot: return game::autopilot(run.sim->world(), run.pilot);
         case InputSource::Script: return run.cursor->next();
         case InputSource::Keyboard: break;
     }
@@ -119,46 +110,45 @@ game::TickInput nextInput(Run& run, InputSource source, const Uint8* keys) {
     return in;
 }
 
-/// NPC-ticks each behavior was active, by name (empty when the world runs no brains).
-nlohmann::json behaviorTicks(const game::World& world) {
-    nlohmann::json ticks = nlohmann::json::object();
-    if (const game::NpcSystem* npcs = game::npcSystemOf(world))
-        for (const auto& [name, count] : npcs->behaviorTicks()) ticks[name] = count;
-    return ticks;
-}
-
-bool writeStats(const std::string& path, const game::World& world, std::string* error) {
+bool writeStats(const std::string& path, const game::Simulation& sim, std::string* error) {
+    const game::World& world = sim.world();
+    const game::RunStats& stats = sim.stats();
     nlohmann::json monsters = nlohmann::json::object();
+    nlohmann::json damage = nlohmann::json::object();
     const std::array<int, game::kMonsterKindCount> counts = world.monsterCounts();
-    for (int k = 0; k < game::kMonsterKindCount; ++k)
-        monsters[game::monsterKindName(static_cast<game::MonsterKind>(k))] = counts[static_cast<std::size_t>(k)];
+    for (int k = 0; k < game::kMonsterKindCount; ++k) {
+        const char* name = game::monsterKindName(static_cast<game::MonsterKind>(k));
+        monsters[name] = counts[static_cast<std::size_t>(k)];
+        damage[name] = stats.damageByKind[static_cast<std::size_t>(k)];
+    }
+    nlohmann::json ticks = nlohmann::json::object();
+    for (const auto& [name, count] : sim.npcs().behaviorTicks()) ticks[name] = count;
     const game::HeroView hero = world.hero();
-    const game::NpcSystem* npcs = game::npcSystemOf(world);
     const nlohmann::json j = {{"level", world.level().file},
                               {"ticks", world.tickCount()},
                               {"outcome", game::outcomeName(world.outcome())},
                               {"score", hero.score},
                               {"health", hero.health},
                               {"monsters", monsters},
-                              {"behavior_ticks", behaviorTicks(world)},
-                              {"loot_stolen", npcs ? npcs->lootStolen() : 0},
-                              {"blocks_broken", npcs ? npcs->blocksBroken() : 0}};
+                              {"behavior_ticks", ticks},
+                              {"damage_by_kind", damage},
+                              {"loot_stolen", stats.lootStolen},
+                              {"blocks_broken", stats.blocksBroken}};
     const std::string text = j.dump(2) + "\n";
-    if (!game::writeFile(path, std::vector<std::uint8_t>(text.begin(), text.end()), error)) return false;
-    return true;
+    return game::writeFile(path, text, error);
 }
 
 // Writes what the run produced (replay, stats). Returns an exit code.
 int finishRun(Run& run, const PlayOptions& opt) {
     std::string error;
     if (run.recorder && !opt.recordPath.empty()) {
-        const std::vector<std::uint8_t> bytes = run.recorder->finish(*run.world);
+        const std::vector<std::uint8_t> bytes = run.recorder->finish(*run.sim);
         if (!game::writeFile(opt.recordPath, bytes, &error)) {
             std::fprintf(stderr, "%s\n", error.c_str());
             return kExitUsage;
         }
     }
-    if (!opt.statsPath.empty() && !writeStats(opt.statsPath, *run.world, &error)) {
+    if (!opt.statsPath.empty() && !writeStats(opt.statsPath, *run.sim, &error)) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return kExitUsage;
     }
@@ -166,11 +156,11 @@ int finishRun(Run& run, const PlayOptions& opt) {
 }
 
 void printSummary(const Run& run, const PlayOptions& opt, const char* mode) {
-    const game::World& w = *run.world;
+    const game::World& w = run.sim->world();
     const game::HeroView hero = w.hero();
     std::printf("play %s (%s): %u ticks, outcome %s, score %d, health %d, final hash 0x%016llx\n",
                 opt.levelPath.c_str(), mode, w.tickCount(), game::outcomeName(w.outcome()), hero.score, hero.health,
-                static_cast<unsigned long long>(w.stateHash()));
+                static_cast<unsigned long long>(run.sim->lastHash()));
 }
 
 bool saveScreenshot(render::RenderContext& ctx, const std::string& path) {
@@ -185,7 +175,7 @@ bool saveScreenshot(render::RenderContext& ctx, const std::string& path) {
 
 // --- Headless: simulate as fast as possible, render only the frame the screenshot needs. ----------------
 int playHeadless(Run& run, const PlayOptions& opt, InputSource source, std::uint32_t ticks) {
-    while (run.world->tickCount() < ticks && run.world->outcome() == game::Outcome::Running)
+    while (run.sim->tickCount() < ticks && run.sim->outcome() == game::Outcome::Running)
         stepRun(run, nextInput(run, source, nullptr));
 
     bool shotOk = true;
@@ -198,8 +188,8 @@ int playHeadless(Run& run, const PlayOptions& opt, InputSource source, std::uint
             std::fprintf(stderr, "deixis play: cannot render headless: %s\n", error.c_str());
             shotOk = false;
         } else {
-            if (opt.overlay) render::debugOverlay()(*run.world, *renderer);
-            renderer->draw(*run.world, ctx->width(), ctx->height(), {});
+            if (opt.overlay) render::drawNpcOverlay(*run.sim, *renderer);
+            renderer->draw(run.sim->world(), ctx->width(), ctx->height(), {});
             ctx->present();
             shotOk = saveScreenshot(*ctx, opt.screenshotPath);
             renderer.reset();  // before its context
@@ -251,9 +241,9 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
                 SDL_GetWindowSize(SDL_GetWindowFromID(ev.button.windowID), &winW, &winH);
                 const render::Point px{static_cast<float>(ev.button.x) * static_cast<float>(ctx.width()) / static_cast<float>(std::max(winW, 1)),
                                        static_cast<float>(ev.button.y) * static_cast<float>(ctx.height()) / static_cast<float>(std::max(winH, 1))};
-                inspected = render::pickMonster(*run.world, renderer->camera().screenToWorld(px)).value_or(kNobody);
+                inspected = render::pickMonster(run.sim->world(), renderer->camera().screenToWorld(px)).value_or(kNobody);
                 if (inspected != kNobody)
-                    std::printf("tick %u: %s", run.world->tickCount(), render::inspectorText(*run.world, inspected).c_str());
+                    std::printf("tick %u: %s", run.sim->tickCount(), render::inspectorText(*run.sim, inspected).c_str());
             }
         }
 
@@ -264,21 +254,21 @@ int playWindow(Run& run, const PlayOptions& opt, InputSource source, std::option
         const Uint8* keys = SDL_GetKeyboardState(nullptr);
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);
-            if (paused || run.world->outcome() != game::Outcome::Running) continue;
-            if (ticks && run.world->tickCount() >= *ticks) break;
+            if (paused || run.sim->outcome() != game::Outcome::Running) continue;
+            if (ticks && run.sim->tickCount() >= *ticks) break;
             stepRun(run, nextInput(run, source, keys));
         }
         // A bounded run (tests, demos) ends at its tick count or when the game is decided.
-        if (ticks && (run.world->tickCount() >= *ticks || run.world->outcome() != game::Outcome::Running)) quit = true;
+        if (ticks && (run.sim->tickCount() >= *ticks || run.sim->outcome() != game::Outcome::Running)) quit = true;
 
         // Draw
-        render::buildScene(*run.world, scene);
+        render::buildScene(run.sim->world(), scene);
         if (paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
-        if (overlay) render::debugOverlay()(*run.world, *renderer);
+        if (overlay) render::drawNpcOverlay(*run.sim, *renderer);
         if (inspected != kNobody) {
             const float spacing = static_cast<float>(render::hudFontScale(ctx.height()) * 9) /
                                   std::max(renderer->camera().pixelsPerMetre, 1.0f);
-            if (!render::drawInspector(*run.world, *renderer, inspected, spacing)) inspected = kNobody;
+            if (!render::drawInspector(*run.sim, *renderer, inspected, spacing)) inspected = kNobody;
         }
         renderer->draw(scene, ctx.width(), ctx.height(), {fps, true, -1});
         if (quit && !opt.screenshotPath.empty()) saveScreenshot(ctx, opt.screenshotPath);
@@ -322,29 +312,18 @@ int runPlay(int argc, char** argv) {
                  "draw what the monsters think (F1: memory lines, behaviour labels), also into --screenshot");
     addThreadsOption(cli, opt.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "play")) return *rc;
-    setNpcThreads(opt.threads);
-
+    int rc = kExitOk;
     game::InputScript script;
     if (!opt.inputPath.empty()) {
-        const std::optional<std::string> text = game::readFile(opt.inputPath);
-        if (!text) {
-            std::fprintf(stderr, "%s: error: cannot read input script\n", opt.inputPath.c_str());
-            return kExitUsage;
-        }
-        script = game::parseInputScript(*text, opt.inputPath);
-        for (const ai::Diagnostic& d : script.errors) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
-        if (!script.errors.empty()) return kExitCheckFailed;
+        std::optional<game::InputScript> loaded = loadInputScript(opt.inputPath, &rc);
+        if (!loaded) return rc;
+        script = std::move(*loaded);
     }
-
-    LoadedLevel level;
-    if (const int rc = loadLevel(opt.levelPath, {}, false, level)) return rc;
-    if (opt.seed) level.level.params.seed = *opt.seed;
+    // The level and its brains, read and compiled once: every restart (R) builds on the same files.
+    const std::unique_ptr<game::RunFiles> files = loadRun(opt.levelPath, {}, true, &rc);
+    if (!files) return rc;
+    if (opt.seed) files->level.params.seed = *opt.seed;
     std::string error;
-    const std::optional<std::vector<game::FileStamp>> brains = stampBrains(level.level, level.found, &error);
-    if (!brains) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return kExitUsage;
-    }
 
     // Window unless asked not to, or there is no display, or SDL cannot open one.
     bool autoHeadless = false;
@@ -355,7 +334,7 @@ int runPlay(int argc, char** argv) {
         if ((!x11 || !*x11) && (!wayland || !*wayland)) {
             autoHeadless = true;
         } else {
-            window = render::createSdlWindowContext({"Deixis - " + level.level.name, 1280, 720, true, true}, &error);
+            window = render::createSdlWindowContext({"Deixis - " + files->level.name, 1280, 720, true, true}, &error);
             if (!window) {
                 std::fprintf(stderr, "deixis play: no window (%s), playing headless\n", error.c_str());
                 autoHeadless = true;
@@ -373,10 +352,9 @@ int runPlay(int argc, char** argv) {
     const InputSource source = !opt.inputPath.empty() ? InputSource::Script
                                : (opt.autopilot || headless) ? InputSource::Autopilot
                                                              : InputSource::Keyboard;
-    // Brains are compiled once up front so that their errors stop the run; every fresh world (restart
-    // included) installs the same ones, exactly as record and replay do.
-    if (const int rc = checkLevelBrains(level.level)) return rc;
-    const RunSource src{level, *brains, !opt.recordPath.empty(), script, setupWorld};
+    game::NpcOptions npcOptions;
+    npcOptions.threads = opt.threads;  // any count gives the same hashes: recordings do not store it
+    const RunSource src{*files, !opt.recordPath.empty(), script, npcOptions};
     Run run;
     startRun(run, src);
     if (!opt.trace.empty()) {
@@ -396,7 +374,7 @@ int runPlay(int argc, char** argv) {
     }
 
     if (!headless) {
-        const int rc = playWindow(run, opt, source, opt.ticks, *window, src);
+        rc = playWindow(run, opt, source, opt.ticks, *window, src);
         window.reset();  // no SDL_Quit: see SdlWindowContext's destructor
         return rc;
     }
@@ -404,13 +382,13 @@ int runPlay(int argc, char** argv) {
         opt.ticks ? *opt.ticks
                   : (source == InputSource::Script ? static_cast<std::uint32_t>(std::min<std::uint64_t>(script.ticks(), kMaxTicks))
                                                    : kDefaultHeadlessTicks);
-    const int rc = playHeadless(run, opt, source, std::max<std::uint32_t>(ticks, 1));
+    rc = playHeadless(run, opt, source, std::max<std::uint32_t>(ticks, 1));
     if (defaultOutputs && rc == kExitOk) {
         std::printf("no display: played %s headless with the autopilot for %u ticks (%.0f s of game time)\n"
                     "wrote %s and %s\n"
                     "replay it: ./deixis replay %s --verify   (or in a window: ./deixis replay %s)\n",
-                    opt.levelPath.c_str(), run.world->tickCount(),
-                    static_cast<double>(run.world->tickCount()) / game::kTickRate, opt.screenshotPath.c_str(),
+                    opt.levelPath.c_str(), run.sim->tickCount(),
+                    static_cast<double>(run.sim->tickCount()) / game::kTickRate, opt.screenshotPath.c_str(),
                     opt.recordPath.c_str(), opt.recordPath.c_str(), opt.recordPath.c_str());
     }
     return rc;

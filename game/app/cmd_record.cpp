@@ -1,17 +1,19 @@
 // `deixis record LEVEL --autopilot|--input FILE --ticks N --out FILE`: a headless recording, no rendering.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
-#include "input/input_script.hpp"
-#include "app/replay_files.hpp"
+#include "app/run_load.hpp"
+#include "files/files.hpp"
 #include "input/autopilot.hpp"
 #include "replay/replay_run.hpp"
-#include "world/world.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::app {
 
@@ -55,50 +57,35 @@ int runRecord(int argc, char** argv) {
         std::fprintf(stderr, "deixis record: %s (try deixis record --help)\n", e.what());
         return kExitUsage;
     }
-    setNpcThreads(threads);
-
+    int rc = kExitOk;
     game::InputScript script;
     if (!inputPath.empty()) {
-        const std::optional<std::string> text = game::readFile(inputPath);
-        if (!text) {
-            std::fprintf(stderr, "%s: error: cannot read input script\n", inputPath.c_str());
-            return kExitUsage;
-        }
-        script = game::parseInputScript(*text, inputPath);
-        for (const ai::Diagnostic& d : script.errors) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
-        if (!script.errors.empty()) return kExitCheckFailed;
+        std::optional<game::InputScript> loaded = loadInputScript(inputPath, &rc);
+        if (!loaded) return rc;
+        script = std::move(*loaded);
     }
-
-    LoadedLevel level;
-    if (const int rc = loadLevel(levelPath, {}, false, level)) return rc;
-    if (seed) level.level.params.seed = *seed;
-    std::string error;
-    const std::optional<std::vector<game::FileStamp>> brains = stampBrains(level.level, level.found, &error);
-    if (!brains) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return kExitUsage;
-    }
-
-    const std::uint64_t scriptTicks = script.ticks();
+    const std::unique_ptr<game::RunFiles> files = loadRun(levelPath, {}, true, &rc);
+    if (!files) return rc;
+    if (seed) files->level.params.seed = *seed;
     const std::uint32_t total =
-        ticks ? *ticks : (useAutopilot ? kDefaultTicks : static_cast<std::uint32_t>(std::min<std::uint64_t>(scriptTicks, kMaxTicks)));
-
-    if (const int rc = checkLevelBrains(level.level)) return rc;
+        ticks ? *ticks : (useAutopilot ? kDefaultTicks : static_cast<std::uint32_t>(std::min<std::uint64_t>(script.ticks(), kMaxTicks)));
 
     // Initialization
-    game::World world(level.level);
-    setupWorld(world);
-    game::WorldRecorder recorder(world, levelPath, level.bytes, *brains, every, digestEvery);
+    game::NpcOptions options;
+    options.threads = threads;  // any count gives the same hashes: recordings do not store it
+    game::Simulation sim(files->level, files->brains, options);
+    game::Recorder recorder(sim, *files, every, digestEvery);
     game::AutopilotState pilot;
     game::InputCursor cursor(script.runs);
 
-    // Update: the world plays on exactly the quantized input the recorder stores.
-    while (recorder.ticks() < total && world.outcome() == game::Outcome::Running) {
-        const game::TickInput raw = useAutopilot ? game::autopilot(world, pilot) : cursor.next();
-        world.tick(recorder.push(raw));
-        recorder.afterTick(world);
+    // Update: the simulation plays on exactly the quantized input the recorder stores.
+    while (recorder.ticks() < total && sim.outcome() == game::Outcome::Running) {
+        const game::TickInput raw = useAutopilot ? game::autopilot(sim.world(), pilot) : cursor.next();
+        sim.tick(recorder.push(raw));
+        recorder.afterTick(sim);
     }
-    const std::vector<std::uint8_t> bytes = recorder.finish(world);
+    const std::vector<std::uint8_t> bytes = recorder.finish(sim);
+    std::string error;
     if (!game::writeFile(outPath, bytes, &error)) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return kExitUsage;

@@ -12,12 +12,13 @@
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
-#include "app/replay_files.hpp"
+#include "files/files.hpp"
 #include "render/context.hpp"
-#include "render/debug_overlay.hpp"
+#include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot.hpp"
 #include "replay/replay_run.hpp"
+#include "sim/run_files.hpp"
 #include "world/world.hpp"
 
 namespace deixis::app {
@@ -91,7 +92,7 @@ int runHeadless(const Options& o, game::ReplayRunner& run) {
     std::unique_ptr<render::Renderer> renderer;
     int frameIndex = 0;
     auto frame = [&]() -> bool {
-        if (o.overlay) render::debugOverlay()(run.world(), *renderer);
+        if (o.overlay) render::drawNpcOverlay(run.sim(), *renderer);
         renderer->draw(run.world(), context->width(), context->height(), render::FrameInfo{});
         const render::Image image = render::readFramebuffer(context->gl(), context->width(), context->height());
         context->present();
@@ -173,7 +174,7 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
         // Draw
         render::FrameInfo info;
         info.framesPerSecond = static_cast<float>(fps);
-        if (o.overlay) render::debugOverlay()(run.world(), *renderer);
+        if (o.overlay) render::drawNpcOverlay(run.sim(), *renderer);
         renderer->draw(run.world(), context->width(), context->height(), info);
         context->present();
     }
@@ -182,6 +183,38 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
         return run.report().ok ? kExitOk : report(o, run);
     }
     return report(o, run);
+}
+
+/// The level and brains a replay names, checked against what it recorded (each refusal one line).
+/// Null with *exitCode set when the replay cannot run.
+std::unique_ptr<game::RunFiles> loadReplayRun(const Options& o, const game::Replay& replay, int* exitCode) {
+    const std::string levelPath = o.levelOverride.empty() ? replay.header.levelPath : o.levelOverride;
+    game::RunFilesLoad load = game::loadRunFiles(levelPath, o.levelOverride.empty() ? o.file : std::string{});
+    *exitCode = load.exitCode;
+    if (load.levelUnreadable) {
+        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(), levelPath.c_str());
+        return nullptr;
+    }
+    for (const ai::Diagnostic& d : load.diagnostics) {
+        if (d.severity != ai::Severity::Error) continue;
+        if (load.exitCode == kExitUsage)  // a brain file the level names cannot be read
+            std::fprintf(stderr, "%s: error: brain file missing: %s\n", o.file.c_str(), ai::format(d).c_str());
+        else
+            std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    }
+    if (!load.files) return nullptr;
+    for (const game::Compatibility& c : {game::checkCompatibility(replay.header, load.files->levelBytes),
+                                         game::checkBrains(replay.header, load.files->brainSources)}) {
+        if (c.ok) continue;
+        if (!o.force || !c.forcible) {
+            std::fprintf(stderr, "%s: error: %s%s\n", o.file.c_str(), c.message.c_str(),
+                         c.forcible ? " (--force tries anyway)" : "");
+            *exitCode = kExitCheckFailed;
+            return nullptr;
+        }
+        std::fprintf(stderr, "%s: warning: %s; trying anyway (--force)\n", o.file.c_str(), c.message.c_str());
+    }
+    return std::move(load.files);
 }
 
 int runReplay(int argc, char** argv) {
@@ -201,12 +234,11 @@ int runReplay(int argc, char** argv) {
     cli.add_flag("--overlay", o.overlay, "draw what the monsters think (memory lines, behaviour labels) into frames and the window");
     addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
-    setNpcThreads(o.threads);
-
     // Initialization: the file, then everything it depends on, each refusal one line.
-    const std::optional<std::string> bytes = game::readFile(o.file);
+    std::string why;
+    const std::optional<std::string> bytes = game::readFile(o.file, &why);
     if (!bytes) {
-        std::fprintf(stderr, "%s: error: cannot read replay file\n", o.file.c_str());
+        std::fprintf(stderr, "%s: error: cannot read replay file: %s\n", o.file.c_str(), why.c_str());
         return kExitUsage;
     }
     const game::ReplayParse parsed = game::parseReplay(
@@ -216,49 +248,13 @@ int runReplay(int argc, char** argv) {
         return kExitCheckFailed;
     }
     const game::Replay& replay = *parsed.replay;
-    const std::string levelPath = o.levelOverride.empty() ? replay.header.levelPath : o.levelOverride;
-    LoadedLevel level;
-    level.found = game::locate(levelPath, o.levelOverride.empty() ? o.file : std::string{});
-    if (!game::readFile(level.found)) {
-        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(), levelPath.c_str());
-        return kExitUsage;
-    }
-    if (const int rc = loadLevel(levelPath, o.levelOverride.empty() ? o.file : std::string{}, false, level)) return rc;
-    const game::Compatibility compat = game::checkCompatibility(replay.header, level.bytes);
-    if (!compat.ok) {
-        if (!o.force || !compat.forcible) {
-            std::fprintf(stderr, "%s: error: %s%s\n", o.file.c_str(), compat.message.c_str(),
-                         compat.forcible ? " (--force tries anyway)" : "");
-            return kExitCheckFailed;
-        }
-        std::fprintf(stderr, "%s: warning: %s; trying anyway (--force)\n", o.file.c_str(), compat.message.c_str());
-    }
-    // Brains are checked when the recording's world used them (its header lists them).
-    const game::BrainFiles brains =
-        replay.header.brains.empty() ? game::BrainFiles{} : game::loadBrainFiles(level.level);
-    for (const ai::Diagnostic& d : brains.diagnostics)
-        if (d.severity == ai::Severity::Error) {
-            std::fprintf(stderr, "%s: error: brain file missing: %s\n", o.file.c_str(), ai::format(d).c_str());
-            return kExitUsage;
-        }
-    const std::vector<game::FileStamp> stamps = brainStamps(brains);
-    for (std::size_t i = 0; i < std::max(stamps.size(), replay.header.brains.size()); ++i) {
-        const bool same = i < stamps.size() && i < replay.header.brains.size() &&
-                          stamps[i].hash == replay.header.brains[i].hash;
-        if (same) continue;
-        const std::string name = i < replay.header.brains.size() ? replay.header.brains[i].path : stamps[i].path;
-        if (!o.force) {
-            std::fprintf(stderr, "%s: error: brain file %s has changed since recording (--force tries anyway)\n",
-                         o.file.c_str(), name.c_str());
-            return kExitCheckFailed;
-        }
-        std::fprintf(stderr, "%s: warning: brain file %s has changed; trying anyway (--force)\n", o.file.c_str(),
-                     name.c_str());
-    }
-
-    if (const int rc = checkLevelBrains(level.level)) return rc;
+    int rc = kExitOk;
+    const std::unique_ptr<game::RunFiles> files = loadReplayRun(o, replay, &rc);
+    if (!files) return rc;
     const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
-    game::ReplayRunner run(replay, level.level, setupWorld, /*stopAtMismatch=*/headless);
+    game::NpcOptions options;
+    options.threads = o.threads;  // any count gives the same hashes
+    game::ReplayRunner run(replay, files->level, files->brains, options, /*stopAtMismatch=*/headless);
     if (!headless)
         if (const std::optional<int> rc = runWindow(o, run)) return *rc;
     return runHeadless(o, run);

@@ -5,19 +5,20 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/hash.hpp"
+#include "core/task_pool.hpp"
 #include "deixis/ai/arbiter.hpp"
+#include "deixis/ai/functions.hpp"
 #include "deixis/ai/goals.hpp"
 #include "deixis/ai/rules.hpp"
 #include "deixis/ai/working_memory.hpp"
-#include "level/brain_files.hpp"
+#include "npc/npc_brain.hpp"
 #include "npc/npc_navigation.hpp"
 #include "npc/npc_perception.hpp"
-#include "core/task_pool.hpp"
 #include "world/world.hpp"
 
 namespace deixis::game {
@@ -35,49 +36,34 @@ struct NpcOptions {
     /// tracked every tick. Rounded up to a multiple of senseInterval. Usually 8..32.
     int scanInterval = 16;
     /// Threads for sense, think and act (the caller's included; physics stays single-threaded). Each
-    /// phase splits every brain's NPCs into contiguous parts; what touches shared state (the RNG, kills,
-    /// loot claims) runs afterwards in NPC order, so the hashes are the same for any thread count.
+    /// phase splits every kind's NPCs into contiguous parts; what touches shared state (the RNG, kills,
+    /// loot) runs afterwards in NPC order, so the hashes are the same for any thread count.
     int threads = 1;
 };
 
-/// The leaf behaviors implemented in C++ that brain files may name in behavior/3.
-enum class LeafBehavior : std::uint8_t { Chase, Flee, Pickup, Wander, Attack, Avoid, Push, LookAt };
-inline constexpr int kLeafBehaviorCount = 8;
-/// "chase", "flee", "pickup", "wander", "attack", "avoid", "push", "look_at".
-const char* leafBehaviorName(LeafBehavior b);
+/// Every NPC of one monster kind, structure-of-arrays, running that kind's brain. NPCs are addressed by
+/// their local index (stable while the monster lives; freed indices are reused LIFO). Per-slot arrays
+/// are indexed [npc * slots + slot], per-NPC arrays [npc].
+struct NpcPopulation {
+    std::shared_ptr<const NpcBrainDef> def;  // the compiled brain (shared, read-only)
+    int slots = ai::kDefaultSlots;
+    int capacity = 0;
+    int live = 0;
+    int stride = 0;  // predicates per NPC in `masks`
 
-/// One monster kind's compiled brain and the structure-of-arrays state of every NPC running it.
-/// NPCs are addressed by their local index (stable while the monster lives; freed slots are reused
-/// LIFO). Per-slot arrays are indexed [npc * slots + slot], per-NPC arrays [npc].
-struct NpcBrain {
-    MonsterKind kind = MonsterKind::Grunt;
-    std::string file;
-    ai::CompiledBrain compiled;
-    std::optional<ai::GoalNetwork> goals;
-    mutable ai::GoalScratch scratch;  // introspection only (traces from const views; evaluateBatch uses batchScratch)
-    std::vector<ai::GoalScratch> partGoals;            // one per TaskPool part (think)
-    std::vector<ai::ArbiterPool::Scratch> partArbiter; // one per part (act)
     std::unique_ptr<ai::BatchedExecutor> executor;
     ai::WorkingMemoryPool memory;
     ai::ArbiterPool arbiter;
-    int slots = ai::kDefaultSlots;
-    int capacity = 0;
-    int stride = 0;            // predicates + 1: the extra always-zero column backs goal(P, S, true)
-    int functionCount = 0;
-    std::array<int, kSensorCount> sensor{};    // predicate index of each known sensor, -1 when undeclared
-    std::vector<int> derivedLive;              // derived predicates to read back from the executor
-    std::vector<int> sensorsUsed;              // declared sensors (written every tick)
-    std::vector<std::pair<int, int>> sensorWrites;  // (Sensor, predicate index) of each declared sensor
-    std::vector<LeafBehavior> leaf;            // per behavior index
-    std::vector<std::string> functionNames;    // declared function/1 names, in declaration order
-    int legs = -1, gaze = -1, hands = -1;      // resource indices, -1 when the brain uses none
-    KindMask queryKinds = 0;
+    mutable ai::GoalScratch scratch;                    // introspection only (traces from const views)
+    std::vector<ai::GoalScratch> partGoals;             // one per TaskPool part (think)
+    std::vector<ai::ArbiterPool::Scratch> partArbiter;  // one per part (act)
 
     // Per NPC.
     std::vector<EntityId> entity;
     std::vector<std::uint8_t> used;
     std::vector<int> freeList;
     std::vector<ai::SlotMask> masks;           // [npc * stride + predicate]
+    ai::FloatFunctions functions;              // per-slot values goals may scale by (distance, interest, valence)
     std::vector<ai::BehaviorChoice> choices;   // [npc * behaviors + b]
     std::vector<ai::ResourceGrant> grants;     // [npc * resources + r]
     std::vector<NpcBody> body;                 // position, facing, timers (npc_perception.hpp)
@@ -85,25 +71,38 @@ struct NpcBrain {
     // Per slot.
     std::vector<SlotObject> slot;
 
-    int live = 0;
+    const NpcBrainDef& brain() const { return *def; }
+    MonsterKind kind() const { return def->kind; }
 };
 
-/// The MonsterController that runs brain files. Build it with installNpcBrains.
-class NpcSystem final : public MonsterController {
+/// Runs the monsters' brains. The Simulation calls sense, think and act between the world's input and
+/// physics phases, and track after the world's mechanics (which monsters were born and which died).
+class NpcSystem {
 public:
-    NpcSystem(const World& world, NpcOptions options);
+    /// Adopts the monsters `world` already has (the level's, reported as its tick-0 events).
+    NpcSystem(const World& world, std::shared_ptr<const BrainSet> brains, NpcOptions options = {});
+    ~NpcSystem();
+    NpcSystem(const NpcSystem&) = delete;
+    NpcSystem& operator=(const NpcSystem&) = delete;
 
-    /// Compiles one kind's brain; errors come back as positioned diagnostics (and leave the kind unset).
-    std::vector<ai::Diagnostic> addBrain(const World& world, const BrainSource& source);
-    bool hasBrain(MonsterKind kind) const { return brains_[static_cast<std::size_t>(kind)] != nullptr; }
+    // --- The NPC phases of a tick ----------------------------------------------------------------------
+    /// Perception into working memory and sensor masks. Reads the world, and its events so far this
+    /// tick (a shoved ice block is heard at once).
+    void sense(const World& world);
+    /// Every kind's rules to closure, batched, then its goal network: each behavior's target slot.
+    void think();
+    /// Arbitration of legs, gaze and hands, then the granted behaviors steer, take and break things.
+    void act(World& world);
+    /// Notes the tick's Spawned and Died monster events; the population follows at the next sense (a
+    /// monster's mind starts with its first sense, and the hash at the end of a tick is of the minds
+    /// that tick thought with).
+    void track(const World& world);
+    /// Mixes every NPC's persistent state (working memory, arbiter holders, timers) into the hash.
+    void hashInto(Hasher& hasher) const;
 
-    void sense(const World& world) override;
-    void think(const World& world) override;
-    void act(World& world) override;
-    void hashInto(Hasher& hasher) const override;
-
-    /// NPC-ticks each leaf behavior was active (held legs, gaze or hands), summed over brains, by name
-    /// in alphabetical order; every behavior some brain declares appears, zeros included.
+    // --- Reading the minds (stats, traces, the F1 overlay, tests) --------------------------------------
+    /// NPC-ticks each leaf behavior was active (held legs, gaze or hands), summed over kinds, by name in
+    /// alphabetical order; every behavior some brain declares appears, zeros included.
     std::vector<std::pair<std::string, std::uint64_t>> behaviorTicks() const;
     /// One JSON object (one line, no newline) with the NPC's working memory, masks, goal strengths,
     /// chosen behaviors and resource grants for the last tick; empty when `entity` is not a live NPC.
@@ -116,24 +115,21 @@ public:
     std::vector<EntityId> memoryOf(const World& world, std::uint32_t entityIndex) const;
     /// Working-memory slot count and occupancy of a monster (tests): {slots, occupied}; {0,0} if none.
     std::pair<int, int> memoryUse(std::uint32_t entityIndex) const;
-    /// Loot a thief has picked up, items broken by sno-bees (stats).
-    std::int32_t lootStolen() const { return lootStolen_; }
-    std::int32_t blocksBroken() const { return blocksBroken_; }
-
-    const NpcBrain* brain(MonsterKind kind) const { return brains_[static_cast<std::size_t>(kind)].get(); }
+    /// The population of one kind, or null when the kind has no brain.
+    const NpcPopulation* population(MonsterKind kind) const { return kinds_[static_cast<std::size_t>(kind)].get(); }
 
 private:
     /// Per-part scratch of the parallel phases (no allocation per tick in steady state).
     struct Deferred {
-        int brain = 0;         // MonsterKind index
+        int kind = 0;          // MonsterKind index
         int npc = 0;
         bool reroll = false;   // wandering: draw a new heading from the world's RNG
         bool pushing = false;  // the legs pushed a block this tick
     };
     // One cache line apart at least: the parts write their own scratch on different cores.
     struct alignas(64) PartScratch {
-        // NPC-ticks each behavior held a resource, per brain kind (behaviors <= 32), for this part's NPCs.
-        std::array<std::array<std::uint64_t, 32>, kMonsterKindCount> ticks{};
+        // NPC-ticks each behavior held a resource, per kind (behaviors <= kMaxBehaviors), for this part's NPCs.
+        std::array<std::array<std::uint64_t, kMaxBehaviors>, kMonsterKindCount> ticks{};
         std::vector<Neighbor> neighbors;
         std::vector<ai::Appraisal> offers;
         std::vector<Candidate> kept;
@@ -141,34 +137,53 @@ private:
         std::vector<Deferred> deferred;  // NPC order within the part
     };
     struct Ref {
-        std::int8_t brain = -1;
+        std::int8_t kind = -1;
         std::int32_t npc = -1;
         std::uint32_t generation = 0;
     };
     const Ref* ref(std::uint32_t entityIndex) const;
-    void sync(const World& world);
-    int allocate(NpcBrain& b, EntityId id, const World& world);
-    void grow(NpcBrain& b, int capacity);
+    void install(std::shared_ptr<const NpcBrainDef> def);
+    int allocate(NpcPopulation& p, EntityId id, const World& world);
+    void release(NpcPopulation& p, int npc);
+    void applyPopulation(const World& world);
+    void grow(NpcPopulation& p, int capacity);
     /// Runs job(part) for every part: on the pool's threads with kParallelNpcs live NPCs or more,
     /// else one after another on this thread.
     void fanOut(const std::function<void(int)>& job);
     static constexpr int kParallelNpcs = 512;
+
+    // Sense (npc_sense.cpp).
+    void gatherBodies(const World& world);
     void senseRange(const World& world, int part, bool shove);
-    void fullSense(const World& world, NpcBrain& b, int npc, bool scan, PartScratch& ps);
-    void updateMasks(const World& world, NpcBrain& b, int npc);
+    void fullSense(const World& world, NpcPopulation& p, int npc, bool scan, PartScratch& ps);
+    void keepWorthwhile(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
+    void lookAt(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
+    void refreshSlots(const World& world, NpcPopulation& p, int npc, bool scan, const PartScratch& ps);
+    void updateMasks(const World& world, NpcPopulation& p, int npc);
+    void updateFunctions(NpcPopulation& p, int npc);
+
+    // Think (npc_system.cpp).
     void thinkRange(int part);
+
+    // Act (npc_act.cpp).
     void actRange(World& world, int part);
+    void actNpc(World& world, NpcPopulation& p, int npc, int part, PartScratch& ps);
+    void arbitrate(NpcPopulation& p, int npc, int part, PartScratch& ps);
+    bool moveLegs(const World& world, NpcPopulation& p, int npc, bool& pushing);
+    void turnGaze(const World& world, NpcPopulation& p, int npc);
+    void finishNpc(World& world, NpcPopulation& p, const Deferred& d);
+    void useHands(World& world, NpcPopulation& p, int npc, bool& pushing);
     void writeBodies(World& world);
-    void actNpc(World& world, NpcBrain& b, int npc, int part, PartScratch& ps);
-    void finishNpc(World& world, NpcBrain& b, const Deferred& d);
-    void wander(World& world, NpcBrain& b, int npc);
-    static const SlotObject* slotTarget(const World& world, const NpcBrain& b, int npc, int slot);
-    void steer(World& world, NpcBrain& b, int npc, Vec2 desired);
-    Vec2 routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero);
-    void updateHeroField(const World& world);
+    void wander(const World& world, NpcPopulation& p, int npc);
+    static const SlotObject* slotTarget(const World& world, const NpcPopulation& p, int npc, int slot);
+    void steer(const World& world, NpcPopulation& p, int npc, Vec2 desired);
+    Vec2 routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero) const;
+    Vec2 fleeFrom(const World& world, const NpcBody& body, const SlotObject& threat) const;
+    Vec2 sidestep(const World& world, const NpcBody& body, const SlotObject& block) const;
 
     NpcOptions options_;
-    std::array<std::unique_ptr<NpcBrain>, kMonsterKindCount> brains_{};
+    std::shared_ptr<const BrainSet> brains_;
+    std::array<std::unique_ptr<NpcPopulation>, kMonsterKindCount> kinds_{};
     std::vector<Ref> refs_;  // by entity slot
     std::uint32_t tick_ = 0;
     // Per-tick world facts every NPC reads (read once in sense).
@@ -180,24 +195,16 @@ private:
     HeroField heroField_;  // shared by every chaser/fleer, brought up to date at the start of act
     std::unique_ptr<TaskPool> pool_;
     std::vector<PartScratch> parts_;
-    std::vector<std::uint32_t> claimed_;  // loot taken this tick (two thieves never take one item)
-    std::int32_t blocksPushed_ = 0;  // world total seen at the last sense: a shove is heard by sno-bees
-    std::int32_t shoveWatch_ = 0;    // ticks left during which remembered blocks may be sliding
-    std::vector<EntityId> known_;    // world.monsters() at the last sync
-    std::int32_t lootStolen_ = 0;
-    std::int32_t blocksBroken_ = 0;
+    std::int32_t shovesHeard_ = 0;  // ice blocks the hero has shoved so far (sno-bees hear each one)
+    std::int32_t shoveWatch_ = 0;   // ticks left during which remembered blocks may be sliding
+    struct Departure {
+        int kind, npc;
+        friend bool operator<(const Departure& a, const Departure& b) {
+            return a.kind != b.kind ? a.kind < b.kind : a.npc < b.npc;
+        }
+    };
+    std::vector<Departure> departures_;  // noted by track, applied at the next sense
+    std::vector<EntityId> arrivals_;
 };
-
-/// Builds the thinking world's controller: compiles each kind's brain (sources from loadBrainFiles) and
-/// installs an NpcSystem as the world's monster controller. On any error the world keeps its current
-/// controller and the diagnostics (file:line:col) say why. Warnings are returned too.
-std::vector<ai::Diagnostic> installNpcBrains(World& world, const std::vector<BrainSource>& brains,
-                                             const NpcOptions& options = {});
-
-/// loadBrainFiles(world.level()) then installNpcBrains: the one call the app makes after `World world(level)`.
-std::vector<ai::Diagnostic> installLevelBrains(World& world, const NpcOptions& options = {});
-
-/// The world's NpcSystem, or null when it runs another controller.
-const NpcSystem* npcSystemOf(const World& world);
 
 }  // namespace deixis::game

@@ -1,5 +1,5 @@
 # deixis_render: one GL 3.3 renderer over a const world, in an SDL2 window or an OSMesa buffer.
 file(GLOB DEIXIS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(deixis_render STATIC ${DEIXIS_RENDER_SOURCES})
-target_link_libraries(deixis_render PUBLIC deixis_npc SDL2::SDL2 PkgConfig::OSMESA PkgConfig::STB
+target_link_libraries(deixis_render PUBLIC deixis_sim SDL2::SDL2 PkgConfig::OSMESA PkgConfig::STB
                                     PRIVATE deixis_files deixis_warnings)

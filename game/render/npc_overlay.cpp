@@ -1,17 +1,14 @@
-// The F1 overlay for thinking monsters: a line to every object in working memory, the active behavior as a label.
+// The F1 overlay (working memory as lines, active behavior as a label) and click-to-inspect.
 #include "render/npc_overlay.hpp"
 
 #include <sstream>
 #include <string>
 
-#include "render/debug_overlay.hpp"
 #include "render/renderer.hpp"
-#include "npc/npc_system.hpp"
-#include "world/world.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::render {
 namespace {
-
 
 /// Line colour by what the slot holds, so a glance tells "hunting the hero" from "after the gold".
 Colour slotColour(game::EntityKind kind) {
@@ -24,31 +21,34 @@ Colour slotColour(game::EntityKind kind) {
     }
 }
 
-void npcOverlay(const game::World& world, Renderer& renderer) {
-    const game::NpcSystem* npcs = game::npcSystemOf(world);
-    if (!npcs) {
-        defaultDebugOverlay(world, renderer);  // monsters without brains: what the world knows
-        return;
-    }
+}  // namespace
+
+void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer) {
+    const game::World& world = sim.world();
+    const game::NpcSystem& npcs = sim.npcs();
+    constexpr Colour kHeading{1.0f, 1.0f, 1.0f, 0.7f};
     for (const game::EntityId id : world.monsters()) {
         if (!world.alive(id)) continue;
         const game::EntityView m = world.entity(id);
         const Point at{m.position.x, m.position.y};
-        for (const game::EntityId held : npcs->memoryOf(world, id.index)) {
-            const game::EntityView o = world.entity(held);
-            renderer.addLine(at, {o.position.x, o.position.y}, slotColour(o.kind));
+        std::string label;
+        if (npcs.population(m.monsterKind)) {
+            for (const game::EntityId held : npcs.memoryOf(world, id.index)) {
+                const game::EntityView o = world.entity(held);
+                renderer.addLine(at, {o.position.x, o.position.y}, slotColour(o.kind));
+            }
+            label = npcs.activeBehavior(id.index);
+            if (label.empty()) label = "idle";
+        } else {
+            // No mind: what the world knows, half a second of travel at the current velocity.
+            renderer.addLine(at, {m.position.x + m.velocity.x * 0.5f, m.position.y + m.velocity.y * 0.5f}, kHeading);
+            label = game::monsterKindName(m.monsterKind);
         }
-        std::string label = npcs->activeBehavior(id.index);
-        if (label.empty()) label = "idle";
         label += " #" + std::to_string(id.index);  // the id --trace takes
         renderer.addLabel({at.x, at.y + m.radius + 0.1f}, label,
                           (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText);
     }
 }
-
-const DebugOverlayRegistration kRegistration{npcOverlay};
-
-}  // namespace
 
 std::optional<std::uint32_t> pickMonster(const game::World& world, Point at) {
     std::optional<std::uint32_t> best;
@@ -66,15 +66,15 @@ std::optional<std::uint32_t> pickMonster(const game::World& world, Point at) {
     return best;
 }
 
-std::string inspectorText(const game::World& world, std::uint32_t entity) {
-    const game::NpcSystem* npcs = game::npcSystemOf(world);
-    return npcs ? npcs->traceText(world, entity) : std::string{};
+std::string inspectorText(const game::Simulation& sim, std::uint32_t entity) {
+    return sim.npcs().traceText(sim.world(), entity);
 }
 
-bool drawInspector(const game::World& world, Renderer& renderer, std::uint32_t entity, float lineSpacing) {
-    const std::string text = inspectorText(world, entity);
+bool drawInspector(const game::Simulation& sim, Renderer& renderer, std::uint32_t entity, float lineSpacing) {
+    const std::string text = inspectorText(sim, entity);
     if (text.empty()) return false;
-    const game::NpcSystem& npcs = *game::npcSystemOf(world);
+    const game::World& world = sim.world();
+    const game::NpcSystem& npcs = sim.npcs();
     const game::EntityView m = world.entity(entity);
     const Point at{m.position.x, m.position.y};
     for (const game::EntityId held : npcs.memoryOf(world, entity)) {

@@ -1,27 +1,35 @@
-// Click-to-inspect for the play window: pick the monster under the mouse, show its mind for the current tick.
+// What the monsters think, drawn over the game: the F1 overlay and click-to-inspect for the play window.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "render/scene.hpp"
 
 namespace deixis::game {
+class Simulation;
 class World;
-}
+}  // namespace deixis::game
 namespace deixis::render {
 
 class Renderer;
+
+/// The F1 overlay: for every monster, a line to each object in its working memory (coloured by kind) and
+/// its active behavior plus `#id` (the id --trace takes) as a label. A monster without a mind (its kind
+/// has no brain) shows its kind and heading instead. Fills the renderer's debug layer; call once per
+/// frame before Renderer::draw.
+void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer);
 
 /// The live monster whose body is nearest to `at` (world metres) within one metre, if any.
 std::optional<std::uint32_t> pickMonster(const game::World& world, Point at);
 
 /// Draws the inspected monster's working memory, predicate masks and goal strengths as a column of
 /// labels beside it (lineSpacing in metres), plus lines to what it holds in mind. Returns false when
-/// it no longer exists (died) or has no mind (the world runs no brains).
-bool drawInspector(const game::World& world, Renderer& renderer, std::uint32_t entity, float lineSpacing);
+/// it no longer exists (died) or has no mind.
+bool drawInspector(const game::Simulation& sim, Renderer& renderer, std::uint32_t entity, float lineSpacing);
 
 /// The same dump as text, for the terminal (printed once per click).
-std::string inspectorText(const game::World& world, std::uint32_t entity);
+std::string inspectorText(const game::Simulation& sim, std::uint32_t entity);
 
 }  // namespace deixis::render

@@ -4,6 +4,8 @@
 #include <box2d/box2d.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 namespace deixis::game {
 
@@ -66,7 +68,8 @@ std::vector<EntityDigest> entityDigests(const World& world) {
     return out;
 }
 
-std::uint16_t groupDigest(const World& world) {
+std::uint16_t groupDigest(const Simulation& sim) {
+    const World& world = sim.world();
     Hasher hero, monsters, rest;
     for (const EntityState& e : world.entityStates()) {
         Hasher& h = e.view.kind == EntityKind::Hero ? hero : e.view.kind == EntityKind::Monster ? monsters : rest;
@@ -79,7 +82,7 @@ std::uint16_t groupDigest(const World& world) {
     hero.i32(v.poweredTicks);
     hero.i32(v.fireCooldown);
     hero.i32(v.health);
-    world.monsterController().hashInto(monsters);  // monster minds (NPC working memory) count as monsters
+    sim.hashMindsInto(monsters);  // monster minds (NPC working memory) count as monsters
     rest.u64(world.rng().state());
     rest.u32(static_cast<std::uint32_t>(world.outcome()));
     return static_cast<std::uint16_t>((mix(hero.value()) & 0x3F) | ((mix(monsters.value()) & 0x1F) << 6) |
@@ -91,8 +94,27 @@ std::string entityLabel(const EntityView& v) {
     return entityKindName(v.kind);
 }
 
-ReplayHeader makeHeader(const World& world, std::string levelPath, std::string_view levelBytes,
+std::vector<FileStamp> brainStamps(const std::vector<BrainSource>& brains) {
+    namespace fs = std::filesystem;
+    std::vector<FileStamp> stamps;
+    std::error_code ec;
+    const fs::path root = fs::weakly_canonical(repoRoot(), ec);
+    for (const BrainSource& b : brains) {
+        // Stored relative to the repository so a replay names the same file on another checkout.
+        std::string path = b.path;
+        const fs::path full = fs::weakly_canonical(b.path, ec);
+        if (!ec && !root.empty()) {
+            const fs::path rel = full.lexically_relative(root);
+            if (!rel.empty() && *rel.begin() != "..") path = rel.generic_string();
+        }
+        stamps.push_back({path, b.hash});
+    }
+    return stamps;
+}
+
+ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::string_view levelBytes,
                         std::vector<FileStamp> brains) {
+    const World& world = sim.world();
     ReplayHeader h;
     h.buildId = DEIXIS_BUILD_ID;
     h.box2dMajor = static_cast<std::uint16_t>(b2_version.major);
@@ -108,29 +130,30 @@ ReplayHeader makeHeader(const World& world, std::string levelPath, std::string_v
     return h;
 }
 
-WorldRecorder::WorldRecorder(const World& world, std::string levelPath, std::string_view levelBytes,
-                             std::vector<FileStamp> brains, std::uint32_t checkpointInterval,
-                             std::uint32_t digestInterval) {
-    replay_.header = makeHeader(world, std::move(levelPath), levelBytes, std::move(brains));
+Recorder::Recorder(const Simulation& sim, const RunFiles& files, std::uint32_t checkpointInterval,
+                   std::uint32_t digestInterval) {
+    const World& world = sim.world();
+    replay_.header = makeHeader(sim, files.levelPath, files.levelBytes, brainStamps(files.brainSources));
     replay_.header.checkpointInterval = checkpointInterval ? checkpointInterval : kDefaultCheckpointInterval;
     // The digest interval must be a multiple of K (the format says so): round up.
     const std::uint32_t k = replay_.header.checkpointInterval;
     replay_.header.digestInterval = digestInterval ? (digestInterval + k - 1) / k * k : 0;
-    replay_.initialHash = world.stateHash();
+    replay_.initialHash = sim.lastHash();
     // The tick-0 digest is the baseline later digests are coded against (resting entities then cost nothing).
     if (replay_.header.digestInterval) replay_.snapshots.push_back({0, entityDigests(world)});
 }
 
-TickInput WorldRecorder::push(TickInput raw) {
+TickInput Recorder::push(TickInput raw) {
     const TickInput q = quantize(raw);
     appendInput(replay_.inputs, q);
     ++replay_.finalTick;
     return q;
 }
 
-void WorldRecorder::afterTick(const World& world) {
+void Recorder::afterTick(const Simulation& sim) {
+    const World& world = sim.world();
     const std::uint32_t t = replay_.finalTick;
-    if (t % replay_.header.checkpointInterval == 0) replay_.checkpoints.push_back({world.lastHash(), groupDigest(world)});
+    if (t % replay_.header.checkpointInterval == 0) replay_.checkpoints.push_back({sim.lastHash(), groupDigest(sim)});
     if (replay_.header.digestInterval && t % replay_.header.digestInterval == 0) {
         EntitySnapshot s{t, entityDigests(world)};
         const std::size_t size = encodedSnapshotSize(&replay_.snapshots.back(), s);
@@ -141,11 +164,12 @@ void WorldRecorder::afterTick(const World& world) {
     }
 }
 
-std::vector<std::uint8_t> WorldRecorder::finish(const World& world) {
+std::vector<std::uint8_t> Recorder::finish(const Simulation& sim) {
+    const World& world = sim.world();
     const std::uint32_t t = replay_.finalTick;
     if (replay_.snapshots.empty() || replay_.snapshots.back().tick != t)
         replay_.snapshots.push_back({t, entityDigests(world)});
-    replay_.finalHash = t == 0 ? replay_.initialHash : world.lastHash();
+    replay_.finalHash = t == 0 ? replay_.initialHash : sim.lastHash();
     replay_.outcome = toReplayOutcome(world.outcome());
     replay_.score = world.hero().score;
     return encodeReplay(replay_);
@@ -207,12 +231,12 @@ std::string describe(const EntityDifference& d) {
     return label + " " + parts + " differ" + (parts.find(',') == std::string::npos ? "s" : "") + ": " + state;
 }
 
-ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, const WorldSetup& setup, bool stopAtMismatch)
+ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, std::shared_ptr<const BrainSet> brains,
+                           NpcOptions options, bool stopAtMismatch)
     : replay_(&replay), level_(level), cursor_(replay.inputs), stopAtMismatch_(stopAtMismatch) {
     level_.params.seed = replay.header.seed;
-    world_ = std::make_unique<World>(level_);
-    if (setup) setup(*world_);
-    report_.finalHash = world_->stateHash();
+    sim_ = std::make_unique<Simulation>(level_, std::move(brains), options);
+    report_.finalHash = sim_->lastHash();
     if (report_.finalHash != replay.initialHash)
         mismatch(0, replay.initialHash, report_.finalHash, "initial state hash");
     if (!replay.snapshots.empty() && replay.snapshots.front().tick == 0) {
@@ -238,16 +262,16 @@ void ReplayRunner::compareSnapshot(const EntitySnapshot& s) {
     if (report_.ok || report_.diffed) return;
     report_.diffed = true;
     report_.diffTick = s.tick;
-    report_.differences = diffEntities(s, *world_);
+    report_.differences = diffEntities(s, sim_->world());
     if (stopAtMismatch_) done_ = true;
 }
 
 void ReplayRunner::step() {
     if (done_) return;
     const Replay& r = *replay_;
-    world_->tick(cursor_.next());
+    sim_->tick(cursor_.next());
     const std::uint32_t t = ++report_.ticks;
-    report_.finalHash = world_->lastHash();
+    report_.finalHash = sim_->lastHash();
     const std::uint32_t k = r.header.checkpointInterval;
     if (t % k == 0 && t / k <= r.checkpoints.size()) {
         const Checkpoint& expected = r.checkpoints[t / k - 1];
@@ -258,7 +282,7 @@ void ReplayRunner::step() {
             }
         } else if (report_.ok) {
             mismatch(t, expected.hash, report_.finalHash, "state hash");
-            const std::uint16_t x = expected.groups ^ groupDigest(*world_);
+            const std::uint16_t x = expected.groups ^ groupDigest(*sim_);
             report_.groupsCompared = true;
             report_.heroDiffers = (x & 0x3F) != 0;
             report_.monstersDiffer = (x & (0x1F << 6)) != 0;
@@ -267,9 +291,9 @@ void ReplayRunner::step() {
     }
     if (t == r.finalTick) {
         if (r.finalHash != report_.finalHash) mismatch(t, r.finalHash, report_.finalHash, "final hash");
-        const ReplayOutcome o = toReplayOutcome(world_->outcome());
+        const ReplayOutcome o = toReplayOutcome(sim_->outcome());
         if (o != r.outcome) mismatch(t, static_cast<std::uint64_t>(r.outcome), static_cast<std::uint64_t>(o), "outcome");
-        const std::int64_t score = world_->hero().score;
+        const std::int64_t score = sim_->world().hero().score;
         if (score != r.score)
             mismatch(t, static_cast<std::uint64_t>(r.score), static_cast<std::uint64_t>(score), "score");
     }
@@ -314,6 +338,20 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
     if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
         refuse(true, "level " + h.levelPath + " has changed since recording (content hash " + hex(now) +
                          ", recorded " + hex(h.levelHash) + ")");
+    return c;
+}
+
+Compatibility checkBrains(const ReplayHeader& h, const std::vector<BrainSource>& brains) {
+    Compatibility c;
+    const std::vector<FileStamp> now = brainStamps(brains);
+    for (std::size_t i = 0; i < std::max(now.size(), h.brains.size()); ++i) {
+        const bool same = i < now.size() && i < h.brains.size() && now[i].hash == h.brains[i].hash;
+        if (same) continue;
+        c.ok = false;
+        c.forcible = true;
+        c.message = "brain file " + (i < h.brains.size() ? h.brains[i].path : now[i].path) + " has changed since recording";
+        break;
+    }
     return c;
 }
 

@@ -1,23 +1,22 @@
 // Replays against a live World: record a run (WorldRecorder) and re-simulate one tick by tick (ReplayRunner).
 #pragma once
 
-// Recording (render's `play --record`, `out/last.replay`, and `deixis record`):
+// Recording (`play --record`, `out/last.replay`, and `deixis record`):
 //
-//     WorldRecorder rec(world, levelPath, levelBytes, brainStamps);   // brainStamps may be {}
-//     while (...) { TickInput in = rec.push(raw); world.tick(in); rec.afterTick(world); }
-//     std::vector<std::uint8_t> bytes = rec.finish(world);
+//     Recorder rec(sim, files);    // sim: a fresh Simulation; files: the RunFiles it was built from
+//     while (...) { TickInput in = rec.push(raw); sim.tick(in); rec.afterTick(sim); }
+//     std::vector<std::uint8_t> bytes = rec.finish(sim);
 //
 // Re-simulation (`deixis replay`): parse the file (replay.hpp), check it against this build and the
-// files on disk (checkCompatibility), parse the level, then
+// files on disk (checkCompatibility, checkBrains), then
 //
-//     ReplayRunner run(replay, level);
+//     ReplayRunner run(replay, level, brains);
 //     while (!run.done()) { run.step(); draw(run.world()); }   // the app owns the clock and the window
 //     run.report()  ->  verified, or the first mismatching tick and the entities that differ
 //
 // Nothing here reads files or the clock; the app passes bytes in and writes bytes out.
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -25,45 +24,47 @@
 
 #include "level/level.hpp"
 #include "replay/replay.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 #include "world/world.hpp"
 
 namespace deixis::game {
-
-/// Called once on each freshly built World before its first tick, when play installs extra systems
-/// (e.g. the NPC brains' MonsterController). Record and replay must pass the same setup.
-using WorldSetup = std::function<void(World&)>;
 
 /// The compact digest of one entity (see EntityDigest): position/angle, velocity, the rest of its view.
 std::uint16_t entityDigest(const EntityView& view);
 /// Digests of every live entity, sorted by slot index.
 std::vector<EntityDigest> entityDigests(const World& world);
-/// The checkpoint group digest of the whole world: bits 0-5 the hero (its entity state and status:
-/// score, keys, power, cooldown), 6-10 all monsters and the monster controller's memory, 11-15
-/// everything else (other entities, the RNG, the outcome).
-std::uint16_t groupDigest(const World& world);
+/// The checkpoint group digest of a run: bits 0-5 the hero (its entity state and status: score, keys,
+/// power, cooldown), 6-10 all monsters and their minds (NPC memory), 11-15 everything else (other
+/// entities, the RNG, the outcome).
+std::uint16_t groupDigest(const Simulation& sim);
 
 /// "grunt", "ghost", ... for monsters, the EntityKind name otherwise.
 std::string entityLabel(const EntityView& view);
 
-/// The header a recording of `world` gets on this build (build id, Box2D version, tick settings).
-ReplayHeader makeHeader(const World& world, std::string levelPath, std::string_view levelBytes,
+/// Replay-header stamps of a run's brain files: path (relative to the repository when inside it) and
+/// the hash of the very bytes that were compiled.
+std::vector<FileStamp> brainStamps(const std::vector<BrainSource>& brains);
+
+/// The header a recording of `sim` gets on this build (build id, Box2D version, tick settings).
+ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::string_view levelBytes,
                         std::vector<FileStamp> brains);
 
-/// Records a live run. The world must be fresh (tick 0) when the recorder is made.
-class WorldRecorder {
+/// Records a live run. The simulation must be fresh (tick 0) when the recorder is made.
+class Recorder {
 public:
-    WorldRecorder(const World& world, std::string levelPath, std::string_view levelBytes,
-                  std::vector<FileStamp> brains = {}, std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
-                  std::uint32_t digestInterval = kDefaultDigestInterval);
-    /// Stores the input of the next tick and returns its quantized form: play the world on that.
+    /// `files`: what `sim` was built from (the level path and bytes, the brain bytes are stamped).
+    Recorder(const Simulation& sim, const RunFiles& files, std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
+             std::uint32_t digestInterval = kDefaultDigestInterval);
+    /// Stores the input of the next tick and returns its quantized form: play the simulation on that.
     TickInput push(TickInput raw);
-    /// After world.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
+    /// After sim.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
     /// when within kDigestBudget).
-    void afterTick(const World& world);
+    void afterTick(const Simulation& sim);
     /// Ticks recorded so far.
     std::uint32_t ticks() const { return replay_.finalTick; }
     /// Seals the recording with the final hash, outcome and score; returns the file's bytes.
-    std::vector<std::uint8_t> finish(const World& world);
+    std::vector<std::uint8_t> finish(const Simulation& sim);
     /// The replay so far (finished after finish()).
     const Replay& replay() const { return replay_; }
 
@@ -105,13 +106,14 @@ struct VerifyReport {
     std::vector<EntityDifference> differences;
 };
 
-/// Re-simulates a replay on a level. The level must be the recorded one (the app checks the hash);
-/// the replay's seed replaces the level's.
+/// Re-simulates a replay on a level. The level and brains must be the recorded ones (the app checks the
+/// hashes); the replay's seed replaces the level's.
 class ReplayRunner {
 public:
     /// stopAtMismatch: stop after the entity comparison that follows the first mismatch (verify);
     /// false keeps playing to the end (window playback of a desynced file still shows something).
-    ReplayRunner(const Replay& replay, const Level& level, const WorldSetup& setup = {}, bool stopAtMismatch = true);
+    ReplayRunner(const Replay& replay, const Level& level, std::shared_ptr<const BrainSet> brains,
+                 NpcOptions options = {}, bool stopAtMismatch = true);
     ~ReplayRunner();
 
     /// True when every recorded tick ran, or a mismatch was reported and stopAtMismatch is set.
@@ -120,7 +122,8 @@ public:
     void step();
     /// Runs to done().
     void run();
-    const World& world() const { return *world_; }
+    const Simulation& sim() const { return *sim_; }
+    const World& world() const { return sim_->world(); }
     const VerifyReport& report() const { return report_; }
     /// Ticks the replay holds.
     std::uint32_t totalTicks() const { return replay_->finalTick; }
@@ -131,7 +134,7 @@ private:
 
     const Replay* replay_;
     Level level_;
-    std::unique_ptr<World> world_;
+    std::unique_ptr<Simulation> sim_;
     InputCursor cursor_;
     std::size_t nextSnapshot_ = 0;
     bool stopAtMismatch_;
@@ -146,9 +149,10 @@ struct Compatibility {
     std::string message;     // one line, what differs
 };
 /// Compares the replay's header with this build (build id ignoring sanitizers, Box2D version, tick
-/// rate, iterations) and with the level bytes found on disk. Brain hashes are checked by the app,
-/// which reads the files (checkBrain).
+/// rate, iterations) and with the level bytes found on disk.
 Compatibility checkCompatibility(const ReplayHeader& header, std::string_view levelBytes);
+/// Compares the replay's brain stamps with the brain files found now (forcible when they differ).
+Compatibility checkBrains(const ReplayHeader& header, const std::vector<BrainSource>& brains);
 /// The build id with the parts that do not change floating-point results removed ("+san").
 std::string comparableBuildId(std::string_view buildId);
 

@@ -1,4 +1,4 @@
-// The deterministic game world: Box2D bodies, entities (SoA, {index, generation} handles), rules and the tick.
+// The deterministic game world: Box2D bodies, entities (SoA, {index, generation} handles) and the game mechanics.
 #pragma once
 
 #include <array>
@@ -8,170 +8,43 @@
 
 #include "world/grid.hpp"
 #include "core/hash.hpp"
-#include "level/level.hpp"
 #include "core/rng.hpp"
-#include "world/static_index.hpp"
 #include "core/tick_input.hpp"
+#include "level/level.hpp"
+#include "world/entity.hpp"
+#include "world/events.hpp"
+#include "world/static_index.hpp"
 
 class b2World;
 class b2Body;
 
 namespace deixis::game {
 
-inline constexpr int kTickRate = 60;                     // ticks per second, fixed
-inline constexpr float kTickSeconds = 1.0f / kTickRate;  // one tick of game time
-inline constexpr int kVelocityIterations = 8;            // Box2D solver iterations, fixed for determinism
-inline constexpr int kPositionIterations = 3;
-
-struct Vec2 {
-    float x = 0, y = 0;
-    friend bool operator==(const Vec2&, const Vec2&) = default;
-};
-
-/// A handle to an entity: the slot index plus the slot's generation when the handle was made, so a
-/// handle to a dead entity never aliases the one that reuses its slot.
-struct EntityId {
-    static constexpr std::uint32_t kNone = 0xffffffffu;
-    std::uint32_t index = kNone;
-    std::uint32_t generation = 0;
-    bool valid() const { return index != kNone; }
-    friend bool operator==(const EntityId&, const EntityId&) = default;
-    friend bool operator<(const EntityId& a, const EntityId& b) {
-        return a.index != b.index ? a.index < b.index : a.generation < b.generation;
-    }
-};
-
-/// What an entity is. Order is stable (hashed, and used as bit positions of KindMask).
-enum class EntityKind : std::uint8_t { Hero, Monster, Generator, Bolt, Key, Treasure, Food, Potion, Block, Egg, Door };
-inline constexpr int kEntityKindCount = 11;
-const char* entityKindName(EntityKind kind);
-
-/// A set of entity kinds for queries.
-using KindMask = std::uint32_t;
-constexpr KindMask kindBit(EntityKind k) { return KindMask{1} << static_cast<unsigned>(k); }
-inline constexpr KindMask kAllKinds = (KindMask{1} << kEntityKindCount) - 1;
-inline constexpr KindMask kPickupKinds =
-    kindBit(EntityKind::Key) | kindBit(EntityKind::Treasure) | kindBit(EntityKind::Food) | kindBit(EntityKind::Potion);
-
-/// Per-entity state flags (EntityView::flags). Plain constants, so `cond ? kFlagX : 0` is well-typed.
-inline constexpr std::uint32_t kFlagSliding = 1u << 0;   // an ice block in motion (it crushes what it hits)
-inline constexpr std::uint32_t kFlagPowered = 1u << 1;   // the hero while a potion lasts
-inline constexpr std::uint32_t kFlagCarrying = 1u << 2;  // a monster holding loot (thieves; dropped on death)
-inline constexpr std::uint32_t kFlagAfraid = 1u << 3;    // a monster currently fleeing (set by the controller)
-inline constexpr std::uint32_t kFlagHurt = 1u << 4;      // took damage this tick (display flash)
-
-/// How the run stands. Anything but Running is final.
-enum class Outcome : std::uint8_t { Running, Completed, Died, TimeUp };
-const char* outcomeName(Outcome outcome);  // "running", "completed", "died", "time_up"
-
-/// A read-only snapshot of one entity (render, replay diagnostics, stats, queries).
-struct EntityView {
-    EntityId id;
-    EntityKind kind = EntityKind::Hero;
-    MonsterKind monsterKind = MonsterKind::Grunt;  // for Monster, Generator (its spawn kind), Egg (SnoBee)
-    Vec2 position;                                 // metres, world frame
-    Vec2 velocity;                                 // m/s
-    float angle = 0;                               // radians (bodies do not rotate; kept for the hash)
-    float radius = 0;  // circle radius, or half the side of a square (Block, Door, Generator)
-    bool square = false;                           // drawn/collides as a square of side 2 * radius
-    Vec2 facing{1, 0};                             // unit vector; hero: last move direction
-    std::int32_t health = 0;                       // hit points (hero, monsters, generators)
-    std::uint32_t flags = 0;                       // EntityFlag bits
-    std::int32_t timer = 0;  // ticks: egg until hatching, bolt until fizzling, generator until next spawn
-};
-
-/// The hero's status (HUD, stats, autopilot).
-struct HeroView {
-    EntityId id;
-    bool alive = false;
-    Vec2 position, velocity;
-    Vec2 facing{1, 0};
-    std::int32_t health = 0;
-    std::int32_t score = 0;
-    std::int32_t keys = 0;
-    std::int32_t poweredTicks = 0;  // ticks of potion left; > 0 means powered
-    std::int32_t fireCooldown = 0;  // ticks until the hero may fire again
-};
-
-/// One result of World::queryRadius.
-struct Neighbor {
-    EntityId id;
-    EntityKind kind = EntityKind::Hero;
-    float distance = 0;  // centre to centre, metres
-};
-
-/// One entity's contribution to the state hash, so replay verify can say which entities differ.
-struct EntityState {
-    EntityView view;
-    std::uint64_t hash = 0;
-};
-
 /// Targets of the shared grid distance fields (World::field). One BFS per target per tick, lazily.
 enum class FieldTarget : std::uint8_t { Hero, Treasure, Food, Key, Potion, Exit };
 inline constexpr int kFieldTargetCount = 6;
 
-/// Game totals since the start of the run (stats JSON, tests).
-struct WorldStats {
-    std::int32_t monstersKilled = 0;    // shot, crushed or rammed while powered
-    std::int32_t monstersCrushed = 0;   // of which by sliding ice
-    std::int32_t monstersSpawned = 0;   // by generators and hatching eggs (not the map's own)
-    std::int32_t generatorsDestroyed = 0;
-    std::int32_t treasureCollected = 0;
-    std::int32_t foodEaten = 0;
-    std::int32_t potionsTaken = 0;
-    std::int32_t keysCollected = 0;
-    std::int32_t doorsOpened = 0;
-    std::int32_t boltsFired = 0;
-    std::int32_t blocksPushed = 0;
-    std::int32_t damageTaken = 0;       // by the hero from monsters (not the slow drain)
-};
-
-class World;
-
-/// Who moves the monsters. The world calls sense/think/act once per tick in that order, between
-/// applyInput and physics. act() may steer monsters (setVelocity/applyForce/setFacing), set flags,
-/// and request spawns/kills (applied between steps). The simple default is SimpleMonsters
-/// (monsters.hpp); the role-passing NPC system replaces it.
-class MonsterController {
-public:
-    virtual ~MonsterController() = default;
-    /// Perception: read the world (queries, distance fields), fill your own memory.
-    virtual void sense(const World& world) = 0;
-    /// Decision: no world writes.
-    virtual void think(const World& world) = 0;
-    /// Output: forces/velocities on monster bodies.
-    virtual void act(World& world) = 0;
-    /// Mixes the controller's persistent state (e.g. NPC working memory) into the state hash.
-    virtual void hashInto(Hasher& hasher) const { (void)hasher; }
-};
-
-/// The simulation. Non-copyable and non-movable (Box2D keeps pointers into it). Built fresh per run
-/// from a Level; bodies are created in file order; identical level + inputs give identical hashes.
+/// The world of one run: Box2D bodies, entities and the game mechanics. Non-copyable and non-movable
+/// (Box2D keeps pointers into it). Built fresh per run from a Level; bodies are created in file order;
+/// identical level + inputs give identical hashes. Who moves the monsters is not the world's business:
+/// the Simulation (sim/simulation.hpp) runs the NPC system between applyInput and physics, and the NPC
+/// system steers through the control functions below. The world reports what happened in each tick
+/// as events().
 class World {
 public:
-    /// Builds the world for `level` with the SimpleMonsters controller.
     explicit World(const Level& level);
     ~World();
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
-    // --- The tick -----------------------------------------------------------------------------------
-    /// One 60 Hz tick: applyInput, sense, think, act, physics, rules, hash. Returns the state hash.
-    /// Once outcome() is not Running, tick() only advances nothing and returns the same hash.
-    std::uint64_t tick(TickInput input);
-    /// The phases, public so the frame benchmark can time them and the NPC system can hook in.
+    // --- The world's phases of a tick (Simulation::tick runs them in order, NPC phases in between) ----
+    void beginTick();                  // forgets the last tick's events
     void applyInput(TickInput input);  // hero velocity, facing, firing, pushing
-    void sense();                      // monster controller perception
-    void think();                      // monster controller decisions
-    void act();                        // monster controller output -> forces
     void physics();                    // pending spawns/kills, then b2World::Step(1/60, 8, 3)
-    void rules();                      // buffered contacts in id order, damage, pickups, doors, ...; tickCount+1
-    std::uint64_t hash();              // computes, stores and returns stateHash()
-
-    /// Replaces the monster controller (the NPC system installs its own). Never null.
-    void setMonsterController(std::unique_ptr<MonsterController> controller);
-    MonsterController& monsterController() { return *controller_; }
-    const MonsterController& monsterController() const { return *controller_; }
+    void mechanics();                  // game mechanics: contacts in id order, damage, pickups, doors,
+                                       // sliding ice, timers, how the run ends; then tickCount + 1
+    /// Everything that happened since beginTick (at tick 0: the level's own spawns), in order.
+    const std::vector<WorldEvent>& events() const { return events_; }
 
     // --- Read-only state (render, replay, stats) -------------------------------------------------------
     const Level& level() const { return level_; }
@@ -185,7 +58,6 @@ public:
     std::uint32_t tickCount() const { return tick_; }
     Outcome outcome() const { return outcome_; }
     HeroView hero() const;
-    const WorldStats& stats() const { return stats_; }
 
     /// Number of entity slots (live or dead); iterate 0..entityCapacity() and skip !aliveAt(i).
     std::uint32_t entityCapacity() const { return static_cast<std::uint32_t>(kind_.size()); }
@@ -237,35 +109,39 @@ public:
     }
     static Vec2 cellCenter(CellPos c) { return {static_cast<float>(c.x) + 0.5f, static_cast<float>(c.y) + 0.5f}; }
 
-    // --- Control (monster controllers; between steps only) -------------------------------------------
-    /// The world's one RNG: use it only in a fixed order (controllers: in act/think, monsters by slot order).
+    // --- Control (the NPC system during act; tools and tests between ticks) -----------------------------
+    /// The world's one RNG: use it only in a fixed order (NPCs: in act, in NPC order).
     Rng& rng() { return rng_; }
     const Rng& rng() const { return rng_; }
     void setVelocity(EntityId id, Vec2 velocity);
     void applyForce(EntityId id, Vec2 force);  // newtons at the centre, for this step
     void setFacing(EntityId id, Vec2 facing);
     void setFlags(EntityId id, std::uint32_t set, std::uint32_t clear);
+    /// A thief takes loot: the rule is the world's. Succeeds when `thief` is a live monster carrying
+    /// nothing and `item` a live treasure or key that nobody took this tick; then the thief carries it
+    /// (kFlagCarrying), the item is removed before the next step and a LootTaken event is reported. The
+    /// world drops the loot where a carrying monster dies. (The NPC system decides when to try.)
+    bool stealLoot(EntityId thief, EntityId item);
+    /// A monster breaks an ice block it has been pushing: removed before the next step (a Died event
+    /// with Cause::Broken). false when `block` is not a live block.
+    bool breakBlock(EntityId by, EntityId block);
     /// Requests a new entity at a position (applied before the next step, in request order). For
-    /// Monster/Generator/Egg, `monsterKind` selects the kind.
+    /// Monster/Generator/Egg, `monsterKind` selects the kind. For tools and tests.
     void requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position);
-    /// Requests an entity's removal (applied between steps; idempotent).
+    /// Requests an entity's removal (applied between steps; idempotent). For tools and tests.
     void requestKill(EntityId id);
-    /// Credits the hero's score (e.g. a thief's loot recovered).
-    void addScore(std::int32_t points) { score_ += points; }
 
     // --- Hashing -----------------------------------------------------------------------------------------
-    /// 64-bit hash of everything that matters: tick, outcome, RNG, hero status, every live entity
-    /// (id, generation, kind, position, velocity, angle bit patterns, health, flags, timers), grid
-    /// doors, and the monster controller's state.
+    /// Feeds everything about the world that matters into `hasher`: tick, outcome, RNG, hero status,
+    /// every live entity (id, generation, kind, position, velocity, angle bit patterns, health, flags,
+    /// timers), doors. The Simulation adds the NPCs' minds after it (Simulation::stateHash).
     /// Entities at rest reuse their hash from the last call until a field of theirs is written (the
     /// cache is filled here: call it from one thread at a time, as the tick does).
-    std::uint64_t stateHash() const;
-    /// stateHash with every entity rehashed from scratch (tests: the cache must never differ).
-    std::uint64_t stateHashUncached() const;
-    /// The per-entity parts of stateHash, in slot order.
+    void hashInto(Hasher& hasher) const;
+    /// hashInto with every entity rehashed from scratch (tests: the cache must never differ).
+    void hashIntoUncached(Hasher& hasher) const;
+    /// The per-entity parts of the hash, in slot order.
     std::vector<EntityState> entityStates() const;
-    /// The hash stored by the last hash() phase (0 before the first tick).
-    std::uint64_t lastHash() const { return lastHash_; }
 
 private:
     struct ContactListener;
@@ -274,22 +150,39 @@ private:
         MonsterKind monsterKind;
         Vec2 position;
         EntityId parent;  // the generator, for its cap
+        Cause cause = Cause::None;
+    };
+    struct PendingKill {
+        EntityId id;
+        Cause cause = Cause::Removed;
+        EntityId by;
+    };
+    /// Who did something, for an event (invalid when nobody).
+    struct Actor {
+        EntityId id;
+        EntityKind kind = EntityKind::Hero;
+        MonsterKind monster = MonsterKind::Grunt;
     };
 
     std::uint32_t allocate(EntityKind kind, MonsterKind monsterKind);
-    std::uint32_t createEntity(EntityKind kind, MonsterKind monsterKind, Vec2 position);
-    void destroyEntity(std::uint32_t index);
+    std::uint32_t createEntity(EntityKind kind, MonsterKind monsterKind, Vec2 position, Cause cause);
+    /// Removes an entity and reports its death (cause, who did it).
+    void destroyEntity(std::uint32_t index, Cause cause, Actor by);
+    Actor actorAt(std::uint32_t index) const;
+    void report(EventKind kind, Cause cause, std::uint32_t subject, Actor by, std::int32_t amount = 0);
+    /// The hero loses hit points (monsters, ghosts, the drain); remembers the cause for a death this tick.
+    void hurtHero(std::int32_t damage, Cause cause, Actor by);
     void flushPending();
     void buildWalls();
     std::uint64_t entityHash(std::uint32_t index) const;
-    std::uint64_t computeStateHash(bool useCache) const;
+    void hashWorld(Hasher& hasher, bool useCache) const;
     /// Appends (unsorted) the live entities of `kinds` within `radius` found by b2World::QueryAABB,
     /// skipping fixtures whose collision category is not in `categories`.
     void collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_t categories, std::vector<Neighbor>& out) const;
     /// Drops entity `index`'s cached hash. Called by every path that writes a field entityHash reads
     /// (flags, health, timer, cooldown, facing, parent, slideDir, cell, body type or transform), so a
-    /// cached hash is never stale. The one exception is documented at the hurt-flag clear in rules().
-    void touch(std::uint32_t index) { hashValid_[index] = 0; }
+    /// cached hash is never stale. The one exception is documented at the hurt-flag clear in mechanics().
+    void invalidateHash(std::uint32_t index) { hashValid_[index] = 0; }
     /// Moves a block between the resting index (static body) and the sliding list (kinematic body).
     void startSliding(std::uint32_t block);
     void stopSliding(std::uint32_t block);
@@ -301,7 +194,9 @@ private:
     void processContacts();
     void heroTouches();
     void openDoor(std::uint32_t doorIndex);
-    void damageMonster(std::uint32_t index, std::int32_t damage, bool crushed);
+    void damageMonster(std::uint32_t index, std::int32_t damage, Cause cause, Actor by);
+    void updateTimers();
+    void updateHero();
     bool cellFreeForSpawn(CellPos c, float radius) const;
     void spawnFromGenerator(std::uint32_t generator);
 
@@ -310,10 +205,9 @@ private:
     Rng rng_;
     std::unique_ptr<b2World> physics_;
     std::unique_ptr<ContactListener> listener_;
-    std::unique_ptr<MonsterController> controller_;
     b2Body* wallBody_ = nullptr;
 
-    // Entity slots, structure-of-arrays: the rules loop touches kind/alive/flags/timers of all
+    // Entity slots, structure-of-arrays: the mechanics loop touches kind/alive/flags/timers of all
     // entities every tick, while positions live in Box2D bodies.
     std::vector<EntityKind> kind_;
     std::vector<MonsterKind> monsterKind_;
@@ -343,7 +237,8 @@ private:
     mutable std::vector<std::uint64_t> hashCache_;
     mutable std::vector<std::uint8_t> hashValid_;
     std::vector<Pending> pendingSpawns_;
-    std::vector<EntityId> pendingKills_;
+    std::vector<PendingKill> pendingKills_;
+    std::vector<WorldEvent> events_;
 
     std::uint32_t heroIndex_ = EntityId::kNone;
     std::int32_t score_ = 0;
@@ -353,9 +248,10 @@ private:
     std::int32_t drainTicks_ = 0;
     std::uint32_t tick_ = 0;
     Outcome outcome_ = Outcome::Running;
-    std::uint64_t lastHash_ = 0;
-    bool usePressed_ = false;  // push happens on the press, not every held tick
-    WorldStats stats_;
+    bool usePressed_ = false;    // push happens on the press, not every held tick
+    std::int32_t doorsOpened_ = 0;  // door tiles opened so far (hashed)
+    Cause heroHurtBy_ = Cause::None;  // the last thing that hurt the hero this tick (its death's cause)
+    Actor heroHurtActor_;
 
     struct FieldCache {
         DistanceField field;

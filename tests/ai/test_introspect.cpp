@@ -35,7 +35,7 @@ struct Scene {
         // Object 7 (a threat) is worth more than 42, so it loads first, into slot 0.
         memory.offer(1, std::vector<Appraisal>{{42, 0.5f, 0.25f}, {7, 1.0f, -1.0f}}, 3);
         memory.pin(1, 0);
-        memory.touch(1, 1, 9);
+        memory.markUsed(1, 1, 9);
         functions.set(1, 0, 0, 2.5f);
 
         GoalNetworkSpec spec;

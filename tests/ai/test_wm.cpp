@@ -55,8 +55,8 @@ TEST_CASE("Objects worth a slot load into empty slots in order; unworthy ones ar
 TEST_CASE("A full memory replaces the slot least recently used as a behavior target", "[wm]") {
     WorkingMemoryPool wm = pool(1, 3);
     wm.offer(0, std::vector<Appraisal>{{1, 1, 0}, {2, 1, 0}, {3, 1, 0}}, 0);
-    wm.touch(0, 0, 5);  // goto targeted object 1
-    wm.touch(0, 2, 7);  // gaze targeted object 3
+    wm.markUsed(0, 0, 5);  // goto targeted object 1
+    wm.markUsed(0, 2, 7);  // gaze targeted object 3
     wm.acknowledge(0);
 
     const OfferResult r = wm.offer(0, std::vector<Appraisal>{{4, 1, 0}}, 8);
@@ -144,7 +144,7 @@ TEST_CASE("forget and clear empty slots and report the change", "[wm]") {
     CHECK(wm.changed(2) == 0b111);
     wm.pin(2, 3);  // empty slots cannot be pinned
     CHECK(wm.pinned(2) == 0);
-    wm.touch(2, 99, 5);  // out of range: ignored
+    wm.markUsed(2, 99, 5);  // out of range: ignored
     wm.resize(5);
     CHECK(wm.npcs() == 5);
     CHECK(wm.occupied(4) == 0);

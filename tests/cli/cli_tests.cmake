@@ -222,11 +222,11 @@ if(TARGET deixis-bench)
   add_test(NAME bench.frame_quick COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--json"
     -DEXIT=0
-    "-DSTDOUT_RE=^\\{.scenarios.:\\[\\{.npcs.:100,.world_objects.:1000,.ms_per_tick.:\\{.sense.:[0-9.]+,.think.:[0-9.]+,.act.:[0-9.]+,.physics.:[0-9.]+,.rules.:[0-9.]+,.total.:[0-9.]+\\}"
+    "-DSTDOUT_RE=^\\{.scenarios.:\\[\\{.npcs.:100,.world_objects.:1000,.ms_per_tick.:\\{.sense.:[0-9.]+,.think.:[0-9.]+,.act.:[0-9.]+,.physics.:[0-9.]+,.mechanics.:[0-9.]+,.total.:[0-9.]+\\}"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.frame_quick_table COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--out;${PROJECT_BINARY_DIR}/test-out/bench"
-    -DEXIT=0 "-DSTDOUT_RE=npcs +thr +objects.*sense +think +act +physics +rules +total.*target: AI per NPC.*target: 500 NPCs on 2 threads.*wrote .*frame.csv"
+    -DEXIT=0 "-DSTDOUT_RE=npcs +thr +objects.*sense +think +act +physics +mech +total.*target: AI per NPC.*target: 500 NPCs on 2 threads.*wrote .*frame.csv"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.frame_bad_interval COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--sense-interval;0" -DEXIT=2

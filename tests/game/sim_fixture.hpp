@@ -8,6 +8,8 @@
 #include <string>
 
 #include "level/level.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 #include "world/world.hpp"
 
 namespace deixis::game::testing {
@@ -30,8 +32,26 @@ inline std::string readSource(const std::string& relative) {
     return s.str();
 }
 
-inline void run(World& world, int ticks, TickInput input = {}) {
-    for (int i = 0; i < ticks; ++i) world.tick(input);
+/// The brains `level` names (or the shipped defaults), compiled; fails the test on any error.
+inline std::shared_ptr<const BrainSet> levelBrains(const Level& level) {
+    const RunFilesLoad load = loadLevelBrains(level);
+    std::string all;
+    for (const ai::Diagnostic& d : load.diagnostics) all += ai::format(d) + "\n";
+    INFO(all);
+    REQUIRE(load.files);
+    return load.files->brains;
+}
+
+/// A run of `level` whose monsters think with the level's brains, as in the game.
+inline std::unique_ptr<Simulation> thinking(const Level& level, NpcOptions options = {}) {
+    return std::make_unique<Simulation>(level, levelBrains(level), options);
+}
+
+/// A run of `level` whose monsters have no brains and stand still (tests of the world's own mechanics).
+inline std::unique_ptr<Simulation> mindless(const Level& level) { return std::make_unique<Simulation>(level, nullptr); }
+
+inline void run(Simulation& sim, int ticks, TickInput input = {}) {
+    for (int i = 0; i < ticks; ++i) sim.tick(input);
 }
 
 /// Index of the first live entity of a kind, or EntityId::kNone.

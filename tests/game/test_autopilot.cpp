@@ -8,11 +8,11 @@ using namespace deixis::game;
 
 namespace {
 
-int runAutopilot(World& w, int maxTicks, const std::function<bool(const World&)>& done) {
+int runAutopilot(Simulation& sim, int maxTicks, const std::function<bool(const RunStats&)>& done) {
     AutopilotState st;
     for (int t = 0; t < maxTicks; ++t) {
-        if (done(w) || w.outcome() != Outcome::Running) return t;
-        w.tick(autopilot(w, st));
+        if (done(sim.stats()) || sim.outcome() != Outcome::Running) return t;
+        sim.tick(autopilot(sim.world(), st));
     }
     return maxTicks;
 }
@@ -20,37 +20,37 @@ int runAutopilot(World& w, int maxTicks, const std::function<bool(const World&)>
 }  // namespace
 
 TEST_CASE("the autopilot collects treasure in the tutorial level quickly", "[autopilot]") {
-    World w(testing::levelFrom(testing::readSource("levels/tutorial.lvl"), "levels/tutorial.lvl"));
-    const int t = runAutopilot(w, 600, [](const World& x) { return x.stats().treasureCollected >= 1; });
+    auto sim = testing::thinking(testing::levelFrom(testing::readSource("levels/tutorial.lvl"), "levels/tutorial.lvl"));
+    const int t = runAutopilot(*sim, 600, [](const RunStats& x) { return x.treasureCollected >= 1; });
     CHECK(t < 600);
-    CHECK(w.hero().score >= w.params().treasureScore);
+    CHECK(sim->world().hero().score >= sim->world().params().treasureScore);
 }
 
 TEST_CASE("the autopilot clears the tutorial: most treasure, then the exit", "[autopilot]") {
-    World w(testing::levelFrom(testing::readSource("levels/tutorial.lvl"), "levels/tutorial.lvl"));
-    runAutopilot(w, 180 * 60, [](const World&) { return false; });
-    CHECK(w.outcome() == Outcome::Completed);
-    CHECK(w.stats().treasureCollected >= 5);
+    auto sim = testing::thinking(testing::levelFrom(testing::readSource("levels/tutorial.lvl"), "levels/tutorial.lvl"));
+    runAutopilot(*sim, 180 * 60, [](const RunStats&) { return false; });
+    CHECK(sim->outcome() == Outcome::Completed);
+    CHECK(sim->stats().treasureCollected >= 5);
 }
 
 TEST_CASE("the autopilot fetches a key to open a door between it and the treasure", "[autopilot]") {
-    World w(testing::levelFrom("health_drain = 0\nmap:\n#########\n#@..#..$#\n#...D...#\n#k..#...#\n#########\n"));
-    runAutopilot(w, 900, [](const World& x) { return x.stats().treasureCollected >= 1; });
-    CHECK(w.stats().keysCollected == 1);
-    CHECK(w.stats().doorsOpened == 1);
-    CHECK(w.stats().treasureCollected == 1);
+    auto sim = testing::thinking(testing::levelFrom("health_drain = 0\nmap:\n#########\n#@..#..$#\n#...D...#\n#k..#...#\n#########\n"));
+    runAutopilot(*sim, 900, [](const RunStats& x) { return x.treasureCollected >= 1; });
+    CHECK(sim->stats().keysCollected == 1);
+    CHECK(sim->stats().doorsOpened == 1);
+    CHECK(sim->stats().treasureCollected == 1);
 }
 
 TEST_CASE("the autopilot shoots a monster that comes into view", "[autopilot]") {
-    World w(testing::levelFrom("health_drain = 0\nmap:\n############\n#@.........#\n#..........#\n#.........g#\n############\n"));
-    runAutopilot(w, 600, [](const World& x) { return x.stats().monstersKilled >= 1; });
-    CHECK(w.stats().monstersKilled == 1);
-    CHECK(w.stats().boltsFired >= 2);
+    auto sim = testing::thinking(testing::levelFrom("health_drain = 0\nmap:\n############\n#@.........#\n#..........#\n#.........g#\n############\n"));
+    runAutopilot(*sim, 600, [](const RunStats& x) { return x.monstersKilled >= 1; });
+    CHECK(sim->stats().monstersKilled == 1);
+    CHECK(sim->stats().boltsFired >= 2);
 }
 
 TEST_CASE("the autopilot pushes an ice block at an aligned sno-bee", "[autopilot]") {
-    World w(testing::levelFrom("health_drain = 0\nmonster_speed = 0\nperception_radius = 0\n"
+    auto sim = testing::thinking(testing::levelFrom("health_drain = 0\nmonster_speed = 0\nperception_radius = 0\n"
                                "map:\n###########\n#.@=....s.#\n#.........#\n###########\n"));
-    runAutopilot(w, 300, [](const World& x) { return x.stats().monstersCrushed >= 1; });
-    CHECK(w.stats().monstersCrushed == 1);
+    runAutopilot(*sim, 300, [](const RunStats& x) { return x.monstersCrushed >= 1; });
+    CHECK(sim->stats().monstersCrushed == 1);
 }

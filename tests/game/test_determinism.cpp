@@ -25,9 +25,9 @@ std::vector<TickInput> scriptedInputs(int ticks, std::uint64_t seed) {
 }
 
 std::vector<std::uint64_t> hashes(const Level& level, const std::vector<TickInput>& inputs) {
-    World w(level);
+    auto sim = testing::thinking(level);
     std::vector<std::uint64_t> out;
-    for (const TickInput& in : inputs) out.push_back(w.tick(in));
+    for (const TickInput& in : inputs) out.push_back(sim->tick(in));
     return out;
 }
 
@@ -63,45 +63,52 @@ TEST_CASE("one different input changes the hash from that tick on", "[determinis
     CHECK(a.back() != b.back());
 }
 
-TEST_CASE("two worlds stepped interleaved in one process stay equal, with the autopilot driving", "[determinism]") {
+TEST_CASE("two runs stepped interleaved in one process stay equal, with the autopilot driving", "[determinism]") {
     const Level level = shipped("levels/dungeon.lvl");
-    World a(level), b(level);
+    auto a = testing::thinking(level), b = testing::thinking(level);
     AutopilotState sa, sb;
     for (int t = 0; t < 1200; ++t) {
-        const TickInput ia = autopilot(a, sa);
-        const TickInput ib = autopilot(b, sb);
+        const TickInput ia = autopilot(a->world(), sa);
+        const TickInput ib = autopilot(b->world(), sb);
         REQUIRE(ia == ib);
-        const std::uint64_t ha = a.tick(ia);
-        const std::uint64_t hb = b.tick(ib);
+        const std::uint64_t ha = a->tick(ia);
+        const std::uint64_t hb = b->tick(ib);
         REQUIRE(ha == hb);
     }
     // Generators ran: the dungeon fills with monsters, and per-entity states agree one by one.
-    CHECK(a.monsters().size() >= 20);
-    const auto ea = a.entityStates(), eb = b.entityStates();
+    CHECK(a->world().monsters().size() >= 20);
+    const auto ea = a->world().entityStates(), eb = b->world().entityStates();
     REQUIRE(ea.size() == eb.size());
     for (std::size_t i = 0; i < ea.size(); ++i) CHECK(ea[i].hash == eb[i].hash);
 }
 
-TEST_CASE("the state hash covers positions, health, score and the RNG", "[determinism]") {
+TEST_CASE("the state hash covers positions, score and the RNG", "[determinism]") {
     const Level level = shipped("levels/tutorial.lvl");
-    World a(level), b(level);
-    CHECK(a.stateHash() == b.stateHash());
-    b.rng().next();  // only the RNG differs
-    CHECK(a.stateHash() != b.stateHash());
-    World c(level);
-    c.addScore(1);
-    CHECK(a.stateHash() != c.stateHash());
-    World d(level);
-    d.tick(TickInput{3, 0});
-    World e(level);
-    e.tick(TickInput{1, 0});
-    CHECK(d.stateHash() != e.stateHash());
-    // entityStates names which entity differs: only the hero moved differently.
-    const auto sd = d.entityStates(), se = e.entityStates();
+    auto a = testing::thinking(level), b = testing::thinking(level);
+    CHECK(a->stateHash() == b->stateHash());
+    b->world().rng().next();  // only the RNG differs
+    CHECK(a->stateHash() != b->stateHash());
+    // Only the score differs: the same walk onto a treasure worth one point more.
+    const char* map = "health_drain = 0\nmap:\n######\n#@$..#\n######\n";
+    auto c = testing::mindless(testing::levelFrom(std::string("treasure_score = 100\n") + map));
+    auto s = testing::mindless(testing::levelFrom(std::string("treasure_score = 101\n") + map));
+    testing::run(*c, 30, TickInput{1, 0});
+    testing::run(*s, 30, TickInput{1, 0});
+    REQUIRE(c->world().hero().score == 100);
+    REQUIRE(s->world().hero().score == 101);
+    CHECK(c->world().hero().position == s->world().hero().position);
+    CHECK(c->stateHash() != s->stateHash());
+    // One tick of walking north against one of walking east: the hero alone differs (the monsters
+    // sensed the hero before the step moved it), and entityStates says so.
+    auto d = testing::thinking(level), e = testing::thinking(level);
+    d->tick(TickInput{3, 0});
+    e->tick(TickInput{1, 0});
+    CHECK(d->stateHash() != e->stateHash());
+    const auto sd = d->world().entityStates(), se = e->world().entityStates();
     REQUIRE(sd.size() == se.size());
     int differing = 0;
     for (std::size_t i = 0; i < sd.size(); ++i) differing += sd[i].hash != se[i].hash;
-    CHECK(differing >= 1);
+    CHECK(differing == 1);
     CHECK(sd[0].view.kind == EntityKind::Hero);
     CHECK(sd[0].hash != se[0].hash);
 }
@@ -109,10 +116,11 @@ TEST_CASE("the state hash covers positions, health, score and the RNG", "[determ
 TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[determinism]") {
     // Release and the Debug+ASan/UBSan build must agree bit for bit (replays cross between them).
     // When a change alters the simulation on purpose, update the constant and say why in the commit.
+    // The monsters think with the shipped brains, as in the game.
     const Level level = shipped("levels/dungeon.lvl");
-    World w(level);
+    auto sim = testing::thinking(level);
     std::uint64_t h = 0;
-    for (const TickInput& in : scriptedInputs(600, 99)) h = w.tick(in);
+    for (const TickInput& in : scriptedInputs(600, 99)) h = sim->tick(in);
     INFO("final hash 0x" << std::hex << h);
-    CHECK(h == 0xf6f0a2a04a716e1aull);  // dungeon.lvl gained treasure in the thieves' room
+    CHECK(h == 0xcb99276bf129e751ull);  // the monsters think with the shipped brains (no built-in controller)
 }

@@ -1,6 +1,7 @@
 // Level parser tests: valid files, legend overrides, every error kind at its exact line:col, shipped levels.
 #include <catch2/catch.hpp>
 
+#include "sim/run_files.hpp"
 #include "sim_fixture.hpp"
 
 using namespace deixis::game;
@@ -239,9 +240,11 @@ TEST_CASE("mutated level files never crash the parser or the world built from th
             continue;
         }
         ++valid;
-        World w(*p.level);
-        for (int t = 0; t < 20; ++t) w.tick(TickInput{static_cast<std::uint8_t>(t % 9), TickInput::kFire});
-        CHECK(w.tickCount() > 0);
+        // It plays, thinking with its brains where they compile (a mutated brain path may name nothing).
+        const RunFilesLoad brains = loadLevelBrains(*p.level);
+        Simulation sim(*p.level, brains.files ? brains.files->brains : nullptr);
+        for (int t = 0; t < 20; ++t) sim.tick(TickInput{static_cast<std::uint8_t>(t % 9), TickInput::kFire});
+        CHECK(sim.tickCount() > 0);
     }
     CHECK(valid > 10);
     CHECK(invalid > 10);

@@ -1,7 +1,7 @@
 // The shipped brain files and the brain loader: every brain compiles cleanly and every shipped level thinks.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -9,7 +9,8 @@
 #include "input/autopilot.hpp"
 #include "level/brain_files.hpp"
 #include "scenarios/arena.hpp"
-#include "npc/npc_system.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::game {
 namespace {
@@ -67,64 +68,69 @@ TEST_CASE("a level's brain.<kind> overrides the default; a missing file is an er
 
 TEST_CASE("every shipped brain compiles without a warning and names only known sensors", "[npc][brains]") {
     const Level level = buildArena({});
-    World world(level);
     const BrainFiles files = loadBrainFiles(level);
     REQUIRE(files.ok());
-    const auto diags = installNpcBrains(world, files.brains);
-    INFO(formatAll(diags));
-    CHECK(diags.empty());
-    const NpcSystem* npc = npcSystemOf(world);
-    REQUIRE(npc != nullptr);
-    for (int k = 0; k < kMonsterKindCount; ++k) CHECK(npc->hasBrain(static_cast<MonsterKind>(k)));
+    const BrainSetBuild built = compileBrains(files.brains, level.params.wmSlots);
+    INFO(formatAll(built.diagnostics));
+    CHECK(built.diagnostics.empty());
+    REQUIRE(built.ok());
+    Simulation sim(level, built.brains);
+    for (int k = 0; k < kMonsterKindCount; ++k) CHECK(sim.npcs().population(static_cast<MonsterKind>(k)) != nullptr);
 }
 
 TEST_CASE("a brain naming an unknown sensor or behavior is rejected with its position", "[npc][brains]") {
-    const Level level = buildArena({});
-    World world(level);
     BrainSource bad;
     bad.kind = MonsterKind::Grunt;
     bad.path = "bad.pl";
     bad.text = ":- sensor(hero/1).\n:- sensor(smell/1).\ngoal(near, 1.0, hero).\n:- sensor(near/1).\n"
                "behavior(teleport, near, [resource(legs, 1)]).\n";
-    const auto diags = installNpcBrains(world, {bad});
-    REQUIRE(ai::hasErrors(diags));
-    const std::string all = formatAll(diags);
+    const BrainSetBuild built = compileBrains({bad}, ai::kDefaultSlots);
+    REQUIRE(ai::hasErrors(built.diagnostics));
+    const std::string all = formatAll(built.diagnostics);
     CHECK(all.find("bad.pl:2:") != std::string::npos);
     CHECK(all.find("unknown sensor smell/1") != std::string::npos);
     CHECK(all.find("bad.pl:5:") != std::string::npos);
     CHECK(all.find("unknown behavior 'teleport'") != std::string::npos);
-    CHECK(npcSystemOf(world) == nullptr);  // the world keeps its controller
+    CHECK_FALSE(built.ok());  // no brains at all: a run does not start on half of them
 }
 
-TEST_CASE("the shipped levels run with NPC brains and monsters chase, flee and steal", "[npc][levels]") {
-    std::uint64_t chase = 0, flee = 0, pickup = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::string(DEIXIS_SOURCE_DIR) + "/levels")) {
-        if (e.path().extension() != ".lvl") continue;
-        World world(parsed(e.path().string()));
-        const auto diags = installLevelBrains(world);
-        INFO(e.path().string() << "\n" << formatAll(diags));
-        REQUIRE(!ai::hasErrors(diags));
-        // A minute of the autopilot playing (as `deixis play LEVEL --headless --autopilot` does).
+TEST_CASE("each shipped level runs with NPC brains, and its monsters do what the level is for", "[npc][levels]") {
+    // A minute of the autopilot playing (as `deixis play LEVEL --headless --autopilot` does). Every level
+    // has monsters that hunt and flee a powered hero; the dungeon's thieves steal, the icefield's
+    // sno-bees push ice.
+    struct Expect {
+        const char* level;
+        const char* behavior;
+    };
+    const Expect expected[] = {{"tutorial", "chase"}, {"tutorial", "flee"}, {"dungeon", "chase"}, {"dungeon", "flee"},
+                               {"dungeon", "pickup"}, {"icefield", "chase"}, {"icefield", "flee"}, {"icefield", "push"}};
+    for (const char* name : {"tutorial", "dungeon", "icefield"}) {
+        const Level level = parsed(std::string(DEIXIS_SOURCE_DIR) + "/levels/" + name + ".lvl");
+        const RunFilesLoad load = loadLevelBrains(level);
+        INFO(name << "\n" << formatAll(load.diagnostics));
+        REQUIRE(load.files);
+        Simulation sim(level, load.files->brains);
         AutopilotState pilot;
-        for (int t = 0; t < 3600 && world.outcome() == Outcome::Running; ++t) world.tick(autopilot(world, pilot));
-        const NpcSystem* npc = npcSystemOf(world);
-        REQUIRE(npc != nullptr);
-        for (const auto& [name, n] : npc->behaviorTicks()) {
-            if (name == "chase" || name == "attack") chase += n;
-            if (name == "flee") flee += n;
-            if (name == "pickup") pickup += n;
+        for (int t = 0; t < 3600 && sim.outcome() == Outcome::Running; ++t) sim.tick(autopilot(sim.world(), pilot));
+        const auto ticks = sim.npcs().behaviorTicks();
+        for (const Expect& e : expected) {
+            if (std::string(e.level) != name) continue;
+            INFO(name << ": " << e.behavior);
+            const auto it = std::find_if(ticks.begin(), ticks.end(), [&](const auto& t) { return t.first == e.behavior; });
+            REQUIRE(it != ticks.end());
+            CHECK(it->second > 0);
         }
     }
-    CHECK(chase > 0);
-    CHECK(pickup > 0);
-    CHECK(flee > 0);
 }
 
 TEST_CASE("per-NPC trace is one JSON line with memory, masks, goals, behaviors and grants", "[npc][trace]") {
-    World world(parsed(std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/npc_open.lvl"));
-    REQUIRE(installLevelBrains(world).empty());
-    for (int t = 0; t < 30; ++t) world.tick({});
-    const NpcSystem& npc = *npcSystemOf(world);
+    const Level level = parsed(std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/npc_open.lvl");
+    const RunFilesLoad load = loadLevelBrains(level);
+    REQUIRE(load.diagnostics.empty());
+    Simulation sim(level, load.files->brains);
+    for (int t = 0; t < 30; ++t) sim.tick({});
+    const World& world = sim.world();
+    const NpcSystem& npc = sim.npcs();
     const std::uint32_t grunt = world.monsters().front().index;
     const std::string line = npc.traceJson(world, grunt);
     CHECK(line.find('\n') == std::string::npos);

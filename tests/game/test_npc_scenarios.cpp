@@ -2,12 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
-#include "level/brain_files.hpp"
 #include "level/level.hpp"
-#include "npc/npc_system.hpp"
-#include "world/world.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::game {
 namespace {
@@ -31,14 +31,15 @@ Level loadLevel(const std::string& relative) {
     return *p.level;
 }
 
-/// A world running the shipped brains; fails the test on any diagnostic (warnings included).
-void think(World& world, NpcOptions options = {}) {
-    const auto diags = installLevelBrains(world, options);
+/// A run thinking with the shipped brains; fails the test on any diagnostic (warnings included).
+std::unique_ptr<Simulation> think(const Level& level, NpcOptions options = {}) {
+    const RunFilesLoad load = loadLevelBrains(level);
     std::string all;
-    for (const ai::Diagnostic& d : diags) all += ai::format(d) + "\n";
+    for (const ai::Diagnostic& d : load.diagnostics) all += ai::format(d) + "\n";
     INFO(all);
-    REQUIRE(diags.empty());
-    REQUIRE(npcSystemOf(world) != nullptr);
+    REQUIRE(load.diagnostics.empty());
+    REQUIRE(load.files);
+    return std::make_unique<Simulation>(level, load.files->brains, options);
 }
 
 float distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -64,25 +65,25 @@ std::uint8_t moveToward(Vec2 from, Vec2 to) {
 }  // namespace
 
 TEST_CASE("a grunt reaches the hero through an L-shaped corridor", "[npc]") {
-    World world(loadLevel("tests/levels/npc_corridor.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_corridor.lvl"));
+    World& world = sim->world();
     const std::uint32_t grunt = firstMonster(world);
     const Vec2 start = world.positionAt(grunt);
     REQUIRE(!world.lineOfSight(start, world.hero().position));  // the corner hides the hero
     int reached = -1;
     for (int t = 0; t < 900 && reached < 0; ++t) {
-        world.tick({});
-        if (world.stats().damageTaken > 0) reached = t;
+        sim->tick({});
+        if (sim->stats().damageTaken > 0) reached = t;
     }
     INFO("grunt ended at " << world.positionAt(grunt).x << "," << world.positionAt(grunt).y);
     REQUIRE(reached >= 0);  // it got round the corner and hit the hero
-    CHECK(ticksOf(*npcSystemOf(world), "chase") > 0);
-    CHECK(ticksOf(*npcSystemOf(world), "attack") > 0);
+    CHECK(ticksOf(sim->npcs(), "chase") > 0);
+    CHECK(ticksOf(sim->npcs(), "attack") > 0);
 }
 
 TEST_CASE("a thief takes the nearest visible treasure, then runs when the hero comes", "[npc]") {
-    World world(loadLevel("tests/levels/npc_thief.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_thief.lvl"));
+    World& world = sim->world();
     const std::uint32_t thief = firstMonster(world);
     const Vec2 tp = world.positionAt(thief);
     std::uint32_t nearT = EntityId::kNone, farT = EntityId::kNone;
@@ -100,14 +101,14 @@ TEST_CASE("a thief takes the nearest visible treasure, then runs when the hero c
     const EntityId nearId = world.idAt(nearT), farId = world.idAt(farT);
     int took = -1;
     for (int t = 0; t < 600 && took < 0; ++t) {
-        world.tick({});
+        sim->tick({});
         if (world.alive(world.idAt(thief)) && (world.flagsAt(thief) & kFlagCarrying)) took = t;
     }
     REQUIRE(took >= 0);
     CHECK(!world.alive(nearId));  // the nearer one is gone...
     CHECK(world.alive(farId));    // ...the farther one still lies there
-    CHECK(world.stats().treasureCollected == 0);
-    CHECK(npcSystemOf(world)->lootStolen() == 1);
+    CHECK(sim->stats().treasureCollected == 0);
+    CHECK(sim->stats().lootStolen == 1);
 
     // The hero walks up to 4 m and stops; the thief must run and open the gap to a safe distance.
     bool fled = false, arrived = false;
@@ -115,27 +116,27 @@ TEST_CASE("a thief takes the nearest visible treasure, then runs when the hero c
     for (int t = 0; t < 600; ++t) {
         const Vec2 hp = world.hero().position, th = world.positionAt(thief);
         if (distance(hp, th) <= 4.0f) arrived = true;
-        world.tick({arrived ? std::uint8_t{0} : moveToward(hp, th), 0});
+        sim->tick({arrived ? std::uint8_t{0} : moveToward(hp, th), 0});
         if (world.flagsAt(thief) & kFlagAfraid) fled = true;
         after = distance(world.hero().position, world.positionAt(thief));
         if (fled && arrived && after >= 4.4f) break;
     }
     REQUIRE(arrived);
     CHECK(fled);
-    CHECK(ticksOf(*npcSystemOf(world), "flee") > 0);
+    CHECK(ticksOf(sim->npcs(), "flee") > 0);
     CHECK(after >= 4.4f);  // it got away to a safe distance (0.75 x perception) while carrying
     CHECK((world.flagsAt(thief) & kFlagCarrying) != 0);
 }
 
 TEST_CASE("every monster flees within a few ticks of a potion and chases again after it", "[npc]") {
-    World world(loadLevel("tests/levels/npc_potion.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_potion.lvl"));
+    World& world = sim->world();
     REQUIRE(world.monsters().size() == 3);
     // Step onto the potion just east of the start.
     int drank = -1;
     for (int t = 0; t < 60 && drank < 0; ++t) {
-        world.tick({1, 0});
-        if (world.stats().potionsTaken > 0) drank = static_cast<int>(world.tickCount());
+        sim->tick({1, 0});
+        if (sim->stats().potionsTaken > 0) drank = static_cast<int>(world.tickCount());
     }
     REQUIRE(drank >= 0);
     auto allAfraid = [&] {
@@ -145,66 +146,66 @@ TEST_CASE("every monster flees within a few ticks of a potion and chases again a
     };
     int afraidAt = -1;
     for (int t = 0; t < 10 && afraidAt < 0; ++t) {
-        world.tick({});
+        sim->tick({});
         if (allAfraid()) afraidAt = t + 1;
     }
     INFO("ticks until all flee: " << afraidAt);
     REQUIRE(afraidAt > 0);
     REQUIRE(afraidAt <= 5);
     // Potion lasts 2 s; within half a second after it ends nobody is afraid and they chase again.
-    const std::uint64_t chaseBefore = ticksOf(*npcSystemOf(world), "chase");
-    while (world.hero().poweredTicks > 0) world.tick({});
-    for (int t = 0; t < 30; ++t) world.tick({});
+    const std::uint64_t chaseBefore = ticksOf(sim->npcs(), "chase");
+    while (world.hero().poweredTicks > 0) sim->tick({});
+    for (int t = 0; t < 30; ++t) sim->tick({});
     for (const EntityId id : world.monsters()) CHECK(!(world.flagsAt(id.index) & kFlagAfraid));
     CHECK(world.monsters().size() == 3);
-    CHECK(ticksOf(*npcSystemOf(world), "chase") > chaseBefore);
+    CHECK(ticksOf(sim->npcs(), "chase") > chaseBefore);
 }
 
 TEST_CASE("a sno-bee steps out of the path of a sliding block", "[npc]") {
-    World world(loadLevel("tests/levels/npc_slide.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_slide.lvl"));
+    World& world = sim->world();
     const EntityId bee = world.monsters().front();
-    world.tick({1, 0});  // face the block (east)
-    world.tick({0, TickInput::kUse});
-    REQUIRE(world.stats().blocksPushed == 1);
-    for (int t = 0; t < 150; ++t) world.tick({});
+    sim->tick({1, 0});  // face the block (east)
+    sim->tick({0, TickInput::kUse});
+    REQUIRE(sim->stats().blocksPushed == 1);
+    for (int t = 0; t < 150; ++t) sim->tick({});
     CHECK(world.alive(bee));
-    CHECK(world.stats().monstersCrushed == 0);
-    CHECK(ticksOf(*npcSystemOf(world), "avoid") > 0);
+    CHECK(sim->stats().monstersCrushed == 0);
+    CHECK(ticksOf(sim->npcs(), "avoid") > 0);
 }
 
 TEST_CASE("a grunt pushed away from the hero re-fires its approach", "[npc]") {
-    World world(loadLevel("tests/levels/npc_open.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_open.lvl"));
+    World& world = sim->world();
     const EntityId grunt = world.monsters().front();
-    const NpcSystem& npc = *npcSystemOf(world);
+    const NpcSystem& npc = sim->npcs();
     auto gap = [&] { return distance(world.positionAt(grunt.index), world.hero().position); };
     int t = 0;
-    while (gap() > 1.2f && t++ < 600) world.tick({});
+    while (gap() > 1.2f && t++ < 600) sim->tick({});
     REQUIRE(gap() <= 1.2f);
     // Knock it back hard for a few ticks.
     for (int i = 0; i < 8; ++i) {
         world.setVelocity(grunt, {-25.0f, 0.0f});
-        world.tick({});
+        sim->tick({});
     }
     REQUIRE(gap() > 3.0f);
-    world.tick({});
+    sim->tick({});
     CHECK(npc.activeBehavior(grunt.index) == "chase");  // nothing told it to: the masks changed
     t = 0;
-    while (gap() > 1.2f && t++ < 600) world.tick({});
+    while (gap() > 1.2f && t++ < 600) sim->tick({});
     CHECK(gap() <= 1.2f);
 }
 
 TEST_CASE("a thief in a room of 200 treasures keeps N slots and still picks one", "[npc]") {
     Level level = loadLevel("tests/levels/npc_hoard.lvl");
-    World world(level);
-    think(world);
+    auto sim = think(level);
+    World& world = sim->world();
     const EntityId thief = world.monsters().front();
-    const NpcSystem& npc = *npcSystemOf(world);
+    const NpcSystem& npc = sim->npcs();
     int took = -1;
     int maxUsed = 0;
     for (int t = 0; t < 300 && took < 0; ++t) {
-        world.tick({});
+        sim->tick({});
         const auto [slots, used] = npc.memoryUse(thief.index);
         REQUIRE(slots == level.params.wmSlots);
         maxUsed = std::max(maxUsed, used);
@@ -212,19 +213,19 @@ TEST_CASE("a thief in a room of 200 treasures keeps N slots and still picks one"
     }
     CHECK(maxUsed == level.params.wmSlots);  // full, never more
     CHECK(took >= 0);
-    CHECK(npc.lootStolen() == 1);
+    CHECK(sim->stats().lootStolen == 1);
 }
 
 TEST_CASE("a monster fleeing while glancing back keeps moving", "[npc]") {
-    World world(loadLevel("tests/levels/npc_gaze.lvl"));
-    think(world);
+    auto sim = think(loadLevel("tests/levels/npc_gaze.lvl"));
+    World& world = sim->world();
     const EntityId grunt = world.monsters().front();
-    while (world.stats().potionsTaken == 0 && world.tickCount() < 60) world.tick({1, 0});
+    while (sim->stats().potionsTaken == 0 && world.tickCount() < 60) sim->tick({1, 0});
     REQUIRE(world.hero().poweredTicks > 0);
     int lookBack = 0, lookAhead = 0, stalled = 0, afraid = 0;
     const Vec2 start = world.positionAt(grunt.index);
     for (int t = 0; t < 150; ++t) {
-        world.tick({});
+        sim->tick({});
         REQUIRE(world.alive(grunt));
         const EntityView v = world.entity(grunt.index);
         const Vec2 toHero{world.hero().position.x - v.position.x, world.hero().position.y - v.position.y};
@@ -242,17 +243,15 @@ TEST_CASE("a monster fleeing while glancing back keeps moving", "[npc]") {
     CHECK(lookAhead > 0);  // ...and looked where it was running
     CHECK(stalled == 0);   // and never stalled while fleeing
     CHECK(distance(world.positionAt(grunt.index), start) > 4.0f);
-    CHECK(ticksOf(*npcSystemOf(world), "look_at") > 0);
+    CHECK(ticksOf(sim->npcs(), "look_at") > 0);
 }
 
 TEST_CASE("NPC worlds are deterministic", "[npc]") {
     const Level level = loadLevel("tests/levels/npc_potion.lvl");
-    World a(level), b(level);
-    think(a);
-    think(b);
+    auto a = think(level), b = think(level);
     for (int t = 0; t < 240; ++t) {
         const TickInput in{static_cast<std::uint8_t>(t < 40 ? 1 : (t / 30) % 9), 0};
-        REQUIRE(a.tick(in) == b.tick(in));
+        REQUIRE(a->tick(in) == b->tick(in));
     }
 }
 

@@ -15,17 +15,15 @@ namespace {
 
 // Hash after every tick of `ticks` ticks of autopilot play with the NPC phases on `threads` threads.
 std::vector<std::uint64_t> hashes(const Level& level, int threads, int ticks, std::string& stats) {
-    World world(level);
     NpcOptions options;
     options.threads = threads;
-    const auto diags = installLevelBrains(world, options);
-    REQUIRE(!ai::hasErrors(diags));
+    auto sim = testing::thinking(level, options);
     AutopilotState pilot;
     std::vector<std::uint64_t> out;
-    for (int t = 0; t < ticks && world.outcome() == Outcome::Running; ++t) out.push_back(world.tick(autopilot(world, pilot)));
-    for (const auto& [name, n] : npcSystemOf(world)->behaviorTicks()) stats += name + "=" + std::to_string(n) + " ";
-    stats += "stolen=" + std::to_string(npcSystemOf(world)->lootStolen());
-    stats += " broken=" + std::to_string(npcSystemOf(world)->blocksBroken());
+    for (int t = 0; t < ticks && sim->outcome() == Outcome::Running; ++t) out.push_back(sim->tick(autopilot(sim->world(), pilot)));
+    for (const auto& [name, n] : sim->npcs().behaviorTicks()) stats += name + "=" + std::to_string(n) + " ";
+    stats += "stolen=" + std::to_string(sim->stats().lootStolen);
+    stats += " broken=" + std::to_string(sim->stats().blocksBroken);
     return out;
 }
 

@@ -7,7 +7,8 @@
 
 #include "input/autopilot.hpp"
 #include "replay/replay_run.hpp"
-#include "world/world.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 
 using namespace deixis::game;
 
@@ -27,16 +28,29 @@ Level parse(const std::string& text) {
     return *p.level;
 }
 
+// The run files of a level held in memory (its brains read and compiled), as play and record load them.
+RunFiles filesOf(const Level& level, const std::string& bytes, const std::string& path = "tests/levels/replay_arena.lvl") {
+    RunFilesLoad load = loadLevelBrains(level);
+    REQUIRE(load.files);
+    RunFiles files = std::move(*load.files);
+    files.levelPath = path;
+    files.levelBytes = bytes;
+    return files;
+}
+
+std::shared_ptr<const BrainSet> brainsOf(const Level& level) { return filesOf(level, "").brains; }
+
 // Records `ticks` of autopilot play the way `deixis record` does.
 std::vector<std::uint8_t> record(const Level& level, const std::string& bytes, std::uint32_t ticks) {
-    World world(level);
-    WorldRecorder rec(world, "tests/levels/replay_arena.lvl", bytes);
+    const RunFiles files = filesOf(level, bytes);
+    Simulation sim(level, files.brains);
+    Recorder rec(sim, files);
     AutopilotState pilot;
-    while (rec.ticks() < ticks && world.outcome() == Outcome::Running) {
-        world.tick(rec.push(autopilot(world, pilot)));
-        rec.afterTick(world);
+    while (rec.ticks() < ticks && sim.outcome() == Outcome::Running) {
+        sim.tick(rec.push(autopilot(sim.world(), pilot)));
+        rec.afterTick(sim);
     }
-    return rec.finish(world);
+    return rec.finish(sim);
 }
 
 Replay decode(const std::vector<std::uint8_t>& bytes) {
@@ -63,7 +77,7 @@ TEST_CASE("a recording verifies in the same process", "[replay]") {
     CHECK(replay.checkpoints.size() == kTicks / kDefaultCheckpointInterval);
     CHECK(replay.header.levelHash == contentHash(text));
 
-    ReplayRunner run(replay, level);
+    ReplayRunner run(replay, level, brainsOf(level));
     run.run();
     const VerifyReport& r = run.report();
     CHECK(r.ok);
@@ -98,7 +112,7 @@ TEST_CASE("flipping one input byte makes verify fail at the next checkpoint, nam
     const Replay tampered = decode(bytes);
     REQUIRE(tampered.inputs != original.inputs);
 
-    ReplayRunner run(tampered, level);
+    ReplayRunner run(tampered, level, brainsOf(level));
     run.run();
     const VerifyReport& r = run.report();
     REQUIRE_FALSE(r.ok);
@@ -143,7 +157,7 @@ TEST_CASE("a changed level is refused, and forced it desyncs from the start", "[
     CHECK(c.forcible);
     CHECK_THAT(c.message, Catch::Contains("has changed since recording"));
 
-    ReplayRunner run(replay, parse(changed));
+    ReplayRunner run(replay, parse(changed), brainsOf(parse(changed)));
     run.run();
     CHECK_FALSE(run.report().ok);
     CHECK(run.report().mismatchTick == 0);
@@ -166,8 +180,9 @@ TEST_CASE("sanitizer builds accept Release recordings, other builds do not", "[r
 TEST_CASE("recording plays the world on the quantized input it stores", "[replay]") {
     const std::string text = readText(kArena);
     const Level level = parse(text);
-    World live(level);
-    WorldRecorder rec(live, "arena", text);
+    const RunFiles files = filesOf(level, text, "arena");
+    Simulation live(level, files.brains);
+    Recorder rec(live, files);
     // Out-of-range moves and unknown buttons are what a sloppy input source might produce.
     for (std::uint8_t t = 0; t < 120; ++t) {
         const TickInput raw{static_cast<std::uint8_t>(t % 12), static_cast<std::uint8_t>(t * 37)};
@@ -175,7 +190,7 @@ TEST_CASE("recording plays the world on the quantized input it stores", "[replay
         rec.afterTick(live);
     }
     const Replay replay = decode(rec.finish(live));
-    ReplayRunner run(replay, level);
+    ReplayRunner run(replay, level, files.brains);
     run.run();
     CHECK(run.report().ok);
     CHECK(run.report().finalHash == live.lastHash());

@@ -20,6 +20,7 @@ namespace {
 
 using testing::levelFrom;
 using testing::readSource;
+using testing::thinking;
 
 /// A random hero that also goes out of its way to shove ice: it often walks toward the nearest block,
 /// and when a resting block is in a 4-neighbour cell it sometimes turns to it and presses use on the
@@ -82,13 +83,6 @@ private:
 
 Level shippedLevel(const std::string& name) { return levelFrom(readSource("levels/" + name), name); }
 
-void installBrains(World& world) {
-    const auto diags = installLevelBrains(world);
-    std::string all;
-    for (const ai::Diagnostic& d : diags) all += ai::format(d) + "\n";
-    INFO(all);
-    REQUIRE(npcSystemOf(world) != nullptr);
-}
 
 bool sameNeighbor(const Neighbor& a, const Neighbor& b) {
     return a.id == b.id && a.kind == b.kind && std::bit_cast<std::uint32_t>(a.distance) == std::bit_cast<std::uint32_t>(b.distance);
@@ -203,32 +197,42 @@ bool poke(World& world, Rng& rng) {
     return false;
 }
 
-/// Runs `ticks` ticks phase by phase, checking queries where the game makes them: after applyInput
-/// (perception in sense), after physics (spawns flushed, bodies stepped) and after the whole tick.
-Coverage runQueryChecks(World& world, int ticks, std::uint64_t seed, bool poking) {
+/// Runs `ticks` ticks, checking queries where the game makes them: after applyInput (perception in
+/// sense), after physics (spawns flushed, bodies stepped) and after the whole tick; pokes between act
+/// and physics, as an NPC's requests would land.
+Coverage runQueryChecks(Simulation& sim, int ticks, std::uint64_t seed, bool poking) {
+    struct Checks final : TickObserver {
+        World& world;
+        Rng rng;
+        bool poking;
+        int tick = 0;
+        Coverage cov;
+        Checks(World& w, std::uint64_t seed, bool p) : world(w), rng(seed * 7919 + 13, 0xface), poking(p) {}
+        void phaseDone(TickPhase phase) override {
+            switch (phase) {
+                case TickPhase::Input: checkQueries(world, rng, cov, "after input", false); break;
+                case TickPhase::Act:
+                    if (poking && tick % 4 == 0 && poke(world, rng)) ++cov.slidingKilled;
+                    break;
+                case TickPhase::Physics: checkQueries(world, rng, cov, "after physics", false); break;
+                case TickPhase::Hash: checkQueries(world, rng, cov, "after tick", true); break;
+                default: break;
+            }
+        }
+    } checks(sim.world(), seed, poking);
     HeroDriver hero(seed);
-    Rng rng(seed * 7919 + 13, 0xface);
-    Coverage cov;
     std::vector<EntityId> scan;
-    for (int t = 0; t < ticks && world.outcome() == Outcome::Running; ++t) {
-        world.applyInput(hero.next(world));
-        checkQueries(world, rng, cov, "after input", false);
-        world.sense();
-        world.think();
-        world.act();
-        if (poking && t % 4 == 0 && poke(world, rng)) ++cov.slidingKilled;
-        world.physics();
-        checkQueries(world, rng, cov, "after physics", false);
-        world.rules();
-        world.hash();
-        checkQueries(world, rng, cov, "after tick", true);
+    const World& world = sim.world();
+    for (int t = 0; t < ticks && sim.outcome() == Outcome::Running; ++t) {
+        checks.tick = t;
+        sim.tick(hero.next(world), &checks);
         // monsters() is maintained by sorted insertion: it must equal a slot-order scan.
         scan.clear();
         for (std::uint32_t i = 0; i < world.entityCapacity(); ++i)
             if (world.aliveAt(i) && world.kindAt(i) == EntityKind::Monster) scan.push_back(world.idAt(i));
         REQUIRE(world.monsters() == scan);
     }
-    return cov;
+    return checks.cov;
 }
 
 TEST_CASE("StaticIndex: queries equal a brute-force scan under random inserts and removals", "[static_index]") {
@@ -296,16 +300,15 @@ TEST_CASE("queryRadius equals the Box2D reference in random arenas with thinking
         spec.npcs = c.npcs;
         spec.worldObjects = c.objects;
         spec.seed = c.seed;
-        World world(buildArena(spec));
-        installBrains(world);
+        auto sim = thinking(buildArena(spec));
         INFO("arena npcs " << c.npcs << " objects " << c.objects << " seed " << c.seed);
-        const Coverage cov = runQueryChecks(world, 300, c.seed, true);
+        const Coverage cov = runQueryChecks(*sim, 300, c.seed, true);
         total.queries += cov.queries;
         total.found += cov.found;
         total.slidingFound += cov.slidingFound;
         total.offCentreLoot += cov.offCentreLoot;
         total.slidingKilled += cov.slidingKilled;
-        pushes += world.stats().blocksPushed;  // (a hero mobbed by grunts may not reach any block)
+        pushes += sim->stats().blocksPushed;  // (a hero mobbed by grunts may not reach any block)
     }
     CHECK(total.found > total.queries);  // the comparisons were mostly about non-empty answers
     CHECK(pushes > 0);
@@ -318,12 +321,11 @@ TEST_CASE("queryRadius equals the Box2D reference on the shipped levels", "[stat
     // icefield: pushes, sliding, crushed eggs and sno-bees; dungeon: generators, doors, keys, thieves.
     for (const char* name : {"icefield.lvl", "dungeon.lvl", "tutorial.lvl"}) {
         INFO(name);
-        World world(shippedLevel(name));
-        installBrains(world);
-        const Coverage cov = runQueryChecks(world, 900, 11, false);
+        auto sim = thinking(shippedLevel(name));
+        const Coverage cov = runQueryChecks(*sim, 900, 11, false);
         CHECK(cov.found > cov.queries);
         if (std::string(name) == "icefield.lvl") {
-            CHECK(world.stats().blocksPushed > 0);
+            CHECK(sim->stats().blocksPushed > 0);
             CHECK(cov.slidingFound > 0);
         }
     }
@@ -332,68 +334,68 @@ TEST_CASE("queryRadius equals the Box2D reference on the shipped levels", "[stat
 /// Ticks phase by phase, comparing the cached state hash with a from-scratch one after every phase
 /// (each stateHash call also refreshes the cache, so a write that forgets to invalidate shows up at
 /// the next comparison whatever phase it happens in).
-void checkHashCache(World& world, int ticks, std::uint64_t seed, bool poking) {
+void checkHashCache(Simulation& sim, int ticks, std::uint64_t seed, bool poking) {
+    struct Checks final : TickObserver {
+        Simulation& sim;
+        Rng rng;
+        bool poking;
+        int tick = 0;
+        Checks(Simulation& s, std::uint64_t seed, bool p) : sim(s), rng(seed + 1, 0xbeef), poking(p) {}
+        void phaseDone(TickPhase phase) override {
+            if (phase == TickPhase::Act && poking && tick % 4 == 0) poke(sim.world(), rng);
+            if (phase == TickPhase::Hash) REQUIRE(sim.lastHash() == sim.stateHashUncached());
+            else REQUIRE(sim.stateHash() == sim.stateHashUncached());
+        }
+    } checks(sim, seed, poking);
     HeroDriver hero(seed);
-    Rng rng(seed + 1, 0xbeef);
-    for (int t = 0; t < ticks && world.outcome() == Outcome::Running; ++t) {
-        INFO("tick " << world.tickCount());
-        world.applyInput(hero.next(world));
-        REQUIRE(world.stateHash() == world.stateHashUncached());
-        world.sense();
-        world.think();
-        world.act();
-        if (poking && t % 4 == 0) poke(world, rng);
-        REQUIRE(world.stateHash() == world.stateHashUncached());
-        world.physics();
-        REQUIRE(world.stateHash() == world.stateHashUncached());
-        world.rules();
-        const std::uint64_t h = world.hash();
-        REQUIRE(h == world.stateHashUncached());
-        REQUIRE(h == world.lastHash());
+    for (int t = 0; t < ticks && sim.outcome() == Outcome::Running; ++t) {
+        INFO("tick " << sim.tickCount());
+        checks.tick = t;
+        sim.tick(hero.next(sim.world()), &checks);
     }
 }
 
 TEST_CASE("cached stateHash equals a from-scratch hash every phase of every tick", "[static_index][hash]") {
     for (const char* name : {"tutorial.lvl", "dungeon.lvl", "icefield.lvl"}) {
         INFO(name);
-        World world(shippedLevel(name));
-        installBrains(world);
-        checkHashCache(world, 2000, 5, false);
-        if (std::string(name) == "icefield.lvl") CHECK(world.stats().blocksPushed > 0);
+        auto sim = thinking(shippedLevel(name));
+        checkHashCache(*sim, 2000, 5, false);
+        if (std::string(name) == "icefield.lvl") CHECK(sim->stats().blocksPushed > 0);
     }
     // An arena with thieves, spawns and kills by request; pushes happen too unless grunts mob the hero.
     ArenaSpec spec;
     spec.npcs = 150;
     spec.worldObjects = 1500;
     spec.seed = 9;
-    World arena(buildArena(spec));
-    installBrains(arena);
-    checkHashCache(arena, 1000, 6, true);
-    CHECK(arena.stats().monstersKilled > 0);
+    auto arena = thinking(buildArena(spec));
+    checkHashCache(*arena, 1000, 6, true);
+    CHECK(arena->stats().monstersKilled > 0);
 }
 
-TEST_CASE("cached stateHash sees controller writes to resting entities", "[static_index][hash]") {
-    World world(shippedLevel("tutorial.lvl"));
+TEST_CASE("cached stateHash sees NPC writes to resting entities", "[static_index][hash]") {
+    auto sim = thinking(shippedLevel("tutorial.lvl"));
+    World& world = sim->world();
     const std::uint32_t t = testing::firstOf(world, EntityKind::Treasure);
     REQUIRE(t != EntityId::kNone);
-    const std::uint64_t before = world.stateHash();  // caches the treasure's hash
+    const std::uint64_t before = sim->stateHash();  // caches the treasure's hash
     world.setFlags(world.idAt(t), kFlagAfraid, 0);
-    const std::uint64_t flagged = world.stateHash();
+    const std::uint64_t flagged = sim->stateHash();
     CHECK(flagged != before);
-    CHECK(flagged == world.stateHashUncached());
+    CHECK(flagged == sim->stateHashUncached());
     world.setFacing(world.idAt(t), {0, 1});
-    const std::uint64_t turned = world.stateHash();
+    const std::uint64_t turned = sim->stateHash();
     CHECK(turned != flagged);
-    CHECK(turned == world.stateHashUncached());
+    CHECK(turned == sim->stateHashUncached());
     world.setFlags(world.idAt(t), 0, kFlagAfraid);
     world.setFacing(world.idAt(t), {1, 0});
-    CHECK(world.stateHash() == before);
-    // The hurt flash is cleared by rules() on every slot without a touch: a hurt entity must not be cached.
+    CHECK(sim->stateHash() == before);
+    // The hurt flash is cleared by mechanics() on every slot without invalidating: a hurt entity must
+    // not be cached.
     world.setFlags(world.idAt(t), kFlagHurt, 0);
-    CHECK(world.stateHash() == world.stateHashUncached());
-    world.tick({});
+    CHECK(sim->stateHash() == sim->stateHashUncached());
+    sim->tick({});
     CHECK((world.flagsAt(t) & kFlagHurt) == 0);
-    CHECK(world.lastHash() == world.stateHashUncached());
+    CHECK(sim->lastHash() == sim->stateHashUncached());
 }
 
 }  // namespace

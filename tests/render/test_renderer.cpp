@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "render/context.hpp"
-#include "render/debug_overlay.hpp"
+#include "render/npc_overlay.hpp"
+#include "sim/run_files.hpp"
+#include "sim/simulation.hpp"
 #include "render/font.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
@@ -316,27 +318,31 @@ TEST_CASE("every printable glyph of the HUD font has ink, and look-alikes differ
     CHECK(same('\x7f', '?'));  // outside 32..126 draws as '?'
 }
 
-TEST_CASE("the built-in F1 overlay labels every monster and links those that see the hero", "[render][debug]") {
+TEST_CASE("the F1 overlay labels every monster without a mind with its kind and heading", "[render][debug]") {
     const game::Level level = fixtureLevel();
-    game::World world(level);
+    game::Simulation sim(level, nullptr);  // no brains: the monsters have no minds to show
+    const game::World& world = sim.world();
     Headless h(480, 320);
-    render::defaultDebugOverlay(world, *h.renderer);
+    render::drawNpcOverlay(sim, *h.renderer);
     h.renderer->draw(world, 480, 320, {});
     const render::RenderStats with = h.renderer->stats();
     h.renderer->draw(world, 480, 320, {});
     const render::RenderStats without = h.renderer->stats();
-    // A heading line per monster, plus sight lines in this small open room (perception 8 m).
-    CHECK(with.lineVertices >= 2 * world.monsters().size());
+    // One heading line and one label ("grunt #7": at least 4 glyphs) per monster.
+    CHECK(with.lineVertices == 2 * world.monsters().size());
     CHECK(with.overlayInstances > without.overlayInstances + 4 * world.monsters().size());
     CHECK(with.glError == 0);
 }
 
-TEST_CASE("drawing a world never changes its state hash", "[render]") {
+TEST_CASE("drawing a run, its overlay included, never changes its state hash", "[render]") {
     const game::Level level = fixtureLevel();
-    game::World drawn(level), undrawn(level);
+    const game::RunFilesLoad load = game::loadLevelBrains(level);
+    REQUIRE(load.files);
+    game::Simulation drawn(level, load.files->brains), undrawn(level, load.files->brains);
     Headless h(320, 200);
     for (int t = 0; t < 30; ++t) {
-        h.renderer->draw(drawn, 320, 200, {});
+        render::drawNpcOverlay(drawn, *h.renderer);
+        h.renderer->draw(drawn.world(), 320, 200, {});
         drawn.tick({1, 0});
         undrawn.tick({1, 0});
         REQUIRE(drawn.stateHash() == undrawn.stateHash());

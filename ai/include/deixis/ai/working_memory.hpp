@@ -58,7 +58,7 @@ struct OfferResult {
 ///   object (a chaser) must be tracked as surely as a liked one.
 /// - *Order of loading*: offer() loads the most worth-while newcomers first (worth descending, then the
 ///   host's candidate order), so a full memory keeps the most interesting objects.
-/// - *Replacement*: the victim is the unpinned slot least recently used as a behavior target (touch()).
+/// - *Replacement*: the victim is the unpinned slot least recently used as a behavior target (markUsed()).
 ///   Loading counts as a use, so a newcomer gets one LRU generation of grace instead of being evicted on
 ///   the next tick before any behavior could target it. Objects offered in the same call (seen this
 ///   tick) are never evicted by that call: otherwise ten visible objects in eight slots would thrash
@@ -94,7 +94,7 @@ public:
     int load(int npc, Handle handle, Tick tick, bool pin = false);
 
     /// A behavior targeted `slot` this tick: it becomes the most recently used. Out-of-range slots ignored.
-    void touch(int npc, int slot, Tick tick);
+    void markUsed(int npc, int slot, Tick tick);
 
     /// Pin/unpin a slot (a goal asserted on its object keeps it resident). Empty slots cannot be pinned.
     void pin(int npc, int slot);

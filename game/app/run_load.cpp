@@ -1,0 +1,41 @@
+// Loading a run's files and input scripts for the subcommands, with their problems on stderr.
+#include "app/run_load.hpp"
+
+#include <cstdio>
+
+#include "app/command.hpp"
+#include "files/files.hpp"
+
+namespace deixis::app {
+
+void printDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, bool warnings) {
+    for (const ai::Diagnostic& d : diagnostics)
+        if (warnings || d.severity == ai::Severity::Error) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+}
+
+std::unique_ptr<game::RunFiles> loadRun(const std::string& path, const std::string& near, bool warnings, int* exitCode) {
+    game::RunFilesLoad load = game::loadRunFiles(path, near);
+    printDiagnostics(load.diagnostics, warnings);
+    *exitCode = load.exitCode;
+    return std::move(load.files);
+}
+
+std::optional<game::InputScript> loadInputScript(const std::string& path, int* exitCode) {
+    std::string why;
+    const std::optional<std::string> text = game::readFile(path, &why);
+    if (!text) {
+        std::fprintf(stderr, "%s: error: cannot read input script: %s\n", path.c_str(), why.c_str());
+        *exitCode = kExitUsage;
+        return std::nullopt;
+    }
+    game::InputScript script = game::parseInputScript(*text, path);
+    printDiagnostics(script.errors, true);
+    if (!script.errors.empty()) {
+        *exitCode = kExitCheckFailed;
+        return std::nullopt;
+    }
+    *exitCode = kExitOk;
+    return script;
+}
+
+}  // namespace deixis::app

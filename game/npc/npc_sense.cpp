@@ -1,0 +1,345 @@
+// The sense phase: what each NPC perceives, what it keeps in working memory, and its sensor masks.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "npc/npc_handles.hpp"
+#include "npc/npc_system.hpp"
+
+namespace deixis::game {
+
+using ai::SlotMask;
+
+void NpcSystem::sense(const World& world) {
+    tick_ = world.tickCount();
+    const HeroView hero = world.hero();
+    heroAlive_ = hero.alive;
+    heroId_ = hero.id;
+    heroPos_ = hero.position;
+    heroPowered_ = hero.poweredTicks > 0;
+    applyPopulation(world);
+    // A shoved ice block is loud (this tick's input phase reported it): NPCs that care about sliding
+    // blocks look around at once, so a block launched between two of their senses gets no head start.
+    int shoves = 0;
+    for (const WorldEvent& e : world.events()) shoves += e.kind == EventKind::BlockPushed ? 1 : 0;
+    shovesHeard_ += shoves;
+    const bool shove = shoves > 0;
+    // A block slides at block_speed until it hits something; watch for as long as it can take to cross the map.
+    if (shove) shoveWatch_ = static_cast<std::int32_t>(static_cast<float>(std::max(world.width(), world.height())) /
+                                                       std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
+    else if (shoveWatch_ > 0) --shoveWatch_;
+    gatherBodies(world);
+    fanOut([&](int part) { senseRange(world, part, shove); });
+}
+
+void NpcSystem::gatherBodies(const World& world) {
+    // A tight gather of every NPC's body state, on this thread (the one that stepped the physics, so the
+    // Box2D bodies are in its cache): the loads do not depend on each other, so the CPU overlaps their
+    // misses, where the per-NPC passes would take them one at a time.
+    for (auto& pp : kinds_) {
+        if (!pp || pp->live == 0) continue;
+        NpcPopulation& p = *pp;
+        const bool hurt = p.brain().sensor[kSenseHurt] >= 0;
+        for (int n = 0; n < p.capacity; ++n) {
+            if (!p.used[static_cast<std::size_t>(n)]) continue;
+            NpcBody& body = p.body[static_cast<std::size_t>(n)];
+            const std::uint32_t e = p.entity[static_cast<std::size_t>(n)].index;
+            body.position = world.positionAt(e);
+            body.velocity = world.velocityAt(e);
+            if (hurt) body.health = world.healthAt(e);
+        }
+    }
+}
+
+void NpcSystem::senseRange(const World& world, int part, bool shove) {
+    const auto k = static_cast<std::uint32_t>(options_.senseInterval);
+    const auto scan = static_cast<std::uint32_t>(options_.scanInterval);
+    PartScratch& ps = parts_[static_cast<std::size_t>(part)];
+    for (auto& pp : kinds_) {
+        if (!pp || pp->live == 0) continue;
+        NpcPopulation& p = *pp;
+        const bool alarmed = shove && p.brain().sensor[kSenseInPath] >= 0;
+        const auto [first, last] = TaskPool::range(p.capacity, part, pool_->threads());
+        for (int n = first; n < last; ++n) {
+            if (!p.used[static_cast<std::size_t>(n)]) continue;
+            const NpcBody& body = p.body[static_cast<std::size_t>(n)];
+            const std::uint32_t phase = static_cast<std::uint32_t>(n) + tick_;
+            if (body.fresh || alarmed || phase % k == 0) fullSense(world, p, n, body.fresh || alarmed || phase % scan == 0, ps);
+            updateMasks(world, p, n);
+            if (p.brain().functionCount() > 0) updateFunctions(p, n);
+        }
+    }
+}
+
+void NpcSystem::fullSense(const World& world, NpcPopulation& p, int npc, bool scan, PartScratch& ps) {
+    NpcBody& body = p.body[static_cast<std::size_t>(npc)];
+    body.fresh = 0;
+    // The hero is one known entity: its distance needs no tree query. Brains that perceive nothing else
+    // (grunts, ghosts) skip the Box2D query altogether, which keeps their sensing cost independent of
+    // how crowded the room is; the others query for their kinds only, and the hero joins the sorted list.
+    const KindMask queryKinds = p.brain().queryKinds;
+    const KindMask others = queryKinds & ~kindBit(EntityKind::Hero);
+    if (others != 0 && scan) world.queryRadius(body.position, perception_, others, ps.neighbors);
+    else ps.neighbors.clear();
+    if ((queryKinds & kindBit(EntityKind::Hero)) && heroAlive_) {
+        const float hd = len(sub(heroPos_, body.position));
+        if (hd <= perception_) {
+            const Neighbor hn{heroId_, EntityKind::Hero, hd};
+            ps.neighbors.insert(std::lower_bound(ps.neighbors.begin(), ps.neighbors.end(), hn, byDistanceThenId), hn);
+        }
+    }
+    keepWorthwhile(world, p, npc, ps);
+    lookAt(world, p, npc, ps);
+    p.memory.offer(npc, ps.offers, tick_);
+    refreshSlots(world, p, npc, scan, ps);
+}
+
+void NpcSystem::keepWorthwhile(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const {
+    // Appraise everything in range, keep the kMaxKept most worth-while (ties: the query's distance/id order).
+    const EntityId self = p.entity[static_cast<std::size_t>(npc)];
+    ps.kept.clear();
+    const std::size_t keep = static_cast<std::size_t>(std::min(kMaxKept, p.slots + 4));
+    for (const Neighbor& nb : ps.neighbors) {
+        if (nb.id == self) continue;
+        const std::uint32_t flags = world.flagsAt(nb.id.index);
+        const AppraisalValue a = appraise(p.kind(), nb.kind, flags, nb.distance, perception_, heroPowered_);
+        const float worth = a.interest + std::fabs(a.valence);
+        if (worth < p.memory.minWorth()) continue;
+        if (ps.kept.size() == keep) {
+            const Candidate& last = ps.kept.back();
+            if (worth <= last.interest + std::fabs(last.valence)) continue;
+            ps.kept.pop_back();
+        }
+        Candidate c{nb.id, nb.kind, nb.distance, a.interest, a.valence, 0};
+        auto at = ps.kept.end();
+        while (at != ps.kept.begin()) {
+            const Candidate& prev = *(at - 1);
+            if (prev.interest + std::fabs(prev.valence) >= worth) break;
+            --at;
+        }
+        ps.kept.insert(at, c);
+    }
+}
+
+void NpcSystem::lookAt(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const {
+    // Sight: the gaze cone sees to the perception radius, the periphery only close by; walls, doors and
+    // ice block the ray. The hero is also heard anywhere in range, so it is offered either way.
+    const NpcBody& body = p.body[static_cast<std::size_t>(npc)];
+    ps.offers.clear();
+    for (Candidate& c : ps.kept) {
+        const Vec2 pos = world.positionAt(c.id.index);
+        const Vec2 d = sub(pos, body.position);
+        const bool inCone = c.distance <= kPeripheral * perception_ || dot(normalized(d), body.facing) >= kGazeCosine;
+        // Stop the ray just short of the object (the end cell is the object's own, so this only matters
+        // for the rare object that overlaps a cell edge).
+        const float stop = c.distance > 1e-3f ? std::fmin(0.55f, 0.5f * c.distance) / c.distance : 0.0f;
+        const Vec2 end{pos.x - d.x * stop, pos.y - d.y * stop};
+        // The grid knows walls, doors and resting ice exactly; sliding ice is mid-cell and moving, so
+        // where some slides near the line of sight, Box2D's ray cast decides.
+        c.sight = inCone && gridLineOfSight(world.grid(), body.position, end) &&
+                  (!world.slidingBlockNear(body.position, end, c.id.index) ||
+                   world.lineOfSight(body.position, end, c.id.index));
+        if (c.sight || c.kind == EntityKind::Hero) ps.offers.push_back({toHandle(c.id), c.interest, c.valence});
+    }
+}
+
+void NpcSystem::refreshSlots(const World& world, NpcPopulation& p, int npc, bool scan, const PartScratch& ps) {
+    // Changed slots take their new object; every offered object updates its position and visibility.
+    const SlotMask changed = p.memory.changed(npc);
+    const auto s0 = static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.slots);
+    for (int s = 0; s < p.slots; ++s) {
+        SlotObject& so = p.slot[s0 + static_cast<std::size_t>(s)];
+        const ai::Handle h = p.memory.handle(npc, s);
+        if ((changed >> s) & 1u) {
+            so = SlotObject{};
+            if (h != 0) {
+                so.id = fromHandle(h);
+                if (world.alive(so.id)) {
+                    so.kind = world.kindAt(so.id.index);
+                    so.radius = world.radiusAt(so.id.index);
+                    so.position = world.positionAt(so.id.index);
+                    so.seenTick = tick_;
+                }
+            }
+        }
+        if (h != 0 && !world.alive(so.id)) {
+            p.memory.forget(npc, s);
+            so = SlotObject{};
+        }
+    }
+    p.memory.acknowledge(npc);
+    SlotMask vis = 0;
+    for (const Candidate& c : ps.kept) {
+        const int s = p.memory.find(npc, toHandle(c.id));
+        if (s < 0) continue;
+        SlotObject& so = p.slot[s0 + static_cast<std::size_t>(s)];
+        so.position = world.positionAt(c.id.index);
+        if (c.sight) {
+            vis |= SlotMask{1} << s;
+            so.seenTick = tick_;
+        } else if (c.kind == EntityKind::Hero) {
+            so.seenTick = tick_;  // heard: position known, not in sight
+        }
+    }
+    if (!scan) {
+        // Only the hero was looked at: everything else keeps its sighting from the last scan.
+        SlotMask heroSlots = 0;
+        for (int s = 0; s < p.slots; ++s)
+            if (p.memory.handle(npc, s) != 0 && p.slot[s0 + static_cast<std::size_t>(s)].kind == EntityKind::Hero)
+                heroSlots |= SlotMask{1} << s;
+        vis |= p.visible[static_cast<std::size_t>(npc)] & ~heroSlots & p.memory.occupied(npc);
+    }
+    p.visible[static_cast<std::size_t>(npc)] = vis;
+}
+
+namespace {
+
+/// The sensor masks of one NPC for one tick, built slot by slot, then written to the brain's predicates.
+struct MaskBuilder {
+    SlotMask m[kSensorCount + 1];
+    float nearestDist[kEntityKindCount];
+    int nearestSlot[kEntityKindCount];
+    int heroSlot = -1;
+
+    MaskBuilder() {
+        // Zeroed two at a time on purpose: `= {}` compiles to `rep stos`, whose start-up alone cost a
+        // fifth of updateMasks (perf annotate); the pair loop becomes a few vector stores.
+        for (int s = 0; s < kSensorCount; s += 2) {
+            m[s] = 0;
+            m[s + 1] = 0;
+        }
+        for (int k = 0; k < kEntityKindCount; ++k) {
+            nearestDist[k] = 1e30f;
+            nearestSlot[k] = -1;
+        }
+    }
+
+    void kindOf(const SlotObject& so, SlotMask bit) {
+        switch (so.kind) {
+            case EntityKind::Hero: m[kSenseHero] |= bit; break;
+            case EntityKind::Monster: m[kSenseMonster] |= bit; break;
+            case EntityKind::Treasure: m[kSenseTreasure] |= bit; break;
+            case EntityKind::Food: m[kSenseFood] |= bit; break;
+            case EntityKind::Key: m[kSenseKey] |= bit; break;
+            case EntityKind::Potion: m[kSensePotion] |= bit; break;
+            case EntityKind::Block: m[kSenseBlock] |= bit; break;
+            case EntityKind::Egg: m[kSenseEgg] |= bit; break;
+            case EntityKind::Generator: m[kSenseGenerator] |= bit; break;
+            default: break;
+        }
+    }
+
+    void geometry(const SlotObject& so, const NpcBody& body, Vec2 d, float far, int s) {
+        const SlotMask bit = SlotMask{1} << s;
+        if (so.distance <= kNearDistance) m[kSenseNear] |= bit;
+        if (so.distance <= body.radius + so.radius + kTouchSlack) m[kSenseTouching] |= bit;
+        if (so.distance >= far) m[kSenseFar] |= bit;
+        if (so.sliding) {
+            m[kSenseSliding] |= bit;
+            if (inSlidingPath(so.position, so.velocity, body.position, body.radius)) m[kSenseInPath] |= bit;
+        }
+        if (so.distance > 1e-4f && dot(d, body.facing) >= kGazeCosine * so.distance) m[kSenseWatched] |= bit;
+        const int k = static_cast<int>(so.kind);
+        if (so.distance < nearestDist[k]) {
+            nearestDist[k] = so.distance;
+            nearestSlot[k] = s;
+        }
+    }
+};
+
+}  // namespace
+
+void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
+    NpcBody& body = p.body[static_cast<std::size_t>(npc)];
+    const NpcBrainDef& d = p.brain();
+    SlotObject* slots = p.slot.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.slots);
+    const SlotMask occupied = p.memory.occupied(npc);
+    const float far = kFarFraction * perception_;
+    MaskBuilder mb;
+    for (SlotMask rest = occupied; rest != 0; rest &= rest - 1) {
+        const int s = std::countr_zero(rest);
+        SlotObject& so = slots[s];
+        // Moving things are tracked every tick; treasure and resting blocks stay where they were seen.
+        if (so.kind == EntityKind::Hero) {
+            if (heroAlive_ && so.id == heroId_ && so.distance <= perception_) so.position = heroPos_;
+            mb.heroSlot = s;
+        } else if (so.kind == EntityKind::Monster || (so.kind == EntityKind::Block && (shoveWatch_ > 0 || so.sliding))) {
+            // Resting blocks only move when shoved: look them up only for a while after a shove.
+            if (world.alive(so.id)) {
+                so.sliding = (world.flagsAt(so.id.index) & kFlagSliding) ? 1 : 0;
+                if (so.kind == EntityKind::Monster || so.sliding) {
+                    so.position = world.positionAt(so.id.index);
+                    so.velocity = world.velocityAt(so.id.index);
+                } else {
+                    so.velocity = {0, 0};
+                }
+            }
+        }
+        const Vec2 dv = sub(so.position, body.position);
+        so.distance = len(dv);
+        mb.kindOf(so, SlotMask{1} << s);
+        mb.geometry(so, body, dv, far, s);
+    }
+    SlotMask* m = mb.m;
+    for (int k = 0; k < kEntityKindCount; ++k)
+        if (mb.nearestSlot[k] >= 0) m[kSenseNearest] |= SlotMask{1} << mb.nearestSlot[k];
+    m[kSenseVisible] = p.visible[static_cast<std::size_t>(npc)] & occupied;
+    if (mb.heroSlot >= 0) {
+        SlotObject& so = slots[mb.heroSlot];
+        const SlotMask bit = SlotMask{1} << mb.heroSlot;
+        const float heroDist = heroAlive_ ? len(sub(heroPos_, body.position)) : 1e30f;
+        if (heroDist <= perception_) {
+            m[kSenseHeard] |= bit;
+            so.position = heroPos_;
+            so.distance = heroDist;
+            so.seenTick = tick_;
+        } else if (!(m[kSenseVisible] & bit) && (tick_ - so.seenTick > kLostTicks || so.distance < 1.0f)) {
+            m[kSenseLost] |= bit;
+        }
+        // A resting block is in the way when it lies between this NPC and the hero, close ahead.
+        if (d.sensor[kSenseBlocking] >= 0 && so.distance > 1e-4f) {
+            const Vec2 toHero = sub(so.position, body.position);
+            for (int s = 0; s < p.slots; ++s) {
+                const SlotObject& bo = slots[s];
+                if (!((m[kSenseBlock] >> s) & 1u) || bo.sliding || bo.distance > 1.8f || bo.distance >= so.distance)
+                    continue;
+                if (dot(sub(bo.position, body.position), toHero) >= 0.7f * bo.distance * so.distance)
+                    m[kSenseBlocking] |= SlotMask{1} << s;
+            }
+        }
+    }
+    const bool seesHero = mb.heroSlot >= 0 && (((m[kSenseVisible] | m[kSenseHeard]) >> mb.heroSlot) & 1u);
+    const bool seesLoot = (m[kSenseVisible] & (m[kSenseTreasure] | m[kSenseKey])) != 0;
+    const bool nullary[kSensorCount - kFirstNullary] = {heroPowered_, body.carrying != 0,
+                                                        body.health < body.startHealth, seesHero, seesLoot};
+    for (int s = kFirstNullary; s < kSensorCount; ++s) m[s] = nullary[s - kFirstNullary] ? ~SlotMask{0} : 0;
+    SlotMask* row = p.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.stride);
+    const SlotMask all = ai::allSlots(p.slots);
+    for (const auto& [s, pr] : d.sensorWrites) {
+        const SlotMask v = m[s] & all;
+        if (row[pr] == v) continue;  // most masks do not change from one tick to the next
+        row[pr] = v;
+        p.executor->setMask(npc, pr, v);
+    }
+}
+
+void NpcSystem::updateFunctions(NpcPopulation& p, int npc) {
+    // The per-slot functions goals may scale by (`goal(P, S, When, F)`): 0 on empty slots.
+    const NpcBrainDef& d = p.brain();
+    const SlotObject* objects = p.slot.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.slots);
+    const SlotMask occupied = p.memory.occupied(npc);
+    for (int f = 0; f < d.functionCount(); ++f)
+        for (int s = 0; s < p.slots; ++s) {
+            float v = 0.0f;
+            if ((occupied >> s) & 1u) {
+                switch (d.functions[static_cast<std::size_t>(f)]) {
+                    case NpcFunction::Distance: v = objects[s].distance; break;
+                    case NpcFunction::Interest: v = p.memory.interest(npc, s); break;
+                    case NpcFunction::Valence: v = p.memory.valence(npc, s); break;
+                }
+            }
+            p.functions.set(npc, f, s, v);
+        }
+}
+
+}  // namespace deixis::game

@@ -1,0 +1,117 @@
+// Reading the NPCs' minds: behavior totals, per-NPC traces (JSON and text), overlay queries.
+#include <algorithm>
+#include <bit>
+#include <cstdio>
+#include <span>
+
+#include "deixis/ai/introspect.hpp"
+#include "npc/npc_handles.hpp"
+#include "npc/npc_system.hpp"
+
+namespace deixis::game {
+
+std::vector<std::pair<std::string, std::uint64_t>> NpcSystem::behaviorTicks() const {
+    std::vector<std::pair<std::string, std::uint64_t>> out;
+    for (const auto& pp : kinds_) {
+        if (!pp) continue;
+        const NpcBrainDef& d = pp->brain();
+        for (int i = 0; i < d.behaviorCount(); ++i) {
+            const std::string& name = d.brain.spec.behaviors[static_cast<std::size_t>(i)].name;
+            auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == name; });
+            std::uint64_t n = 0;  // each part counts its own NPCs (no shared counter across cores)
+            for (const PartScratch& ps : parts_) n += ps.ticks[static_cast<std::size_t>(d.kind)][static_cast<std::size_t>(i)];
+            if (it == out.end()) out.emplace_back(name, n);
+            else it->second += n;
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+namespace {
+
+struct Dump {
+    ai::NpcView view;
+    ai::NameTable names;
+};
+
+// Goal strengths are recomputed for this one NPC (evaluateBatch keeps only the chosen targets).
+void makeDump(const NpcPopulation& p, int npc, std::uint32_t tick, Dump& d) {
+    const NpcBrainDef& def = p.brain();
+    const ai::BrainSpec& spec = def.brain.spec;
+    for (const ai::PredicateInfo& info : spec.predicates) d.names.predicates.push_back(info.name);
+    for (const ai::BehaviorDecl& bd : spec.behaviors) d.names.behaviors.push_back(bd.name);
+    d.names.resources = spec.resources;
+    for (const int f : spec.functions) d.names.functions.push_back(spec.predicates[static_cast<std::size_t>(f)].name);
+    const ai::SlotMask* row = p.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.stride);
+    const float* functions = def.functionCount() > 0 ? p.functions.row(npc) : nullptr;
+    def.brain.goals->evaluate(row, nullptr, functions, p.scratch, p.memory.occupied(npc));
+    d.view.npc = npc;
+    d.view.tick = tick;
+    d.view.memory = &p.memory;
+    d.view.masks = std::span<const ai::SlotMask>(row, static_cast<std::size_t>(p.stride));
+    d.view.goals = &*def.brain.goals;
+    d.view.scratch = &p.scratch;
+    const auto nr = static_cast<std::size_t>(p.arbiter.resources());
+    d.view.grants = std::span<const ai::ResourceGrant>(p.grants.data() + static_cast<std::size_t>(npc) * nr, nr);
+    d.view.arbiter = &p.arbiter;
+    d.view.functions = def.functionCount() > 0 ? &p.functions : nullptr;
+}
+
+}  // namespace
+
+std::string NpcSystem::traceJson(const World& world, std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r || !world.aliveAt(entityIndex) || world.idAt(entityIndex).generation != r->generation) return {};
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    Dump d;
+    makeDump(p, r->npc, tick_, d);
+    const NpcBody& body = p.body[static_cast<std::size_t>(r->npc)];
+    char head[256];
+    std::snprintf(head, sizeof head, "{\"entity\":%u,\"kind\":\"%s\",\"position\":[%.9g,%.9g],\"carrying\":%s,\"mind\":",
+                  entityIndex, monsterKindName(p.kind()), static_cast<double>(body.position.x),
+                  static_cast<double>(body.position.y), body.carrying ? "true" : "false");
+    return std::string(head) + ai::dumpJson(d.view, d.names) + "}";
+}
+
+std::string NpcSystem::traceText(const World& world, std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r || !world.aliveAt(entityIndex) || world.idAt(entityIndex).generation != r->generation) return {};
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    Dump d;
+    makeDump(p, r->npc, tick_, d);
+    return std::string(monsterKindName(p.kind())) + " #" + std::to_string(entityIndex) + "\n" + ai::dumpText(d.view, d.names);
+}
+
+std::string NpcSystem::activeBehavior(std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r) return {};
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    const NpcBrainDef& d = p.brain();
+    const auto nr = static_cast<std::size_t>(p.arbiter.resources());
+    const ai::ResourceGrant* g = p.grants.data() + static_cast<std::size_t>(r->npc) * nr;
+    for (int res : {d.legs, d.hands, d.gaze})
+        if (res >= 0 && g[res].behavior >= 0) return d.brain.spec.behaviors[static_cast<std::size_t>(g[res].behavior)].name;
+    return {};
+}
+
+std::vector<EntityId> NpcSystem::memoryOf(const World& world, std::uint32_t entityIndex) const {
+    std::vector<EntityId> out;
+    const Ref* r = ref(entityIndex);
+    if (!r) return out;
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    for (int s = 0; s < p.slots; ++s) {
+        const ai::Handle h = p.memory.handle(r->npc, s);
+        if (h != 0 && world.alive(fromHandle(h))) out.push_back(fromHandle(h));
+    }
+    return out;
+}
+
+std::pair<int, int> NpcSystem::memoryUse(std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r) return {0, 0};
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    return {p.slots, std::popcount(p.memory.occupied(r->npc))};
+}
+
+}  // namespace deixis::game
