@@ -3,7 +3,7 @@
 
 namespace deixis::bench {
 
-/// Exit codes, as in DESIGN.md: 0 ok, 1 a check failed (an engine computed a wrong closure), 2 bad usage.
+/// Exit codes, as every deixis command (docs/architecture.md): 0 ok, 1 a check failed (an engine computed a wrong closure), 2 bad usage.
 enum BenchExit : int { kBenchOk = 0, kBenchCheckFailed = 1, kBenchUsage = 2 };
 
 /// `kernel`: role-passing executors vs naive, CLIPS and SWI-Prolog on one rule workload (bench/kernel.cpp).

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -201,10 +202,8 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
     std::printf("wrote %s%s\n", csv.c_str(), rc == 0 ? (" and " + o.outDir + "/frame.png").c_str() : " (gnuplot failed: no PNG)");
 }
 
-}  // namespace
-
-int runFrameBench(int argc, char** argv) {
-    FrameOptions o;
+// Parses the options; returns an exit code when the bench should stop (help, bad usage).
+std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
     CLI::App app{"deixis-bench frame: whole-game ticks (input, sense, think, act, physics, mechanics, hash) of arena "
                  "scenarios with many role-passing NPCs, mean ms per tick per phase",
                  "deixis-bench frame"};
@@ -253,9 +252,15 @@ int runFrameBench(int argc, char** argv) {
             std::fprintf(stderr, "deixis bench frame: --npcs values must be >= 1\n");
             return kBenchUsage;
         }
-    struct Job {
-        int npcs, objects, threads;
-    };
+    return std::nullopt;
+}
+
+struct Job {
+    int npcs, objects, threads;
+};
+
+// The NPC sweep, the object sweep (without repeating a point), and the stretch row.
+std::vector<Job> planJobs(const FrameOptions& o) {
     std::vector<Job> jobs;
     for (int n : o.npcSweep) jobs.push_back({n, o.fixedObjects, o.threads});
     for (int m : o.objectSweep)
@@ -264,6 +269,10 @@ int runFrameBench(int argc, char** argv) {
     const int largest = o.npcSweep.empty() ? 0 : *std::max_element(o.npcSweep.begin(), o.npcSweep.end());
     if (o.stretchThreads > 0 && o.stretchThreads != o.threads && largest > 0)
         jobs.push_back({largest, o.fixedObjects, o.stretchThreads});
+    return jobs;
+}
+
+std::vector<Result> runJobs(const FrameOptions& o, const std::vector<Job>& jobs) {
     std::vector<Result> results;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         // The machine is shared: of several runs, keep the one other processes disturbed least (lowest
@@ -281,31 +290,33 @@ int runFrameBench(int argc, char** argv) {
         results.push_back(std::move(best));
     }
     std::fprintf(stderr, "\rframe: %zu scenarios done.%40s\n", jobs.size(), "");
+    return results;
+}
 
-    if (o.json) {
-        std::string out = "{\"scenarios\":[";
-        for (std::size_t i = 0; i < results.size(); ++i) {
-            const Result& r = results[i];
-            out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
-                   ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
-                   fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
-                   fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"mechanics\":" +
-                   fmt(r.ms[kMechanics], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
-                   fmt(r.wallTotal, "%.6f") + ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" +
-                   (r.threads > 1 ? "wall" : "thread_cpu") + "\",\"ai_us_per_npc\":" +
-                   fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
-        }
-        out += "],\"targets\":{";
-        const std::vector<Target> targets = checkTargets(o, results);
-        for (std::size_t i = 0; i < targets.size(); ++i)
-            out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
-                   ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") + "}";
-        out += "},\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
-               ",\"sense_interval\":" + std::to_string(o.senseInterval) +
-               ",\"reps\":" + std::to_string(o.reps) + "}";
-        std::printf("%s\n", out.c_str());
-        return kBenchOk;
+void printJson(const FrameOptions& o, const std::vector<Result>& results) {
+    std::string out = "{\"scenarios\":[";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const Result& r = results[i];
+        out += (i ? "," : "") + std::string("{\"npcs\":") + std::to_string(r.npcs) +
+               ",\"world_objects\":" + std::to_string(r.worldObjects) + ",\"ms_per_tick\":{\"sense\":" +
+               fmt(r.ms[kSense], "%.6f") + ",\"think\":" + fmt(r.ms[kThink], "%.6f") + ",\"act\":" +
+               fmt(r.ms[kAct], "%.6f") + ",\"physics\":" + fmt(r.ms[kPhysics], "%.6f") + ",\"mechanics\":" +
+               fmt(r.ms[kMechanics], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
+               fmt(r.wallTotal, "%.6f") + ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" +
+               (r.threads > 1 ? "wall" : "thread_cpu") + "\",\"ai_us_per_npc\":" +
+               fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
     }
+    out += "],\"targets\":{";
+    const std::vector<Target> targets = checkTargets(o, results);
+    for (std::size_t i = 0; i < targets.size(); ++i)
+        out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
+               ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") + "}";
+    out += "},\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
+           ",\"sense_interval\":" + std::to_string(o.senseInterval) + ",\"reps\":" + std::to_string(o.reps) + "}";
+    std::printf("%s\n", out.c_str());
+}
+
+void printTable(const FrameOptions& o, const std::vector<Result>& results) {
     std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks, best of %d run(s)\n",
                 o.ticks, o.warmup, o.senseInterval, o.reps);
     std::printf("%7s %3s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "thr", "objects", "side", "sense",
@@ -317,9 +328,22 @@ int runFrameBench(int argc, char** argv) {
     }
     std::printf("(ms per tick, mean: thread CPU time with 1 thread, wall clock with several ('thr'); 'wall' =\n"
                 " wall-clock ms per tick; 'side' = arena side in cells; AI = sense + think + act per live NPC;\n"
-                " total includes input and hash)\n");
+                " total includes input and hash; mech = game mechanics)\n");
     for (const Target& t : checkTargets(o, results))
         std::printf("target: %-58s %9.3f  bar %6.3f  %s\n", t.text.c_str(), t.value, t.bar, t.met ? "met" : "MISSED");
+}
+
+}  // namespace
+
+int runFrameBench(int argc, char** argv) {
+    FrameOptions o;
+    if (const std::optional<int> rc = parseFrameOptions(argc, argv, o)) return *rc;
+    const std::vector<Result> results = runJobs(o, planJobs(o));
+    if (o.json) {
+        printJson(o, results);
+        return kBenchOk;
+    }
+    printTable(o, results);
     writeCsvAndPlot(o, results);
     return kBenchOk;
 }

@@ -3,3 +3,7 @@ file(GLOB DEIXIS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(deixis_render STATIC ${DEIXIS_RENDER_SOURCES})
 target_link_libraries(deixis_render PUBLIC deixis_sim SDL2::SDL2 PkgConfig::OSMESA PkgConfig::STB
                                     PRIVATE deixis_files deixis_warnings)
+include(EmbedText)
+deixis_embed_text(deixis_render NAMESPACE deixis::render::shaders OUTPUT shaders.cpp
+                  FILES shaders/quad.vert=kQuadVert shaders/quad.frag=kQuadFrag
+                        shaders/line.vert=kLineVert shaders/line.frag=kLineFrag)

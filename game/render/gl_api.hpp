@@ -13,7 +13,7 @@ using GlProcLoader = void* (*)(const char* name);
 
 // X-macro list of every entry point we use: one place to add a function, checked at load time.
 // Link-time gl* symbols are never called: on Mesa-only machines both contexts share one dispatch
-// table, which would hide the bug; a vendor driver in the window would not (DESIGN.md).
+// table, which would hide the bug; a vendor driver in the window would not (docs/architecture.md, "Rendering").
 #define DEIXIS_GL_FUNCTIONS(X)                                                     \
     X(PFNGLGETSTRINGPROC, GetString)                                               \
     X(PFNGLGETERRORPROC, GetError)                                                 \

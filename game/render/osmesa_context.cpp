@@ -26,7 +26,7 @@ public:
             return false;
         }
         if (!gl_.load(&osmesaLoader, error)) return false;
-        // A NULL renderer string is the symptom of libGL linked into an OSMesa program (DESIGN.md).
+        // A NULL renderer string is the symptom of libGL linked into an OSMesa program (docs/architecture.md, "Rendering").
         const GLubyte* renderer = gl_.GetString(GL_RENDERER);
         if (!renderer) {
             if (error) *error = "OSMesa context has no GL_RENDERER (is libGL linked in?)";

@@ -256,3 +256,49 @@ TEST_CASE("NPC worlds are deterministic", "[npc]") {
 }
 
 }  // namespace deixis::game
+
+namespace deixis::game {
+namespace {
+
+// A grunt whose one goal is to touch what `condition` picks; calm(X) holds of the hero.
+std::unique_ptr<Simulation> gruntWithGoalOn(const Level& level, const std::string& condition) {
+    BrainSource src;
+    src.kind = MonsterKind::Grunt;
+    src.path = "calm.pl";
+    src.text = ":- sensor([hero/1, heard/1, near/1, touching/1]).\n"
+               "calm(X) :- hero(X).\n"
+               "goal(touching, 2.0, " + condition + ").\n"
+               "precondition(touching, [near]).\n"
+               "behavior(chase, near, [resource(legs, 2)]).\n"
+               "behavior(attack, touching, [resource(legs, 3)]).\n";
+    const BrainSetBuild built = compileBrains({src}, level.params.wmSlots);
+    for (const ai::Diagnostic& d : built.diagnostics) FAIL_CHECK(ai::format(d));
+    REQUIRE(built.ok());
+    return std::make_unique<Simulation>(level, built.brains);
+}
+
+}  // namespace
+
+TEST_CASE("a goal on \\+ calm keeps a grunt off the calm hero; on calm it chases", "[npc][brains]") {
+    // The game runs the goal network the library builds, so a negated condition means "where it does
+    // not hold": the hero is calm, so `\+ calm` asserts nothing on it and the grunt stays put.
+    const Level level = loadLevel("tests/levels/npc_open.lvl");
+    for (const bool negated : {false, true}) {
+        INFO((negated ? "\\+ calm" : "calm"));
+        auto sim = gruntWithGoalOn(level, negated ? "\\+ calm" : "calm");
+        const World& world = sim->world();
+        const std::uint32_t grunt = firstMonster(world);
+        const float before = distance(world.positionAt(grunt), world.hero().position);
+        for (int t = 0; t < 120; ++t) sim->tick({});
+        const float after = distance(world.positionAt(grunt), world.hero().position);
+        if (negated) {
+            CHECK(ticksOf(sim->npcs(), "chase") == 0);
+            CHECK(after == Approx(before).margin(0.05));
+        } else {
+            CHECK(ticksOf(sim->npcs(), "chase") > 30);
+            CHECK(after < before - 3.0f);
+        }
+    }
+}
+
+}  // namespace deixis::game

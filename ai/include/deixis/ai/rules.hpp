@@ -29,7 +29,7 @@
 //   behavior(goto, near, [resource(legs, 2)]).         % leaf behavior `goto` achieves near/1, uses legs
 //
 // At most one precondition/2 and one behavior per achieved predicate (a behavior may achieve several).
-// buildGoalNetwork (brain.hpp) turns goals, preconditions and behaviors into a GoalNetwork in one call.
+// loadBrain (brain.hpp) compiles a file and builds its GoalNetwork from goals, preconditions and behaviors.
 //
 // Semantics: the perfect model of the stratified program under the closed-world assumption. The one
 // variable ranges over the NPC's working-memory slots (in `brain eval`: over every constant of FACTS),
