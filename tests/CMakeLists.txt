@@ -20,3 +20,6 @@ deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+
+# The AI library installed as a package, with its example built against the install (package/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/package/package_tests.cmake)
