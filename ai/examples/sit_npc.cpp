@@ -238,7 +238,7 @@ std::string holder(const Mind& m, int resource) {
 // Act: the granted behaviours move Ada's legs and eyes; a slot used as a target becomes recent.
 void act(Mind& m, const std::vector<Thing>& things, Body& ada, ai::Tick tick) {
     for (const ai::ResourceGrant& g : m.grants)
-        if (g.behavior >= 0 && g.slot >= 0) m.memory.touch(0, g.slot, tick);
+        if (g.behavior >= 0 && g.slot >= 0) m.memory.markUsed(0, g.slot, tick);
     if (m.legs >= 0 && m.grants[static_cast<std::size_t>(m.legs)].behavior >= 0) {
         const ai::ResourceGrant& g = m.grants[static_cast<std::size_t>(m.legs)];
         moveLegs(m.brain.spec.behaviors[static_cast<std::size_t>(g.behavior)].name,
