@@ -188,113 +188,121 @@ std::string dumpText(const NpcView& v, const NameTable& names) {
     return out;
 }
 
-std::string dumpJson(const NpcView& v, const NameTable& names) {
-    std::string out;
-    add(out, "{\"npc\":", std::to_string(v.npc), ",\"tick\":", std::to_string(v.tick));
+namespace {
 
-    if (memoryOk(v)) {
-        const WorkingMemoryPool& wm = *v.memory;
-        out += ",\"slots\":[";
-        for (int s = 0; s < wm.slots(); ++s) {
-            if (s) out += ',';
-            add(out, "{\"slot\":", std::to_string(s), ",\"handle\":");
-            appendJsonHandle(out, wm.handle(v.npc, s));
-            add(out, ",\"last_used\":", std::to_string(wm.lastUsed(v.npc, s)));
-            out += ",\"pinned\":";
-            out += ((wm.pinned(v.npc) >> s) & 1u) ? "true" : "false";
-            out += ",\"interest\":";
-            appendJsonFloat(out, wm.interest(v.npc, s));
-            out += ",\"valence\":";
-            appendJsonFloat(out, wm.valence(v.npc, s));
-            if (functionsOk(v)) {
-                out += ",\"functions\":{";
-                for (int f = 0; f < v.functions->count(); ++f) {
-                    if (f) out += ',';
-                    appendJsonString(out, indexed(names.functions, f, 'f'));
-                    out += ':';
-                    appendJsonFloat(out, v.functions->get(v.npc, f, s));
-                }
-                out += '}';
+void jsonSlots(std::string& out, const NpcView& v, const NameTable& names) {
+    const WorkingMemoryPool& wm = *v.memory;
+    out += ",\"slots\":[";
+    for (int s = 0; s < wm.slots(); ++s) {
+        if (s) out += ',';
+        add(out, "{\"slot\":", std::to_string(s), ",\"handle\":");
+        appendJsonHandle(out, wm.handle(v.npc, s));
+        add(out, ",\"last_used\":", std::to_string(wm.lastUsed(v.npc, s)));
+        out += ",\"pinned\":";
+        out += ((wm.pinned(v.npc) >> s) & 1u) ? "true" : "false";
+        out += ",\"interest\":";
+        appendJsonFloat(out, wm.interest(v.npc, s));
+        out += ",\"valence\":";
+        appendJsonFloat(out, wm.valence(v.npc, s));
+        if (functionsOk(v)) {
+            out += ",\"functions\":{";
+            for (int f = 0; f < v.functions->count(); ++f) {
+                if (f) out += ',';
+                appendJsonString(out, indexed(names.functions, f, 'f'));
+                out += ':';
+                appendJsonFloat(out, v.functions->get(v.npc, f, s));
             }
             out += '}';
-        }
-        out += ']';
-    }
-
-    if (!v.masks.empty()) {
-        out += ",\"predicates\":{";
-        bool first = true;
-        for (std::size_t p = 0; p < v.masks.size(); ++p) {
-            SlotMask m = v.masks[p];
-            if (m == 0) continue;
-            if (!first) out += ',';
-            first = false;
-            appendJsonString(out, indexed(names.predicates, static_cast<int>(p), 'p'));
-            out += ":[";
-            for (bool firstSlot = true; m != 0; m &= m - 1, firstSlot = false) {
-                if (!firstSlot) out += ',';
-                out += std::to_string(std::countr_zero(m));
-            }
-            out += ']';
         }
         out += '}';
     }
+    out += ']';
+}
 
-    if (v.goals != nullptr && v.scratch != nullptr) {
-        out += ",\"goals\":{";
-        bool first = true;
-        for (int n = 0; n < v.goals->nodeCount(); ++n) {
-            const int p = v.goals->nodePredicate(n);
-            const std::span<const float> s = v.goals->strength(*v.scratch, p);
-            if (!anyNonzero(s)) continue;
-            if (!first) out += ',';
-            first = false;
-            appendJsonString(out, indexed(names.predicates, p, 'p'));
-            out += ":[";
-            for (std::size_t i = 0; i < s.size(); ++i) {
-                if (i) out += ',';
-                appendJsonFloat(out, s[i]);
-            }
-            out += ']';
-        }
-        out += "},\"behaviors\":[";
-        const std::vector<ActiveBehavior> active = activeBehaviors(v);
-        auto appendBehavior = [&](const ActiveBehavior& a) {
-            out += "{\"name\":";
-            appendJsonString(out, indexed(names.behaviors, a.behavior, 'b'));
-            add(out, ",\"slot\":", std::to_string(a.choice.slot), ",\"strength\":");
-            appendJsonFloat(out, a.choice.strength);
-            out += '}';
-        };
-        for (std::size_t k = 0; k < active.size(); ++k) {
-            if (k) out += ',';
-            appendBehavior(active[k]);
-        }
-        out += "],\"chosen\":";
-        if (active.empty())
-            out += "null";
-        else
-            appendBehavior(active.front());
-    }
-
-    if (!v.grants.empty()) {
-        out += ",\"resources\":[";
-        for (std::size_t r = 0; r < v.grants.size(); ++r) {
-            const ResourceGrant& g = v.grants[r];
-            if (r) out += ',';
-            out += "{\"name\":";
-            appendJsonString(out, resourceName(v, names, static_cast<int>(r)));
-            out += ",\"behavior\":";
-            if (g.behavior < 0)
-                out += "null";
-            else
-                appendJsonString(out, indexed(names.behaviors, g.behavior, 'b'));
-            add(out, ",\"slot\":", std::to_string(g.slot), ",\"priority\":");
-            appendJsonFloat(out, g.priority);
-            out += '}';
+void jsonPredicates(std::string& out, const NpcView& v, const NameTable& names) {
+    out += ",\"predicates\":{";
+    bool first = true;
+    for (std::size_t p = 0; p < v.masks.size(); ++p) {
+        SlotMask m = v.masks[p];
+        if (m == 0) continue;
+        if (!first) out += ',';
+        first = false;
+        appendJsonString(out, indexed(names.predicates, static_cast<int>(p), 'p'));
+        out += ":[";
+        for (bool firstSlot = true; m != 0; m &= m - 1, firstSlot = false) {
+            if (!firstSlot) out += ',';
+            out += std::to_string(std::countr_zero(m));
         }
         out += ']';
     }
+    out += '}';
+}
+
+void jsonGoals(std::string& out, const NpcView& v, const NameTable& names) {
+    out += ",\"goals\":{";
+    bool first = true;
+    for (int n = 0; n < v.goals->nodeCount(); ++n) {
+        const int p = v.goals->nodePredicate(n);
+        const std::span<const float> s = v.goals->strength(*v.scratch, p);
+        if (!anyNonzero(s)) continue;
+        if (!first) out += ',';
+        first = false;
+        appendJsonString(out, indexed(names.predicates, p, 'p'));
+        out += ":[";
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            if (i) out += ',';
+            appendJsonFloat(out, s[i]);
+        }
+        out += ']';
+    }
+    out += "},\"behaviors\":[";
+    const std::vector<ActiveBehavior> active = activeBehaviors(v);
+    auto appendBehavior = [&](const ActiveBehavior& a) {
+        out += "{\"name\":";
+        appendJsonString(out, indexed(names.behaviors, a.behavior, 'b'));
+        add(out, ",\"slot\":", std::to_string(a.choice.slot), ",\"strength\":");
+        appendJsonFloat(out, a.choice.strength);
+        out += '}';
+    };
+    for (std::size_t k = 0; k < active.size(); ++k) {
+        if (k) out += ',';
+        appendBehavior(active[k]);
+    }
+    out += "],\"chosen\":";
+    if (active.empty())
+        out += "null";
+    else
+        appendBehavior(active.front());
+}
+
+void jsonResources(std::string& out, const NpcView& v, const NameTable& names) {
+    out += ",\"resources\":[";
+    for (std::size_t r = 0; r < v.grants.size(); ++r) {
+        const ResourceGrant& g = v.grants[r];
+        if (r) out += ',';
+        out += "{\"name\":";
+        appendJsonString(out, resourceName(v, names, static_cast<int>(r)));
+        out += ",\"behavior\":";
+        if (g.behavior < 0)
+            out += "null";
+        else
+            appendJsonString(out, indexed(names.behaviors, g.behavior, 'b'));
+        add(out, ",\"slot\":", std::to_string(g.slot), ",\"priority\":");
+        appendJsonFloat(out, g.priority);
+        out += '}';
+    }
+    out += ']';
+}
+
+}  // namespace
+
+std::string dumpJson(const NpcView& v, const NameTable& names) {
+    std::string out;
+    add(out, "{\"npc\":", std::to_string(v.npc), ",\"tick\":", std::to_string(v.tick));
+    if (memoryOk(v)) jsonSlots(out, v, names);
+    if (!v.masks.empty()) jsonPredicates(out, v, names);
+    if (v.goals != nullptr && v.scratch != nullptr) jsonGoals(out, v, names);
+    if (!v.grants.empty()) jsonResources(out, v, names);
     out += '}';
     return out;
 }

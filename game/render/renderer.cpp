@@ -345,12 +345,45 @@ void Renderer::draw(const game::World& world, int width, int height, const Frame
 }
 
 void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& frame) {
-    const GlApi& gl = gl_;
     stats_ = {};
     camera_ = cameraFor(scene, width, height);
     overlay_.clear();
     buildHud(scene, frame, camera_.viewportWidth, camera_.viewportHeight);
+    clearFrame();
+    Batch batches[kBatchCount];
+    groupBatches(scene, batches);
+    uploadBatches(batches);
 
+    const GlApi& gl = gl_;
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, fontTexture_);
+    const float seconds = frame.animationSeconds >= 0 ? frame.animationSeconds
+                                                      : static_cast<float>(scene.hud.tick) / 60.0f;
+    float scale[2], offset[2];
+    worldTransform(camera_, scale, offset);
+    for (int b = 0; b < kBatchCount - 1; ++b) {  // the world, in world coordinates
+        drawBatch(batches[b], scale, offset, seconds);
+        if (b > 0 && batches[b].count) ++stats_.entityDrawCalls;
+    }
+    drawLines(scale, offset);
+    // The overlay last, in pixels, y down.
+    const float pixelScale[2] = {2.0f / static_cast<float>(camera_.viewportWidth),
+                                 -2.0f / static_cast<float>(camera_.viewportHeight)};
+    const float pixelOffset[2] = {-1.0f, 1.0f};
+    drawBatch(batches[kBatchCount - 1], pixelScale, pixelOffset, seconds);
+
+    gl.BindVertexArray(0);
+    stats_.tileInstances = scene.tiles.size();
+    stats_.entityInstances = scene.entities.size();
+    stats_.overlayInstances = overlay_.size();
+    stats_.lineVertices = lines_.size();
+    stats_.glError = gl.GetError();
+    lines_.clear();
+    labels_.clear();
+}
+
+void Renderer::clearFrame() {
+    const GlApi& gl = gl_;
     gl.Viewport(0, 0, camera_.viewportWidth, camera_.viewportHeight);
     gl.Disable(GL_DEPTH_TEST);
     gl.Disable(GL_SCISSOR_TEST);
@@ -358,7 +391,9 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     gl.Clear(GL_COLOR_BUFFER_BIT);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // shaders output premultiplied alpha
+}
 
+void Renderer::groupBatches(const Scene& scene, Batch (&batches)[kBatchCount]) {
     // Entities regrouped by shader group, in draw order items < blocks < walkers < bolts, keeping the
     // scene's order inside a group (deterministic pictures). 10,000 monsters are one walker batch.
     constexpr int kEntityGroups[4] = {kGroupItems, kGroupBlocks, kGroupWalkers, kGroupBolts};
@@ -371,23 +406,20 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
             if (shaderGroup(inst.shape) == kEntityGroups[i]) sortedEntities_.push_back(inst);
         groupCount[i] = sortedEntities_.size() - before;
     }
-
-    struct Batch {
-        const Instance* data;
-        std::size_t count;
-        int group;
-        std::size_t start;  // in instances, into the frame's buffer
-    };
-    Batch batches[6] = {{scene.tiles.data(), scene.tiles.size(), kGroupTerrain, 0}};
+    batches[0] = {scene.tiles.data(), scene.tiles.size(), kGroupTerrain, 0};
     std::size_t first = 0;
     for (int i = 0; i < 4; ++i) {
         batches[1 + i] = {sortedEntities_.data() + first, groupCount[i], kEntityGroups[i], 0};
         first += groupCount[i];
     }
     batches[5] = {overlay_.data(), overlay_.size(), kGroupOverlay, 0};
+}
 
+void Renderer::uploadBatches(Batch (&batches)[kBatchCount]) {
     // One upload of every instance of the frame (orphaning the buffer), then one draw per batch.
-    const std::size_t total = scene.tiles.size() + sortedEntities_.size() + overlay_.size();
+    const GlApi& gl = gl_;
+    std::size_t total = 0;
+    for (const Batch& batch : batches) total += batch.count;
     gl.BindVertexArray(quadVao_);
     gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
     if (total > instanceCapacity_) instanceCapacity_ = std::max<std::size_t>(total, instanceCapacity_ * 2);
@@ -400,66 +432,42 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
                              static_cast<GLsizeiptr>(batch.count * sizeof(Instance)), batch.data);
         at += batch.count;
     }
+}
 
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, fontTexture_);
-    const float seconds = frame.animationSeconds >= 0 ? frame.animationSeconds
-                                                      : static_cast<float>(scene.hud.tick) / 60.0f;
-    float scale[2], offset[2];
-    worldTransform(camera_, scale, offset);
-
+void Renderer::drawBatch(const Batch& batch, const float* scale, const float* offset, float seconds) {
     // Each batch is drawn by its shader group's program, in world or pixel coordinates.
-    auto drawBatch = [&](const Batch& batch, const float* sc, const float* off) {
-        const std::size_t n = batch.count;
-        if (n == 0) return;
-        const QuadProgram& q = quad_[batch.group];
-        gl.UseProgram(q.program);
-        gl.Uniform1i(q.uFont, 0);
-        gl.Uniform1f(q.uTime, seconds);
-        gl.Uniform2f(q.uScale, sc[0], sc[1]);
-        gl.Uniform2f(q.uOffset, off[0], off[1]);
-        const std::size_t base = batch.start * sizeof(Instance);
-        gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, x)));
-        gl.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, colour)));
-        gl.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, shape)));
-        gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
-        ++stats_.drawCalls;
-    };
+    const std::size_t n = batch.count;
+    if (n == 0) return;
+    const GlApi& gl = gl_;
+    const QuadProgram& q = quad_[batch.group];
+    gl.UseProgram(q.program);
+    gl.Uniform1i(q.uFont, 0);
+    gl.Uniform1f(q.uTime, seconds);
+    gl.Uniform2f(q.uScale, scale[0], scale[1]);
+    gl.Uniform2f(q.uOffset, offset[0], offset[1]);
+    const std::size_t base = batch.start * sizeof(Instance);
+    gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, x)));
+    gl.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, colour)));
+    gl.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(base + offsetof(Instance, shape)));
+    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+    ++stats_.drawCalls;
+}
 
-    for (int b = 0; b < 5; ++b) {
-        drawBatch(batches[b], scale, offset);
-        if (b > 0 && batches[b].count) ++stats_.entityDrawCalls;
-    }
-
-    if (!lines_.empty()) {
-        gl.UseProgram(lineProgram_);
-        gl.Uniform2f(uLineScale_, scale[0], scale[1]);
-        gl.Uniform2f(uLineOffset_, offset[0], offset[1]);
-        gl.BindVertexArray(lineVao_);
-        gl.BindBuffer(GL_ARRAY_BUFFER, lineBuffer_);
-        if (lines_.size() > lineCapacity_) lineCapacity_ = std::max(lines_.size(), lineCapacity_ * 2);
-        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineCapacity_ * sizeof(LineVertex)), nullptr, GL_STREAM_DRAW);
-        gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(lines_.size() * sizeof(LineVertex)), lines_.data());
-        gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_.size()));
-        ++stats_.drawCalls;
-        gl.BindVertexArray(quadVao_);
-        gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
-    }
-
-    // Overlay in pixels, y down.
-    const float pixelScale[2] = {2.0f / static_cast<float>(camera_.viewportWidth),
-                                 -2.0f / static_cast<float>(camera_.viewportHeight)};
-    const float pixelOffset[2] = {-1.0f, 1.0f};
-    drawBatch(batches[5], pixelScale, pixelOffset);
-
-    gl.BindVertexArray(0);
-    stats_.tileInstances = scene.tiles.size();
-    stats_.entityInstances = scene.entities.size();
-    stats_.overlayInstances = overlay_.size();
-    stats_.lineVertices = lines_.size();
-    stats_.glError = gl.GetError();
-    lines_.clear();
-    labels_.clear();
+void Renderer::drawLines(const float* scale, const float* offset) {
+    if (lines_.empty()) return;
+    const GlApi& gl = gl_;
+    gl.UseProgram(lineProgram_);
+    gl.Uniform2f(uLineScale_, scale[0], scale[1]);
+    gl.Uniform2f(uLineOffset_, offset[0], offset[1]);
+    gl.BindVertexArray(lineVao_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, lineBuffer_);
+    if (lines_.size() > lineCapacity_) lineCapacity_ = std::max(lines_.size(), lineCapacity_ * 2);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineCapacity_ * sizeof(LineVertex)), nullptr, GL_STREAM_DRAW);
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(lines_.size() * sizeof(LineVertex)), lines_.data());
+    gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines_.size()));
+    ++stats_.drawCalls;
+    gl.BindVertexArray(quadVao_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
 }
 
 }  // namespace deixis::render

@@ -99,7 +99,19 @@ private:
     bool init(std::string* error);
     void pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text, Colour colour) const;
     void buildHud(const Scene& scene, const FrameInfo& frame, int width, int height);
-    void drawInstances(const std::vector<Instance>& instances, unsigned buffer, std::size_t& capacity);
+    /// One draw call's instances: terrain, the four entity groups, then the overlay.
+    struct Batch {
+        const Instance* data = nullptr;
+        std::size_t count = 0;
+        int group = 0;
+        std::size_t start = 0;  // in instances, into the frame's buffer
+    };
+    static constexpr int kBatchCount = 6;
+    void clearFrame();
+    void groupBatches(const Scene& scene, Batch (&batches)[kBatchCount]);
+    void uploadBatches(Batch (&batches)[kBatchCount]);
+    void drawBatch(const Batch& batch, const float* scale, const float* offset, float seconds);
+    void drawLines(const float* scale, const float* offset);
 
     const GlApi& gl_;
     // One quad program per shader group: terrain, walkers, items, blocks, bolts, HUD/text (renderer.cpp).
