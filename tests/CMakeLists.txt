@@ -17,6 +17,8 @@ endfunction()
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
 deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios)
 deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
+# The `deixis` binary driven as a player would: live editing, keys in a real window (Xvfb + xdotool).
+deixis_test_suite(deixis_app_tests    app    nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)

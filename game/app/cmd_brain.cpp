@@ -3,7 +3,9 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "app/check_watch.hpp"
 #include "app/command.hpp"
 #include "deixis/ai/brain.hpp"
 #include "files/files.hpp"
@@ -12,11 +14,12 @@ namespace deixis::app {
 namespace {
 
 const char* const kBrainHelp =
-    "usage: deixis brain check FILE...\n"
+    "usage: deixis brain check [--watch] FILE...\n"
     "       deixis brain eval RULES FACTS [--engine batched|scalar|naive]\n"
     "       deixis brain dump FILE\n\n"
     "check  validate brain files (rules + declarations); one line per diagnostic on stderr,\n"
-    "       `file:line:col: error|warning: message`; exit 1 if any error.\n"
+    "       `file:line:col: error|warning: message`; exit 1 if any error. --watch: check each file\n"
+    "       again on every save, until Ctrl-C (exit 0).\n"
     "eval   RULES: a rule file (no declarations needed); FACTS: ground facts `p(obj).` and `q.`.\n"
     "       The universe is every constant of FACTS. Prints every true atom of the closure (input\n"
     "       facts included), one `pred(obj).` per line, sorted by the byte order of the whole line.\n"
@@ -40,29 +43,38 @@ void print(const std::vector<ai::Diagnostic>& ds) {
     for (const ai::Diagnostic& d : ds) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
 }
 
+/// Checks one brain file (rules and goal network): problems on stderr, a summary on stdout.
+int checkBrain(const std::string& path) {
+    std::string text;
+    if (!readInput(path.c_str(), text)) return kExitUsage;
+    ai::CompileOptions opt;
+    opt.fileName = path;
+    ai::Brain b = ai::loadBrain(text, opt);  // rules and goal network: catches precondition cycles too
+    print(b.diagnostics);
+    if (!b.ok()) return kExitCheckFailed;
+    std::printf("%s: ok (%zu predicates, %zu rules, %zu instructions, %zu goals, %zu behaviors)\n", path.c_str(),
+                b.spec.predicates.size(), b.program.rules.size(), b.program.instrs.size(), b.spec.goals.size(),
+                b.spec.behaviors.size());
+    return kExitOk;
+}
+
 int check(int argc, char** argv) {
-    if (argc < 1) {
+    std::vector<std::string> files;
+    bool watch = false;
+    for (int i = 0; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--watch")) watch = true;
+        else files.emplace_back(argv[i]);
+    }
+    if (files.empty()) {
         std::fprintf(stderr, "deixis brain check: no FILE given\n%s", kBrainHelp);
         return kExitUsage;
     }
+    if (watch) return recheckOnSave(files, checkBrain);
     bool unreadable = false, invalid = false;
-    for (int i = 0; i < argc; ++i) {
-        std::string text;
-        if (!readInput(argv[i], text)) {
-            unreadable = true;
-            continue;
-        }
-        ai::CompileOptions opt;
-        opt.fileName = argv[i];
-        ai::Brain b = ai::loadBrain(text, opt);  // rules and goal network: catches precondition cycles too
-        print(b.diagnostics);
-        if (!b.ok()) {
-            invalid = true;
-            continue;
-        }
-        std::printf("%s: ok (%zu predicates, %zu rules, %zu instructions, %zu goals, %zu behaviors)\n", argv[i],
-                    b.spec.predicates.size(), b.program.rules.size(), b.program.instrs.size(), b.spec.goals.size(),
-                    b.spec.behaviors.size());
+    for (const std::string& f : files) {
+        const int rc = checkBrain(f);
+        unreadable = unreadable || rc == kExitUsage;
+        invalid = invalid || rc == kExitCheckFailed;
     }
     return unreadable ? kExitUsage : invalid ? kExitCheckFailed : kExitOk;
 }

@@ -1,9 +1,12 @@
-// `deixis level check FILE...`: validates level files, one diagnostic per line, a summary per valid file.
+// `deixis level check [--watch] FILE...`: validates level files, one diagnostic per line, a summary per valid file.
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "app/check_watch.hpp"
 #include "app/command.hpp"
 #include "files/files.hpp"
 #include "level/level.hpp"
@@ -13,12 +16,29 @@ namespace {
 
 void printHelp(std::FILE* out) {
     std::fprintf(out,
-                 "usage: deixis level check FILE...\n\n"
+                 "usage: deixis level check [--watch] FILE...\n\n"
                  "Parses each level file and prints every problem as file:line:col: error|warning: message.\n"
                  "Prints 'FILE: ok (W x H, N objects)' for each valid file.\n"
+                 "--watch: then check each file again on every save, until Ctrl-C (exit 0).\n"
                  "Exit code: 0 all valid, 1 a file is invalid, 2 bad usage or an unreadable file.\n\n"
                  "Map legend (override with 'legend <char> = <name>' header lines):\n%s",
                  game::defaultLegendHelp());
+}
+
+/// Checks one level file: its problems on stderr, a summary on stdout. Returns its exit code.
+int checkLevel(const std::string& path) {
+    std::string why;
+    const std::optional<std::string> bytes = game::readFile(path, &why);
+    if (!bytes) {
+        std::fprintf(stderr, "%s: error: cannot read file: %s\n", path.c_str(), why.c_str());
+        return kExitUsage;
+    }
+    const game::LevelParse parsed = game::parseLevel(*bytes, path);
+    for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    if (!parsed.level) return kExitCheckFailed;
+    const game::Level& l = *parsed.level;
+    std::printf("%s: ok (%d x %d, %zu objects)\n", path.c_str(), l.width, l.height, l.placements.size());
+    return kExitOk;
 }
 
 int runLevel(int argc, char** argv) {
@@ -34,29 +54,21 @@ int runLevel(int argc, char** argv) {
         printHelp(stdout);
         return kExitOk;
     }
-    if (argc < 3) {
+    std::vector<std::string> files;
+    bool watch = false;
+    for (int a = 2; a < argc; ++a) {
+        if (!std::strcmp(argv[a], "--watch")) watch = true;
+        else files.emplace_back(argv[a]);
+    }
+    if (files.empty()) {
         std::fprintf(stderr, "deixis level check: expected at least one FILE\n");
         return kExitUsage;
     }
+    if (watch) return recheckOnSave(files, checkLevel);
     int code = kExitOk;
-    for (int a = 2; a < argc; ++a) {
-        const char* path = argv[a];
-        std::string why;
-        const std::optional<std::string> bytes = game::readFile(path, &why);
-        if (!bytes) {
-            std::fprintf(stderr, "%s: error: cannot read file: %s\n", path, why.c_str());
-            code = kExitUsage;
-            continue;
-        }
-        const std::string& text = *bytes;
-        const game::LevelParse parsed = game::parseLevel(text, path);
-        for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
-        if (!parsed.level) {
-            if (code == kExitOk) code = kExitCheckFailed;
-            continue;
-        }
-        const game::Level& l = *parsed.level;
-        std::printf("%s: ok (%d x %d, %zu objects)\n", path, l.width, l.height, l.placements.size());
+    for (const std::string& f : files) {
+        const int rc = checkLevel(f);
+        if (rc == kExitUsage || code == kExitOk) code = std::max(code, rc);
     }
     return code;
 }

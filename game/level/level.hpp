@@ -86,6 +86,9 @@ struct Level {
     GameParams params;
     /// brain.<kind> = path, empty when the level does not name one (the NPC system picks its default).
     std::array<std::string, kMonsterKindCount> brains;
+    /// Files besides the level file itself that it was built from (a Tiled map's tilesets and images):
+    /// live editing watches them too.
+    std::vector<std::string> dependencies;
 
     Tile tile(int x, int y) const {
         return x < 0 || y < 0 || x >= width || y >= height ? Tile::Wall : tiles[static_cast<std::size_t>(y * width + x)];

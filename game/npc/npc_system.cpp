@@ -127,6 +127,36 @@ void NpcSystem::release(NpcPopulation& p, int n) {
     --p.live;
 }
 
+void NpcSystem::replaceBrain(std::shared_ptr<const NpcBrainDef> def) {
+    const auto k = static_cast<std::size_t>(def->kind);
+    std::unique_ptr<NpcPopulation> old = std::move(kinds_[k]);
+    if (old) {
+        // Keep the old brain's behavior totals under their names (its indices mean nothing to the new one).
+        const NpcBrainDef& d = old->brain();
+        for (int i = 0; i < d.behaviorCount(); ++i) {
+            std::uint64_t n = 0;
+            for (PartScratch& ps : parts_) {
+                n += ps.ticks[k][static_cast<std::size_t>(i)];
+                ps.ticks[k][static_cast<std::size_t>(i)] = 0;
+            }
+            retiredTicks_.emplace_back(d.brain.spec.behaviors[static_cast<std::size_t>(i)].name, n);
+        }
+    }
+    install(std::move(def));
+    if (!old || old->capacity == 0) return;
+    // The same NPC indices for the same monsters (refs_ stay valid), the same memory and bodies.
+    NpcPopulation& p = *kinds_[k];
+    grow(p, old->capacity);
+    p.freeList = std::move(old->freeList);
+    p.entity = std::move(old->entity);
+    p.used = std::move(old->used);
+    p.body = std::move(old->body);
+    p.visible = std::move(old->visible);
+    p.slot = std::move(old->slot);
+    p.memory = std::move(old->memory);
+    p.live = old->live;
+}
+
 const NpcSystem::Ref* NpcSystem::ref(std::uint32_t entityIndex) const {
     if (entityIndex >= refs_.size()) return nullptr;
     const Ref& r = refs_[entityIndex];

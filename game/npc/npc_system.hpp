@@ -100,6 +100,14 @@ public:
     /// Mixes every NPC's persistent state (working memory, arbiter holders, timers) into the hash.
     void hashInto(Hasher& hasher) const;
 
+    /// Live editing: from the next tick on, monsters of `def->kind` think with `def`. Each keeps its body
+    /// (position, health, what it carries: the world's) and its working memory (what it has in mind
+    /// and how recently it used each slot: perception's, not the brain's); everything the old brain
+    /// derived restarts: masks and goals are recomputed at the next sense and think, and the arbiter
+    /// forgets who held the legs, gaze and hands. Other kinds are not affected. The working-memory size
+    /// is the level's, so it cannot change here. Behavior totals so far are kept, by name.
+    void replaceBrain(std::shared_ptr<const NpcBrainDef> def);
+
     // --- Reading the minds (stats, traces, the F1 overlay, tests) --------------------------------------
     /// NPC-ticks each leaf behavior was active (held legs, gaze or hands), summed over kinds, by name in
     /// alphabetical order; every behavior some brain declares appears, zeros included.
@@ -203,6 +211,7 @@ private:
             return a.kind != b.kind ? a.kind < b.kind : a.npc < b.npc;
         }
     };
+    std::vector<std::pair<std::string, std::uint64_t>> retiredTicks_;  // behavior totals of replaced brains
     std::vector<Departure> departures_;  // noted by track, applied at the next sense
     std::vector<EntityId> arrivals_;
 };

@@ -12,16 +12,19 @@ namespace deixis::game {
 
 std::vector<std::pair<std::string, std::uint64_t>> NpcSystem::behaviorTicks() const {
     std::vector<std::pair<std::string, std::uint64_t>> out;
+    auto add = [&](const std::string& name, std::uint64_t n) {
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == name; });
+        if (it == out.end()) out.emplace_back(name, n);
+        else it->second += n;
+    };
+    for (const auto& [name, n] : retiredTicks_) add(name, n);
     for (const auto& pp : kinds_) {
         if (!pp) continue;
         const NpcBrainDef& d = pp->brain();
         for (int i = 0; i < d.behaviorCount(); ++i) {
-            const std::string& name = d.brain.spec.behaviors[static_cast<std::size_t>(i)].name;
-            auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == name; });
             std::uint64_t n = 0;  // each part counts its own NPCs (no shared counter across cores)
             for (const PartScratch& ps : parts_) n += ps.ticks[static_cast<std::size_t>(d.kind)][static_cast<std::size_t>(i)];
-            if (it == out.end()) out.emplace_back(name, n);
-            else it->second += n;
+            add(d.brain.spec.behaviors[static_cast<std::size_t>(i)].name, n);
         }
     }
     std::sort(out.begin(), out.end());

@@ -274,16 +274,17 @@ void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale,
 
 void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, int height) {
     const int s = hudFontScale(height);
-    const float fs = static_cast<float>(s);
-    const float barH = static_cast<float>(hudHeight(height));
-    const float textY = std::floor((barH - kGlyphHeight * fs) * 0.5f);
-    const float w = static_cast<float>(width);
-    const Hud& hud = scene.hud;
-    char buf[96];
+    hudLabels();  // first, so the HUD stays readable above them
+    if (!frame.showHud) return;
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    hudBar(scene.hud, frame, w, s);
+    hudStatus(scene.hud, w, h, s);
+    hudProblems(scene.hud, w, h, s);
+}
 
-    // Debug labels first, so the HUD bar stays readable above them.
+void Renderer::hudLabels() {
     // Labels at the HUD's scale when tiles are large enough to leave room for them.
-    const int ls = camera_.pixelsPerMetre >= 32.0f ? s : std::max(1, s - 1);
+    const int ls = camera_.pixelsPerMetre >= 32.0f ? hudFontScale(camera_.viewportHeight) : std::max(1, hudFontScale(camera_.viewportHeight) - 1);
     const float lfs = static_cast<float>(ls);
     for (const Label& label : labels_) {
         const Point at = camera_.worldToScreen(label.pos);
@@ -292,8 +293,13 @@ void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, i
         overlay_.push_back(panel(x - lfs, y - lfs, tw + 2 * lfs, (kGlyphHeight + 2) * lfs, Colour{0, 0, 0, 0.6f}));
         pushText(overlay_, x, y, ls, label.text, label.colour);
     }
-    if (!frame.showHud) return;
+}
 
+void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
+    const float fs = static_cast<float>(s);
+    const float barH = static_cast<float>(hudHeight(camera_.viewportHeight));
+    const float textY = std::floor((barH - kGlyphHeight * fs) * 0.5f);
+    char buf[96];
     overlay_.push_back(panel(0, 0, w, barH, palette::kHudPanel));
     float x = 4.0f * fs;
     std::snprintf(buf, sizeof buf, "SCORE %d", hud.score);
@@ -327,15 +333,40 @@ void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, i
     else
         std::snprintf(buf, sizeof buf, "%s  TICK %u", hud.levelName.c_str(), hud.tick);
     pushText(overlay_, w - textWidth(buf, s) - 4.0f * fs, textY, s, buf, Colour{0.7f, 0.7f, 0.78f, 1});
+    if (!hud.notice.empty()) {
+        const float ny = barH + 2.0f * fs;
+        overlay_.push_back(panel(0, ny, textWidth(hud.notice, s) + 8.0f * fs, (kGlyphHeight + 4) * fs, Colour{0, 0, 0, 0.6f}));
+        pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice,
+                 hud.noticeIsError ? Colour{1.0f, 0.45f, 0.4f, 1} : Colour{0.6f, 1.0f, 0.6f, 1});
+    }
+}
 
-    if (!hud.status.empty()) {
-        const int big = s * 3;
-        const float tw = textWidth(hud.status, big);
-        const float bx = std::floor((w - tw) * 0.5f);
-        const float by = std::floor((static_cast<float>(height) - kGlyphHeight * big) * 0.5f);
-        overlay_.push_back(panel(bx - 8.0f * fs, by - 8.0f * fs, tw + 16.0f * fs, kGlyphHeight * big + 16.0f * fs,
-                                 Colour{0, 0, 0, 0.75f}));
-        pushText(overlay_, bx, by, big, hud.status, Colour{1.0f, 0.9f, 0.4f, 1});
+void Renderer::hudStatus(const Hud& hud, float w, float h, int s) {
+    if (hud.status.empty()) return;
+    const float fs = static_cast<float>(s);
+    const int big = s * 3;
+    const float tw = textWidth(hud.status, big);
+    const float bx = std::floor((w - tw) * 0.5f);
+    const float by = std::floor((h - kGlyphHeight * big) * 0.5f);
+    overlay_.push_back(panel(bx - 8.0f * fs, by - 8.0f * fs, tw + 16.0f * fs, kGlyphHeight * big + 16.0f * fs,
+                             Colour{0, 0, 0, 0.75f}));
+    pushText(overlay_, bx, by, big, hud.status, Colour{1.0f, 0.9f, 0.4f, 1});
+}
+
+void Renderer::hudProblems(const Hud& hud, float w, float h, int s) {
+    // The live-editing error panel: a red band along the bottom, one problem per line, cut to fit.
+    if (hud.problems.empty()) return;
+    const float fs = static_cast<float>(s);
+    const float lineH = (kGlyphHeight + 3) * fs;
+    const std::size_t lines = hud.problems.size() + 1;
+    const float top = h - lineH * static_cast<float>(lines) - 6.0f * fs;
+    overlay_.push_back(panel(0, top, w, h - top, Colour{0.45f, 0.05f, 0.05f, 0.92f}));
+    const std::size_t fit = static_cast<std::size_t>(std::max(8.0f, (w - 8.0f * fs) / textWidth("M", s)));
+    float y = top + 3.0f * fs;
+    pushText(overlay_, 4.0f * fs, y, s, "LIVE EDIT: KEEPING THE LAST GOOD VERSION", Colour{1.0f, 0.85f, 0.4f, 1});
+    for (const std::string& line : hud.problems) {
+        y += lineH;
+        pushText(overlay_, 4.0f * fs, y, s, line.size() > fit ? line.substr(0, fit - 3) + "..." : line, Colour{1, 1, 1, 1});
     }
 }
 

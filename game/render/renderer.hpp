@@ -99,6 +99,10 @@ private:
     bool init(std::string* error);
     void pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text, Colour colour) const;
     void buildHud(const Scene& scene, const FrameInfo& frame, int width, int height);
+    void hudLabels();
+    void hudBar(const Hud& hud, const FrameInfo& frame, float width, int scale);
+    void hudStatus(const Hud& hud, float width, float height, int scale);
+    void hudProblems(const Hud& hud, float width, float height, int scale);
     /// One draw call's instances: terrain, the four entity groups, then the overlay.
     struct Batch {
         const Instance* data = nullptr;

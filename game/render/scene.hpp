@@ -64,6 +64,11 @@ struct Hud {
     std::uint32_t tick = 0;
     std::int32_t poweredTicks = 0;
     std::string status;  // "", "PAUSED", "LEVEL COMPLETE", "YOU DIED", "TIME UP"
+    /// Live editing: problems of the files saved broken (`file:line:col: error: ...`), shown in a red
+    /// panel at the bottom until they are fixed; the game keeps running the last good version.
+    std::vector<std::string> problems;
+    std::string notice;  // one line at the top left under the bar, e.g. "reloaded grunt.pl"
+    bool noticeIsError = false;  // drawn in red ("error in grunt.pl") rather than green
 };
 
 /// Everything one frame draws, in world metres. Tile instances are in row order; entities in draw order

@@ -42,6 +42,15 @@ std::uint64_t Simulation::tick(TickInput input, TickObserver* observer) {
     return lastHash_;
 }
 
+void Simulation::replaceBrains(std::shared_ptr<const BrainSet> brains) {
+    if (!brains) return;
+    for (int k = 0; k < kMonsterKindCount; ++k) {
+        const auto& def = brains->kinds[static_cast<std::size_t>(k)];
+        if (def && def != brains_->kinds[static_cast<std::size_t>(k)]) npcs_->replaceBrain(def);
+    }
+    brains_ = std::move(brains);
+}
+
 void Simulation::hashMindsInto(Hasher& h) const {
     npcs_->hashInto(h);
     h.i32(stats_.lootStolen);

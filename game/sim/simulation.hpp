@@ -42,6 +42,12 @@ public:
     /// Running) a tick changes nothing and returns the same hash.
     std::uint64_t tick(TickInput input, TickObserver* observer = nullptr);
 
+    /// Live editing, between two ticks: the monsters of every kind whose brain differs in `brains` think
+    /// with the new one from the next tick on (NpcSystem::replaceBrain: bodies and working memory kept).
+    /// The hash goes on from the same state, so a run with a swap is reproducible only by one that makes
+    /// the same swap at the same tick: replays do not record swaps, and the app ends a recording at one.
+    void replaceBrains(std::shared_ptr<const BrainSet> brains);
+
     const World& world() const { return *world_; }
     /// The world, for tools and tests that change it between ticks (requestSpawn, setFlags, ...).
     World& world() { return *world_; }

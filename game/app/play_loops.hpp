@@ -1,0 +1,24 @@
+// The two ways `deixis play` runs a session: in a window, or headless.
+#pragma once
+
+#include <string>
+
+#include "app/play_session.hpp"
+
+namespace deixis::render {
+class RenderContext;
+}
+
+namespace deixis::app {
+
+/// The window loop: keys (arrows/WASD, space, E, P, R, F1, F12, Esc), clicks, live editing, 60 Hz.
+int playWindow(PlaySession& session, render::RenderContext& ctx);
+
+/// Headless: as fast as possible to the tick count (then the screenshot); with --watch, paced at 60
+/// ticks per second of real time with live editing, until --ticks of real time or SIGINT/SIGTERM.
+int playHeadless(PlaySession& session, std::uint32_t ticks);
+
+/// Writes what the context shows now as a PNG; false with the reason printed.
+bool saveFramebuffer(render::RenderContext& ctx, const std::string& path);
+
+}  // namespace deixis::app

@@ -1,0 +1,201 @@
+// The play session: restarting, stepping, recording, live edits, the frame and what it writes at the end.
+#include "app/play_session.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "app/run_report.hpp"
+#include "files/files.hpp"
+#include "render/context.hpp"
+#include "render/npc_overlay.hpp"
+#include "render/renderer.hpp"
+#include "render/screenshot.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+constexpr std::uint32_t kNoticeTicks = 180;   // a live-editing notice stays up 3 s
+constexpr std::size_t kPanelProblems = 6;     // the error panel shows the first few problems
+
+}  // namespace
+
+PlaySession::PlaySession(std::unique_ptr<game::RunFiles> files, PlayOptions options, InputSource source,
+                         game::InputScript script)
+    : options_(std::move(options)), source_(source), script_(std::move(script)),
+      live_(std::make_unique<game::LiveFiles>(std::move(files), options_.seed)) {
+    if (options_.watch) watcher_ = std::make_unique<game::FileWatcher>(live_->watched());
+    restart();
+}
+
+PlaySession::~PlaySession() = default;
+
+bool PlaySession::openTrace() {
+    if (options_.trace.empty()) return true;
+    const std::string& id = options_.trace[0];
+    char* end = nullptr;
+    const unsigned long entity = std::strtoul(id.c_str(), &end, 10);
+    if (id.empty() || *end != '\0' || entity > 0xffffffffUL) {
+        std::fprintf(stderr, "deixis play: --trace expects an NPC id (entity index), not '%s'\n", id.c_str());
+        return false;
+    }
+    traceEntity_ = static_cast<std::uint32_t>(entity);
+    trace_.reset(std::fopen(options_.trace[1].c_str(), "w"));
+    if (!trace_) {
+        std::fprintf(stderr, "%s: error: cannot write trace file\n", options_.trace[1].c_str());
+        return false;
+    }
+    return true;
+}
+
+void PlaySession::restart() {
+    const game::RunFiles& files = live_->files();
+    game::NpcOptions npcOptions;
+    npcOptions.threads = options_.threads;  // any count gives the same hashes: recordings do not store it
+    sim_ = std::make_unique<game::Simulation>(files.level, files.brains, npcOptions);
+    // A restart while recording starts the recording over: the file holds the last attempt, the one a
+    // replay can reproduce from tick 0.
+    recorder_ = options_.recordPath.empty() ? nullptr : std::make_unique<game::Recorder>(*sim_, files);
+    pilot_ = {};
+    cursor_.emplace(script_.runs);
+}
+
+game::TickInput PlaySession::nextInput(const HeldKeys& k) {
+    switch (source_) {
+        case InputSource::Autopilot: return game::autopilot(sim_->world(), pilot_);
+        case InputSource::Script: return cursor_->next();
+        case InputSource::Keyboard: break;
+    }
+    game::TickInput in;
+    const int dx = static_cast<int>(k.right) - static_cast<int>(k.left);
+    const int dy = static_cast<int>(k.up) - static_cast<int>(k.down);
+    // TickInput directions counter-clockwise from east; index [dy + 1][dx + 1].
+    constexpr std::uint8_t kDir[3][3] = {{6, 7, 8}, {5, 0, 1}, {4, 3, 2}};
+    in.move = kDir[dy + 1][dx + 1];
+    if (k.fire) in.buttons |= game::TickInput::kFire;
+    if (k.use) in.buttons |= game::TickInput::kUse;
+    return in;
+}
+
+void PlaySession::step(const HeldKeys& keys) {
+    ++sessionTicks_;
+    const game::TickInput raw = nextInput(keys);
+    if (recorder_) {
+        sim_->tick(recorder_->push(raw));  // the simulation plays the quantized input that is stored
+        recorder_->afterTick(*sim_);
+    } else {
+        sim_->tick(raw);
+    }
+    // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
+    if (trace_) {
+        const std::string line = sim_->npcs().traceJson(sim_->world(), traceEntity_);
+        if (!line.empty()) std::fprintf(trace_.get(), "{\"tick\":%u,\"npc\":%s}\n", sim_->tickCount(), line.c_str());
+    }
+}
+
+void PlaySession::pollEdits() {
+    if (!watcher_) return;
+    for (const std::string& path : watcher_->poll()) apply(live_->reload(path));
+}
+
+void PlaySession::endRecording(const std::string& why) {
+    if (!recorder_) return;
+    std::string error;
+    const std::vector<std::uint8_t> bytes = recorder_->finish(*sim_);
+    if (!game::writeFile(options_.recordPath, bytes, &error)) std::fprintf(stderr, "%s\n", error.c_str());
+    else
+        std::printf("recording %s ended at tick %u: %s (a replay cannot reproduce a live edit; the next restart "
+                    "records again)\n",
+                    options_.recordPath.c_str(), sim_->tickCount(), why.c_str());
+    recorder_.reset();
+}
+
+void PlaySession::apply(const game::Edit& edit) {
+    for (const ai::Diagnostic& d : edit.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    const std::uint32_t tick = sim_->tickCount();
+    switch (edit.kind) {
+        case game::EditKind::Unchanged: return;
+        case game::EditKind::Invalid:
+            std::fprintf(stderr, "%s: not reloaded: keeping the last good version (tick %u)\n", edit.file.c_str(), tick);
+            notice_ = "error in " + std::filesystem::path(edit.file).filename().string();
+            noticeIsError_ = true;
+            break;
+        case game::EditKind::BrainReloaded:
+            endRecording(edit.file + " reloaded");
+            sim_->replaceBrains(edit.brains);
+            std::printf("reloaded %s at tick %u\n", edit.file.c_str(), tick);
+            notice_ = "reloaded " + std::filesystem::path(edit.file).filename().string();
+            noticeIsError_ = false;
+            break;
+        case game::EditKind::LevelReloaded:
+            restart();
+            watcher_->watch(live_->watched());  // the level may name other brains now
+            std::printf("reloaded %s at tick %u (level restarted)\n", edit.file.c_str(), tick);
+            notice_ = "reloaded " + std::filesystem::path(edit.file).filename().string();
+            noticeIsError_ = false;
+            break;
+    }
+    std::fflush(stdout);
+    noticeUntil_ = static_cast<std::uint32_t>(sessionTicks_) + kNoticeTicks;
+}
+
+void PlaySession::buildScene(render::Scene& scene) const {
+    render::buildScene(sim_->world(), scene);
+    const std::vector<ai::Diagnostic> problems = live_->problems();
+    for (std::size_t i = 0; i < problems.size() && i < kPanelProblems; ++i) scene.hud.problems.push_back(ai::format(problems[i]));
+    if (problems.size() > kPanelProblems)
+        scene.hud.problems.push_back("... and " + std::to_string(problems.size() - kPanelProblems) + " more");
+    if (sessionTicks_ < noticeUntil_) {
+        scene.hud.notice = notice_;
+        scene.hud.noticeIsError = noticeIsError_;
+    }
+}
+
+bool PlaySession::writeFrame(render::RenderContext& ctx, render::Renderer& renderer, bool overlay,
+                             const std::string& path) const {
+    render::Scene scene;
+    buildScene(scene);
+    if (overlay) render::drawNpcOverlay(*sim_, renderer);
+    renderer.draw(scene, ctx.width(), ctx.height(), {});
+    const render::Image image = render::readFramebuffer(ctx.gl(), ctx.width(), ctx.height());
+    std::string error;
+    if (!render::writePng(path, image, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return false;
+    }
+    return true;
+}
+
+std::string PlaySession::shotPath() const {
+    std::string base = options_.screenshotPath.empty() ? "out/shot.png" : options_.screenshotPath;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".png") == 0) base.resize(base.size() - 4);
+    return base + "-tick" + std::to_string(sim_->tickCount()) + ".png";
+}
+
+int PlaySession::finish() {
+    std::string error;
+    if (recorder_) {
+        const std::vector<std::uint8_t> bytes = recorder_->finish(*sim_);
+        if (!game::writeFile(options_.recordPath, bytes, &error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return kExitUsage;
+        }
+        recorder_.reset();
+    }
+    if (!options_.statsPath.empty() && !game::writeFile(options_.statsPath, runReport(*sim_).dump(2) + "\n", &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return kExitUsage;
+    }
+    return kExitOk;
+}
+
+void PlaySession::printSummary(const char* mode) const {
+    const game::World& w = sim_->world();
+    const game::HeroView hero = w.hero();
+    std::printf("play %s (%s): %u ticks, outcome %s, score %d, health %d, final hash 0x%016llx\n",
+                options_.levelPath.c_str(), mode, w.tickCount(), game::outcomeName(w.outcome()), hero.score,
+                hero.health, static_cast<unsigned long long>(sim_->lastHash()));
+}
+
+}  // namespace deixis::app

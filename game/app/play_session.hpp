@@ -1,0 +1,105 @@
+// A `deixis play` session: the run, its inputs, recording, live editing, and what it writes at the end.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "files/watch.hpp"
+#include "input/autopilot.hpp"
+#include "input/input_script.hpp"
+#include "render/scene.hpp"
+#include "replay/replay_run.hpp"
+#include "sim/live_files.hpp"
+#include "sim/simulation.hpp"
+
+namespace deixis::render {
+class RenderContext;
+class Renderer;
+}  // namespace deixis::render
+
+namespace deixis::app {
+
+struct PlayOptions {
+    std::string levelPath = "levels/tutorial.lvl";
+    bool headless = false;
+    bool autopilot = false;
+    bool watch = false;  // live editing (always on in a window)
+    std::optional<std::uint32_t> ticks;
+    std::string recordPath, screenshotPath, statsPath, inputPath;
+    int threads = 1;
+    bool overlay = false;  // F1 overlay on from the start (window) / drawn into the screenshot (headless)
+    std::optional<std::uint64_t> seed;
+    std::vector<std::string> trace;  // --trace NPC_ID FILE
+};
+
+/// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
+enum class InputSource { Keyboard, Autopilot, Script };
+
+/// The keys a player holds this tick (the window samples them; headless runs hold none).
+struct HeldKeys {
+    bool left = false, right = false, up = false, down = false, fire = false, use = false;
+};
+
+/// One play session. The simulation is rebuilt on restart (R) and when a saved level reloads; brains
+/// saved while it runs are swapped in between two ticks. Everything here runs in the app's loop, never
+/// inside a tick.
+class PlaySession {
+public:
+    PlaySession(std::unique_ptr<game::RunFiles> files, PlayOptions options, InputSource source, game::InputScript script);
+    ~PlaySession();
+
+    /// --trace NPC_ID FILE; false with the reason printed when it cannot be set up.
+    bool openTrace();
+    /// A fresh simulation at tick 0 (R). A recording starts over with it.
+    void restart();
+    /// One tick on the session's input source (`keys` for the keyboard).
+    void step(const HeldKeys& keys);
+    /// Live editing: checks the watched files and applies what changed (between two ticks). Prints one
+    /// line per event on stdout (`reloaded FILE at tick N`), problems on stderr. No-op unless watching.
+    void pollEdits();
+    /// Writes the replay and stats (once, at the end). Returns an exit code.
+    int finish();
+    /// One line: level, mode, ticks, outcome, score, health, final hash.
+    void printSummary(const char* mode) const;
+
+    /// Scene of the current state for drawing, with the live-editing panel and notice filled in.
+    void buildScene(render::Scene& scene) const;
+    /// Draws the current frame (overlay when `overlay`) into `ctx` and writes it as a PNG. false + a
+    /// printed reason on failure.
+    bool writeFrame(render::RenderContext& ctx, render::Renderer& renderer, bool overlay, const std::string& path) const;
+    /// The path of an on-demand screenshot (F12, SIGUSR1): next to --screenshot, with the tick.
+    std::string shotPath() const;
+
+    const game::Simulation& sim() const { return *sim_; }
+    const PlayOptions& options() const { return options_; }
+    InputSource source() const { return source_; }
+    bool watching() const { return watcher_ != nullptr; }
+    bool ended() const { return sim_->outcome() != game::Outcome::Running; }
+
+private:
+    game::TickInput nextInput(const HeldKeys& keys);
+    void apply(const game::Edit& edit);
+    void endRecording(const std::string& why);
+
+    PlayOptions options_;
+    InputSource source_;
+    game::InputScript script_;
+    std::unique_ptr<game::LiveFiles> live_;
+    std::unique_ptr<game::FileWatcher> watcher_;
+    std::unique_ptr<game::Simulation> sim_;
+    std::unique_ptr<game::Recorder> recorder_;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_{nullptr, std::fclose};
+    std::uint32_t traceEntity_ = 0;
+    game::AutopilotState pilot_;
+    std::optional<game::InputCursor> cursor_;
+    std::string notice_;           // last live-editing event, shown for a few seconds
+    bool noticeIsError_ = false;
+    std::uint32_t noticeUntil_ = 0;  // session ticks
+    std::uint64_t sessionTicks_ = 0;
+};
+
+}  // namespace deixis::app

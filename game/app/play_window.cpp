@@ -1,0 +1,166 @@
+// `deixis play` in an SDL2 window: events, a fixed 60 Hz simulation on an accumulator, one frame per refresh.
+#include <SDL2/SDL.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/command.hpp"
+#include "app/play_loops.hpp"
+#include "app/signals.hpp"
+#include "render/context.hpp"
+#include "render/npc_overlay.hpp"
+#include "render/renderer.hpp"
+#include "render/screenshot.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+/// What the window's keys and clicks asked for, between two frames.
+struct WindowState {
+    bool paused = false, quit = false, overlay = false, shot = false;
+    std::uint32_t inspected = game::EntityId::kNone;  // the monster last clicked: its mind is drawn beside it
+};
+
+void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
+    const std::uint32_t tick = session.sim().tickCount();
+    switch (key) {
+        case SDLK_ESCAPE: ws.quit = true; break;
+        case SDLK_p:
+            ws.paused = !ws.paused;
+            std::printf("%s at tick %u\n", ws.paused ? "paused" : "resumed", tick);
+            break;
+        case SDLK_F1:
+            ws.overlay = !ws.overlay;
+            std::printf("overlay %s at tick %u\n", ws.overlay ? "on" : "off", tick);
+            break;
+        case SDLK_F12: ws.shot = true; break;
+        case SDLK_r:
+            session.restart();
+            ws.inspected = game::EntityId::kNone;
+            std::printf("restarted %s at tick %u\n", session.options().levelPath.c_str(), tick);
+            break;
+        default: return;
+    }
+    std::fflush(stdout);
+}
+
+void handleClick(PlaySession& session, WindowState& ws, const SDL_MouseButtonEvent& b, render::RenderContext& ctx,
+                 const render::Renderer& renderer) {
+    // Window coordinates -> drawable pixels (high-DPI) -> world metres via the last frame's camera.
+    int winW = 1, winH = 1;
+    SDL_GetWindowSize(SDL_GetWindowFromID(b.windowID), &winW, &winH);
+    const render::Point px{static_cast<float>(b.x) * static_cast<float>(ctx.width()) / static_cast<float>(std::max(winW, 1)),
+                           static_cast<float>(b.y) * static_cast<float>(ctx.height()) / static_cast<float>(std::max(winH, 1))};
+    ws.inspected = render::pickMonster(session.sim().world(), renderer.camera().screenToWorld(px)).value_or(game::EntityId::kNone);
+    if (ws.inspected != game::EntityId::kNone)
+        std::printf("tick %u: %s", session.sim().tickCount(), render::inspectorText(session.sim(), ws.inspected).c_str());
+}
+
+HeldKeys heldKeys() {
+    const Uint8* k = SDL_GetKeyboardState(nullptr);
+    HeldKeys h;
+    h.right = k[SDL_SCANCODE_RIGHT] || k[SDL_SCANCODE_D];
+    h.left = k[SDL_SCANCODE_LEFT] || k[SDL_SCANCODE_A];
+    h.up = k[SDL_SCANCODE_UP] || k[SDL_SCANCODE_W];
+    h.down = k[SDL_SCANCODE_DOWN] || k[SDL_SCANCODE_S];
+    h.fire = k[SDL_SCANCODE_SPACE];
+    h.use = k[SDL_SCANCODE_E];
+    return h;
+}
+
+/// Frames per second, averaged over half a second.
+struct FpsMeter {
+    Uint64 start = SDL_GetPerformanceCounter();
+    int frames = 0;
+    float fps = 0;
+    void frame(Uint64 now, double freq) {
+        ++frames;
+        const double span = static_cast<double>(now - start) / freq;
+        if (span < 0.5) return;
+        fps = static_cast<float>(frames / span);
+        frames = 0;
+        start = now;
+    }
+};
+
+}  // namespace
+
+int playWindow(PlaySession& session, render::RenderContext& ctx) {
+    std::string error;
+    std::unique_ptr<render::Renderer> renderer = render::Renderer::create(ctx.gl(), &error);
+    if (!renderer) {
+        std::fprintf(stderr, "deixis play: %s\n", error.c_str());
+        return kExitUsage;
+    }
+    const std::optional<std::uint32_t> ticks = session.options().ticks;
+    const double freq = static_cast<double>(SDL_GetPerformanceFrequency());
+    Uint64 last = SDL_GetPerformanceCounter();
+    FpsMeter fps;
+    double accumulator = 0;
+    WindowState ws;
+    ws.overlay = session.options().overlay;
+    render::Scene scene;
+
+    while (!ws.quit && !stopRequested()) {
+        // Input events: quitting, pausing, restarting, inspecting. Movement is sampled per tick below.
+        for (SDL_Event ev; SDL_PollEvent(&ev);) {
+            if (ev.type == SDL_QUIT) ws.quit = true;
+            if (ev.type == SDL_KEYDOWN && !ev.key.repeat) handleKey(session, ws, ev.key.keysym.sym);
+            if (ev.type == SDL_MOUSEBUTTONDOWN && ev.button.button == SDL_BUTTON_LEFT) handleClick(session, ws, ev.button, ctx, *renderer);
+        }
+        session.pollEdits();  // between ticks: saved brains swap in, a saved level restarts
+
+        // Update: as many fixed ticks as real time allows (at most a quarter second of catch-up).
+        const Uint64 now = SDL_GetPerformanceCounter();
+        accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
+        last = now;
+        const HeldKeys keys = heldKeys();
+        while (accumulator >= static_cast<double>(game::kTickSeconds)) {
+            accumulator -= static_cast<double>(game::kTickSeconds);
+            if (ws.paused || session.ended()) continue;
+            if (ticks && session.sim().tickCount() >= *ticks) break;
+            session.step(keys);
+        }
+        // A bounded run (tests, demos) ends at its tick count or when the game is decided.
+        if (ticks && (session.sim().tickCount() >= *ticks || session.ended())) ws.quit = true;
+
+        // Draw
+        session.buildScene(scene);
+        if (ws.paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
+        if (ws.overlay) render::drawNpcOverlay(session.sim(), *renderer);
+        if (ws.inspected != game::EntityId::kNone) {
+            const float spacing = static_cast<float>(render::hudFontScale(ctx.height()) * 9) /
+                                  std::max(renderer->camera().pixelsPerMetre, 1.0f);
+            if (!render::drawInspector(session.sim(), *renderer, ws.inspected, spacing)) ws.inspected = game::EntityId::kNone;
+        }
+        renderer->draw(scene, ctx.width(), ctx.height(), {fps.fps, true, -1});
+        if (ws.shot || takeScreenshotRequest()) {  // F12 or SIGUSR1: this frame, named by its tick
+            const std::string path = session.shotPath();
+            if (saveFramebuffer(ctx, path)) std::printf("screenshot %s at tick %u\n", path.c_str(), session.sim().tickCount());
+            std::fflush(stdout);
+            ws.shot = false;
+        }
+        if (ws.quit && !session.options().screenshotPath.empty()) saveFramebuffer(ctx, session.options().screenshotPath);
+        ctx.present();
+        fps.frame(now, freq);
+    }
+    renderer.reset();
+    const int rc = session.finish();
+    session.printSummary("window");
+    return rc;
+}
+
+bool saveFramebuffer(render::RenderContext& ctx, const std::string& path) {
+    const render::Image image = render::readFramebuffer(ctx.gl(), ctx.width(), ctx.height());
+    std::string error;
+    if (!render::writePng(path, image, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace deixis::app

@@ -1,0 +1,89 @@
+// Keyboard play in a real SDL2 window under Xvfb, driven by xdotool: what a player presses, what they see.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "child.hpp"
+
+namespace fs = std::filesystem;
+using deixis::testing::Child;
+using deixis::testing::sh;
+
+namespace {
+
+/// Holds a key down for a while: the game samples held keys once per tick, so a bare tap can fall
+/// between two samples.
+void hold(const std::string& key, double seconds) {
+    sh("xdotool keydown " + key);
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    sh("xdotool keyup " + key);
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// `deixis play` on the tutorial in a window of its own X server, focused.
+struct WindowGame {
+    deixis::testing::Xvfb x;
+    Child game;
+    explicit WindowGame(const fs::path& dir)
+        : game({DEIXIS_EXE, "play", std::string(DEIXIS_SOURCE_DIR) + "/levels/tutorial.lvl", "--stats", "stats.json"},
+               dir.string()) {
+        REQUIRE(x.ok());
+        REQUIRE(game.started());
+        REQUIRE(sh("xdotool search --sync --name 'Deixis - Tutorial Arena' windowfocus --sync >/dev/null") == 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    }
+};
+
+}  // namespace
+
+TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, Esc quits with 0", "[app][window][keys]") {
+    const fs::path dir = scratch("keys_play");
+    WindowGame w(dir);
+    hold("Right", 0.8);  // the tutorial's hero starts in the top-left corner, facing east
+    hold("space", 0.3);
+    sh("xdotool key F1");
+    CHECK(w.game.waitFor("^overlay on at tick [0-9]+$"));
+    sh("xdotool key F1");
+    CHECK(w.game.waitFor("^overlay off at tick [0-9]+$"));
+    sh("xdotool key p");
+    const std::optional<std::string> paused = w.game.waitFor("^paused at tick [0-9]+$");
+    REQUIRE(paused);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // paused: no tick passes
+    sh("xdotool key p");
+    const std::optional<std::string> resumed = w.game.waitFor("^resumed at tick [0-9]+$");
+    REQUIRE(resumed);
+    CHECK(resumed->substr(resumed->find("tick")) == paused->substr(paused->find("tick")));
+    sh("xdotool key Escape");
+    REQUIRE(w.game.wait() == 0);
+    const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
+    INFO(stats.dump());
+    CHECK(stats["hero"]["position"][0].get<double>() > 3.0);  // walked east from x = 1.5
+    CHECK(stats["hero"]["bolts_fired"].get<int>() >= 1);
+    CHECK(stats["outcome"] == "running");
+}
+
+TEST_CASE("R restarts the level from tick 0, and Esc still quits with 0", "[app][window][keys]") {
+    const fs::path dir = scratch("keys_restart");
+    WindowGame w(dir);
+    hold("Right", 0.5);
+    sh("xdotool key r");
+    const std::optional<std::string> restarted = w.game.waitFor("^restarted .*tutorial\\.lvl at tick [0-9]+$");
+    REQUIRE(restarted);
+    sh("xdotool key Escape");
+    REQUIRE(w.game.wait() == 0);
+    const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
+    const unsigned before = static_cast<unsigned>(std::stoul(restarted->substr(restarted->rfind(' ') + 1)));
+    INFO(stats.dump());
+    CHECK(before > 0);
+    CHECK(stats["hero"]["position"][0].get<double>() == Approx(1.5));  // back at the start, not moved since
+    CHECK(stats["hero"]["bolts_fired"].get<int>() == 0);
+}
