@@ -31,24 +31,31 @@ struct Scratch {
     std::string brain() const { return deixis::testing::slurp(dir / "grunt.pl"); }
 };
 
-/// The largest tick in the trace whose NPC chose `behavior` (0 if never), and the last tick traced.
-std::pair<unsigned, unsigned> lastChosen(const fs::path& trace, const std::string& behavior) {
+struct Chosen {
+    unsigned first = 0, last = 0;  // ticks the traced NPC chose the behavior first and last (0: never)
+    unsigned traced = 0;           // the last tick traced at all
+};
+
+/// When the traced NPC chose `behavior`, from the trace file as it stands.
+Chosen chosen(const fs::path& trace, const std::string& behavior) {
     std::istringstream lines(deixis::testing::slurp(trace));
-    unsigned found = 0, last = 0;
+    Chosen c;
     const std::regex tick("^\\{\"tick\":([0-9]+)");
     for (std::string line; std::getline(lines, line);) {
         std::smatch m;
         if (!std::regex_search(line, m, tick)) continue;
-        last = static_cast<unsigned>(std::stoul(m[1]));
-        if (line.find("\"chosen\":{\"name\":\"" + behavior + "\"") != std::string::npos) found = last;
+        c.traced = static_cast<unsigned>(std::stoul(m[1]));
+        if (line.find("\"chosen\":{\"name\":\"" + behavior + "\"") == std::string::npos) continue;
+        if (c.first == 0) c.first = c.traced;
+        c.last = c.traced;
     }
-    return {found, last};
+    return c;
 }
 
 /// Waits until the trace shows `behavior` chosen at a tick after `after`; that tick, or 0.
 unsigned waitChosen(const fs::path& trace, const std::string& behavior, unsigned after) {
     for (int i = 0; i < 400; ++i) {
-        const unsigned t = lastChosen(trace, behavior).first;
+        const unsigned t = chosen(trace, behavior).last;
         if (t > after) return t;
         std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
@@ -92,14 +99,15 @@ void liveEditWalkthrough(Child& game, const Scratch& s, const std::function<void
     const std::optional<std::string> reloaded = game.waitFor("^reloaded .*grunt\\.pl at tick [0-9]+$");
     INFO(game.out() << game.err());
     REQUIRE(reloaded);
-    CHECK(lastChosen(trace, "flee").first == 0);  // never before the edit
+    const unsigned firstFlee = chosen(trace, "flee").first;
+    CHECK((firstFlee == 0 || firstFlee > tickOf(*reloaded)));  // never before the edit
     CHECK(waitChosen(trace, "flee", tickOf(*reloaded)) > tickOf(*reloaded));
 
     // 3. A broken save (the VS Code way): the error line, the game runs on, the panel shows it.
     deixis::testing::saveInPlace(s.dir / "grunt.pl", fleeing + "\noops(X :- hero(X).\n");
     const std::optional<std::string> error = game.waitFor("grunt\\.pl:[0-9]+:[0-9]+: error: ", true);
     REQUIRE(error);
-    const unsigned tickAtError = lastChosen(trace, "flee").second;
+    const unsigned tickAtError = chosen(trace, "flee").traced;
     screenshot();
     const std::optional<std::string> shot = game.waitFor("^screenshot (\\S+) at tick [0-9]+$");
     REQUIRE(shot);
