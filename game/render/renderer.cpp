@@ -253,6 +253,8 @@ void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
     labels_.push_back({pos, std::string(text), colour});
 }
 
+void Renderer::addRect(Point min, Point max, Colour colour) { rects_.push_back({min, max, colour}); }
+
 void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text,
                         Colour colour) const {
     const float s = static_cast<float>(scale);
@@ -283,6 +285,11 @@ void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, i
 }
 
 void Renderer::hudLabels() {
+    // World rectangles first (under the labels), as pixel panels through this frame's camera.
+    for (const Rect& r : rects_) {
+        const Point a = camera_.worldToScreen({r.min.x, r.max.y}), b = camera_.worldToScreen({r.max.x, r.min.y});
+        overlay_.push_back(panel(a.x, a.y, b.x - a.x, b.y - a.y, r.colour));
+    }
     // Labels at the HUD's scale when tiles are large enough to leave room for them.
     const int ls = camera_.pixelsPerMetre >= 32.0f ? hudFontScale(camera_.viewportHeight) : std::max(1, hudFontScale(camera_.viewportHeight) - 1);
     const float lfs = static_cast<float>(ls);
@@ -411,6 +418,7 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     stats_.glError = gl.GetError();
     lines_.clear();
     labels_.clear();
+    rects_.clear();
 }
 
 void Renderer::clearFrame() {

@@ -81,6 +81,8 @@ public:
     void addLine(Point a, Point b, Colour colour);
     /// A short text label centred above `pos` (in the HUD font).
     void addLabel(Point pos, std::string_view text, Colour colour = palette::kHudText);
+    /// A filled rectangle over the world (heat maps), from `min` to `max` in world metres; alpha blends.
+    void addRect(Point min, Point max, Colour colour);
 
     /// Draws one frame of `scene` into a viewport of width x height pixels (the whole drawable),
     /// then clears the debug layer. Never changes the scene.
@@ -143,6 +145,11 @@ private:
     };
     std::vector<LineVertex> lines_;
     std::vector<Label> labels_;
+    struct Rect {
+        Point min, max;
+        Colour colour;
+    };
+    std::vector<Rect> rects_;
     std::vector<Instance> overlay_;         // screen-space HUD + labels, rebuilt every frame
     std::vector<Instance> sortedEntities_;  // the scene's entities regrouped by shader group
     Scene scene_;

@@ -1,0 +1,136 @@
+// Playing a sweep's runs: one Simulation and one seeded autopilot per run, runs shared out to worker threads.
+#include "app/sweep_run.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "input/autopilot.hpp"
+#include "sim/simulation.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+constexpr std::uint32_t kUndecidedCap = 60 * 60 * 60;  // a level without a time limit: one hour at most
+
+double rounded(float v) { return std::round(static_cast<double>(v) * 100.0) / 100.0; }
+
+std::string hex(std::uint64_t v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+nlohmann::ordered_json deathOf(const game::RunStats& s) {
+    if (!s.heroDied) return nullptr;
+    nlohmann::ordered_json d;
+    d["cause"] = game::causeName(s.deathCause);
+    d["by"] = s.deathCause == game::Cause::Drain ? "drain" : game::monsterKindName(s.deathBy);
+    d["at"] = {rounded(s.deathPosition.x), rounded(s.deathPosition.y)};
+    return d;
+}
+
+nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& levelName, int run, std::uint64_t seed,
+                               std::uint32_t maxTicks) {
+    game::Level level = files.level;
+    level.params.seed = seed;
+    game::Simulation sim(level, files.brains);
+    game::AutopilotState pilot(seed);
+    const std::uint32_t limit = maxTicks ? maxTicks : kUndecidedCap;
+    while (sim.outcome() == game::Outcome::Running && sim.tickCount() < limit) sim.tick(game::autopilot(sim.world(), pilot));
+
+    const game::RunStats& stats = sim.stats();
+    const game::HeroView hero = sim.world().hero();
+    nlohmann::ordered_json damage = nlohmann::ordered_json::object();
+    for (int k = 0; k < game::kMonsterKindCount; ++k)
+        damage[game::monsterKindName(static_cast<game::MonsterKind>(k))] = stats.damageByKind[static_cast<std::size_t>(k)];
+    nlohmann::ordered_json behaviors = nlohmann::ordered_json::object();
+    for (const auto& [name, n] : sim.npcs().behaviorTicks()) behaviors[name] = n;
+    nlohmann::ordered_json hurts = nlohmann::ordered_json::array();
+    for (const game::HeroHurt& h : stats.hurts) hurts.push_back({rounded(h.position.x), rounded(h.position.y), h.amount});
+    nlohmann::ordered_json j;
+    j["level"] = levelName;
+    j["run"] = run;
+    j["seed"] = seed;
+    j["outcome"] = game::outcomeName(sim.outcome());
+    j["ticks"] = sim.tickCount();
+    j["score"] = hero.score;
+    j["health"] = hero.health;
+    j["damage_by_kind"] = damage;
+    j["behavior_ticks"] = behaviors;
+    j["loot_stolen"] = stats.lootStolen;
+    j["blocks_broken"] = stats.blocksBroken;
+    j["hash"] = hex(sim.lastHash());
+    j["death"] = deathOf(stats);
+    j["hurts"] = hurts;
+    return j;
+}
+
+/// The progress line: runs done of the total and an ETA, on a terminal redrawn in place, else one line
+/// every tenth of the runs.
+class Progress {
+public:
+    explicit Progress(std::size_t total) : total_(total), tty_(isatty(2) != 0), start_(Clock::now()) {}
+    void show(std::size_t done, bool last) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+        const double eta = done ? elapsed / static_cast<double>(done) * static_cast<double>(total_ - done) : 0.0;
+        if (!tty_ && !last && done * 10 / std::max<std::size_t>(total_, 1) == shownTenth_) return;
+        shownTenth_ = done * 10 / std::max<std::size_t>(total_, 1);
+        std::fprintf(stderr, "%ssweep: %zu/%zu runs, %.0f s, ETA %.0f s%s", tty_ ? "\r" : "", done, total_, elapsed, eta,
+                     tty_ && !last ? "   " : "\n");
+        std::fflush(stderr);
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    std::size_t total_;
+    bool tty_;
+    Clock::time_point start_;
+    std::size_t shownTenth_ = 0;
+};
+
+}  // namespace
+
+std::uint64_t runSeed(std::uint64_t sweepSeed, int run) {
+    // splitmix64 of (S, i): neighbouring runs get unrelated seeds, and 0 (the default style) never comes.
+    std::uint64_t z = sweepSeed * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(run) + 1;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return z ? z : 1;
+}
+
+std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::unique_ptr<game::RunFiles>>& levels, int jobs) {
+    std::vector<RunRecord> records;
+    for (int l = 0; l < static_cast<int>(plan.levels.size()); ++l)
+        for (int r = plan.shard; r < plan.runs; r += plan.shards) records.push_back({l, r, {}});
+    std::atomic<std::size_t> next{0}, done{0};
+    auto worker = [&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < records.size();) {
+            RunRecord& rec = records[i];
+            rec.line = playOne(*levels[static_cast<std::size_t>(rec.level)], plan.levels[static_cast<std::size_t>(rec.level)],
+                               rec.run, runSeed(plan.seed, rec.run), plan.ticks);
+            done.fetch_add(1);
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < std::max(1, jobs); ++t) threads.emplace_back(worker);
+    Progress progress(records.size());
+    std::thread mine(worker);  // this thread reports progress while the others and `mine` play
+    while (done.load() < records.size()) {
+        progress.show(done.load(), false);
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    mine.join();
+    for (std::thread& t : threads) t.join();
+    progress.show(done.load(), true);
+    return records;
+}
+
+}  // namespace deixis::app

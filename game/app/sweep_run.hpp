@@ -1,0 +1,41 @@
+// Balance sweeps, the runs: many seeded autopilot playthroughs of levels, spread over worker threads.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/run_files.hpp"
+
+namespace deixis::app {
+
+/// What a sweep plays (Box2D-style definition struct). Written to DIR/sweep.json so `sweep merge` knows
+/// which shards belong together and in which order the levels come.
+struct SweepPlan {
+    std::vector<std::string> levels;  // as given on the command line, in that order
+    int runs = 100;                   // per level
+    std::uint64_t seed = 1;           // S: run i plays seed runSeed(S, i)
+    std::uint32_t ticks = 0;          // per run at most; 0 = until the run is decided (time limit, death, exit)
+    int shard = 0, shards = 1;        // this process plays runs shard, shard + shards, ...
+};
+
+/// The seed of run `run` of a sweep with seed `sweepSeed`: the world's RNG and the autopilot's style
+/// both take it, so every run can be reproduced alone (`play LEVEL --headless --seed X` plays the
+/// world the same way; `sweep --seed S` gives run i the same seed on any machine and shard).
+std::uint64_t runSeed(std::uint64_t sweepSeed, int run);
+
+/// One run's record: the line of DIR/runs.jsonl (keys in a fixed order, so the file is byte-identical
+/// whatever the number of workers or shards).
+struct RunRecord {
+    int level = 0;  // index into SweepPlan::levels
+    int run = 0;
+    nlohmann::ordered_json line;
+};
+
+/// Plays the runs of `plan` that belong to its shard on `jobs` threads, with a progress line (runs done
+/// of all, ETA) on stderr. Records come back in (level, run) order.
+std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::unique_ptr<game::RunFiles>>& levels, int jobs);
+
+}  // namespace deixis::app
