@@ -1,4 +1,4 @@
-// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame ...`, run by `./deixis bench`).
+// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot ...`, run by `./deixis bench`).
 #pragma once
 
 namespace deixis::bench {
@@ -12,5 +12,9 @@ int runKernelBench(int argc, char** argv);
 
 /// `frame`: whole-game ticks, mean ms per tick per phase (bench/frame.cpp). argv[0] is "frame".
 int runFrameBench(int argc, char** argv);
+
+/// `pilot`: the autopilot's cost on a large generated map, as a ratio to the same run with the hero idle
+/// (bench/pilot.cpp). argv[0] is "pilot".
+int runPilotBench(int argc, char** argv);
 
 }  // namespace deixis::bench
