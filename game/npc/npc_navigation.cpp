@@ -1,9 +1,7 @@
-// The NPCs' shared hero field: one BFS per tick over a window around the hero.
+// The NPCs' shared hero field: the shared BFS over a window around the hero, rebuilt when the hero changes cell.
 #include "npc/npc_navigation.hpp"
 
 #include <functional>
-
-#include <algorithm>
 
 namespace deixis::game {
 
@@ -16,36 +14,14 @@ void HeroField::update(const World& world, int radius) {
     version_ = world.grid().version();
     source_ = src;
     side_ = 2 * radius + 1;
-    x0_ = src.x - radius;
-    y0_ = src.y - radius;
-    dist_.assign(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), kUnreachable);
-    queue_.resize(dist_.size());
-    if (!hero.alive) return;
-    const Grid& grid = world.grid();
-    auto walk = [&](int x, int y) {
-        return x >= x0_ && y >= y0_ && x < x0_ + side_ && y < y0_ + side_ && grid.walkable(x, y);
-    };
-    std::size_t head = 0, tail = 0;
-    dist_[static_cast<std::size_t>((src.y - y0_) * side_ + (src.x - x0_))] = 0;
-    queue_[tail++] = (src.y - y0_) * side_ + (src.x - x0_);
-    while (head < tail) {
-        const int i = queue_[head++];
-        const int x = x0_ + i % side_, y = y0_ + i / side_;
-        const std::uint16_t d = dist_[static_cast<std::size_t>(i)];
-        for (int k = 0; k < 8; ++k) {
-            if (!stepAllowed(walk, x, y, k)) continue;
-            const int j = (y + kNeighbourDy[k] - y0_) * side_ + (x + kNeighbourDx[k] - x0_);
-            if (dist_[static_cast<std::size_t>(j)] != kUnreachable) continue;
-            dist_[static_cast<std::size_t>(j)] = static_cast<std::uint16_t>(d + 1);
-            queue_[tail++] = j;
-        }
-    }
+    FieldSpec spec;
+    spec.window = {src.x - radius, src.y - radius, side_, side_};
+    sources_.clear();
+    if (hero.alive) sources_.push_back(src);
+    field_.build(world.grid(), sources_, spec);
 }
 
-std::uint16_t HeroField::at(int x, int y) const {
-    if (x < x0_ || y < y0_ || x >= x0_ + side_ || y >= y0_ + side_) return kUnreachable;
-    return dist_[static_cast<std::size_t>((y - y0_) * side_ + (x - x0_))];
-}
+std::uint16_t HeroField::at(int x, int y) const { return field_.at(x, y); }
 
 CellPos HeroField::downhill(const Grid& grid, int x, int y) const {
     const std::uint16_t here = at(x, y);

@@ -14,7 +14,8 @@ namespace deixis::game {
 /// when the hero changes cell or the grid changes, and shared by all NPCs: the NPCs that route on it are the ones that
 /// perceive the hero, i.e. within perception radius, so a window a few cells wider than that radius
 /// serves them all while its cost stays the same on a 100 x 100 or a 1000 x 1000 map (the World's
-/// full-map field would cost O(map) per tick). Cells outside the window read as unreachable.
+/// full-map field would cost O(map) per tick). Cells outside the window read as unreachable. The
+/// search itself is the shared DistanceField BFS over that window.
 class HeroField {
 public:
     static constexpr std::uint16_t kUnreachable = 0xffff;
@@ -28,12 +29,12 @@ public:
     CellPos uphill(const Grid& grid, int x, int y) const;
 
 private:
-    int x0_ = 0, y0_ = 0, side_ = 0;
+    int side_ = 0;
     bool alive_ = false;
     std::uint64_t version_ = ~std::uint64_t{0};
     CellPos source_{-1, -1};
-    std::vector<std::uint16_t> dist_;
-    std::vector<int> queue_;
+    DistanceField field_;
+    std::vector<CellPos> sources_;  // the hero's cell, or none while it is dead (reused)
 };
 
 }  // namespace deixis::game

@@ -1,4 +1,4 @@
-// The tile grid shared by everyone: passability and BFS distance fields (one per target kind per tick).
+// The tile grid shared by everyone: passability and the one BFS (distance fields, whole map or a window).
 #pragma once
 
 #include <cstdint>
@@ -53,31 +53,68 @@ private:
     std::uint64_t version_ = 0;
 };
 
+/// A rectangle of cells, [x0, x0 + width) x [y0, y0 + height). It may stick out of the map: cells
+/// outside the map are walls.
+struct CellRect {
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+    bool contains(int x, int y) const { return x >= x0 && y >= y0 && x < x0 + width && y < y0 + height; }
+    bool empty() const { return width <= 0 || height <= 0; }
+};
+
+/// What a DistanceField searches. The default is the whole map over Grid::walkable.
+struct FieldSpec {
+    CellRect window;            // the cells searched; empty = the whole map. Outside it reads as unreachable
+    bool throughDoors = false;  // closed doors count as open (the hero with a key plans through them)
+    bool stopAtExits = false;   // exits are reached but never walked through (the autopilot leaves on purpose only)
+};
+
 /// BFS steps from the nearest source cell, 8-connected without cutting corners (a diagonal step needs
-/// both orthogonal neighbours walkable). kUnreachable where no source can be reached.
+/// both orthogonal neighbours walkable). kUnreachable where no source can be reached. The one BFS of
+/// the game: the World's shared full-map fields, the NPCs' windowed HeroField and the autopilot's
+/// planner all build one of these.
 class DistanceField {
 public:
     static constexpr std::uint16_t kUnreachable = 0xffff;
 
     /// Rebuilds the field from the given sources over grid.walkable (sources themselves always count).
     void build(const Grid& grid, const std::vector<CellPos>& sources, bool throughDoors = false);
+    /// The same over `spec`: a window, doors, exits. Sources outside the window are ignored.
+    void build(const Grid& grid, const std::vector<CellPos>& sources, const FieldSpec& spec);
+
+    /// build in three steps, for a caller that closes cells of its own for one search (the autopilot
+    /// keeps its distance from monsters): prepare the walk mask, block cells, then spread from sources.
+    void prepare(const Grid& grid, const FieldSpec& spec);
+    /// Closes a cell of the window for the next spread (no effect outside the window).
+    void block(int x, int y);
+    void spread(const std::vector<CellPos>& sources);
 
     std::uint16_t at(int x, int y) const {
-        return x < 0 || y < 0 || x >= width_ || y >= height_ ? kUnreachable
-                                                             : dist_[static_cast<std::size_t>((y + 1) * stride_ + x + 1)];
+        return window_.contains(x, y) ? dist_[slot(x, y)] : kUnreachable;
     }
     /// The neighbour of (x, y) one step closer to a source, or (x, y) itself when none is (at a source
     /// or unreachable). Ties go to the first in the fixed order E, N, W, S, NE, NW, SW, SE.
     CellPos downhill(const Grid& grid, int x, int y) const;
     /// The walkable neighbour that increases the distance most (fleeing), or (x, y) itself.
     CellPos uphill(const Grid& grid, int x, int y) const;
+    /// The cells from (x, y) down to its nearest source, both included, under the walk mask the field
+    /// was built with (so never through a blocked cell or an exit); ties in the fixed neighbour order.
+    /// Empty when (x, y) is unreachable.
+    void pathFrom(int x, int y, std::vector<CellPos>& out) const;
 
+    /// The cells searched (the whole map unless built over a window).
+    const CellRect& window() const { return window_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
-    // Padded by one cell on every side (the border is never walkable), so the BFS inner loop needs no
-    // bounds checks: it runs for every target kind every tick the sources move.
+    // Mask values: a stop cell may be entered but is never expanded.
+    static constexpr std::uint8_t kBlocked = 0, kOpen = 1, kStop = 2;
+    std::size_t slot(int x, int y) const {
+        return static_cast<std::size_t>((y - window_.y0 + 1) * stride_ + (x - window_.x0 + 1));
+    }
+    // The window padded by one cell on every side (the border is never walkable), so the BFS inner loop
+    // needs no bounds checks: it runs for every target kind every tick the sources move.
+    CellRect window_;
     int width_ = 0, height_ = 0, stride_ = 0;
     bool throughDoors_ = false;
     bool open(const Grid& grid, int x, int y) const;  // reachable and walkable (doors per throughDoors_)
@@ -102,7 +139,7 @@ bool stepAllowed(const Walk& walk, int x, int y, int k) {
 /// The allowed neighbour (stepAllowed under `walk`, fixed neighbour order) whose distance at(nx, ny)
 /// `better(d, best)` prefers over the best so far, starting from (x, y)'s own distance `here`; (x, y)
 /// itself when none is. Downhill (better = less) follows a field to its source, uphill away from it;
-/// shared by the full-map DistanceField and the NPCs' windowed HeroField.
+/// shared by the full-map fields and the NPCs' windowed HeroField.
 template <class At, class Walk, class Better>
 CellPos bestNeighbour(int x, int y, std::uint16_t here, const At& at, const Walk& walk, const Better& better) {
     CellPos best{x, y};
