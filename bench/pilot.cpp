@@ -52,13 +52,14 @@ struct Run {
     std::int32_t score = 0;
     int cellsVisited = 0;            // distinct cells the hero stood in: it went places
     int liveMonsters = 0;
+    std::uint32_t localPlans = 0, widePlans = 0, mapPlans = 0;  // the autopilot's searches, by reach
     game::Outcome outcome = game::Outcome::Running;
 };
 
 bool runOnce(const PilotOptions& o, const game::Level& level, bool pilot, Run& run) {
     const std::unique_ptr<World> world = buildPilotWorld(level);
     if (!world) return false;
-    game::AutopilotState state;
+    game::AutopilotState state(o.pilotSeed);
     std::vector<std::uint8_t> visited(static_cast<std::size_t>(level.width * level.height), 0);
     for (int t = 0; t < o.warmup + o.ticks; ++t) {
         const Stopwatch sw;
@@ -77,34 +78,46 @@ bool runOnce(const PilotOptions& o, const game::Level& level, bool pilot, Run& r
     run.cellsVisited = static_cast<int>(std::count(visited.begin(), visited.end(), std::uint8_t{1}));
     run.liveMonsters = static_cast<int>(world->monsters().size());
     run.outcome = world->outcome();
+    run.localPlans = state.localPlans;
+    run.widePlans = state.widePlans;
+    run.mapPlans = state.mapPlans;
     return true;
 }
 
 /// One mode's figures over its repetitions: per tick the fastest repetition (runs are deterministic,
 /// so tick i is the same work in every repetition), summed and divided by the tick count.
 struct Mode {
-    double msPerTick = 0, wallMsPerTick = 0, pilotMsPerTick = 0, pilotMaxMs = 0;
+    explicit Mode(std::size_t ticks) : tick(ticks), pilotPart(ticks) {}
+    ItemBest tick, pilotPart;
     Run last;
-};
-
-bool measure(const PilotOptions& o, const game::Level& level, bool pilot, Mode& mode) {
-    const auto n = static_cast<std::size_t>(o.ticks);
-    ItemBest tick(n), pilotPart(n);
-    for (int r = 0; r < o.reps; ++r) {
-        std::fprintf(stderr, "\rpilot: %s, run %d/%d...   ", pilot ? "autopilot" : "hero idle", r + 1, o.reps);
-        std::fflush(stderr);
-        Run run;
-        if (!runOnce(o, level, pilot, run)) return false;
-        for (std::size_t i = 0; i < n; ++i) {
+    void add(Run&& run) {
+        for (std::size_t i = 0; i < run.tickCpuNs.size(); ++i) {
             tick.add(i, run.tickWallNs[i], run.tickCpuNs[i]);
             pilotPart.add(i, run.pilotCpuNs[i], run.pilotCpuNs[i]);
         }
-        mode.last = std::move(run);
+        last = std::move(run);
     }
-    mode.msPerTick = tick.cpu() / o.ticks / 1e6;
-    mode.wallMsPerTick = tick.wall() / o.ticks / 1e6;
-    mode.pilotMsPerTick = pilotPart.cpu() / o.ticks / 1e6;
-    for (const Best& b : pilotPart.items) mode.pilotMaxMs = std::max(mode.pilotMaxMs, b.cpu / 1e6);
+    double msPerTick() const { return tick.cpu() / static_cast<double>(tick.items.size()) / 1e6; }
+    double wallMsPerTick() const { return tick.wall() / static_cast<double>(tick.items.size()) / 1e6; }
+    double pilotMsPerTick() const { return pilotPart.cpu() / static_cast<double>(pilotPart.items.size()) / 1e6; }
+    double pilotMaxMs() const {
+        double m = 0;
+        for (const Best& b : pilotPart.items) m = std::max(m, b.cpu / 1e6);
+        return m;
+    }
+};
+
+/// Idle and autopilot runs alternate, so a change in the machine's load hits both modes alike.
+bool measure(const PilotOptions& o, const game::Level& level, Mode& idle, Mode& pilot) {
+    for (int r = 0; r < o.reps; ++r)
+        for (Mode* mode : {&idle, &pilot}) {
+            const bool flying = mode == &pilot;
+            std::fprintf(stderr, "\rpilot: run %d/%d, %s...   ", r + 1, o.reps, flying ? "autopilot" : "hero idle");
+            std::fflush(stderr);
+            Run run;
+            if (!runOnce(o, level, flying, run)) return false;
+            mode->add(std::move(run));
+        }
     return true;
 }
 
@@ -120,14 +133,14 @@ void printJson(const PilotOptions& o, const game::Level& level, const Mode& idle
                 "\"reps\":%d,\"pilot_seed\":%llu,\"clock\":\"thread_cpu\","
                 "\"idle\":{\"ms_per_tick\":%s,\"wall_ms_per_tick\":%s},"
                 "\"autopilot\":{\"ms_per_tick\":%s,\"wall_ms_per_tick\":%s,\"autopilot_ms_per_tick\":%s,"
-                "\"autopilot_max_ms\":%s,\"score\":%d,\"treasure\":%d,\"kills\":%d,\"cells_visited\":%d,"
+                "\"autopilot_max_ms\":%s,\"local_plans\":%u,\"wide_plans\":%u,\"map_plans\":%u,\"score\":%d,\"treasure\":%d,\"kills\":%d,\"cells_visited\":%d,"
                 "\"monsters_alive_at_end\":%d,\"outcome\":\"%s\"},"
                 "\"targets\":{\"autopilot_cost_ratio\":{\"value\":%s,\"bar\":%.3f,\"met\":%s}}}\n",
                 level.width, level.height, o.map.monsters, o.map.generators, o.ticks, o.warmup, o.reps,
-                static_cast<unsigned long long>(o.pilotSeed), fmt(idle.msPerTick, "%.6f").c_str(),
-                fmt(idle.wallMsPerTick, "%.6f").c_str(), fmt(pilot.msPerTick, "%.6f").c_str(),
-                fmt(pilot.wallMsPerTick, "%.6f").c_str(), fmt(pilot.pilotMsPerTick, "%.6f").c_str(),
-                fmt(pilot.pilotMaxMs, "%.6f").c_str(), p.score, p.stats.treasureCollected, p.stats.monstersKilled,
+                static_cast<unsigned long long>(o.pilotSeed), fmt(idle.msPerTick(), "%.6f").c_str(),
+                fmt(idle.wallMsPerTick(), "%.6f").c_str(), fmt(pilot.msPerTick(), "%.6f").c_str(),
+                fmt(pilot.wallMsPerTick(), "%.6f").c_str(), fmt(pilot.pilotMsPerTick(), "%.6f").c_str(),
+                fmt(pilot.pilotMaxMs(), "%.6f").c_str(), p.localPlans, p.widePlans, p.mapPlans, p.score, p.stats.treasureCollected, p.stats.monstersKilled,
                 p.cellsVisited, p.liveMonsters, game::outcomeName(p.outcome), fmt(ratio, "%.6f").c_str(), kTargetRatio,
                 ratio <= kTargetRatio ? "true" : "false");
 }
@@ -138,15 +151,18 @@ void printTable(const PilotOptions& o, const game::Level& level, const Mode& idl
                 "fastest of %d run(s) per tick\n",
                 level.name.c_str(), level.width, level.height, o.map.generators, o.ticks, o.warmup, o.reps);
     std::printf("%-16s %10s %10s %14s %14s\n", "", "ms/tick", "wall", "autopilot", "autopilot max");
-    std::printf("%-16s %10.3f %10.3f\n", "hero idle", idle.msPerTick, idle.wallMsPerTick);
-    std::printf("%-16s %10.3f %10.3f %14.4f %14.3f\n", "hero autopilot", pilot.msPerTick, pilot.wallMsPerTick,
-                pilot.pilotMsPerTick, pilot.pilotMaxMs);
+    std::printf("%-16s %10.3f %10.3f\n", "hero idle", idle.msPerTick(), idle.wallMsPerTick());
+    std::printf("%-16s %10.3f %10.3f %14.4f %14.3f\n", "hero autopilot", pilot.msPerTick(), pilot.wallMsPerTick(),
+                pilot.pilotMsPerTick(), pilot.pilotMaxMs());
     std::printf("(ms per tick, mean: this thread's CPU time; 'wall' = wall clock; 'autopilot' = the autopilot call\n"
                 " alone, mean and slowest tick; the whole tick includes it)\n");
     std::printf("autopilot (style seed %llu) played: score %d, treasure %d, kills %d, %d cells visited, %d monsters "
                 "alive at the end, outcome %s\n",
                 static_cast<unsigned long long>(o.pilotSeed), p.score, p.stats.treasureCollected,
                 p.stats.monstersKilled, p.cellsVisited, p.liveMonsters, game::outcomeName(p.outcome));
+    const int side = 2 * game::kAutopilotPlanRadius + 1, wide = 8 * game::kAutopilotPlanRadius + 1;
+    std::printf("autopilot searches in %d ticks: %u over %dx%d cells around the hero, %u over %dx%d, %u over the whole map\n",
+                o.warmup + o.ticks, p.localPlans, side, side, p.widePlans, wide, wide, p.mapPlans);
     std::printf("target: %-58s %9.3f  bar %6.3f  %s\n", "autopilot run / idle run, ms per tick (one core)", ratio,
                 kTargetRatio, ratio <= kTargetRatio ? "met" : "MISSED");
 }
@@ -186,10 +202,10 @@ int runPilotBench(int argc, char** argv) {
         return kBenchUsage;
     }
     const game::Level level = game::buildBigMap(o.map);
-    Mode idle, pilot;
-    if (!measure(o, level, false, idle) || !measure(o, level, true, pilot)) return kBenchCheckFailed;
+    Mode idle(static_cast<std::size_t>(o.ticks)), pilot(static_cast<std::size_t>(o.ticks));
+    if (!measure(o, level, idle, pilot)) return kBenchCheckFailed;
     std::fprintf(stderr, "\rpilot: done.%40s\n", "");
-    const double ratio = idle.msPerTick > 0 ? pilot.msPerTick / idle.msPerTick : 0;
+    const double ratio = idle.msPerTick() > 0 ? pilot.msPerTick() / idle.msPerTick() : 0;
     if (o.json)
         printJson(o, level, idle, pilot, ratio);
     else

@@ -71,8 +71,8 @@ Level buildBigMap(const BigMapSpec& spec) {
 
     GameParams& P = level.params;
     P.seed = spec.seed;
+    P.timeLimit = spec.timeLimit;
     if (spec.immortalHero) {
-        P.timeLimit = 0;
         P.healthDrain = 0;
         P.heroHealth = 1 << 30;
         P.heroMaxHealth = 1 << 30;

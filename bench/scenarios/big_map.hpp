@@ -21,7 +21,8 @@ struct BigMapSpec {
     int keys = 40;
     int blocks = 300;
     int doorPercent = 25;           // share of the wall gaps that are doors
-    bool immortalHero = true;       // no death, no time limit, no drain: every timed tick is a playing tick
+    float timeLimit = 600;          // s (the autopilot watches the clock on the way)
+    bool immortalHero = true;       // no death, no drain: every timed tick is a playing tick
     std::uint64_t seed = 1;
 };
 
