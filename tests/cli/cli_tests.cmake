@@ -239,3 +239,21 @@ foreach(kind grunt ghost thief snobee)
   set_tests_properties(cli.brain.check_shipped_${kind} PROPERTIES
     PASS_REGULAR_EXPRESSION "${kind}.pl: ok" FAIL_REGULAR_EXPRESSION "warning|error")
 endforeach()
+
+# --- input: the autopilot benchmark smoke, and the launcher (pilot) ------------------------------------
+# A small map for a second: exit 0 and the JSON shape, no timing asserts (the ratio is the benchmark's).
+if(TARGET deixis-bench)
+  add_test(NAME bench.pilot_quick COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;pilot;--quick;--json" -DEXIT=0
+    "-DSTDOUT_RE=^\\{.map.:\\{.width.:120,.height.:90,.*.idle.:\\{.ms_per_tick.:[0-9.]+.*.autopilot.:\\{.ms_per_tick.:[0-9.]+.*.local_plans.:[1-9].*.targets.:\\{.autopilot_cost_ratio.:\\{.value.:[0-9.]+"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.pilot_bad_ticks COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;pilot;--ticks;0" -DEXIT=2 "-DSTDERR_RE=--ticks and --reps must be >= 1"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+endif()
+# The launcher, on a copy of itself in a scratch checkout with a one-file project: builds a fresh
+# checkout, then stays quiet without asking dpkg or ninja, rebuilds after an edit or a new file, passes
+# exit codes through, and never runs a stale binary after a failed build.
+add_test(NAME launcher.stamps COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/launcher_test.sh ${PROJECT_SOURCE_DIR}/deixis
+                                      ${PROJECT_BINARY_DIR}/test-out/launcher)
+set_tests_properties(launcher.stamps PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "launcher test: ok")
