@@ -86,8 +86,10 @@ public:
     void prepare(const Grid& grid, const FieldSpec& spec);
     /// Closes a cell of the window for the next spread (no effect outside the window).
     void block(int x, int y);
+    /// The BFS from `sources` (those inside the window; a source counts even on a closed cell).
     void spread(const std::vector<CellPos>& sources);
 
+    /// Steps from (x, y) to the nearest source; kUnreachable outside the window or where none reaches.
     std::uint16_t at(int x, int y) const {
         return window_.contains(x, y) ? dist_[slot(x, y)] : kUnreachable;
     }
@@ -103,6 +105,7 @@ public:
 
     /// The cells searched (the whole map unless built over a window).
     const CellRect& window() const { return window_; }
+    /// The grid's size when the field was built.
     int width() const { return width_; }
     int height() const { return height_; }
 
