@@ -36,7 +36,7 @@ void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
     cli.add_option("--record", opt.recordPath, "write a replay of the run to FILE");
     cli.add_option("--screenshot", opt.screenshotPath, "write a PNG of the last frame to FILE (F12 / SIGUSR1: one now)");
     cli.add_option("--stats", opt.statsPath, "write run statistics as JSON to FILE");
-    cli.add_option("--seed", opt.seed, "world RNG seed (default: the level's seed)");
+    cli.add_option("--seed", opt.seed, "world RNG seed and the autopilot's play style (default: the level's seed, the default style)");
     cli.add_option("--trace", opt.trace, "NPC_ID FILE: per-tick JSON lines of that NPC's mind (entity index)")
         ->expected(2);
     cli.add_flag("--overlay", opt.overlay,

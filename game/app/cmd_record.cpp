@@ -45,7 +45,7 @@ int runRecord(int argc, char** argv) {
     cli.add_option("--digest-every", digestEvery,
                    "ticks between per-entity digests, rounded up to a multiple of --every (default 300, 0 = only at the end)")
         ->check(CLI::Range(0u, 100'000'000u));
-    cli.add_option("--seed", seed, "world RNG seed (default: the level's seed)");
+    cli.add_option("--seed", seed, "world RNG seed and the autopilot's play style (default: the level's seed, the default style)");
     addThreadsOption(cli, threads);
     try {
         cli.parse(argc, argv);
@@ -75,7 +75,7 @@ int runRecord(int argc, char** argv) {
     options.threads = threads;  // any count gives the same hashes: recordings do not store it
     game::Simulation sim(files->level, files->brains, options);
     game::Recorder recorder(sim, *files, every, digestEvery);
-    game::AutopilotState pilot;
+    game::AutopilotState pilot = seed ? game::AutopilotState(*seed) : game::AutopilotState{};  // --seed: its style too
     game::InputCursor cursor(script.runs);
 
     // Update: the simulation plays on exactly the quantized input the recorder stores.

@@ -57,7 +57,8 @@ void PlaySession::restart() {
     // A restart while recording starts the recording over: the file holds the last attempt, the one a
     // replay can reproduce from tick 0.
     recorder_ = options_.recordPath.empty() ? nullptr : std::make_unique<game::Recorder>(*sim_, files);
-    pilot_ = {};
+    // --seed seeds the autopilot's play style too: `play --seed X` replays run X of a sweep.
+    pilot_ = options_.seed ? game::AutopilotState(*options_.seed) : game::AutopilotState{};
     cursor_.emplace(script_.runs);
 }
 

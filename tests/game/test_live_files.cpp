@@ -175,7 +175,7 @@ TEST_CASE("a swapped brain keeps every monster's body and memory, and leaves oth
     }
     // And from the next tick on the grunts think with it: they flee or idle, and never chase again.
     int grunts = 0, fleeing = 0;
-    for (int i = 0; i < 120; ++i) {
+    for (int i = 0; i < 1200 && fleeing < 30; ++i) {
         sim->tick(autopilot(world, pilot));
         for (const EntityId m : world.monsters()) {
             if (world.monsterKindAt(m.index) != MonsterKind::Grunt) continue;
