@@ -1,8 +1,9 @@
 // Level file parser: header `key = value` lines, `legend c = name` overrides, then `map:` and the ASCII map.
 #include "level/level.hpp"
 
+#include "level/level_schema.hpp"
+
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -33,110 +34,11 @@ const char* defaultLegendHelp() {
 
 namespace {
 
-/// Legend names accepted on the right of `legend c = name`.
-struct NamedEntry {
-    const char* name;
-    LegendEntry entry;
-};
-constexpr NamedEntry kLegendNames[] = {
-    {"floor", {Cell::Floor, MonsterKind::Grunt}},
-    {"wall", {Cell::Wall, MonsterKind::Grunt}},
-    {"door", {Cell::Door, MonsterKind::Grunt}},
-    {"exit", {Cell::Exit, MonsterKind::Grunt}},
-    {"hero", {Cell::HeroStart, MonsterKind::Grunt}},
-    {"key", {Cell::Key, MonsterKind::Grunt}},
-    {"treasure", {Cell::Treasure, MonsterKind::Grunt}},
-    {"food", {Cell::Food, MonsterKind::Grunt}},
-    {"potion", {Cell::Potion, MonsterKind::Grunt}},
-    {"block", {Cell::Block, MonsterKind::Grunt}},
-    {"egg", {Cell::Egg, MonsterKind::SnoBee}},
-    {"grunt", {Cell::Monster, MonsterKind::Grunt}},
-    {"ghost", {Cell::Monster, MonsterKind::Ghost}},
-    {"thief", {Cell::Monster, MonsterKind::Thief}},
-    {"snobee", {Cell::Monster, MonsterKind::SnoBee}},
-    {"generator.grunt", {Cell::Generator, MonsterKind::Grunt}},
-    {"generator.ghost", {Cell::Generator, MonsterKind::Ghost}},
-    {"generator.thief", {Cell::Generator, MonsterKind::Thief}},
-    {"generator.snobee", {Cell::Generator, MonsterKind::SnoBee}},
-};
-
 std::map<char, LegendEntry> defaultLegend() {
     std::map<char, LegendEntry> l;
-    l['#'] = {Cell::Wall, MonsterKind::Grunt};
-    l['.'] = {Cell::Floor, MonsterKind::Grunt};
+    for (const LegendName& e : legendNames()) l[e.symbol] = e.entry;
     l[' '] = {Cell::Floor, MonsterKind::Grunt};
-    l['@'] = {Cell::HeroStart, MonsterKind::Grunt};
-    l['D'] = {Cell::Door, MonsterKind::Grunt};
-    l['k'] = {Cell::Key, MonsterKind::Grunt};
-    l['$'] = {Cell::Treasure, MonsterKind::Grunt};
-    l['f'] = {Cell::Food, MonsterKind::Grunt};
-    l['!'] = {Cell::Potion, MonsterKind::Grunt};
-    l['X'] = {Cell::Exit, MonsterKind::Grunt};
-    l['g'] = {Cell::Monster, MonsterKind::Grunt};
-    l['o'] = {Cell::Monster, MonsterKind::Ghost};
-    l['t'] = {Cell::Monster, MonsterKind::Thief};
-    l['s'] = {Cell::Monster, MonsterKind::SnoBee};
-    l['G'] = {Cell::Generator, MonsterKind::Grunt};
-    l['O'] = {Cell::Generator, MonsterKind::Ghost};
-    l['T'] = {Cell::Generator, MonsterKind::Thief};
-    l['S'] = {Cell::Generator, MonsterKind::SnoBee};
-    l['='] = {Cell::Block, MonsterKind::Grunt};
-    l['e'] = {Cell::Egg, MonsterKind::SnoBee};
     return l;
-}
-
-/// A header key: how to store its value into the level.
-struct KeySpec {
-    const char* key;
-    enum Type { Float, Int, U64, Name } type;
-    float GameParams::*f = nullptr;
-    int GameParams::*i = nullptr;
-    float minValue = 0;  // inclusive lower bound (ints and floats)
-    float maxValue = 1e9f;
-};
-
-const std::vector<KeySpec>& keySpecs() {
-    static const std::vector<KeySpec> specs = [] {
-        std::vector<KeySpec> s;
-        auto f = [&](const char* k, float GameParams::*m, float lo, float hi) {
-            s.push_back({k, KeySpec::Float, m, nullptr, lo, hi});
-        };
-        auto i = [&](const char* k, int GameParams::*m, float lo, float hi) {
-            s.push_back({k, KeySpec::Int, nullptr, m, lo, hi});
-        };
-        s.push_back({"name", KeySpec::Name});
-        s.push_back({"seed", KeySpec::U64});
-        f("time_limit", &GameParams::timeLimit, 0, 86400);
-        f("hero_speed", &GameParams::heroSpeed, 0.1f, 50);
-        f("hero_accel", &GameParams::heroAccel, 0.1f, 1000);
-        f("hero_radius", &GameParams::heroRadius, 0.1f, 0.49f);
-        i("hero_health", &GameParams::heroHealth, 1, 100000);
-        i("hero_max_health", &GameParams::heroMaxHealth, 1, 100000);
-        f("health_drain", &GameParams::healthDrain, 0, 1000);
-        f("monster_speed", &GameParams::monsterSpeed, 0, 50);
-        f("monster_radius", &GameParams::monsterRadius, 0.1f, 0.49f);
-        f("perception_radius", &GameParams::perceptionRadius, 0, 1000);
-        i("wm_slots", &GameParams::wmSlots, 1, 64);
-        i("monster_damage", &GameParams::monsterDamage, 0, 100000);
-        f("monster_hit_interval", &GameParams::monsterHitInterval, 0, 3600);
-        i("ghost_damage", &GameParams::ghostDamage, 0, 100000);
-        f("bolt_speed", &GameParams::boltSpeed, 0.5f, 100);
-        f("bolt_range", &GameParams::boltRange, 0.1f, 1000);
-        f("fire_interval", &GameParams::fireInterval, 0, 3600);
-        i("bolt_damage", &GameParams::boltDamage, 0, 100000);
-        i("treasure_score", &GameParams::treasureScore, -1000000, 1000000);
-        i("kill_score", &GameParams::killScore, -1000000, 1000000);
-        i("generator_score", &GameParams::generatorScore, -1000000, 1000000);
-        i("food_health", &GameParams::foodHealth, 0, 100000);
-        f("potion_time", &GameParams::potionTime, 0, 3600);
-        f("generator_interval", &GameParams::generatorInterval, 0.05f, 3600);
-        i("generator_cap", &GameParams::generatorCap, 0, 10000);
-        i("generator_health", &GameParams::generatorHealth, 1, 100000);
-        f("block_speed", &GameParams::blockSpeed, 0.5f, 60);
-        f("egg_hatch", &GameParams::eggHatch, 0, 3600);
-        return s;
-    }();
-    return specs;
 }
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -267,86 +169,20 @@ private:
         int vlead = 0;
         std::string_view name = trim(line.substr(p), &vlead);
         const int nameCol = lead + static_cast<int>(p) + vlead + 1;
-        for (const NamedEntry& e : kLegendNames) {
-            if (name == e.name) {
-                if (c == ' ') {
-                    error(lineNo, charCol, "the space character always means floor");
-                    return;
-                }
-                legend_[c] = e.entry;
+        if (const LegendName* e = findLegendName(name)) {
+            if (c == ' ') {
+                error(lineNo, charCol, "the space character always means floor");
                 return;
             }
+            legend_[c] = e->entry;
+            return;
         }
-        std::string expected;
-        for (const NamedEntry& e : kLegendNames) expected += std::string(expected.empty() ? "" : ", ") + e.name;
-        error(lineNo, nameCol, "unknown legend name '" + std::string(name) + "' (expected one of: " + expected + ")");
+        error(lineNo, nameCol, "unknown legend name '" + std::string(name) + "' (expected one of: " + legendNameList() + ")");
     }
 
     void setKey(Level& level, const std::string& key, std::string_view value, int lineNo, int keyCol, int valueCol) {
-        if (key.starts_with("brain.")) {
-            const std::string kind = key.substr(6);
-            for (int k = 0; k < kMonsterKindCount; ++k) {
-                if (kind == monsterKindName(static_cast<MonsterKind>(k))) {
-                    level.brains[static_cast<std::size_t>(k)] = std::string(value);
-                    return;
-                }
-            }
-            error(lineNo, keyCol + 6, "unknown monster kind '" + kind + "' (expected grunt, ghost, thief or snobee)");
-            return;
-        }
-        for (const KeySpec& s : keySpecs()) {
-            if (key != s.key) continue;
-            const char* first = value.data();
-            const char* last = value.data() + value.size();
-            switch (s.type) {
-                case KeySpec::Name: level.name = std::string(value); return;
-                case KeySpec::U64: {
-                    std::uint64_t v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected a non-negative integer");
-                        return;
-                    }
-                    level.params.seed = v;
-                    return;
-                }
-                case KeySpec::Int: {
-                    long long v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected an integer");
-                        return;
-                    }
-                    if (static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue) {
-                        error(lineNo, valueCol, key + " = " + std::string(value) + " is out of range (expected " +
-                                                    std::to_string(static_cast<long long>(s.minValue)) + ".." +
-                                                    std::to_string(static_cast<long long>(s.maxValue)) + ")");
-                        return;
-                    }
-                    level.params.*(s.i) = static_cast<int>(v);
-                    return;
-                }
-                case KeySpec::Float: {
-                    float v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last || !(v == v)) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected a decimal number");
-                        return;
-                    }
-                    if (v < s.minValue || v > s.maxValue) {
-                        char buf[96];
-                        std::snprintf(buf, sizeof buf, " is out of range (expected %g..%g)", static_cast<double>(s.minValue),
-                                      static_cast<double>(s.maxValue));
-                        error(lineNo, valueCol, key + " = " + std::string(value) + buf);
-                        return;
-                    }
-                    level.params.*(s.f) = v;
-                    return;
-                }
-            }
-        }
-        error(lineNo, keyCol, "unknown key '" + key + "' (expected name, seed, time_limit, hero_speed, monster_speed, "
-                              "perception_radius, wm_slots, brain.<kind>, ... see README)");
+        if (std::optional<KeyProblem> p = setHeaderKey(level, key, value))
+            error(lineNo, p->atKey ? keyCol + (key.starts_with("brain.") ? 6 : 0) : valueCol, std::move(p->message));
     }
 
     void parseMap(Level& level, std::size_t mapLine) {
@@ -418,7 +254,15 @@ private:
                         level.heroX = x;
                         level.heroY = y;
                         break;
-                    default: level.placements.push_back({e.cell, e.kind, x, y}); break;
+                    default: {
+                        Placement p;
+                        p.cell = e.cell;
+                        p.kind = e.kind;
+                        p.x = x;
+                        p.y = y;
+                        level.placements.push_back(p);
+                        break;
+                    }
                 }
             }
         }
@@ -439,32 +283,8 @@ private:
     };
 
     void warnUnreachableExits(const Level& level, const std::vector<CellPosLite>& exits) {
-        // Flood fill from the hero over everything but walls; doors count as passable (keys may exist)
-        // and ice blocks as passable (they can be pushed away or broken).
-        const int w = level.width, h = level.height;
-        std::vector<std::uint8_t> seen(static_cast<std::size_t>(w * h), 0);
-        std::deque<int> q;
-        q.push_back(level.heroY * w + level.heroX);
-        seen[static_cast<std::size_t>(q.front())] = 1;
-        while (!q.empty()) {
-            const int i = q.front();
-            q.pop_front();
-            const int x = i % w, y = i / w;
-            const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
-            for (int k = 0; k < 4; ++k) {
-                const int nx = x + dx[k], ny = y + dy[k];
-                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                const int j = ny * w + nx;
-                if (seen[static_cast<std::size_t>(j)] || level.tile(nx, ny) == Tile::Wall) continue;
-                seen[static_cast<std::size_t>(j)] = 1;
-                q.push_back(j);
-            }
-        }
-        bool any = false;
-        for (const CellPosLite& e : exits) any = any || seen[static_cast<std::size_t>(e.y * w + e.x)];
-        if (!any)
-            for (const CellPosLite& e : exits)
-                warning(e.line, e.col, "exit is unreachable from the hero start (walls all around it)");
+        if (anyExitReachable(level)) return;
+        for (const CellPosLite& e : exits) warning(e.line, e.col, "exit is unreachable from the hero start (walls all around it)");
     }
 
     std::string_view text_;
@@ -477,5 +297,32 @@ private:
 }  // namespace
 
 LevelParse parseLevel(std::string_view text, std::string_view file) { return Parser(text, file).run(); }
+
+bool anyExitReachable(const Level& level) {
+    // Flood fill from the hero over everything but walls; doors count as passable (keys may exist)
+    // and ice blocks as passable (they can be pushed away or broken).
+    const int w = level.width, h = level.height;
+    if (w <= 0 || h <= 0) return false;
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(w * h), 0);
+    std::deque<int> q;
+    q.push_back(level.heroY * w + level.heroX);
+    seen[static_cast<std::size_t>(q.front())] = 1;
+    while (!q.empty()) {
+        const int i = q.front();
+        q.pop_front();
+        const int x = i % w, y = i / w;
+        if (level.tile(x, y) == Tile::Exit) return true;
+        const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+        for (int k = 0; k < 4; ++k) {
+            const int nx = x + dx[k], ny = y + dy[k];
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            const int j = ny * w + nx;
+            if (seen[static_cast<std::size_t>(j)] || level.tile(nx, ny) == Tile::Wall) continue;
+            seen[static_cast<std::size_t>(j)] = 1;
+            q.push_back(j);
+        }
+    }
+    return false;
+}
 
 }  // namespace deixis::game

@@ -30,6 +30,8 @@ enum class Cell : std::uint8_t {
 struct LegendEntry {
     Cell cell = Cell::Floor;
     MonsterKind kind = MonsterKind::Grunt;
+
+    bool operator==(const LegendEntry&) const = default;
 };
 
 /// Every tunable number of the game, with defaults. A level header may override each one with
@@ -64,6 +66,8 @@ struct GameParams {
     float blockSpeed = 10.0f;          // block_speed: m/s of a sliding ice block
     float eggHatch = 12.0f;            // egg_hatch: seconds until an egg hatches a sno-bee
     std::uint64_t seed = 1;            // seed: the world RNG seed
+
+    bool operator==(const GameParams&) const = default;
 };
 
 /// An object placed on the map (anything but plain terrain), in file order: rows top to bottom,
@@ -72,6 +76,12 @@ struct Placement {
     Cell cell = Cell::Floor;
     MonsterKind kind = MonsterKind::Grunt;  // for Monster and Generator
     int x = 0, y = 0;                       // tile coordinates, y = 0 is the bottom row
+    // Per-object overrides a Tiled map can give a generator (its object's `interval` and `cap`
+    // properties); unset means GameParams::generatorInterval / generatorCap, as in .lvl files.
+    std::optional<float> generatorInterval;  // seconds between two spawns of this generator
+    std::optional<int> generatorCap;         // live monsters of this generator at most
+
+    bool operator==(const Placement&) const = default;
 };
 
 /// A parsed, valid level. Tile (x, y) has its centre at world position (x + 0.5, y + 0.5) metres;
@@ -86,6 +96,11 @@ struct Level {
     GameParams params;
     /// brain.<kind> = path, empty when the level does not name one (the NPC system picks its default).
     std::array<std::string, kMonsterKindCount> brains;
+    /// Every file besides the level file itself that the level was built from (a Tiled map's external
+    /// tilesets and tileset images), as opened: what a live reload must watch too. Empty for .lvl.
+    std::vector<std::string> dependencies;
+
+    bool operator==(const Level&) const = default;
 
     Tile tile(int x, int y) const {
         return x < 0 || y < 0 || x >= width || y >= height ? Tile::Wall : tiles[static_cast<std::size_t>(y * width + x)];
@@ -102,6 +117,10 @@ struct LevelParse {
 /// Parses a level file's text. `file` is only used to label diagnostics and is stored in Level::file.
 /// Never throws on bad input: every problem is a Diagnostic with line:col and what was expected.
 LevelParse parseLevel(std::string_view text, std::string_view file);
+
+/// True when some exit tile can be reached from the hero start over non-wall tiles (doors and ice
+/// blocks count as passable: keys open doors, blocks can be pushed or broken). False without exits.
+bool anyExitReachable(const Level& level);
 
 /// The default legend as "char  meaning" lines (for --help and the README).
 const char* defaultLegendHelp();

@@ -140,7 +140,13 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
             case Cell::Block: createEntity(EntityKind::Block, p.kind, pos); break;
             case Cell::Egg: createEntity(EntityKind::Egg, MonsterKind::SnoBee, pos); break;
             case Cell::Monster: createEntity(EntityKind::Monster, p.kind, pos); break;
-            case Cell::Generator: createEntity(EntityKind::Generator, p.kind, pos); break;
+            case Cell::Generator: {
+                const std::uint32_t g = createEntity(EntityKind::Generator, p.kind, pos);
+                // A Tiled object's own interval/cap; unset keeps the level-wide values createEntity set.
+                if (p.generatorInterval) timer_[g] = spawnInterval_[g] = std::max(1, secondsToTicks(*p.generatorInterval));
+                if (p.generatorCap) spawnCap_[g] = *p.generatorCap;
+                break;
+            }
             default: break;
         }
     }
@@ -226,6 +232,8 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
         flags_.push_back(0);
         timer_.push_back(0);
         cooldown_.push_back(0);
+        spawnInterval_.push_back(0);
+        spawnCap_.push_back(0);
         parent_.push_back({});
         slideDir_.push_back(0);
         cell_.push_back({});
@@ -242,6 +250,8 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
     flags_[i] = 0;
     timer_[i] = 0;
     cooldown_[i] = 0;
+    spawnInterval_[i] = 0;
+    spawnCap_[i] = 0;
     parent_[i] = {};
     slideDir_[i] = 0;
     cell_[i] = {};
@@ -333,7 +343,8 @@ std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2
             fd.filter.categoryBits = kCatGenerator;
             fd.filter.maskBits = kCatHero | kCatMonster | kCatBolt;
             health_[i] = P.generatorHealth;
-            timer_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+            timer_[i] = spawnInterval_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+            spawnCap_[i] = P.generatorCap;
             claimCell(true);
             break;
         case EntityKind::Egg: {
@@ -559,7 +570,7 @@ void World::rules() {
             case EntityKind::Generator:
                 touch(i);
                 if (--timer_[i] <= 0) {
-                    timer_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+                    timer_[i] = spawnInterval_[i];
                     spawnFromGenerator(i);
                 }
                 break;
@@ -602,7 +613,7 @@ void World::spawnFromGenerator(std::uint32_t g) {
         if (parent_[m.index] == gid) ++children;
     for (const Pending& p : pendingSpawns_)
         if (p.parent == gid) ++children;
-    if (children >= P.generatorCap) return;
+    if (children >= spawnCap_[g]) return;
     const CellPos c = cell_[g];
     const std::uint32_t start = rng_.below(8);
     for (std::uint32_t k = 0; k < 8; ++k) {

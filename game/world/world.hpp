@@ -326,6 +326,8 @@ private:
     std::vector<std::uint32_t> flags_;
     std::vector<std::int32_t> timer_;
     std::vector<std::int32_t> cooldown_;     // monster: ticks until it may hit again
+    std::vector<std::int32_t> spawnInterval_;  // generator: ticks between spawns (level-wide or its own)
+    std::vector<std::int32_t> spawnCap_;       // generator: live children at most (level-wide or its own)
     std::vector<EntityId> parent_;           // monster: the generator that spawned it (invalid otherwise)
     std::vector<std::uint8_t> slideDir_;     // block: TickInput direction while sliding (1,3,5,7)
     std::vector<CellPos> cell_;              // block/generator/egg/door: the cell it occupies
