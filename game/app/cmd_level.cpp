@@ -1,20 +1,25 @@
 // `deixis level check FILE...`: validates level files, one diagnostic per line, a summary per valid file.
+// `level convert` and `level tileset` live in cmd_level_tiled.cpp.
 #include <cstdio>
 #include <cstring>
 #include <optional>
 #include <string>
 
+#include "app/cmd_level_tiled.hpp"
 #include "app/command.hpp"
 #include "files/files.hpp"
-#include "level/level.hpp"
+#include "level/level_file.hpp"
 
 namespace deixis::app {
 namespace {
 
 void printHelp(std::FILE* out) {
     std::fprintf(out,
-                 "usage: deixis level check FILE...\n\n"
-                 "Parses each level file and prints every problem as file:line:col: error|warning: message.\n"
+                 "usage: deixis level check FILE...\n"
+                 "       deixis level convert IN OUT     (.lvl <-> Tiled .tmx/.tmj/.json; --help for more)\n"
+                 "       deixis level tileset OUT_DIR    (writes the Tiled tileset deixis.tsx + deixis.png)\n\n"
+                 "Parses each level file (.lvl, or a Tiled map: .tmx, .tmj, .json) and prints every problem as\n"
+                 "file:line:col: error|warning: message (JSON maps name the bad value by its JSON path).\n"
                  "Prints 'FILE: ok (W x H, N objects)' for each valid file.\n"
                  "Exit code: 0 all valid, 1 a file is invalid, 2 bad usage or an unreadable file.\n\n"
                  "Map legend (override with 'legend <char> = <name>' header lines):\n%s",
@@ -26,8 +31,10 @@ int runLevel(int argc, char** argv) {
         printHelp(stdout);
         return kExitOk;
     }
+    if (argc >= 2 && !std::strcmp(argv[1], "convert")) return runLevelConvert(argc - 1, argv + 1);
+    if (argc >= 2 && !std::strcmp(argv[1], "tileset")) return runLevelTileset(argc - 1, argv + 1);
     if (argc < 2 || std::strcmp(argv[1], "check") != 0) {
-        std::fprintf(stderr, "deixis level: expected 'check FILE...' (try deixis level --help)\n");
+        std::fprintf(stderr, "deixis level: expected 'check FILE...', 'convert IN OUT' or 'tileset OUT_DIR' (try deixis level --help)\n");
         return kExitUsage;
     }
     if (argc >= 3 && (!std::strcmp(argv[2], "--help") || !std::strcmp(argv[2], "-h"))) {
@@ -49,7 +56,7 @@ int runLevel(int argc, char** argv) {
             continue;
         }
         const std::string& text = *bytes;
-        const game::LevelParse parsed = game::parseLevel(text, path);
+        const game::LevelParse parsed = game::parseLevelFile(text, path);
         for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
         if (!parsed.level) {
             if (code == kExitOk) code = kExitCheckFailed;
@@ -61,7 +68,7 @@ int runLevel(int argc, char** argv) {
     return code;
 }
 
-const CommandRegistration kRegistration({"level", "check level files (deixis level check FILE...)", runLevel});
+const CommandRegistration kRegistration({"level", "check, convert (.lvl <-> Tiled) level files; the Tiled tileset", runLevel});
 
 }  // namespace
 }  // namespace deixis::app

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "level/brain_files.hpp"
+#include "level/level_file.hpp"
 #include "npc/npc_system.hpp"
 
 namespace deixis::app {
@@ -86,7 +87,7 @@ int loadLevel(const std::string& path, const std::string& near, bool warnings, L
         return 2;
     }
     out.bytes = std::move(*bytes);
-    game::LevelParse parsed = game::parseLevel(out.bytes, out.found);  // brains resolve next to it
+    game::LevelParse parsed = game::parseLevelFile(out.bytes, out.found);  // brains, tilesets resolve next to it
     for (const ai::Diagnostic& d : parsed.diagnostics)
         if (warnings || d.severity == ai::Severity::Error) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     if (!parsed.level) return 1;

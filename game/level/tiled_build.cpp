@@ -1,0 +1,404 @@
+// Tiled map -> Level: external tilesets, tile classes, layers and objects snapped to tiles, properties as header keys.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <tuple>
+
+#include "files/files.hpp"
+#include "level/level_schema.hpp"
+#include "level/tiled_map.hpp"
+
+namespace deixis::game::tiled {
+
+namespace fs = std::filesystem;
+
+int Reading::addDocument(std::string path, std::string text, bool json) {
+    Document d{std::move(path), std::move(text), json, {0}};
+    for (std::size_t i = 0; i < d.text.size(); ++i)
+        if (d.text[i] == '\n') d.lineStarts.push_back(i + 1);
+    docs_.push_back(std::move(d));
+    return static_cast<int>(docs_.size()) - 1;
+}
+
+void Reading::add(const Where& where, ai::Severity severity, std::string message) {
+    const Document& d = docs_[static_cast<std::size_t>(where.doc)];
+    std::size_t offset = where.offset;
+    if (d.json && !where.path.empty()) {
+        offset = jsonPathOffset(d.text, where.path);
+        message = where.path + ": " + message;
+    } else if (d.json && offset == kNoOffset) {
+        offset = jsonPathOffset(d.text, "");
+    }
+    ai::Diagnostic diag{d.path, 0, 0, severity, std::move(message)};
+    if (offset != kNoOffset && offset <= d.text.size()) {
+        const auto line = std::upper_bound(d.lineStarts.begin(), d.lineStarts.end(), offset) - 1;
+        diag.line = static_cast<int>(line - d.lineStarts.begin()) + 1;
+        diag.col = static_cast<int>(offset - *line) + 1;
+    }
+    diagnostics_.push_back(std::move(diag));
+    diagnosticDocs_.push_back(where.doc);
+}
+
+std::vector<ai::Diagnostic> Reading::takeDiagnostics() {
+    std::vector<std::size_t> order(diagnostics_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const ai::Diagnostic &x = diagnostics_[a], &y = diagnostics_[b];
+        if (diagnosticDocs_[a] != diagnosticDocs_[b]) return diagnosticDocs_[a] < diagnosticDocs_[b];
+        return x.line != y.line ? x.line < y.line : x.col < y.col;
+    });
+    std::vector<ai::Diagnostic> out;
+    for (std::size_t i : order) out.push_back(std::move(diagnostics_[i]));
+    diagnostics_.clear();
+    diagnosticDocs_.clear();
+    return out;
+}
+
+Where cellWhere(const Layer& layer, std::size_t i) {
+    if (i < layer.gidOffsets.size()) return Where{layer.dataAt.doc, layer.gidOffsets[i], {}};
+    if (layer.jsonArray) return Where{layer.dataAt.doc, kNoOffset, layer.dataAt.path + "[" + std::to_string(i) + "]"};
+    return layer.dataAt;
+}
+
+namespace {
+
+constexpr int kMaxSide = 4096;                  // tiles per map side: a typo, not a level, beyond that
+constexpr std::uint32_t kGidMask = 0x0FFFFFFFu;  // the top four bits are Tiled's flip/rotation flags
+
+/// What stands on one cell: the thing's legend name, where it was put, and its properties.
+struct Thing {
+    const LegendName* name = nullptr;
+    Where at;
+    std::vector<const Property*> properties;  // tile's first, then the object's (later ones win)
+};
+
+std::string tileText(int col, int row) { return "tile " + std::to_string(col) + "," + std::to_string(row); }
+
+std::string typeName(const std::string& type) { return type.empty() ? "string" : type; }
+
+/// Property types a header key or object property accepts (Tiled's names; "" is a string).
+bool typeFits(HeaderKeyType want, const std::string& type) {
+    switch (want) {
+        case HeaderKeyType::Name: return type.empty() || type == "string";
+        case HeaderKeyType::Seed: return type == "int" || type.empty() || type == "string";
+        case HeaderKeyType::Float: return type == "float" || type == "int";
+        case HeaderKeyType::Int: return type == "int";
+        case HeaderKeyType::Brain: return type.empty() || type == "string" || type == "file";
+    }
+    return false;
+}
+
+const char* typeWanted(HeaderKeyType want) {
+    switch (want) {
+        case HeaderKeyType::Name: return "string";
+        case HeaderKeyType::Seed: return "int";
+        case HeaderKeyType::Float: return "float";
+        case HeaderKeyType::Int: return "int";
+        case HeaderKeyType::Brain: return "string or file";
+    }
+    return "string";
+}
+
+class Builder {
+public:
+    Builder(Reading& reading, Map& map, std::string_view path) : r_(reading), m_(map), path_(path) {}
+
+    LevelParse run() {
+        if (checkMap() && loadTilesets()) {
+            things_.resize(static_cast<std::size_t>(m_.width) * static_cast<std::size_t>(m_.height));
+            terrain_.assign(things_.size(), nullptr);
+            for (const Layer& l : m_.layers) l.objects ? objectLayer(l) : tileLayer(l);
+            finishCells();
+            headerProperties();
+        }
+        LevelParse out;
+        if (!r_.failed()) out.level = buildLevel();
+        out.diagnostics = r_.takeDiagnostics();
+        return out;
+    }
+
+private:
+    bool checkMap() {
+        if (m_.orientation != "orthogonal")
+            r_.error(m_.orientationAt, "orientation '" + m_.orientation +
+                                           "' is not supported: Deixis maps are orthogonal (Map > Map Properties > Orientation)");
+        if (m_.infinite)
+            r_.error(m_.infiniteAt, "infinite maps are not supported: a level has a fixed size "
+                                    "(untick Map > Map Properties > Infinite)");
+        if (m_.width < 1 || m_.height < 1 || m_.width > kMaxSide || m_.height > kMaxSide)
+            r_.error(m_.at, "map is " + std::to_string(m_.width) + " x " + std::to_string(m_.height) +
+                                " tiles; expected 1.." + std::to_string(kMaxSide) + " on each side");
+        if (m_.tileWidth < 1 || m_.tileHeight < 1) r_.error(m_.at, "tile width and height must be positive");
+        return !r_.failed();
+    }
+
+    std::string resolve(int doc, const std::string& relative) const {
+        const fs::path p(relative);
+        return p.is_absolute() ? relative : (fs::path(r_.document(doc).path).parent_path() / p).string();
+    }
+
+    void depend(const std::string& file) {
+        if (std::find(deps_.begin(), deps_.end(), file) == deps_.end()) deps_.push_back(file);
+    }
+
+    bool loadTilesets() {
+        std::sort(m_.tilesets.begin(), m_.tilesets.end(), [](const Tileset& a, const Tileset& b) { return a.firstGid < b.firstGid; });
+        for (Tileset& t : m_.tilesets) {
+            if (!t.source.empty() && !loadExternal(t)) continue;
+            for (const auto& [image, at] : t.images) {
+                const std::string file = resolve(t.doc, image);
+                std::string why;
+                if (image.empty() || !readFile(file, &why))
+                    r_.error(at, "cannot read tileset image '" + image + "'" + (why.empty() ? "" : " (" + why + ")"));
+                depend(file);
+            }
+            for (const TileData& d : t.tiles) t.tileCount = std::max(t.tileCount, d.id + 1);
+        }
+        return !r_.failed();
+    }
+
+    bool loadExternal(Tileset& t) {
+        const std::string file = resolve(t.doc, t.source);
+        std::string why;
+        std::optional<std::string> text = readFile(file, &why);
+        depend(file);
+        if (!text) {
+            r_.error(t.at, "cannot read tileset '" + t.source + "' (" + why + ")");
+            return false;
+        }
+        const std::string ext = fs::path(file).extension().string();
+        const bool json = ext == ".tsj" || ext == ".json";
+        const int doc = r_.addDocument(file, std::move(*text), json);
+        return json ? readJsonTileset(r_, doc, t) : readTsxTileset(r_, doc, t);
+    }
+
+    /// The tile a gid stands for, or nullptr (with an error at `at`, once per bad tile).
+    const TileData* tileOf(std::uint32_t gid, const Where& at) {
+        const Tileset* set = nullptr;
+        for (const Tileset& t : m_.tilesets)
+            if (t.firstGid <= gid) set = &t;
+        const int local = set ? static_cast<int>(gid - set->firstGid) : -1;
+        if (!set || local >= set->tileCount) {
+            r_.error(at, "tile number " + std::to_string(gid) + " is in no tileset of the map");
+            return nullptr;
+        }
+        for (const TileData& d : set->tiles)
+            if (d.id == local) return &d;
+        if (reported_.insert({set, local}).second)
+            r_.error(at, "tile " + std::to_string(local) + " of tileset '" + set->name + "' has no class (expected one of: " +
+                             legendNameList() + ")");
+        return nullptr;
+    }
+
+    /// The legend name of a class, or nullptr with an error at `at` (once per place).
+    const LegendName* legendOf(const std::string& cls, const Where& at, const std::string& what) {
+        if (const LegendName* n = findLegendName(cls)) return n;
+        if (reportedClass_.insert({at.doc, at.offset, at.path}).second)
+            r_.error(at, "unknown class '" + cls + "' " + what + " (expected one of: " + legendNameList() + ")");
+        return nullptr;
+    }
+
+    void tileLayer(const Layer& l) {
+        const std::size_t cells = things_.size();
+        if (l.width != m_.width || l.height != m_.height) {
+            r_.error(l.at, "tile layer '" + l.name + "' is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
+                               ", the map " + std::to_string(m_.width) + " x " + std::to_string(m_.height));
+            return;
+        }
+        if (l.gids.size() != cells) {
+            r_.error(l.dataAt, "tile layer '" + l.name + "' holds " + std::to_string(l.gids.size()) + " tiles, expected " +
+                                   std::to_string(cells) + " (width x height)");
+            return;
+        }
+        for (std::size_t i = 0; i < cells; ++i) {
+            const std::uint32_t gid = l.gids[i] & kGidMask;
+            if (gid == 0) continue;
+            const Where at = cellWhere(l, i);
+            const TileData* tile = tileOf(gid, at);
+            if (!tile) continue;
+            const LegendName* name = legendOf(tile->cls, tile->clsAt, "of tile " + std::to_string(tile->id));
+            if (!name) continue;
+            Thing t{name, at, {}};
+            for (const Property& p : tile->properties) t.properties.push_back(&p);
+            place(static_cast<int>(i % static_cast<std::size_t>(m_.width)), static_cast<int>(i / static_cast<std::size_t>(m_.width)), std::move(t));
+        }
+    }
+
+    void objectLayer(const Layer& l) {
+        for (const Object& o : l.objectList) {
+            const std::string what = "object " + std::to_string(o.id);
+            if (!o.unsupported.empty()) {
+                r_.error(o.at, what + " is a " + o.unsupported + " object, which places nothing (use tile objects, points or rectangles)");
+                continue;
+            }
+            Thing t{nullptr, o.at, {}};
+            const TileData* tile = nullptr;
+            const std::uint32_t gid = o.gid & kGidMask;
+            if (gid != 0 && !(tile = tileOf(gid, o.gidAt))) continue;
+            if (tile)
+                for (const Property& p : tile->properties) t.properties.push_back(&p);
+            for (const Property& p : o.properties) t.properties.push_back(&p);
+            if (!o.cls.empty()) t.name = legendOf(o.cls, o.clsAt, "of " + what);
+            else if (tile) t.name = legendOf(tile->cls, tile->clsAt, "of tile " + std::to_string(tile->id));
+            else r_.error(o.at, what + " has no class (expected one of: " + legendNameList() + ")");
+            if (!t.name) continue;
+            // Tile objects are anchored at their bottom-left corner; everything snaps by its centre.
+            const double w = gid ? (o.width > 0 ? o.width : m_.tileWidth) : o.width;
+            const double h = gid ? (o.height > 0 ? o.height : m_.tileHeight) : o.height;
+            const double cx = o.point ? o.x : o.x + w / 2;
+            const double cy = o.point ? o.y : gid ? o.y - h / 2 : o.y + h / 2;
+            const double col = std::floor(cx / m_.tileWidth), row = std::floor(cy / m_.tileHeight);
+            if (!(col >= 0 && row >= 0 && col < m_.width && row < m_.height)) {
+                r_.error(o.at, what + " (" + t.name->name + ") lies outside the map");
+                continue;
+            }
+            place(static_cast<int>(col), static_cast<int>(row), std::move(t));
+        }
+    }
+
+    /// Puts a terrain tile or a thing on cell (col, row), counted from the map's top-left as Tiled does.
+    void place(int col, int row, Thing t) {
+        const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(m_.width) + static_cast<std::size_t>(col);
+        const Cell cell = t.name->entry.cell;
+        if (cell == Cell::Floor || cell == Cell::Wall || cell == Cell::Door || cell == Cell::Exit) {
+            terrain_[i] = t.name;  // an upper layer paints over a lower one
+            if (cell == Cell::Exit) exits_.emplace_back(i, t.at);
+            return;
+        }
+        if (cell == Cell::HeroStart) {
+            if (heroes_++ > 0) {
+                r_.error(t.at, "second hero at " + tileText(col, row) + " (the first is at " + tileText(heroCol_, heroRow_) +
+                                   "; expected exactly one)");
+                return;
+            }
+            heroCol_ = col;
+            heroRow_ = row;
+        }
+        if (things_[i].name) {
+            r_.error(t.at, std::string("two things on ") + tileText(col, row) + ": " + t.name->name + " and " +
+                               things_[i].name->name + " (one per tile)");
+            return;
+        }
+        things_[i] = std::move(t);
+    }
+
+    void finishCells() {
+        for (std::size_t i = 0; i < things_.size(); ++i) {
+            const Thing& t = things_[i];
+            if (!t.name || !terrain_[i] || terrain_[i]->entry.cell == Cell::Floor) continue;
+            const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
+            r_.error(t.at, std::string("a ") + t.name->name + " on a " + terrain_[i]->name + " at " + tileText(col, row) +
+                               " (things stand on floor)");
+        }
+        if (heroes_ == 0) r_.error(m_.at, "no hero: paint one 'hero' tile or place one 'hero' object");
+        for (std::size_t i = 0; i < things_.size(); ++i)
+            if (things_[i].name) checkProperties(things_[i], placementAt(i));
+    }
+
+    Placement placementAt(std::size_t i) const {
+        const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
+        Placement p;
+        p.cell = things_[i].name->entry.cell;
+        p.kind = things_[i].name->entry.kind;
+        p.x = col;
+        p.y = m_.height - 1 - row;
+        return p;
+    }
+
+    /// Checks a thing's properties (types, names, ranges) into the placement it becomes.
+    void checkProperties(const Thing& t, Placement p) {
+        for (const Property* prop : t.properties) {
+            const std::optional<HeaderKeyType> want = objectPropertyType(p.cell, prop->name);
+            if (want && !typeFits(*want, prop->type)) {
+                r_.error(prop->valueAt, "property '" + prop->name + "' of a " + t.name->name + " has type " + typeName(prop->type) +
+                                            "; expected " + typeWanted(*want));
+                continue;
+            }
+            if (auto problem = setObjectProperty(p, prop->name, prop->value))
+                r_.error(problem->atKey ? prop->nameAt : prop->valueAt, problem->message);
+        }
+        placed_.push_back(p);
+    }
+
+    void headerProperties() {
+        for (const Property& prop : m_.properties) {
+            const std::optional<HeaderKeyType> want = headerKeyType(prop.name);
+            if (want && !typeFits(*want, prop.type)) {
+                r_.error(prop.valueAt, "map property '" + prop.name + "' has type " + typeName(prop.type) + "; expected " +
+                                           typeWanted(*want) + " (change its type in Map > Map Properties)");
+                continue;
+            }
+            if (auto problem = setHeaderKey(header_, prop.name, prop.value))
+                r_.error(problem->atKey ? prop.nameAt : prop.valueAt, "map property: " + problem->message);
+        }
+    }
+
+    Level buildLevel() {
+        Level level = std::move(header_);
+        level.file = path_;
+        level.width = m_.width;
+        level.height = m_.height;
+        level.tiles.assign(things_.size(), Tile::Floor);
+        for (std::size_t i = 0; i < things_.size(); ++i) {
+            const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
+            const std::size_t at = static_cast<std::size_t>(m_.height - 1 - row) * static_cast<std::size_t>(m_.width) + static_cast<std::size_t>(col);
+            const Cell c = terrain_[i] ? terrain_[i]->entry.cell : Cell::Floor;
+            level.tiles[at] = c == Cell::Wall ? Tile::Wall : c == Cell::Door ? Tile::Door : c == Cell::Exit ? Tile::Exit : Tile::Floor;
+        }
+        // placed_ is in cell order (rows north to south, columns west to east): .lvl file order.
+        for (const Placement& p : placed_) {
+            if (p.cell == Cell::HeroStart) {
+                level.heroX = p.x;
+                level.heroY = p.y;
+            } else {
+                level.placements.push_back(p);
+            }
+        }
+        level.dependencies = deps_;
+        exitWarnings(level);
+        return level;
+    }
+
+    void exitWarnings(const Level& level) {
+        bool any = false;
+        for (const auto& [cell, at] : exits_) any = any || terrain_[cell]->entry.cell == Cell::Exit;
+        if (!any) {
+            r_.warning(m_.at, "no exit tile in the map: the level can only end by death or time limit");
+            return;
+        }
+        if (anyExitReachable(level)) return;
+        for (const auto& [cell, at] : exits_)
+            if (terrain_[cell]->entry.cell == Cell::Exit) r_.warning(at, "exit is unreachable from the hero start (walls all around it)");
+    }
+
+    Reading& r_;
+    Map& m_;
+    std::string path_;
+    std::vector<Thing> things_;                 // per cell, row-major from the top-left
+    std::vector<const LegendName*> terrain_;    // per cell; nullptr = nothing painted (floor)
+    std::vector<std::pair<std::size_t, Where>> exits_;
+    std::vector<Placement> placed_;          // every thing as a placement, in cell order
+    Level header_;                              // map properties land here
+    std::vector<std::string> deps_;
+    std::set<std::pair<const Tileset*, int>> reported_;
+    std::set<std::tuple<int, std::size_t, std::string>> reportedClass_;
+    int heroes_ = 0, heroCol_ = 0, heroRow_ = 0;
+};
+
+}  // namespace
+
+LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool json) {
+    Reading reading;
+    reading.addDocument(std::string(path), std::string(bytes), json);
+    Map map;
+    const bool ok = json ? readJsonMap(reading, 0, map) : readTmxMap(reading, 0, map);
+    if (!ok || reading.failed()) {
+        LevelParse out;
+        out.diagnostics = reading.takeDiagnostics();
+        return out;
+    }
+    return Builder(reading, map, path).run();
+}
+
+}  // namespace deixis::game::tiled
