@@ -15,7 +15,8 @@ function(deixis_test_suite name dir)
 endfunction()
 
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
-deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios)
+deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios
+                  nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)
 deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.

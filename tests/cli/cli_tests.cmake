@@ -115,6 +115,8 @@ add_test(NAME cli.level_check_unreadable COMMAND ${CMAKE_COMMAND}
   "-DSTDERR_RE=no/such/level.lvl: error: cannot read file" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
 add_test(NAME cli.level_check_usage COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};level;check" -DEXIT=2
   "-DSTDERR_RE=expected at least one FILE" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+# Tiled maps (.tmx/.tmj/.json): real Tiled exports, level convert, level tileset.
+include(${CMAKE_CURRENT_LIST_DIR}/tiled_tests.cmake)
 
 # --- ai rules: brain check / brain eval (airules) -----------------------------------------------
 set(DEIXIS_BRAINS ${PROJECT_SOURCE_DIR}/tests/brains)
