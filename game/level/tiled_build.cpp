@@ -25,7 +25,12 @@ void Reading::add(const Where& where, ai::Severity severity, std::string message
     const Document& d = docs_[static_cast<std::size_t>(where.doc)];
     std::size_t offset = where.offset;
     if (d.json && !where.path.empty()) {
-        offset = jsonPathOffset(d.text, where.path);
+        // A missing member (a property without "name") is placed at the nearest enclosing value.
+        std::string_view path = where.path;
+        while ((offset = jsonPathOffset(d.text, path)) == kNoOffset && !path.empty()) {
+            const std::size_t cut = path.find_last_of(".[");
+            path = cut == std::string_view::npos ? std::string_view{} : path.substr(0, cut);
+        }
         message = where.path + ": " + message;
     } else if (d.json && offset == kNoOffset) {
         offset = jsonPathOffset(d.text, "");
@@ -63,7 +68,6 @@ Where cellWhere(const Layer& layer, std::size_t i) {
 
 namespace {
 
-constexpr int kMaxSide = 4096;                  // tiles per map side: a typo, not a level, beyond that
 constexpr std::uint32_t kGidMask = 0x0FFFFFFFu;  // the top four bits are Tiled's flip/rotation flags
 
 /// What stands on one cell: the thing's legend name, where it was put, and its properties.
@@ -126,9 +130,9 @@ private:
         if (m_.infinite)
             r_.error(m_.infiniteAt, "infinite maps are not supported: a level has a fixed size "
                                     "(untick Map > Map Properties > Infinite)");
-        if (m_.width < 1 || m_.height < 1 || m_.width > kMaxSide || m_.height > kMaxSide)
+        if (!sideOk(m_.width, m_.height))
             r_.error(m_.at, "map is " + std::to_string(m_.width) + " x " + std::to_string(m_.height) +
-                                " tiles; expected 1.." + std::to_string(kMaxSide) + " on each side");
+                                " tiles; expected 1.." + std::to_string(kMaxMapSide) + " on each side");
         if (m_.tileWidth < 1 || m_.tileHeight < 1) r_.error(m_.at, "tile width and height must be positive");
         return !r_.failed();
     }

@@ -220,6 +220,11 @@ private:
         layer.at = where(path);
         if (const Json* n = member(l, path, "name", Json::value_t::string)) layer.name = n->get<std::string>();
         if (!integer(l, path, "width", layer.width, true) || !integer(l, path, "height", layer.height, true)) return layer;
+        if (!sideOk(layer.width, layer.height)) {
+            r_.error(layer.at, "tile layer '" + layer.name + "' is " + std::to_string(layer.width) + " x " +
+                                   std::to_string(layer.height) + " tiles; expected 1.." + std::to_string(kMaxMapSide) + " on each side");
+            return layer;
+        }
         if (l.contains("chunks")) {
             r_.error(where(join(path, "chunks")), "tile layer '" + layer.name + "' is stored in chunks (an infinite map); "
                                                   "untick Map > Map Properties > Infinite in Tiled");

@@ -14,6 +14,12 @@
 namespace deixis::game::tiled {
 
 inline constexpr std::size_t kNoOffset = static_cast<std::size_t>(-1);
+/// Tiles per map (and layer) side at most: beyond that a number is a typo, not a level, and decoding
+/// its layers would ask for gigabytes.
+inline constexpr int kMaxMapSide = 4096;
+
+/// True when a layer of width x height may be decoded (1..kMaxMapSide on each side).
+inline bool sideOk(int width, int height) { return width >= 1 && height >= 1 && width <= kMaxMapSide && height <= kMaxMapSide; }
 
 /// Where something was read: a byte offset (XML) or a JSON path such as `layers[1].objects[0].type`
 /// (JSON), in document `doc` of the Reading.

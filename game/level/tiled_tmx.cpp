@@ -182,6 +182,11 @@ private:
         l.name = n.attribute("name").value();
         l.at = at(n);
         if (!intAttr(n, "width", l.width) || !intAttr(n, "height", l.height)) return l;
+        if (!sideOk(l.width, l.height)) {
+            r_.error(l.at, "tile layer '" + l.name + "' is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
+                               " tiles; expected 1.." + std::to_string(kMaxMapSide) + " on each side");
+            return l;
+        }
         const pugi::xml_node data = n.child("data");
         l.dataAt = at(data ? data : n);
         if (!data) {
