@@ -2,6 +2,7 @@
 #include "sim/run_files.hpp"
 
 #include "files/files.hpp"
+#include "level/level_file.hpp"
 
 namespace deixis::game {
 
@@ -45,7 +46,7 @@ RunFilesLoad loadRunFiles(const std::string& levelPath, const std::string& near)
         return out;
     }
     files->levelBytes = std::move(*bytes);
-    LevelParse parsed = parseLevel(files->levelBytes, files->levelFound);  // brains resolve next to it
+    LevelParse parsed = parseLevelFile(files->levelBytes, files->levelFound);  // brains, tilesets resolve next to it
     append(out.diagnostics, parsed.diagnostics);
     if (!parsed.level) {
         out.exitCode = 1;

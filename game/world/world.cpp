@@ -70,7 +70,13 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
             case Cell::Block: createEntity(EntityKind::Block, p.kind, pos, Cause::Level); break;
             case Cell::Egg: createEntity(EntityKind::Egg, MonsterKind::SnoBee, pos, Cause::Level); break;
             case Cell::Monster: createEntity(EntityKind::Monster, p.kind, pos, Cause::Level); break;
-            case Cell::Generator: createEntity(EntityKind::Generator, p.kind, pos, Cause::Level); break;
+            case Cell::Generator: {
+                const std::uint32_t g = createEntity(EntityKind::Generator, p.kind, pos, Cause::Level);
+                // A Tiled object's own interval/cap; unset keeps the level-wide values createEntity set.
+                if (p.generatorInterval) timer_[g] = spawnInterval_[g] = std::max(1, secondsToTicks(*p.generatorInterval));
+                if (p.generatorCap) spawnCap_[g] = *p.generatorCap;
+                break;
+            }
             default: break;
         }
     }
@@ -151,6 +157,8 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
         flags_.push_back(0);
         timer_.push_back(0);
         cooldown_.push_back(0);
+        spawnInterval_.push_back(0);
+        spawnCap_.push_back(0);
         parent_.push_back({});
         slideDir_.push_back(0);
         cell_.push_back({});
@@ -167,6 +175,8 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
     flags_[i] = 0;
     timer_[i] = 0;
     cooldown_[i] = 0;
+    spawnInterval_[i] = 0;
+    spawnCap_[i] = 0;
     parent_[i] = {};
     slideDir_[i] = 0;
     cell_[i] = {};
@@ -260,7 +270,8 @@ std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2
         case EntityKind::Monster: health_[i] = kKindHealth[static_cast<int>(monsterKind)]; break;
         case EntityKind::Generator:
             health_[i] = P.generatorHealth;
-            timer_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+            timer_[i] = spawnInterval_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+            spawnCap_[i] = P.generatorCap;
             break;
         case EntityKind::Egg: {
             // Eggs hatch at staggered times (world RNG, in creation order) so a field does not burst at once.

@@ -132,7 +132,7 @@ void World::updateTimers() {
             case EntityKind::Generator:
                 invalidateHash(i);
                 if (--timer_[i] <= 0) {
-                    timer_[i] = std::max(1, secondsToTicks(P.generatorInterval));
+                    timer_[i] = spawnInterval_[i];
                     spawnFromGenerator(i);
                 }
                 break;
@@ -182,7 +182,7 @@ void World::spawnFromGenerator(std::uint32_t g) {
         if (parent_[m.index] == gid) ++children;
     for (const Pending& p : pendingSpawns_)
         if (p.parent == gid) ++children;
-    if (children >= P.generatorCap) return;
+    if (children >= spawnCap_[g]) return;
     const CellPos c = cell_[g];
     const std::uint32_t start = rng_.below(8);
     for (std::uint32_t k = 0; k < 8; ++k) {
