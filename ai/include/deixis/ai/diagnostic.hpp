@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace deixis::ai {
@@ -13,21 +14,25 @@ enum class Severity { Warning, Error };
 struct Diagnostic {
     std::string file;     // the name the user gave for the file (path as typed)
     int line = 0;         // 1-based line, 0 when not applicable
-    int col = 0;          // 1-based column (bytes), 0 when not applicable
+    int col = 0;          // 1-based column (bytes after any byte-order mark), 0 when not applicable
     Severity severity = Severity::Error;
-    std::string message;  // what is wrong and what was expected, no trailing newline
+    std::string message;  // what is wrong and what was expected, no trailing newline; may quote raw file bytes
 };
 
-/// "file:line:col: error: message" (position parts dropped when zero). One line, no newline.
-inline std::string format(const Diagnostic& d) {
-    std::string out = d.file;
-    if (d.line > 0) {
-        out += ':' + std::to_string(d.line);
-        if (d.col > 0) out += ':' + std::to_string(d.col);
-    }
-    out += d.severity == Severity::Error ? ": error: " : ": warning: ";
-    out += d.message;
-    return out;
+/// "file:line:col: error: message" (position parts dropped when zero). One line, no newline. File name
+/// and message pass through printable(): a diagnostic quoting a binary file never prints its raw bytes.
+std::string format(const Diagnostic& d);
+
+/// `text` safe to print on one terminal line: valid UTF-8 passes unchanged except control characters
+/// (C0, DEL, C1) and the bidirectional overrides (which reorder what a terminal shows), written as
+/// `\n`, `\t`, `\r`, `\xNN` (C0, DEL and each byte of invalid UTF-8) or `\u{XXXX}` (C1 and bidi controls).
+/// Every message built from file bytes goes through this before it is printed.
+std::string printable(std::string_view text);
+
+/// `text` without a leading UTF-8 byte-order mark (EF BB BF), which editors on Windows write. Readers of
+/// text formats call it first, so the mark is neither a character of the first key nor a column.
+inline std::string_view withoutByteOrderMark(std::string_view text) {
+    return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
 }
 
 /// True when any diagnostic in the list is an error.
