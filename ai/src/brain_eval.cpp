@@ -23,6 +23,181 @@ std::string canonicalConstant(const detail::Term& t) {
     return t.name;
 }
 
+/// FACTS after reading: each fact as (input register, object or -1 for nullary), the object universe in
+/// order of first mention, and the problems found.
+struct Facts {
+    struct Fact {
+        int predicate;
+        int object;  // -1 for nullary
+    };
+    std::vector<Fact> parsed;
+    std::vector<std::string> objects;
+    std::vector<Diagnostic> diagnostics;
+};
+
+/// Reads ground facts `p(c).` or `q.` into `front`: each new name becomes a host-written predicate; a
+/// predicate that also has rules gets its facts through a hidden input joined to it by one rule.
+class FactReader {
+public:
+    FactReader(detail::Front& front, std::string_view rulesFile, std::string_view factsFile)
+        : front_(front), rulesFile_(rulesFile), factsFile_(factsFile) {
+        for (std::size_t i = 0; i < front.spec.predicates.size(); ++i)
+            predIndex_[front.spec.predicates[i].name] = static_cast<int>(i);
+        hasRules_.assign(front.spec.predicates.size(), false);
+        for (const detail::SourceRule& r : front.rules) hasRules_[static_cast<std::size_t>(r.rule.head)] = true;
+    }
+
+    Facts read(std::string_view text) {
+        detail::ReadResult factRead = detail::readClauses(text, factsFile_);
+        out_.diagnostics = factRead.diagnostics;
+        for (const detail::Term& t : factRead.clauses) add(t);
+        return std::move(out_);
+    }
+
+private:
+    void error(const detail::Term& t, std::string msg) {
+        out_.diagnostics.push_back({std::string(factsFile_), t.line, t.col, Severity::Error, std::move(msg)});
+    }
+
+    void add(const detail::Term& t) {
+        int arity = 0;
+        if (t.kind == detail::Term::Kind::Compound && t.args.size() == 1 && t.name != ":-" && t.name != "\\+")
+            arity = 1;
+        else if (t.kind != detail::Term::Kind::Atom)
+            return error(t, "FACTS holds ground facts only, such as hero(o1). or afraid.");
+        const detail::Term* arg = arity ? &t.args[0] : nullptr;
+        if (arg && arg->kind != detail::Term::Kind::Atom && arg->kind != detail::Term::Kind::Int &&
+            arg->kind != detail::Term::Kind::Float)
+            return error(*arg, arg->kind == detail::Term::Kind::Var ? "a fact must be ground: variable " + arg->name
+                                                                    : std::string("a fact's argument must be a constant"));
+        const int p = predicate(t, arity);
+        if (p < 0) return;
+        out_.parsed.push_back({inputOf(p, arity, t), arg ? object(*arg) : -1});
+    }
+
+    /// The predicate a fact names (created when new), or -1 after an arity error.
+    int predicate(const detail::Term& t, int arity) {
+        auto it = predIndex_.find(t.name);
+        if (it != predIndex_.end()) {
+            const PredicateInfo& info = front_.spec.predicates[static_cast<std::size_t>(it->second)];
+            if (info.arity == arity) return it->second;
+            error(t, "arity mismatch: " + detail::quoteAtom(t.name) + "/" + std::to_string(arity) + " here, but " +
+                         detail::indicator(info) + " at " + std::string(rulesFile_) + ":" + std::to_string(info.line) +
+                         ":" + std::to_string(info.col));
+            return -1;
+        }
+        PredicateInfo info;
+        info.name = t.name;
+        info.arity = arity;
+        info.kind = arity ? PredicateKind::Sensory : PredicateKind::Nullary;
+        info.line = t.line;
+        info.col = t.col;
+        const int p = static_cast<int>(front_.spec.predicates.size());
+        front_.spec.predicates.push_back(info);
+        hasRules_.push_back(false);
+        predIndex_[t.name] = p;
+        return p;
+    }
+
+    /// The register a predicate's facts are written to.
+    int inputOf(int p, int arity, const detail::Term& t) {
+        if (auto it = inputOf_.find(p); it != inputOf_.end()) return it->second;
+        if (!hasRules_[static_cast<std::size_t>(p)]) {
+            front_.spec.predicates[static_cast<std::size_t>(p)].kind = arity ? PredicateKind::Sensory : PredicateKind::Nullary;
+            return inputOf_[p] = p;
+        }
+        // Facts and rules for one predicate: the facts go to a hidden input, joined by a rule.
+        PredicateInfo hidden = front_.spec.predicates[static_cast<std::size_t>(p)];
+        hidden.name = kFactsPrefix + hidden.name;
+        hidden.kind = arity ? PredicateKind::Sensory : PredicateKind::Nullary;
+        const int h = static_cast<int>(front_.spec.predicates.size());
+        front_.spec.predicates.push_back(hidden);
+        hasRules_.push_back(false);
+        detail::SourceRule join;
+        join.rule.head = p;
+        join.rule.body.push_back({h, false});
+        join.literalPos.emplace_back(t.line, t.col);
+        front_.rules.push_back(join);
+        return inputOf_[p] = h;
+    }
+
+    int object(const detail::Term& arg) {
+        std::string c = canonicalConstant(arg);
+        if (auto o = objectIndex_.find(c); o != objectIndex_.end()) return o->second;
+        const int obj = static_cast<int>(out_.objects.size());
+        objectIndex_[c] = obj;
+        out_.objects.push_back(std::move(c));
+        return obj;
+    }
+
+    detail::Front& front_;
+    std::string_view rulesFile_, factsFile_;
+    std::map<std::string, int> predIndex_;
+    std::vector<bool> hasRules_;
+    std::map<int, int> inputOf_;  // predicate -> register written with its facts
+    std::map<std::string, int> objectIndex_;
+    Facts out_;
+};
+
+/// Masks of every predicate, chunk-minor: [p * chunks + c], 64 objects per chunk.
+using ChunkMasks = std::vector<RuleMask>;
+
+/// The closure of `in` (inputs set, everything else 0) computed by `engine`.
+ChunkMasks closure(const Program& prog, const BrainSpec& spec, const ChunkMasks& in, int chunks, EvalEngine engine) {
+    const std::size_t np = spec.predicates.size();
+    const auto at = [chunks](std::size_t p, int c) { return p * static_cast<std::size_t>(chunks) + static_cast<std::size_t>(c); };
+    auto isInput = [&](std::size_t p) {
+        PredicateKind k = spec.predicates[p].kind;
+        return k == PredicateKind::Sensory || k == PredicateKind::Nullary;
+    };
+    ChunkMasks result(np * static_cast<std::size_t>(chunks), 0);
+    if (engine == EvalEngine::Batched) {
+        BatchedExecutor ex(prog, chunks, 64);
+        for (std::size_t p = 0; p < np; ++p)
+            if (isInput(p))
+                for (int c = 0; c < chunks; ++c) ex.setMask(c, static_cast<int>(p), in[at(p, c)]);
+        ex.run();
+        for (std::size_t p = 0; p < np; ++p)
+            for (int c = 0; c < chunks; ++c) result[at(p, c)] = ex.mask(c, static_cast<int>(p));
+        return result;
+    }
+    for (int c = 0; c < chunks; ++c) {
+        ScalarExecutor sx(prog);
+        NaiveExecutor nx(prog, 64);
+        for (std::size_t p = 0; p < np; ++p)
+            if (isInput(p)) {
+                if (engine == EvalEngine::Scalar) sx.setMask(static_cast<int>(p), in[at(p, c)]);
+                else nx.setMask(static_cast<int>(p), in[at(p, c)]);
+            }
+        if (engine == EvalEngine::Scalar) sx.run();
+        else nx.run();
+        for (std::size_t p = 0; p < np; ++p)
+            result[at(p, c)] = engine == EvalEngine::Scalar ? sx.mask(static_cast<int>(p)) : nx.mask(static_cast<int>(p));
+    }
+    return result;
+}
+
+/// Every true atom of the closure as `pred(obj).` or `pred.`, sorted by byte order.
+std::vector<std::string> closureLines(const BrainSpec& spec, const ChunkMasks& result, const std::vector<std::string>& objects,
+                                      int chunks) {
+    std::vector<std::string> lines;
+    for (std::size_t p = 0; p < spec.predicates.size(); ++p) {
+        const PredicateInfo& info = spec.predicates[p];
+        // '$facts:p' inputs and the built-in '$true' are the compiler's; functions have no truth value.
+        if (info.name.rfind('$', 0) == 0 || info.kind == PredicateKind::Function) continue;
+        const std::string name = detail::quoteAtom(info.name);
+        const RuleMask* row = result.data() + p * static_cast<std::size_t>(chunks);
+        if (info.arity == 0) {
+            if (row[0] & 1u) lines.push_back(name + ".");
+            continue;
+        }
+        for (std::size_t o = 0; o < objects.size(); ++o)
+            if ((row[o / 64] >> (o % 64)) & 1u) lines.push_back(name + "(" + objects[o] + ").");
+    }
+    std::sort(lines.begin(), lines.end());
+    return lines;
+}
+
 }  // namespace
 
 EvalResult evalRulesAndFacts(std::string_view rules, std::string_view rulesFile, std::string_view facts,
@@ -32,166 +207,27 @@ EvalResult evalRulesAndFacts(std::string_view rules, std::string_view rulesFile,
     opt.fileName = std::string(rulesFile);
     opt.evalMode = true;
     detail::Front front = detail::checkClauses(detail::readClauses(rules, rulesFile), opt);
-
-    // Facts: ground p(c) or q. Each new name becomes a host-written predicate.
-    detail::ReadResult factRead = detail::readClauses(facts, factsFile);
-    std::vector<Diagnostic> factDiags = factRead.diagnostics;
-    auto factError = [&](const detail::Term& t, std::string msg) {
-        factDiags.push_back({std::string(factsFile), t.line, t.col, Severity::Error, std::move(msg)});
+    const Facts read = FactReader(front, rulesFile, factsFile).read(facts);
+    auto collect = [&] {
+        out.diagnostics = front.diagnostics;
+        out.diagnostics.insert(out.diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
+        return out.ok();
     };
-    std::map<std::string, int> predIndex;
-    for (std::size_t i = 0; i < front.spec.predicates.size(); ++i)
-        predIndex[front.spec.predicates[i].name] = static_cast<int>(i);
-    std::vector<bool> hasRules(front.spec.predicates.size(), false);
-    for (const detail::SourceRule& r : front.rules) hasRules[static_cast<std::size_t>(r.rule.head)] = true;
-
-    struct Fact {
-        int predicate;
-        int object;  // -1 for nullary
-    };
-    std::vector<Fact> parsed;
-    std::map<std::string, int> objectIndex;
-    std::vector<std::string> objects;
-    std::map<int, int> inputOf;  // predicate -> register written with its facts
-    for (const detail::Term& t : factRead.clauses) {
-        int arity = 0;
-        if (t.kind == detail::Term::Kind::Compound && t.args.size() == 1 && t.name != ":-" && t.name != "\\+")
-            arity = 1;
-        else if (t.kind != detail::Term::Kind::Atom) {
-            factError(t, "FACTS holds ground facts only, such as hero(o1). or afraid.");
-            continue;
-        }
-        const detail::Term* arg = arity ? &t.args[0] : nullptr;
-        if (arg && arg->kind != detail::Term::Kind::Atom && arg->kind != detail::Term::Kind::Int &&
-            arg->kind != detail::Term::Kind::Float) {
-            factError(*arg, arg->kind == detail::Term::Kind::Var ? "a fact must be ground: variable " + arg->name
-                                                                 : std::string("a fact's argument must be a constant"));
-            continue;
-        }
-        int p;
-        auto it = predIndex.find(t.name);
-        if (it == predIndex.end()) {
-            PredicateInfo info;
-            info.name = t.name;
-            info.arity = arity;
-            info.kind = arity ? PredicateKind::Sensory : PredicateKind::Nullary;
-            info.line = t.line;
-            info.col = t.col;
-            p = static_cast<int>(front.spec.predicates.size());
-            front.spec.predicates.push_back(info);
-            hasRules.push_back(false);
-            predIndex[t.name] = p;
-        } else {
-            p = it->second;
-            const PredicateInfo& info = front.spec.predicates[static_cast<std::size_t>(p)];
-            if (info.arity != arity) {
-                factError(t, "arity mismatch: " + detail::quoteAtom(t.name) + "/" + std::to_string(arity) +
-                                 " here, but " + detail::indicator(info) + " at " + std::string(rulesFile) + ":" +
-                                 std::to_string(info.line) + ":" + std::to_string(info.col));
-                continue;
-            }
-        }
-        if (!inputOf.count(p)) {
-            if (!hasRules[static_cast<std::size_t>(p)]) {
-                front.spec.predicates[static_cast<std::size_t>(p)].kind =
-                    arity ? PredicateKind::Sensory : PredicateKind::Nullary;
-                inputOf[p] = p;
-            } else {
-                // Facts and rules for one predicate: the facts go to a hidden input, joined by a rule.
-                PredicateInfo hidden = front.spec.predicates[static_cast<std::size_t>(p)];
-                hidden.name = kFactsPrefix + hidden.name;
-                hidden.kind = arity ? PredicateKind::Sensory : PredicateKind::Nullary;
-                int h = static_cast<int>(front.spec.predicates.size());
-                front.spec.predicates.push_back(hidden);
-                hasRules.push_back(false);
-                detail::SourceRule join;
-                join.rule.head = p;
-                join.rule.body.push_back({h, false});
-                join.literalPos.emplace_back(t.line, t.col);
-                front.rules.push_back(join);
-                inputOf[p] = h;
-            }
-        }
-        int obj = -1;
-        if (arg) {
-            std::string c = canonicalConstant(*arg);
-            auto o = objectIndex.find(c);
-            if (o == objectIndex.end()) {
-                obj = static_cast<int>(objects.size());
-                objectIndex[c] = obj;
-                objects.push_back(c);
-            } else {
-                obj = o->second;
-            }
-        }
-        parsed.push_back({inputOf[p], obj});
-    }
-    out.diagnostics = front.diagnostics;
-    out.diagnostics.insert(out.diagnostics.end(), factDiags.begin(), factDiags.end());
-    if (!out.ok()) return out;
-    Program prog = detail::compileFront(front, opt);
-    out.diagnostics = front.diagnostics;
-    out.diagnostics.insert(out.diagnostics.end(), factDiags.begin(), factDiags.end());
-    if (!out.ok()) return out;
+    if (!collect()) return out;
+    const Program prog = detail::compileFront(front, opt);
+    if (!collect()) return out;
 
     // Unary rules relate one object to itself only, so chunks of 64 objects are independent "NPCs".
-    const int chunks = std::max<int>(1, static_cast<int>((objects.size() + 63) / 64));
-    const std::size_t np = front.spec.predicates.size();
-    std::vector<RuleMask> in(np * static_cast<std::size_t>(chunks), 0);
-    for (const Fact& f : parsed) {
-        if (f.object < 0) {
-            for (int c = 0; c < chunks; ++c) in[static_cast<std::size_t>(f.predicate) * static_cast<std::size_t>(chunks) + static_cast<std::size_t>(c)] = ~RuleMask{0};
-        } else {
-            in[static_cast<std::size_t>(f.predicate) * static_cast<std::size_t>(chunks) + static_cast<std::size_t>(f.object / 64)] |=
-                RuleMask{1} << (f.object % 64);
-        }
+    const int chunks = std::max<int>(1, static_cast<int>((read.objects.size() + 63) / 64));
+    ChunkMasks in(front.spec.predicates.size() * static_cast<std::size_t>(chunks), 0);
+    for (const Facts::Fact& f : read.parsed) {
+        RuleMask* row = in.data() + static_cast<std::size_t>(f.predicate) * static_cast<std::size_t>(chunks);
+        if (f.object < 0)
+            for (int c = 0; c < chunks; ++c) row[c] = ~RuleMask{0};
+        else
+            row[f.object / 64] |= RuleMask{1} << (f.object % 64);
     }
-    std::vector<RuleMask> result(np * static_cast<std::size_t>(chunks), 0);
-    auto at = [&](std::vector<RuleMask>& v, std::size_t p, int c) -> RuleMask& {
-        return v[p * static_cast<std::size_t>(chunks) + static_cast<std::size_t>(c)];
-    };
-    auto isInput = [&](std::size_t p) {
-        PredicateKind k = front.spec.predicates[p].kind;
-        return k == PredicateKind::Sensory || k == PredicateKind::Nullary;
-    };
-    if (engine == EvalEngine::Batched) {
-        BatchedExecutor ex(prog, chunks, 64);
-        for (std::size_t p = 0; p < np; ++p)
-            if (isInput(p))
-                for (int c = 0; c < chunks; ++c) ex.setMask(c, static_cast<int>(p), at(in, p, c));
-        ex.run();
-        for (std::size_t p = 0; p < np; ++p)
-            for (int c = 0; c < chunks; ++c) at(result, p, c) = ex.mask(c, static_cast<int>(p));
-    } else {
-        for (int c = 0; c < chunks; ++c) {
-            ScalarExecutor sx(prog);
-            NaiveExecutor nx(prog, 64);
-            for (std::size_t p = 0; p < np; ++p)
-                if (isInput(p)) {
-                    if (engine == EvalEngine::Scalar) sx.setMask(static_cast<int>(p), at(in, p, c));
-                    else nx.setMask(static_cast<int>(p), at(in, p, c));
-                }
-            if (engine == EvalEngine::Scalar) sx.run();
-            else nx.run();
-            for (std::size_t p = 0; p < np; ++p)
-                at(result, p, c) = engine == EvalEngine::Scalar ? sx.mask(static_cast<int>(p)) : nx.mask(static_cast<int>(p));
-        }
-    }
-
-    for (std::size_t p = 0; p < np; ++p) {
-        const PredicateInfo& info = front.spec.predicates[p];
-        // '$facts:p' inputs and the built-in '$true' are the compiler's; functions have no truth value.
-        if (info.name.rfind('$', 0) == 0 || info.kind == PredicateKind::Function) continue;
-        const std::string name = detail::quoteAtom(info.name);
-        if (info.arity == 0) {
-            if (at(result, p, 0) & 1u) out.lines.push_back(name + ".");
-            continue;
-        }
-        for (std::size_t o = 0; o < objects.size(); ++o)
-            if ((at(result, p, static_cast<int>(o / 64)) >> (o % 64)) & 1u)
-                out.lines.push_back(name + "(" + objects[o] + ").");
-    }
-    std::sort(out.lines.begin(), out.lines.end());
+    out.lines = closureLines(front.spec, closure(prog, front.spec, in, chunks, engine), read.objects, chunks);
     return out;
 }
 

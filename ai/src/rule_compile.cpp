@@ -263,81 +263,93 @@ private:
     std::vector<Node> nodes_;
 };
 
-}  // namespace
+/// The predicate dependency graph (head -> body predicate) and its strongly connected components.
+struct Graph {
+    std::vector<std::vector<Edge>> adj;
+    std::vector<std::vector<int>> comps;  // callee-first
+    std::vector<int> compOf;              // predicate -> component
+};
 
-Program compileFront(Front& front, const CompileOptions& options) {
-    Program prog;
-    BrainSpec& spec = front.spec;
-    const int n = static_cast<int>(spec.predicates.size());
-    prog.numPredicates = n;
-    prog.numRegisters = n;
-
-    // Dependency graph head -> body predicate.
-    std::vector<std::vector<Edge>> adj(static_cast<std::size_t>(n));
+Graph dependencyGraph(const Front& front, int n) {
+    Graph g;
+    g.adj.resize(static_cast<std::size_t>(n));
     for (std::size_t r = 0; r < front.rules.size(); ++r) {
         const Rule& rule = front.rules[r].rule;
         for (std::size_t l = 0; l < rule.body.size(); ++l)
-            adj[static_cast<std::size_t>(rule.head)].push_back({rule.body[l].predicate, rule.body[l].negated, r, l});
+            g.adj[static_cast<std::size_t>(rule.head)].push_back({rule.body[l].predicate, rule.body[l].negated, r, l});
     }
-    std::vector<std::vector<int>> comps = components(n, adj);
-    std::vector<int> compOf(static_cast<std::size_t>(n), -1);
-    for (std::size_t c = 0; c < comps.size(); ++c)
-        for (int v : comps[c]) compOf[static_cast<std::size_t>(v)] = static_cast<int>(c);
+    g.comps = components(n, g.adj);
+    g.compOf.assign(static_cast<std::size_t>(n), -1);
+    for (std::size_t c = 0; c < g.comps.size(); ++c)
+        for (int v : g.comps[c]) g.compOf[static_cast<std::size_t>(v)] = static_cast<int>(c);
+    return g;
+}
 
-    // Recursion through negation: one error per component, at its first negative literal in file order.
-    std::vector<bool> reported(comps.size(), false);
-    for (std::size_t r = 0; r < front.rules.size(); ++r) {
-        const SourceRule& sr = front.rules[r];
+/// "p/1 -> \+ q/1 -> p/1": the shortest path from the negated literal back to the head inside their
+/// component (BFS), so the message names the whole cycle.
+std::string negativeCycle(const BrainSpec& spec, const Graph& g, int head, int negated) {
+    const int c = g.compOf[static_cast<std::size_t>(head)];
+    std::vector<int> prev(spec.predicates.size(), -2);
+    std::queue<int> q;
+    q.push(negated);
+    prev[static_cast<std::size_t>(negated)] = -1;
+    while (!q.empty() && prev[static_cast<std::size_t>(head)] == -2) {
+        int v = q.front();
+        q.pop();
+        for (const Edge& e : g.adj[static_cast<std::size_t>(v)])
+            if (g.compOf[static_cast<std::size_t>(e.to)] == c && prev[static_cast<std::size_t>(e.to)] == -2) {
+                prev[static_cast<std::size_t>(e.to)] = v;
+                q.push(e.to);
+            }
+    }
+    std::vector<int> path;
+    for (int v = head; v != -1; v = prev[static_cast<std::size_t>(v)]) {
+        path.push_back(v);
+        if (v == negated) break;
+    }
+    // path = head <- ... <- negated reversed: negated ... head.
+    std::reverse(path.begin(), path.end());
+    std::string cycle = indicator(spec.predicates[static_cast<std::size_t>(head)]) + " -> \\+ ";
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (i) cycle += " -> ";
+        cycle += indicator(spec.predicates[static_cast<std::size_t>(path[i])]);
+    }
+    return cycle;
+}
+
+/// Recursion through negation: one error per component, at its first negative literal in file order.
+void reportNegativeCycles(Front& front, const Graph& g, const CompileOptions& options) {
+    const BrainSpec& spec = front.spec;
+    std::vector<bool> reported(g.comps.size(), false);
+    for (const SourceRule& sr : front.rules) {
         for (std::size_t l = 0; l < sr.rule.body.size(); ++l) {
             const RuleLiteral& lit = sr.rule.body[l];
-            int c = compOf[static_cast<std::size_t>(sr.rule.head)];
-            if (!lit.negated || compOf[static_cast<std::size_t>(lit.predicate)] != c || reported[static_cast<std::size_t>(c)])
+            const int c = g.compOf[static_cast<std::size_t>(sr.rule.head)];
+            if (!lit.negated || g.compOf[static_cast<std::size_t>(lit.predicate)] != c || reported[static_cast<std::size_t>(c)])
                 continue;
             reported[static_cast<std::size_t>(c)] = true;
-            // Shortest path lit.predicate ->* head inside the component (BFS), to name the whole cycle.
-            std::vector<int> prev(static_cast<std::size_t>(n), -2);
-            std::queue<int> q;
-            q.push(lit.predicate);
-            prev[static_cast<std::size_t>(lit.predicate)] = -1;
-            while (!q.empty() && prev[static_cast<std::size_t>(sr.rule.head)] == -2) {
-                int v = q.front();
-                q.pop();
-                for (const Edge& e : adj[static_cast<std::size_t>(v)])
-                    if (compOf[static_cast<std::size_t>(e.to)] == c && prev[static_cast<std::size_t>(e.to)] == -2) {
-                        prev[static_cast<std::size_t>(e.to)] = v;
-                        q.push(e.to);
-                    }
-            }
-            std::vector<int> path;
-            for (int v = sr.rule.head; v != -1; v = prev[static_cast<std::size_t>(v)]) {
-                path.push_back(v);
-                if (v == lit.predicate) break;
-            }
-            // path = head <- ... <- lit.predicate reversed: lit.predicate ... head.
-            std::reverse(path.begin(), path.end());
-            std::string cycle = indicator(spec.predicates[static_cast<std::size_t>(sr.rule.head)]) + " -> \\+ ";
-            for (std::size_t i = 0; i < path.size(); ++i) {
-                if (i) cycle += " -> ";
-                cycle += indicator(spec.predicates[static_cast<std::size_t>(path[i])]);
-            }
             std::vector<std::string> names;
-            for (int v : comps[static_cast<std::size_t>(c)]) names.push_back(indicator(spec.predicates[static_cast<std::size_t>(v)]));
+            for (int v : g.comps[static_cast<std::size_t>(c)])
+                names.push_back(indicator(spec.predicates[static_cast<std::size_t>(v)]));
             std::sort(names.begin(), names.end());
             std::string members;
             for (const std::string& s : names) members += (members.empty() ? "" : ", ") + s;
             front.diagnostics.push_back({options.fileName, sr.literalPos[l].first, sr.literalPos[l].second,
                                          Severity::Error,
-                                         "recursion through negation: " + cycle + " (predicates on the cycle: " +
-                                             members + "); the program is not stratified"});
+                                         "recursion through negation: " + negativeCycle(spec, g, sr.rule.head, lit.predicate) +
+                                             " (predicates on the cycle: " + members + "); the program is not stratified"});
         }
     }
-    if (hasErrors(front.diagnostics)) return prog;
+}
 
-    // Liveness: outputs, and everything they depend on. No declared consumer at all = everything is live
-    // (a plain rule file, e.g. for benchmarks or `brain eval`).
+/// Live predicates: outputs, and everything they depend on. No declared consumer at all = everything is
+/// live (a plain rule file, e.g. for benchmarks or `brain eval`).
+std::vector<bool> livePredicates(const Front& front, const Graph& g, const CompileOptions& options) {
+    const BrainSpec& spec = front.spec;
+    const int n = static_cast<int>(spec.predicates.size());
     std::vector<bool> live(static_cast<std::size_t>(n), false);
-    bool anyRoot = !front.spec.goals.empty() || !front.spec.preconditions.empty() ||
-                   !front.spec.behaviors.empty() || !front.outputs.empty();
+    const bool anyRoot = !spec.goals.empty() || !spec.preconditions.empty() || !spec.behaviors.empty() ||
+                         !front.outputs.empty();
     std::vector<int> work;
     auto mark = [&](int p) {
         if (p >= 0 && !live[static_cast<std::size_t>(p)]) {
@@ -348,9 +360,9 @@ Program compileFront(Front& front, const CompileOptions& options) {
     if (options.evalMode || !anyRoot) {
         for (int p = 0; p < n; ++p) mark(p);
     } else {
-        for (const GoalDecl& g : spec.goals) {
-            mark(g.predicate);
-            mark(g.when);
+        for (const GoalDecl& goal : spec.goals) {
+            mark(goal.predicate);
+            mark(goal.when);
         }
         for (const PreconditionDecl& d : spec.preconditions) {
             mark(d.predicate);
@@ -364,23 +376,35 @@ Program compileFront(Front& front, const CompileOptions& options) {
     while (!work.empty()) {
         int v = work.back();
         work.pop_back();
-        for (const Edge& e : adj[static_cast<std::size_t>(v)]) mark(e.to);
+        for (const Edge& e : g.adj[static_cast<std::size_t>(v)]) mark(e.to);
     }
-    for (int p = 0; p < n; ++p) spec.predicates[static_cast<std::size_t>(p)].live = live[static_cast<std::size_t>(p)];
+    return live;
+}
 
-    // Strata (negation edges +1), for peers that need a salience order.
-    std::vector<int> stratumOfComp(comps.size(), 0);
-    for (std::size_t c = 0; c < comps.size(); ++c)
-        for (int v : comps[c])
-            for (const Edge& e : adj[static_cast<std::size_t>(v)]) {
-                auto dc = static_cast<std::size_t>(compOf[static_cast<std::size_t>(e.to)]);
+/// Stratum of each component (negation edges +1), for peers that need a salience order.
+std::vector<int> strata(const Graph& g) {
+    std::vector<int> stratumOfComp(g.comps.size(), 0);
+    for (std::size_t c = 0; c < g.comps.size(); ++c)
+        for (int v : g.comps[c])
+            for (const Edge& e : g.adj[static_cast<std::size_t>(v)]) {
+                auto dc = static_cast<std::size_t>(g.compOf[static_cast<std::size_t>(e.to)]);
                 if (dc != c) stratumOfComp[c] = std::max(stratumOfComp[c], stratumOfComp[dc] + (e.negated ? 1 : 0));
             }
+    return stratumOfComp;
+}
 
-    // Rules per head, canonicalised: literals deduplicated and sorted (positives, then negatives) so that
-    // equal conjunctions look equal; a rule with p and \+ p can never fire and is dropped; duplicates too.
-    std::vector<std::vector<BlockEmitter::Seq>> bodies(static_cast<std::size_t>(n));
-    std::vector<std::vector<std::size_t>> ruleIdx(static_cast<std::size_t>(n));
+/// The live rules of every head, canonicalised: literals deduplicated and sorted (positives, then
+/// negatives) so that equal conjunctions look equal; a rule with p and \+ p can never fire and is
+/// dropped; duplicates too. `ruleIdx` keeps every live rule of a head, for Program::rules.
+struct HeadBodies {
+    std::vector<std::vector<BlockEmitter::Seq>> bodies;
+    std::vector<std::vector<std::size_t>> ruleIdx;
+};
+
+HeadBodies canonicalBodies(const Front& front, const std::vector<bool>& live, Program& prog) {
+    const std::size_t n = front.spec.predicates.size();
+    HeadBodies out{std::vector<std::vector<BlockEmitter::Seq>>(n), std::vector<std::vector<std::size_t>>(n)};
+    auto order = [](std::uint32_t a, std::uint32_t b) { return (a & 1u) != (b & 1u) ? (a & 1u) < (b & 1u) : a < b; };
     for (std::size_t r = 0; r < front.rules.size(); ++r) {
         const Rule& rule = front.rules[r].rule;
         if (!live[static_cast<std::size_t>(rule.head)]) {
@@ -390,46 +414,48 @@ Program compileFront(Front& front, const CompileOptions& options) {
         BlockEmitter::Seq s;
         for (const RuleLiteral& l : rule.body)
             s.push_back(static_cast<std::uint32_t>(l.predicate) * 2 + (l.negated ? 1u : 0u));
-        std::sort(s.begin(), s.end(), [](std::uint32_t a, std::uint32_t b) {
-            return (a & 1u) != (b & 1u) ? (a & 1u) < (b & 1u) : a < b;
-        });
+        std::sort(s.begin(), s.end(), order);
         s.erase(std::unique(s.begin(), s.end()), s.end());
         bool contradictory = false;
         for (std::uint32_t c : s)
-            if ((c & 1u) && std::binary_search(s.begin(), s.end(), c & ~1u, [](std::uint32_t a, std::uint32_t b) {
-                    return (a & 1u) != (b & 1u) ? (a & 1u) < (b & 1u) : a < b;
-                }))
-                contradictory = true;
-        auto& list = bodies[static_cast<std::size_t>(rule.head)];
+            if ((c & 1u) && std::binary_search(s.begin(), s.end(), c & ~1u, order)) contradictory = true;
+        auto& list = out.bodies[static_cast<std::size_t>(rule.head)];
         if (!contradictory && std::find(list.begin(), list.end(), s) == list.end()) list.push_back(std::move(s));
-        ruleIdx[static_cast<std::size_t>(rule.head)].push_back(r);
+        out.ruleIdx[static_cast<std::size_t>(rule.head)].push_back(r);
     }
+    return out;
+}
 
-    // Items per component. Non-recursive components share one prefix trie across the whole program: a
-    // prefix first used in block k only reads lower blocks, so it is final wherever it is reused later.
-    // Recursive components get their own trie (their prefixes change from pass to pass).
-    struct CompPlan {
-        std::vector<std::uint32_t> heads;
-        bool recursive = false;
-        std::vector<BlockEmitter::Item> items;
-    };
-    std::vector<CompPlan> plans(comps.size());
+/// What one component becomes: its derived live heads, whether it repeats to a fixpoint, its rule items.
+struct CompPlan {
+    std::vector<std::uint32_t> heads;
+    bool recursive = false;
+    std::vector<BlockEmitter::Item> items;
+};
+
+/// Emits one block per component with heads. Non-recursive components share one prefix trie across the
+/// whole program: a prefix first used in block k only reads lower blocks, so it is final wherever it is
+/// reused later. Recursive components get their own trie (their prefixes change from pass to pass).
+void emitBlocks(const Front& front, const Graph& g, const std::vector<bool>& live, const HeadBodies& hb,
+                const std::vector<int>& stratumOfComp, Program& prog) {
+    const BrainSpec& spec = front.spec;
+    std::vector<CompPlan> plans(g.comps.size());
     BlockEmitter global(prog);
-    for (std::size_t c = 0; c < comps.size(); ++c) {
+    for (std::size_t c = 0; c < g.comps.size(); ++c) {
         CompPlan& plan = plans[c];
-        for (int v : comps[c])
+        for (int v : g.comps[c])
             if (live[static_cast<std::size_t>(v)] && spec.predicates[static_cast<std::size_t>(v)].kind == PredicateKind::Derived)
                 plan.heads.push_back(static_cast<std::uint32_t>(v));
-        plan.recursive = comps[c].size() > 1;
-        for (const Edge& e : adj[static_cast<std::size_t>(comps[c][0])])
-            if (e.to == comps[c][0]) plan.recursive = true;
+        plan.recursive = g.comps[c].size() > 1;
+        for (const Edge& e : g.adj[static_cast<std::size_t>(g.comps[c][0])])
+            if (e.to == g.comps[c][0]) plan.recursive = true;
         for (std::uint32_t h : plan.heads) {
-            const auto& list = bodies[h];
+            const auto& list = hb.bodies[h];
             for (std::size_t k = 0; k < list.size(); ++k) plan.items.push_back({h, plan.recursive || k > 0, list[k]});
         }
         if (!plan.recursive) global.count(plan.items);
     }
-    for (std::size_t c = 0; c < comps.size(); ++c) {
+    for (std::size_t c = 0; c < g.comps.size(); ++c) {
         const CompPlan& plan = plans[c];
         if (plan.heads.empty()) continue;
         ProgramBlock blk;
@@ -439,8 +465,8 @@ Program compileFront(Front& front, const CompileOptions& options) {
         BlockEmitter local(prog);
         BlockEmitter& em = plan.recursive ? local : global;
         for (std::uint32_t h : plan.heads) {
-            if (plan.recursive || bodies[h].empty()) em.clear(h);
-            for (std::size_t r : ruleIdx[h]) {
+            if (plan.recursive || hb.bodies[h].empty()) em.clear(h);
+            for (std::size_t r : hb.ruleIdx[h]) {
                 prog.rules.push_back(front.rules[r].rule);
                 prog.ruleStratum.push_back(stratumOfComp[c]);
                 prog.ruleBlock.push_back(static_cast<int>(prog.blocks.size()));
@@ -453,6 +479,22 @@ Program compileFront(Front& front, const CompileOptions& options) {
         prog.blocks.push_back(std::move(blk));
     }
     prog.sharedPrefixes += global.shared;
+}
+
+}  // namespace
+
+Program compileFront(Front& front, const CompileOptions& options) {
+    Program prog;
+    const int n = static_cast<int>(front.spec.predicates.size());
+    prog.numPredicates = n;
+    prog.numRegisters = n;
+    const Graph g = dependencyGraph(front, n);
+    reportNegativeCycles(front, g, options);
+    if (hasErrors(front.diagnostics)) return prog;
+    const std::vector<bool> live = livePredicates(front, g, options);
+    for (int p = 0; p < n; ++p) front.spec.predicates[static_cast<std::size_t>(p)].live = live[static_cast<std::size_t>(p)];
+    const HeadBodies hb = canonicalBodies(front, live, prog);
+    emitBlocks(front, g, live, hb, strata(g), prog);
     return prog;
 }
 

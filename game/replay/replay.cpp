@@ -2,6 +2,7 @@
 #include "replay/replay.hpp"
 
 #include <cstring>
+#include <optional>
 
 namespace deixis::game {
 
@@ -298,7 +299,12 @@ std::vector<std::uint8_t> encodeReplay(const Replay& replay) {
     return std::move(out.out);
 }
 
-ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fileName) {
+namespace {
+
+/// The preamble and the seal: magic, version, payload length against the file size, checksum. On success
+/// *payloadSize is the payload length; otherwise the failure to return.
+std::optional<ReplayParse> checkSeal(std::span<const std::uint8_t> bytes, std::string_view fileName,
+                                     std::size_t* payloadSize) {
     if (bytes.size() < sizeof kReplayMagic || std::memcmp(bytes.data(), kReplayMagic, sizeof kReplayMagic) != 0)
         return failure(ReplayError::NotAReplay, fileName, "not a Deixis replay (bad magic)");
     if (bytes.size() < kPreambleSize)
@@ -309,8 +315,8 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
         return failure(ReplayError::Version, fileName,
                        "replay format version " + std::to_string(version) + ", this build reads version " +
                            std::to_string(kReplayFormatVersion) + " (re-record it)");
-    const std::uint64_t payloadSize = readLe(bytes, 12, 4);
-    const std::uint64_t expected = kPreambleSize + payloadSize + kChecksumSize;
+    const std::uint64_t size = readLe(bytes, 12, 4);
+    const std::uint64_t expected = kPreambleSize + size + kChecksumSize;
     if (bytes.size() < expected)
         return failure(ReplayError::Truncated, fileName,
                        "truncated replay: " + std::to_string(bytes.size()) + " bytes, the header says " +
@@ -318,13 +324,14 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
     if (bytes.size() > expected)
         return failure(ReplayError::Corrupt, fileName,
                        "corrupt replay: " + std::to_string(bytes.size() - expected) + " trailing bytes after the checksum");
-    const std::size_t sealed = kPreambleSize + static_cast<std::size_t>(payloadSize);
+    const std::size_t sealed = kPreambleSize + static_cast<std::size_t>(size);
     if (fnv1a(bytes.data(), sealed) != readLe(bytes, sealed, 8))
         return failure(ReplayError::Corrupt, fileName, "corrupt replay: checksum mismatch (the file was modified or damaged)");
+    *payloadSize = static_cast<std::size_t>(size);
+    return std::nullopt;
+}
 
-    Replay rp;
-    ReplayHeader& h = rp.header;
-    Reader r(bytes.subspan(kPreambleSize, static_cast<std::size_t>(payloadSize)), kPreambleSize);
+void readHeader(Reader& r, ReplayHeader& h) {
     h.buildId = r.str("build id");
     h.box2dMajor = r.u16("Box2D version");
     h.box2dMinor = r.u16("Box2D version");
@@ -349,14 +356,11 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
         r.fail("header", "tick rate and checkpoint interval must be positive");
     if (r.ok() && h.digestInterval % h.checkpointInterval != 0)
         r.fail("header", "digest interval is not a multiple of the checkpoint interval");
-    rp.initialHash = r.u64("initial hash");
-    rp.finalTick = r.u32("final tick");
-    const std::uint32_t streamSize = r.u32("input stream length");
-    const std::size_t streamBase = r.offset();
-    const auto stream = r.take(streamSize, "input stream");
-    if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, rp.inputs, r);
+}
+
+void readCheckpoints(Reader& r, Replay& rp) {
     const std::uint32_t checkpoints = r.u32("checkpoint count");
-    if (r.ok() && checkpoints != rp.finalTick / h.checkpointInterval)
+    if (r.ok() && checkpoints != rp.finalTick / rp.header.checkpointInterval)
         r.fail("checkpoint count", std::to_string(checkpoints) + " does not match final tick / interval");
     if (r.plausibleCount(checkpoints, 10, "checkpoints"))
         for (std::uint32_t i = 0; i < checkpoints && r.ok(); ++i) {
@@ -365,59 +369,84 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
             c.groups = r.u16("checkpoint group digest");
             rp.checkpoints.push_back(c);
         }
-    const std::uint32_t snapshots = r.u32("digest count");
-    if (r.plausibleCount(snapshots, 5, "digests"))
-        for (std::uint32_t i = 0; i < snapshots && r.ok(); ++i) {
-            EntitySnapshot s;
-            s.tick = r.u32("digest tick");
-            if (r.ok() && (s.tick > rp.finalTick || (!rp.snapshots.empty() && s.tick <= rp.snapshots.back().tick)))
-                r.fail("digest tick", std::to_string(s.tick) + " out of order or past the final tick");
-            // Changed or new entities, then removed ones, both as sorted id deltas against the previous snapshot.
-            const std::uint64_t n = r.var("digest entity count");
-            if (!r.plausibleCount(n, 3, "digest entities")) break;
-            std::vector<EntityDigest> changed;
-            std::uint64_t id = 0;
-            for (std::uint64_t e = 0; e < n && r.ok(); ++e) {
-                const std::uint64_t delta = r.var("entity id");
-                if (r.ok() && e > 0 && delta == 0) r.fail("entity id", "ids not strictly increasing");
-                id += delta;
-                if (r.ok() && id > 0xFFFFFFFFu) r.fail("entity id", "out of range");
-                const std::uint16_t d = r.u16("entity digest");
-                changed.push_back({static_cast<std::uint32_t>(id), d});
-            }
-            const std::uint64_t nRemoved = r.var("digest removal count");
-            if (!r.plausibleCount(nRemoved, 1, "digest removals")) break;
-            std::vector<std::uint32_t> removed;
-            id = 0;
-            for (std::uint64_t e = 0; e < nRemoved && r.ok(); ++e) {
-                const std::uint64_t delta = r.var("removed entity id");
-                if (r.ok() && e > 0 && delta == 0) r.fail("removed entity id", "ids not strictly increasing");
-                id += delta;
-                if (r.ok() && id > 0xFFFFFFFFu) r.fail("removed entity id", "out of range");
-                removed.push_back(static_cast<std::uint32_t>(id));
-            }
-            if (!r.ok()) break;
-            const std::vector<EntityDigest> none;
-            const std::vector<EntityDigest>& before = rp.snapshots.empty() ? none : rp.snapshots.back().entities;
-            std::size_t a = 0, c = 0, x = 0;
-            while (a < before.size() || c < changed.size()) {
-                if (c == changed.size() || (a < before.size() && before[a].id < changed[c].id)) {
-                    if (x < removed.size() && removed[x] == before[a].id)
-                        ++x;
-                    else
-                        s.entities.push_back(before[a]);
-                    ++a;
-                } else {
-                    if (a < before.size() && before[a].id == changed[c].id) ++a;
-                    s.entities.push_back(changed[c++]);
-                }
-            }
-            if (x != removed.size()) {
-                r.fail("digest removals", "names an entity the previous digest does not hold");
-                break;
-            }
-            rp.snapshots.push_back(std::move(s));
+}
+
+/// `count` (already read) sorted ids coded as deltas; false (reader failed) when they are not strictly
+/// increasing 32-bit ids.
+bool readIdDeltas(Reader& r, std::uint64_t count, const char* what, std::vector<EntityDigest>* digests,
+                  std::vector<std::uint32_t>* ids) {
+    std::uint64_t id = 0;
+    for (std::uint64_t e = 0; e < count && r.ok(); ++e) {
+        const std::uint64_t delta = r.var(what);
+        if (r.ok() && e > 0 && delta == 0) r.fail(what, "ids not strictly increasing");
+        id += delta;
+        if (r.ok() && id > 0xFFFFFFFFu) r.fail(what, "out of range");
+        if (digests) digests->push_back({static_cast<std::uint32_t>(id), r.u16("entity digest")});
+        if (ids) ids->push_back(static_cast<std::uint32_t>(id));
+    }
+    return r.ok();
+}
+
+/// One digest: changed or new entities, then removed ones, both as sorted id deltas against `before`.
+bool readSnapshot(Reader& r, const std::vector<EntityDigest>& before, EntitySnapshot& s) {
+    const std::uint64_t n = r.var("digest entity count");
+    if (!r.plausibleCount(n, 3, "digest entities")) return false;
+    std::vector<EntityDigest> changed;
+    if (!readIdDeltas(r, n, "entity id", &changed, nullptr)) return false;
+    const std::uint64_t nRemoved = r.var("digest removal count");
+    if (!r.plausibleCount(nRemoved, 1, "digest removals")) return false;
+    std::vector<std::uint32_t> removed;
+    if (!readIdDeltas(r, nRemoved, "removed entity id", nullptr, &removed)) return false;
+    std::size_t a = 0, c = 0, x = 0;
+    while (a < before.size() || c < changed.size()) {
+        if (c == changed.size() || (a < before.size() && before[a].id < changed[c].id)) {
+            if (x < removed.size() && removed[x] == before[a].id)
+                ++x;
+            else
+                s.entities.push_back(before[a]);
+            ++a;
+        } else {
+            if (a < before.size() && before[a].id == changed[c].id) ++a;
+            s.entities.push_back(changed[c++]);
         }
+    }
+    if (x != removed.size()) {
+        r.fail("digest removals", "names an entity the previous digest does not hold");
+        return false;
+    }
+    return true;
+}
+
+void readSnapshots(Reader& r, Replay& rp) {
+    const std::uint32_t snapshots = r.u32("digest count");
+    if (!r.plausibleCount(snapshots, 5, "digests")) return;
+    static const std::vector<EntityDigest> none;
+    for (std::uint32_t i = 0; i < snapshots && r.ok(); ++i) {
+        EntitySnapshot s;
+        s.tick = r.u32("digest tick");
+        if (r.ok() && (s.tick > rp.finalTick || (!rp.snapshots.empty() && s.tick <= rp.snapshots.back().tick)))
+            r.fail("digest tick", std::to_string(s.tick) + " out of order or past the final tick");
+        if (!readSnapshot(r, rp.snapshots.empty() ? none : rp.snapshots.back().entities, s)) return;
+        rp.snapshots.push_back(std::move(s));
+    }
+}
+
+}  // namespace
+
+ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fileName) {
+    std::size_t payloadSize = 0;
+    if (std::optional<ReplayParse> refused = checkSeal(bytes, fileName, &payloadSize)) return std::move(*refused);
+    Replay rp;
+    Reader r(bytes.subspan(kPreambleSize, payloadSize), kPreambleSize);
+    readHeader(r, rp.header);
+    rp.initialHash = r.u64("initial hash");
+    rp.finalTick = r.u32("final tick");
+    const std::uint32_t streamSize = r.u32("input stream length");
+    const std::size_t streamBase = r.offset();
+    const auto stream = r.take(streamSize, "input stream");
+    if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, rp.inputs, r);
+    readCheckpoints(r, rp);
+    readSnapshots(r, rp);
     rp.finalHash = r.u64("final hash");
     const std::uint8_t outcome = r.u8("outcome");
     if (r.ok() && outcome > static_cast<std::uint8_t>(ReplayOutcome::TimeUp))
