@@ -7,6 +7,7 @@
 
 #include "core/hash.hpp"
 #include "files/files.hpp"
+#include "files/named_path.hpp"
 
 namespace deixis::game {
 
@@ -46,36 +47,29 @@ BrainFiles loadBrainFiles(const Level& level) {
     for (int k = 0; k < kMonsterKindCount; ++k) {
         const auto kind = static_cast<MonsterKind>(k);
         const std::string& named = level.brains[static_cast<std::size_t>(k)];
+        const TextPos at = level.brainPos[static_cast<std::size_t>(k)];
+        const std::string key = "brain." + std::string(monsterKindName(kind));
+        auto fail = [&](std::string message) {
+            out.diagnostics.push_back({level.file, at.line, at.col, ai::Severity::Error, std::move(message)});
+        };
         BrainSource src;
         src.kind = kind;
         if (named.empty()) {
             src.path = defaultBrainPath(kind);
         } else {
-            // Candidates in order; the first readable one wins.
-            std::vector<fs::path> tries;
-            const fs::path p(named);
-            if (p.is_absolute()) {
-                tries.push_back(p);
-            } else {
-                if (!level.file.empty()) tries.push_back(fs::path(level.file).parent_path() / p);
-                tries.push_back(p);
-                tries.push_back(fs::path(repoRoot()) / p);
+            // A shared level may only reach its own folder and the project's assets/ and levels/.
+            NamedPath where = resolveNamedPath(named, level.file, repoRoot());
+            if (!where.ok()) {
+                fail(key + ": " + where.error);
+                continue;
             }
-            src.path = named;
-            for (const fs::path& t : tries) {
-                std::error_code ec;
-                if (fs::is_regular_file(t, ec)) {
-                    src.path = t.string();
-                    break;
-                }
-            }
+            src.path = std::move(where.path);
         }
-        std::optional<std::string> text = readFile(src.path);
+        std::string why;
+        std::optional<std::string> text = readFile(src.path, &why);
         if (!text) {
-            const std::string from = named.empty() ? "the default brain" : "brain." + std::string(monsterKindName(kind));
-            out.diagnostics.push_back({level.file.empty() ? src.path : level.file, 0, 0, ai::Severity::Error,
-                                       "cannot read " + from + " file '" + src.path + "' for " +
-                                           monsterKindName(kind) + " monsters"});
+            const std::string from = named.empty() ? "the default brain" : key;
+            fail("cannot read " + from + " file '" + src.path + "' for " + monsterKindName(kind) + " monsters: " + why);
             continue;
         }
         src.text = std::move(*text);

@@ -34,9 +34,10 @@ std::string repoRoot();
 /// `<repoRoot>/assets/brains/<kind>.pl`.
 std::string defaultBrainPath(MonsterKind kind);
 
-/// Resolves the brain of every monster kind: the level's `brain.<kind>` path when set (absolute, else
-/// relative to the level file's directory, else to the working directory, else to the repo root), or
-/// the default. Reads each file once. Unreadable files are errors at the level's `brain.<kind>` key.
+/// Resolves the brain of every monster kind: the level's `brain.<kind>` path when set (relative to the
+/// level file's directory, else to the repo root, and only into the level's own directory tree or the
+/// repo's assets/ and levels/: resolveNamedPath), or the default. Reads each file once. A refused path or
+/// an unreadable file is an error at the level's `brain.<kind>` value (level.brainPos).
 BrainFiles loadBrainFiles(const Level& level);
 
 }  // namespace deixis::game

@@ -7,6 +7,8 @@
 #include <deque>
 #include <map>
 
+#include "files/named_path.hpp"
+
 namespace deixis::game {
 
 using ai::Diagnostic;
@@ -85,59 +87,70 @@ std::map<char, LegendEntry> defaultLegend() {
     return l;
 }
 
-/// A header key: how to store its value into the level.
+/// A numeric header key: where its value goes, the range the parser accepts, and what it means. This
+/// table is the one place the ranges live: the parser enforces it and levelKeyTable() prints it for README.
 struct KeySpec {
     const char* key;
-    enum Type { Float, Int, U64, Name } type;
+    enum Type { Float, Int, U64 } type;
     float GameParams::*f = nullptr;
     int GameParams::*i = nullptr;
-    float minValue = 0;  // inclusive lower bound (ints and floats)
-    float maxValue = 1e9f;
+    double minValue = 0;  // inclusive bounds (ints and floats; U64 takes every 64-bit value)
+    double maxValue = 0;
+    const char* meaning = "";
 };
 
 const std::vector<KeySpec>& keySpecs() {
     static const std::vector<KeySpec> specs = [] {
         std::vector<KeySpec> s;
-        auto f = [&](const char* k, float GameParams::*m, float lo, float hi) {
-            s.push_back({k, KeySpec::Float, m, nullptr, lo, hi});
+        auto f = [&](const char* k, float GameParams::*m, double lo, double hi, const char* meaning) {
+            s.push_back({k, KeySpec::Float, m, nullptr, lo, hi, meaning});
         };
-        auto i = [&](const char* k, int GameParams::*m, float lo, float hi) {
-            s.push_back({k, KeySpec::Int, nullptr, m, lo, hi});
+        auto i = [&](const char* k, int GameParams::*m, double lo, double hi, const char* meaning) {
+            s.push_back({k, KeySpec::Int, nullptr, m, lo, hi, meaning});
         };
-        s.push_back({"name", KeySpec::Name});
-        s.push_back({"seed", KeySpec::U64});
-        f("time_limit", &GameParams::timeLimit, 0, 86400);
-        f("hero_speed", &GameParams::heroSpeed, 0.1f, 50);
-        f("hero_accel", &GameParams::heroAccel, 0.1f, 1000);
-        f("hero_radius", &GameParams::heroRadius, 0.1f, 0.49f);
-        i("hero_health", &GameParams::heroHealth, 1, 100000);
-        i("hero_max_health", &GameParams::heroMaxHealth, 1, 100000);
-        f("health_drain", &GameParams::healthDrain, 0, 1000);
-        f("monster_speed", &GameParams::monsterSpeed, 0, 50);
-        f("monster_radius", &GameParams::monsterRadius, 0.1f, 0.49f);
-        f("perception_radius", &GameParams::perceptionRadius, 0, 1000);
-        i("wm_slots", &GameParams::wmSlots, 1, 64);
-        i("monster_damage", &GameParams::monsterDamage, 0, 100000);
-        f("monster_hit_interval", &GameParams::monsterHitInterval, 0, 3600);
-        i("ghost_damage", &GameParams::ghostDamage, 0, 100000);
-        f("bolt_speed", &GameParams::boltSpeed, 0.5f, 100);
-        f("bolt_range", &GameParams::boltRange, 0.1f, 1000);
-        f("fire_interval", &GameParams::fireInterval, 0, 3600);
-        i("bolt_damage", &GameParams::boltDamage, 0, 100000);
-        i("treasure_score", &GameParams::treasureScore, -1000000, 1000000);
-        i("kill_score", &GameParams::killScore, -1000000, 1000000);
-        i("generator_score", &GameParams::generatorScore, -1000000, 1000000);
-        i("food_health", &GameParams::foodHealth, 0, 100000);
-        f("potion_time", &GameParams::potionTime, 0, 3600);
-        f("generator_interval", &GameParams::generatorInterval, 0.05f, 3600);
-        i("generator_cap", &GameParams::generatorCap, 0, 10000);
-        i("generator_health", &GameParams::generatorHealth, 1, 100000);
-        f("block_speed", &GameParams::blockSpeed, 0.5f, 60);
-        f("egg_hatch", &GameParams::eggHatch, 0, 3600);
+        s.push_back({"seed", KeySpec::U64, nullptr, nullptr, 0, 18446744073709551615.0, "the world RNG seed"});
+        f("time_limit", &GameParams::timeLimit, 0, 86400, "seconds until time is up (0 = no limit)");
+        f("hero_speed", &GameParams::heroSpeed, 0.1f, 50, "m/s");
+        f("hero_accel", &GameParams::heroAccel, 0.1f, 1000, "m/s², how fast the hero's velocity follows the stick");
+        f("hero_radius", &GameParams::heroRadius, 0.1f, 0.49f, "m");
+        i("hero_health", &GameParams::heroHealth, 1, 100000, "starting hit points");
+        i("hero_max_health", &GameParams::heroMaxHealth, 1, 100000, "food cannot raise health above this");
+        f("health_drain", &GameParams::healthDrain, 0, 1000, "hit points lost per second, just for living");
+        f("monster_speed", &GameParams::monsterSpeed, 0, 50, "m/s (grunt; other kinds scale it)");
+        f("monster_radius", &GameParams::monsterRadius, 0.1f, 0.49f, "m");
+        f("perception_radius", &GameParams::perceptionRadius, 0, 1000, "m, how far monsters notice things");
+        i("wm_slots", &GameParams::wmSlots, 1, 64, "working-memory slots per monster");
+        i("monster_damage", &GameParams::monsterDamage, 0, 100000, "hit points per melee hit");
+        f("monster_hit_interval", &GameParams::monsterHitInterval, 0, 3600, "seconds between two hits of one monster");
+        i("ghost_damage", &GameParams::ghostDamage, 0, 100000, "hit points when a ghost touches the hero (it dies)");
+        f("bolt_speed", &GameParams::boltSpeed, 0.5f, 100, "m/s");
+        f("bolt_range", &GameParams::boltRange, 0.1f, 1000, "m before a bolt fizzles");
+        f("fire_interval", &GameParams::fireInterval, 0, 3600, "seconds between two shots");
+        i("bolt_damage", &GameParams::boltDamage, 0, 100000, "hit points per bolt");
+        i("treasure_score", &GameParams::treasureScore, -1000000, 1000000, "points per treasure");
+        i("kill_score", &GameParams::killScore, -1000000, 1000000, "points per monster shot or crushed");
+        i("generator_score", &GameParams::generatorScore, -1000000, 1000000, "points per generator destroyed");
+        i("food_health", &GameParams::foodHealth, 0, 100000, "hit points a food item restores");
+        f("potion_time", &GameParams::potionTime, 0, 3600, "seconds the hero stays powered");
+        f("generator_interval", &GameParams::generatorInterval, 0.05f, 3600, "seconds between two spawns of a generator");
+        i("generator_cap", &GameParams::generatorCap, 0, 10000, "live monsters per generator at most");
+        i("generator_health", &GameParams::generatorHealth, 1, 100000, "bolts to destroy a generator");
+        f("block_speed", &GameParams::blockSpeed, 0.5f, 60, "m/s of a sliding ice block");
+        f("egg_hatch", &GameParams::eggHatch, 0, 3600, "seconds until an egg hatches a sno-bee");
         return s;
     }();
     return specs;
 }
+
+/// A bound or default as the table and the messages show it: integers exactly, floats as %g.
+std::string showNumber(const KeySpec& s, double v) {
+    if (s.type == KeySpec::U64) return v >= 1e19 ? "18446744073709551615" : std::to_string(static_cast<std::uint64_t>(v));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, s.type == KeySpec::Int ? "%.0f" : "%g", v);
+    return buf;
+}
+
+std::string showRange(const KeySpec& s) { return showNumber(s, s.minValue) + ".." + showNumber(s, s.maxValue); }
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
@@ -159,7 +172,8 @@ std::string describeChar(char c) {
 
 class Parser {
 public:
-    Parser(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+    // A byte-order mark is dropped before the lines are split: it is neither part of the first key nor a column.
+    Parser(std::string_view text, std::string_view file) : text_(ai::withoutByteOrderMark(text)), file_(file) {}
 
     LevelParse run() {
         splitLines();
@@ -283,70 +297,75 @@ private:
     }
 
     void setKey(Level& level, const std::string& key, std::string_view value, int lineNo, int keyCol, int valueCol) {
-        if (key.starts_with("brain.")) {
-            const std::string kind = key.substr(6);
-            for (int k = 0; k < kMonsterKindCount; ++k) {
-                if (kind == monsterKindName(static_cast<MonsterKind>(k))) {
-                    level.brains[static_cast<std::size_t>(k)] = std::string(value);
-                    return;
-                }
-            }
-            error(lineNo, keyCol + 6, "unknown monster kind '" + kind + "' (expected grunt, ghost, thief or snobee)");
+        if (key == "name") {
+            level.name = std::string(value);
             return;
         }
-        for (const KeySpec& s : keySpecs()) {
-            if (key != s.key) continue;
-            const char* first = value.data();
-            const char* last = value.data() + value.size();
-            switch (s.type) {
-                case KeySpec::Name: level.name = std::string(value); return;
-                case KeySpec::U64: {
-                    std::uint64_t v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected a non-negative integer");
-                        return;
-                    }
-                    level.params.seed = v;
-                    return;
-                }
-                case KeySpec::Int: {
-                    long long v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected an integer");
-                        return;
-                    }
-                    if (static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue) {
-                        error(lineNo, valueCol, key + " = " + std::string(value) + " is out of range (expected " +
-                                                    std::to_string(static_cast<long long>(s.minValue)) + ".." +
-                                                    std::to_string(static_cast<long long>(s.maxValue)) + ")");
-                        return;
-                    }
-                    level.params.*(s.i) = static_cast<int>(v);
-                    return;
-                }
-                case KeySpec::Float: {
-                    float v = 0;
-                    auto [ptr, ec] = std::from_chars(first, last, v);
-                    if (ec != std::errc() || ptr != last || !(v == v)) {
-                        error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected a decimal number");
-                        return;
-                    }
-                    if (v < s.minValue || v > s.maxValue) {
-                        char buf[96];
-                        std::snprintf(buf, sizeof buf, " is out of range (expected %g..%g)", static_cast<double>(s.minValue),
-                                      static_cast<double>(s.maxValue));
-                        error(lineNo, valueCol, key + " = " + std::string(value) + buf);
-                        return;
-                    }
-                    level.params.*(s.f) = v;
-                    return;
-                }
-            }
+        if (key.starts_with("brain.")) {
+            setBrain(level, key, value, lineNo, keyCol, valueCol);
+            return;
         }
+        for (const KeySpec& s : keySpecs())
+            if (key == s.key) return setNumber(level, s, value, lineNo, valueCol);
         error(lineNo, keyCol, "unknown key '" + key + "' (expected name, seed, time_limit, hero_speed, monster_speed, "
                               "perception_radius, wm_slots, brain.<kind>, ... see README)");
+    }
+
+    void setBrain(Level& level, const std::string& key, std::string_view value, int lineNo, int keyCol, int valueCol) {
+        const std::string kind = key.substr(6);
+        for (int k = 0; k < kMonsterKindCount; ++k) {
+            if (kind != monsterKindName(static_cast<MonsterKind>(k))) continue;
+            // What the text alone rules out (an absolute path, ...) is an error of the level itself; where
+            // a relative path leads is checked when the brain is loaded (brain_files.cpp), at this position.
+            if (const std::string why = namedPathTextError(value); !why.empty()) {
+                error(lineNo, valueCol, key + ": " + why);
+                return;
+            }
+            level.brains[static_cast<std::size_t>(k)] = std::string(value);
+            level.brainPos[static_cast<std::size_t>(k)] = {lineNo, valueCol};
+            return;
+        }
+        error(lineNo, keyCol + 6, "unknown monster kind '" + kind + "' (expected grunt, ghost, thief or snobee)");
+    }
+
+    void setNumber(Level& level, const KeySpec& s, std::string_view value, int lineNo, int valueCol) {
+        const char* first = value.data();
+        const char* last = value.data() + value.size();
+        const std::string key = s.key;
+        auto bad = [&](const char* expected) {
+            error(lineNo, valueCol, "bad number '" + std::string(value) + "' for " + key + ": expected " + expected + " in " +
+                                        showRange(s));
+        };
+        auto outOfRange = [&] {
+            error(lineNo, valueCol, key + " = " + std::string(value) + " is out of range (expected " + showRange(s) + ")");
+        };
+        switch (s.type) {
+            case KeySpec::U64: {
+                std::uint64_t v = 0;
+                auto [ptr, ec] = std::from_chars(first, last, v);
+                if (ec != std::errc() || ptr != last) return bad("an integer");
+                level.params.seed = v;
+                return;
+            }
+            case KeySpec::Int: {
+                long long v = 0;
+                auto [ptr, ec] = std::from_chars(first, last, v);
+                if (ec == std::errc::result_out_of_range && ptr == last) return outOfRange();
+                if (ec != std::errc() || ptr != last) return bad("an integer");
+                if (static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue) return outOfRange();
+                level.params.*(s.i) = static_cast<int>(v);
+                return;
+            }
+            case KeySpec::Float: {
+                float v = 0;
+                auto [ptr, ec] = std::from_chars(first, last, v);
+                if (ec == std::errc::result_out_of_range && ptr == last) return outOfRange();
+                if (ec != std::errc() || ptr != last || !(v == v)) return bad("a decimal number");
+                if (v < s.minValue || v > s.maxValue) return outOfRange();
+                level.params.*(s.f) = v;
+                return;
+            }
+        }
     }
 
     void parseMap(Level& level, std::size_t mapLine) {
@@ -377,9 +396,7 @@ private:
         level.width = width;
         level.height = height;
         level.tiles.assign(static_cast<std::size_t>(width * height), Tile::Floor);
-        bool hero = false;
-        int exits = 0;
-        std::vector<CellPosLite> exitCells;
+        MapScan scan;
         for (int r = 0; r < height; ++r) {
             const int lineNo = static_cast<int>(first) + r + 1;
             const std::string_view row = rows[static_cast<std::size_t>(r)];
@@ -389,54 +406,63 @@ private:
                                        std::to_string(width) + " like the first row (rows are not padded)");
                 continue;
             }
-            const int y = height - 1 - r;
-            for (int x = 0; x < width; ++x) {
-                const char c = row[static_cast<std::size_t>(x)];
-                auto it = legend_.find(c);
-                if (it == legend_.end()) {
-                    error(lineNo, x + 1, "unknown map character " + describeChar(c) +
-                                             " (expected one of # . @ D k $ f ! X g o t s G O T S = e, space, or a legend entry)");
-                    continue;
-                }
-                const LegendEntry e = it->second;
-                Tile& t = level.tiles[static_cast<std::size_t>(y * width + x)];
-                switch (e.cell) {
-                    case Cell::Floor: t = Tile::Floor; break;
-                    case Cell::Wall: t = Tile::Wall; break;
-                    case Cell::Door: t = Tile::Door; break;
-                    case Cell::Exit:
-                        t = Tile::Exit;
-                        ++exits;
-                        exitCells.push_back({x, y, lineNo, x + 1});
-                        break;
-                    case Cell::HeroStart:
-                        if (hero) {
-                            error(lineNo, x + 1, "second hero start '" + std::string(1, c) + "' (expected exactly one)");
-                            break;
-                        }
-                        hero = true;
-                        level.heroX = x;
-                        level.heroY = y;
-                        break;
-                    default: level.placements.push_back({e.cell, e.kind, x, y}); break;
-                }
-            }
+            readRow(level, row, lineNo, height - 1 - r, scan);
         }
         if (ai::hasErrors(diags_)) return;
-        if (!hero) {
+        if (!scan.hero) {
             error(mapLineNo, 1, "missing hero start: expected one '@' (or a 'legend c = hero' character) in the map");
             return;
         }
-        if (exits == 0) {
+        if (scan.exits.empty()) {
             warning(mapLineNo, 1, "no exit 'X' in the map: the level can only end by death or time limit");
             return;
         }
-        warnUnreachableExits(level, exitCells);
+        warnUnreachableExits(level, scan.exits);
     }
 
     struct CellPosLite {
         int x, y, line, col;
     };
+
+    /// What the rows read so far hold beyond tiles and placements.
+    struct MapScan {
+        bool hero = false;
+        std::vector<CellPosLite> exits;
+    };
+
+    /// One map row of the level's width, text line lineNo, tile row y.
+    void readRow(Level& level, std::string_view row, int lineNo, int y, MapScan& scan) {
+        for (int x = 0; x < level.width; ++x) {
+            const char c = row[static_cast<std::size_t>(x)];
+            auto it = legend_.find(c);
+            if (it == legend_.end()) {
+                error(lineNo, x + 1, "unknown map character " + describeChar(c) +
+                                         " (expected one of # . @ D k $ f ! X g o t s G O T S = e, space, or a legend entry)");
+                continue;
+            }
+            const LegendEntry e = it->second;
+            Tile& t = level.tiles[static_cast<std::size_t>(y * level.width + x)];
+            switch (e.cell) {
+                case Cell::Floor: t = Tile::Floor; break;
+                case Cell::Wall: t = Tile::Wall; break;
+                case Cell::Door: t = Tile::Door; break;
+                case Cell::Exit:
+                    t = Tile::Exit;
+                    scan.exits.push_back({x, y, lineNo, x + 1});
+                    break;
+                case Cell::HeroStart:
+                    if (scan.hero) {
+                        error(lineNo, x + 1, "second hero start " + describeChar(c) + " (expected exactly one)");
+                        break;
+                    }
+                    scan.hero = true;
+                    level.heroX = x;
+                    level.heroY = y;
+                    break;
+                default: level.placements.push_back({e.cell, e.kind, x, y}); break;
+            }
+        }
+    }
 
     void warnUnreachableExits(const Level& level, const std::vector<CellPosLite>& exits) {
         // Flood fill from the hero over everything but walls; doors count as passable (keys may exist)
@@ -477,5 +503,17 @@ private:
 }  // namespace
 
 LevelParse parseLevel(std::string_view text, std::string_view file) { return Parser(text, file).run(); }
+
+std::string levelKeyTable() {
+    const GameParams defaults;
+    std::string out = "| key | accepted range | default | meaning |\n| --- | --- | --- | --- |\n";
+    for (const KeySpec& s : keySpecs()) {
+        const double value = s.type == KeySpec::U64 ? static_cast<double>(defaults.seed)
+                             : s.type == KeySpec::Int ? defaults.*(s.i)
+                                                      : static_cast<double>(defaults.*(s.f));
+        out += std::string("| `") + s.key + "` | " + showRange(s) + " | " + showNumber(s, value) + " | " + s.meaning + " |\n";
+    }
+    return out;
+}
 
 }  // namespace deixis::game

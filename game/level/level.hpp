@@ -74,6 +74,11 @@ struct Placement {
     int x = 0, y = 0;                       // tile coordinates, y = 0 is the bottom row
 };
 
+/// Where a header value starts in the level file: 1-based line and byte column (0 = nowhere).
+struct TextPos {
+    int line = 0, col = 0;
+};
+
 /// A parsed, valid level. Tile (x, y) has its centre at world position (x + 0.5, y + 0.5) metres;
 /// the map's top text row is y = height - 1 (north is +y, as in TickInput).
 struct Level {
@@ -86,6 +91,8 @@ struct Level {
     GameParams params;
     /// brain.<kind> = path, empty when the level does not name one (the NPC system picks its default).
     std::array<std::string, kMonsterKindCount> brains;
+    /// Where each brain.<kind> value is in the file: loading a brain reports a refused path there.
+    std::array<TextPos, kMonsterKindCount> brainPos{};
 
     Tile tile(int x, int y) const {
         return x < 0 || y < 0 || x >= width || y >= height ? Tile::Wall : tiles[static_cast<std::size_t>(y * width + x)];
@@ -105,5 +112,9 @@ LevelParse parseLevel(std::string_view text, std::string_view file);
 
 /// The default legend as "char  meaning" lines (for --help and the README).
 const char* defaultLegendHelp();
+
+/// The numeric header keys as a markdown table (key, accepted range, default, meaning): the ranges the
+/// parser enforces, which README's Levels section shows verbatim (a test keeps the two the same).
+std::string levelKeyTable();
 
 }  // namespace deixis::game
