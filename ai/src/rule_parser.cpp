@@ -31,15 +31,17 @@ bool isAlnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c =
 
 class Lexer {
 public:
+    // A byte-order mark is skipped, not lexed: it is not a character of the first token nor a column.
     Lexer(std::string_view text, std::string_view file, std::vector<Diagnostic>& diags)
-        : s_(text), file_(file), diags_(diags) {}
+        : s_(text), file_(file), diags_(diags), start_(text.size() - withoutByteOrderMark(text).size()),
+          pos_(start_) {}
 
     Token next() {
         bool layout = skipLayout();
         Token t;
         t.line = line_;
         t.col = col_;
-        t.layoutBefore = layout || pos_ == 0;
+        t.layoutBefore = layout || pos_ == start_;
         if (pos_ >= s_.size()) {
             t.kind = Tok::Eof;
             return t;
@@ -179,6 +181,12 @@ private:
                     case '"': t.text += '"'; break;
                     case '`': t.text += '`'; break;
                     case '\n': break;  // continuation line
+                    case '\r':  // continuation line ending in CRLF
+                        if (pos_ < s_.size() && s_[pos_] == '\n') {
+                            advance();
+                            break;
+                        }
+                        [[fallthrough]];
                     default:
                         diags_.push_back({std::string(file_), line_, col_ - 2, Severity::Error,
                                           std::string("unsupported escape \\") + e + " in quoted atom"});
@@ -192,7 +200,8 @@ private:
     std::string_view s_;
     std::string_view file_;
     std::vector<Diagnostic>& diags_;
-    std::size_t pos_ = 0;
+    std::size_t start_;  // first byte after any byte-order mark
+    std::size_t pos_;
     int line_ = 1, col_ = 1;
 };
 
@@ -223,6 +232,11 @@ struct SyntaxError {
     int line, col;
     std::string message;
 };
+
+// Deepest term the reader builds: brackets, arguments and operator chains together. Far beyond any brain
+// a person writes (a 1000-literal rule body still fits), and it keeps the recursion of the reader, the
+// checker and the term destructors within the stack whatever the bytes.
+constexpr int kMaxNesting = 1000;
 
 class Parser {
 public:
@@ -265,6 +279,11 @@ private:
     bool fail(std::optional<SyntaxError>& err, const Token& at, std::string msg) {
         if (!err) err = SyntaxError{at.line, at.col, std::move(msg)};
         return false;
+    }
+
+    bool tooDeep(std::optional<SyntaxError>& err) {
+        return fail(err, tok_, "term nested too deeply (more than " + std::to_string(kMaxNesting) +
+                                   " levels of brackets, arguments and operators)");
     }
 
     bool expectEnd(std::optional<SyntaxError>& err) {
@@ -405,10 +424,16 @@ private:
     }
 
     bool parse(int maxPrec, Term& out, int& outPrec, std::optional<SyntaxError>& err) {
+        if (depth_ >= kMaxNesting) return tooDeep(err);
+        struct Nested {
+            int& depth;
+            explicit Nested(int& d) : depth(d) { ++depth; }
+            ~Nested() { --depth; }
+        } nested(depth_);
         Term left;
         int leftPrec = 0;
         if (!primary(maxPrec, left, leftPrec, err)) return false;
-        while (true) {
+        for (int chain = 1;; ++chain) {
             std::string name;
             if (tok_.kind == Tok::Atom) name = tok_.text;
             else if (isPunct(tok_, ',')) name = ",";
@@ -419,6 +444,7 @@ private:
             int leftMax = d.infixType == 'l' ? d.infix : d.infix - 1;
             int rightMax = d.infixType == 'r' ? d.infix : d.infix - 1;
             if (leftPrec > leftMax) break;
+            if (depth_ + chain >= kMaxNesting) return tooDeep(err);  // a left-nested chain deepens the term too
             Token opTok = tok_;
             shift();
             Term right;
@@ -447,6 +473,7 @@ private:
     }
 
     Lexer lex_;
+    int depth_ = 0;  // parse() calls in progress
     int endLine_ = 1, endCol_ = 1;
     std::string_view file_;
     std::vector<Diagnostic>& diags_;

@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cctype>
+#include <limits>
+#include <optional>
 #include <string>
 
 namespace deixis::game {
@@ -10,6 +12,7 @@ namespace deixis::game {
 namespace {
 
 constexpr std::uint64_t kMaxCount = 10'000'000;
+constexpr std::uint32_t kMaxRunTicks = std::numeric_limits<std::uint32_t>::max();  // InputRun::count
 constexpr std::array<std::string_view, 9> kDirections = {"-", "e", "ne", "n", "nw", "w", "sw", "s", "se"};
 
 std::string lower(std::string_view s) {
@@ -25,6 +28,73 @@ bool isDigits(std::string_view s) {
     return true;
 }
 
+/// One word of a line with its 1-based column.
+struct Word {
+    std::string_view text;
+    int col;
+};
+
+std::vector<Word> splitWords(std::string_view line) {
+    std::vector<Word> words;
+    for (std::size_t i = 0; i < line.size();) {
+        if (std::isspace(static_cast<unsigned char>(line[i]))) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+        words.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
+        i = j;
+    }
+    return words;
+}
+
+/// Parses the words of one non-blank line into a run; errors go through `error(col, message)`.
+template <class Error>
+std::optional<InputRun> parseLine(const std::vector<Word>& words, int lineWidth, Error&& error) {
+    std::size_t w = 0;
+    std::uint64_t count = 1;
+    bool ok = true;
+    if (isDigits(words[0].text)) {
+        count = 0;
+        for (char c : words[0].text) {
+            count = count * 10 + static_cast<std::uint64_t>(c - '0');
+            if (count > kMaxCount) break;
+        }
+        if (count == 0 || count > kMaxCount) {
+            error(words[0].col, "tick count must be 1.." + std::to_string(kMaxCount));
+            ok = false;
+        }
+        ++w;
+    }
+    if (w >= words.size()) {
+        error(lineWidth + 1, "expected a direction (- E NE N NW W SW S SE)");
+        return std::nullopt;
+    }
+    TickInput input;
+    const std::string dir = lower(words[w].text);
+    std::size_t d = 0;
+    while (d < kDirections.size() && kDirections[d] != dir) ++d;
+    if (d == kDirections.size()) {
+        error(words[w].col, "unknown direction '" + std::string(words[w].text) + "', expected one of - E NE N NW W SW S SE");
+        ok = false;
+    }
+    input.move = static_cast<std::uint8_t>(d);
+    for (++w; w < words.size(); ++w) {
+        const std::string b = lower(words[w].text);
+        if (b == "fire") {
+            input.buttons |= TickInput::kFire;
+        } else if (b == "use") {
+            input.buttons |= TickInput::kUse;
+        } else {
+            error(words[w].col, "unknown button '" + std::string(words[w].text) + "', expected fire or use");
+            ok = false;
+        }
+    }
+    if (!ok) return std::nullopt;
+    return InputRun{input, static_cast<std::uint32_t>(count)};
+}
+
 }  // namespace
 
 std::uint64_t InputScript::ticks() const {
@@ -35,6 +105,7 @@ std::uint64_t InputScript::ticks() const {
 
 InputScript parseInputScript(std::string_view text, std::string_view file) {
     InputScript script;
+    text = ai::withoutByteOrderMark(text);  // not a column of the first line
     int lineNo = 0;
     std::size_t pos = 0;
     while (pos <= text.size()) {
@@ -42,75 +113,19 @@ InputScript parseInputScript(std::string_view text, std::string_view file) {
         std::string_view line = text.substr(pos, eol - pos);
         ++lineNo;
         if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-
-        // Split into words, remembering each word's 1-based column.
-        struct Word {
-            std::string_view text;
-            int col;
-        };
-        std::vector<Word> words;
-        for (std::size_t i = 0; i < line.size();) {
-            if (std::isspace(static_cast<unsigned char>(line[i]))) {
-                ++i;
-                continue;
-            }
-            std::size_t j = i;
-            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
-            words.push_back({line.substr(i, j - i), static_cast<int>(i) + 1});
-            i = j;
-        }
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF line ending
+        const std::vector<Word> words = splitWords(line);
         auto error = [&](int col, std::string message) {
             script.errors.push_back({std::string(file), lineNo, col, ai::Severity::Error, std::move(message)});
         };
-
         if (!words.empty()) {
-            std::size_t w = 0;
-            std::uint64_t count = 1;
-            bool ok = true;
-            if (isDigits(words[0].text)) {
-                count = 0;
-                for (char c : words[0].text) {
-                    count = count * 10 + static_cast<std::uint64_t>(c - '0');
-                    if (count > kMaxCount) break;
-                }
-                if (count == 0 || count > kMaxCount) {
-                    error(words[0].col, "tick count must be 1.." + std::to_string(kMaxCount));
-                    ok = false;
-                }
-                ++w;
-            }
-            TickInput input;
-            if (w >= words.size()) {
-                error(static_cast<int>(line.size()) + 1, "expected a direction (- E NE N NW W SW S SE)");
-                ok = false;
-            } else {
-                const std::string dir = lower(words[w].text);
-                std::size_t d = 0;
-                while (d < kDirections.size() && kDirections[d] != dir) ++d;
-                if (d == kDirections.size()) {
-                    error(words[w].col, "unknown direction '" + std::string(words[w].text) +
-                                            "', expected one of - E NE N NW W SW S SE");
-                    ok = false;
-                }
-                input.move = static_cast<std::uint8_t>(d);
-                for (++w; w < words.size(); ++w) {
-                    const std::string b = lower(words[w].text);
-                    if (b == "fire") {
-                        input.buttons |= TickInput::kFire;
-                    } else if (b == "use") {
-                        input.buttons |= TickInput::kUse;
-                    } else {
-                        error(words[w].col, "unknown button '" + std::string(words[w].text) + "', expected fire or use");
-                        ok = false;
-                    }
-                }
-            }
-            if (ok) {
-                // Consecutive identical lines merge, so the run list is canonical.
-                if (!script.runs.empty() && script.runs.back().input == input)
-                    script.runs.back().count += static_cast<std::uint32_t>(count);
+            if (const std::optional<InputRun> run = parseLine(words, static_cast<int>(line.size()), error)) {
+                // Consecutive identical lines merge, so the run list is canonical, up to what one run holds.
+                InputRun* last = script.runs.empty() ? nullptr : &script.runs.back();
+                if (last && last->input == run->input && last->count <= kMaxRunTicks - run->count)
+                    last->count += run->count;
                 else
-                    script.runs.push_back({input, static_cast<std::uint32_t>(count)});
+                    script.runs.push_back(*run);
             }
         }
         if (eol == text.size()) break;
