@@ -14,6 +14,7 @@ option(DEIXIS_WERROR   "Treat warnings in project code as errors (CI turns this 
 option(DEIXIS_SANITIZE "Build project code with AddressSanitizer and UBSan" OFF)
 option(DEIXIS_TESTS    "Build the test suite" ON)
 option(DEIXIS_BENCH    "Build the benchmarks (deixis-bench)" ON)
+option(DEIXIS_FUZZ     "Build the libFuzzer targets (clang; ./deixis fuzz uses build-fuzz/)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)      # deixis_warnings: -Wall -Wextra, -ffp-contract=off
@@ -28,3 +29,4 @@ if(DEIXIS_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(Fuzz)          # fuzz_<target> executables when DEIXIS_FUZZ

@@ -17,6 +17,7 @@ endfunction()
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
 deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios)
 deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
+deixis_test_suite(deixis_fuzz_tests   fuzz   deixis_replay deixis_input)  # fuzz seeds + regressions
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
