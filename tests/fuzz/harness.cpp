@@ -41,9 +41,11 @@ const Target* findTarget(std::string_view name) {
     return nullptr;
 }
 
-void expect(bool ok, const std::string& what) {
+void expect(bool ok, const char* what) {
     if (!ok) throw BrokenPromise(what);
 }
+
+void fail(const std::string& what) { throw BrokenPromise(what); }
 
 std::string_view asText(std::span<const std::uint8_t> bytes) {
     return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
@@ -60,15 +62,15 @@ void checkDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, std::strin
     }
     for (const ai::Diagnostic& d : diagnostics) {
         const std::string line = ai::format(d);
-        expect(d.file == file, "diagnostic names another file: " + line);
-        expect(printableLine(line), "diagnostic does not print as one clean line: " + line);
-        expect(d.line >= 0 && d.col >= 0 && (d.line > 0 || d.col == 0), "bad position: " + line);
+        if (d.file != file) fail("diagnostic names another file: " + line);
+        if (!printableLine(line)) fail("diagnostic does not print as one clean line: " + line);
+        if (d.line < 0 || d.col < 0 || (d.line == 0 && d.col != 0)) fail("bad position: " + line);
         if (d.line == 0) continue;
-        expect(static_cast<std::size_t>(d.line) <= widths.size(),
-               "diagnostic past the last line (" + std::to_string(widths.size()) + "): " + line);
-        expect(static_cast<std::size_t>(d.col) <= widths[static_cast<std::size_t>(d.line - 1)] + 1,
-               "diagnostic past the end of its line (" + std::to_string(widths[static_cast<std::size_t>(d.line - 1)]) +
-                   " bytes): " + line);
+        if (static_cast<std::size_t>(d.line) > widths.size())
+            fail("diagnostic past the last line (" + std::to_string(widths.size()) + "): " + line);
+        const std::size_t width = widths[static_cast<std::size_t>(d.line - 1)];
+        if (static_cast<std::size_t>(d.col) > width + 1)
+            fail("diagnostic past the end of its line (" + std::to_string(width) + " bytes): " + line);
     }
 }
 
@@ -87,11 +89,12 @@ void expectSameDiagnostics(const std::vector<ai::Diagnostic>& a, const std::vect
     for (std::size_t i = 0; i < n; ++i) {
         const bool same = a[i].file == b[i].file && a[i].line == b[i].line && a[i].col == b[i].col &&
                           a[i].severity == b[i].severity && a[i].message == b[i].message;
-        expect(same, std::string(what) + ": diagnostic " + std::to_string(i) + " differs: '" + show(a[i]) + "' vs '" +
-                         show(b[i]) + "'");
+        if (!same)
+            fail(std::string(what) + ": diagnostic " + std::to_string(i) + " differs: '" + show(a[i]) + "' vs '" +
+                 show(b[i]) + "'");
     }
-    expect(a.size() == b.size(), std::string(what) + ": " + std::to_string(a.size()) + " diagnostics vs " +
-                                     std::to_string(b.size()));
+    if (a.size() != b.size())
+        fail(std::string(what) + ": " + std::to_string(a.size()) + " diagnostics vs " + std::to_string(b.size()));
 }
 
 }  // namespace deixis::fuzz

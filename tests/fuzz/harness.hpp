@@ -43,7 +43,9 @@ void fuzzInputScript(std::span<const std::uint8_t> bytes);  // parseInputScript
 // Checks the harnesses share.
 
 /// Throws BrokenPromise(what) unless ok.
-void expect(bool ok, const std::string& what);
+void expect(bool ok, const char* what);
+/// Throws BrokenPromise(what): for messages worth building only when a promise is broken.
+[[noreturn]] void fail(const std::string& what);
 /// The bytes as text.
 std::string_view asText(std::span<const std::uint8_t> bytes);
 /// Every diagnostic names `file`, sits inside `text` (line <= lines, col <= that line's length + 1, after

@@ -68,8 +68,8 @@ void checkExecutors(const ai::Brain& b, std::uint64_t seed) {
     for (std::size_t p = 0; p < np; ++p) {
         const int i = static_cast<int>(p);
         const ai::RuleMask ref = naive.mask(i);
-        expect((scalar.mask(i) & low) == ref, "scalar and naive executors disagree on " + b.spec.predicates[p].name);
-        expect(batched.mask(1, i) == ref, "batched and naive executors disagree on " + b.spec.predicates[p].name);
+        if ((scalar.mask(i) & low) != ref) fail("scalar and naive executors disagree on " + b.spec.predicates[p].name);
+        if (batched.mask(1, i) != ref) fail("batched and naive executors disagree on " + b.spec.predicates[p].name);
         masks[p] = ref;
     }
     (void)prog.dump(b.spec);

@@ -35,7 +35,7 @@ void checkReplay(const game::Replay& r) {
     }
     const std::vector<std::uint8_t> again = game::encodeReplay(r);
     const game::ReplayParse back = game::parseReplay(again, kReplayFile);
-    expect(back.replay.has_value(), "a decoded replay, encoded again, is refused: " + back.error.message);
+    if (!back.replay) fail("a decoded replay, encoded again, is refused: " + back.error.message);
     expect(*back.replay == r, "a decoded replay, encoded again, decodes to something else");
 }
 
