@@ -292,9 +292,11 @@ private:
         if (!spec.isCompound("/", 2) || spec.args[0].kind != Term::Kind::Atom ||
             spec.args[1].kind != Term::Kind::Int)
             return error(spec, what + " expects name/arity (e.g. hero/1) or a list of them, found " + show(spec));
-        int arity = static_cast<int>(spec.args[1].number);
+        // Compared as read (any size), converted once known to be 0 or 1: 200000000000000000000 is no int.
+        const double written = spec.args[1].number;
+        const int arity = written == 0 ? 0 : written == 1 ? 1 : -1;
         const std::string& name = spec.args[0].name;
-        if (arity < 0 || arity > 1)
+        if (arity < 0)
             return error(spec.args[1], quoteAtom(name) + "/" + spec.args[1].name +
                                            ": only unary and nullary predicates are supported");
         if (what == "function" && arity != 1)

@@ -390,8 +390,13 @@ private:
             case Tok::QuotedAtom:
                 break;
         }
-        // An atom: functional notation, negative number, prefix operator, or a plain atom.
         shift();
+        return afterAtom(t, maxPrec, out, outPrec, err);
+    }
+
+    // The term an atom token `t` (just consumed) begins: functional notation, a negative number, a prefix
+    // operator applied to its operand, or the plain atom.
+    bool afterAtom(const Token& t, int maxPrec, Term& out, int& outPrec, std::optional<SyntaxError>& err) {
         out.kind = Term::Kind::Atom;
         out.name = t.text;
         if (isPunct(tok_, '(') && !tok_.layoutBefore) {

@@ -193,11 +193,11 @@ bool decodeInputs(std::span<const std::uint8_t> stream, std::size_t base, std::u
             if (r.ok() && count < 4) r.fail("input run length", "long run shorter than 4");
         }
         if (!r.ok()) break;
-        total += count;
-        if (total > finalTick) {
+        if (count > finalTick - total) {  // compared before adding: a 64-bit run length must not wrap the total
             r.fail("input record", "runs exceed the final tick " + std::to_string(finalTick));
             break;
         }
+        total += count;
         runs.push_back({TickInput{move, static_cast<std::uint8_t>((b >> 4) & kButtonMask)},
                         static_cast<std::uint32_t>(count)});
     }
@@ -379,8 +379,8 @@ bool readIdDeltas(Reader& r, std::uint64_t count, const char* what, std::vector<
     for (std::uint64_t e = 0; e < count && r.ok(); ++e) {
         const std::uint64_t delta = r.var(what);
         if (r.ok() && e > 0 && delta == 0) r.fail(what, "ids not strictly increasing");
+        if (r.ok() && delta > 0xFFFFFFFFu - id) r.fail(what, "out of range");  // before adding: no wrap-around
         id += delta;
-        if (r.ok() && id > 0xFFFFFFFFu) r.fail(what, "out of range");
         if (digests) digests->push_back({static_cast<std::uint32_t>(id), r.u16("entity digest")});
         if (ids) ids->push_back(static_cast<std::uint32_t>(id));
     }

@@ -113,6 +113,12 @@ add_test(NAME cli.level_check_many_errors COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.level_check_unreadable COMMAND ${CMAKE_COMMAND}
   "-DCMD=${DEIXIS_BIN};level;check;no/such/level.lvl" -DEXIT=2
   "-DSTDERR_RE=no/such/level.lvl: error: cannot read file" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+# A level may not name a brain by an absolute path: an error at the value, before any file is opened.
+deixis_cli_test(cli.level_check_absolute_brain EXIT 1
+  STDERR_RE "bad_brain_path.lvl:3:15: error: brain.grunt: '/etc/passwd' is an absolute path"
+  COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_path.lvl)
+deixis_cli_test(cli.play_absolute_brain EXIT 1 STDERR_RE "bad_brain_path.lvl:3:15: error: brain.grunt: "
+  COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_path.lvl --headless --ticks 1)
 add_test(NAME cli.level_check_usage COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};level;check" -DEXIT=2
   "-DSTDERR_RE=expected at least one FILE" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
 

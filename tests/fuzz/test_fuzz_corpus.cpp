@@ -8,7 +8,9 @@
 #include <iterator>
 #include <sstream>
 
+#include "deixis/ai/rules.hpp"
 #include "harness.hpp"
+#include "replay/replay.hpp"
 
 namespace fs = std::filesystem;
 using deixis::fuzz::Target;
@@ -88,3 +90,24 @@ TEST_CASE("fuzz corpus: brain seeds and regressions hold", "[fuzz]") { CHECK(run
 TEST_CASE("fuzz corpus: brain_eval seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("brain_eval") >= 2); }
 TEST_CASE("fuzz corpus: replay seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("replay") >= 7); }
 TEST_CASE("fuzz corpus: input_script seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("input_script") >= 3); }
+
+// What the regressions were: each input is now refused with a clear message instead of breaking a promise.
+TEST_CASE("fuzz regressions: 64-bit lengths that wrapped a replay's counters are refused as corrupt", "[fuzz][replay]") {
+    const fs::path dir = kSource / "tests/fuzz/regressions/replay";
+    const deixis::game::ReplayParse runs = deixis::game::parseReplay(readBytes(dir / "run_length_wraps_total.replay"), "r");
+    CHECK_FALSE(runs.replay.has_value());
+    CHECK(runs.kind == deixis::game::ReplayError::Corrupt);
+    CHECK_THAT(runs.error.message, Catch::Contains("runs exceed the final tick 10"));
+    const deixis::game::ReplayParse ids = deixis::game::parseReplay(readBytes(dir / "entity_id_delta_wraps.replay"), "r");
+    CHECK_FALSE(ids.replay.has_value());
+    CHECK_THAT(ids.error.message, Catch::Contains("entity id: out of range"));
+}
+
+TEST_CASE("fuzz regressions: an arity too large for an int is an arity error, not undefined behaviour", "[fuzz][brain]") {
+    deixis::ai::CompileOptions opt;
+    opt.fileName = "b.pl";
+    const deixis::ai::CompiledBrain b = deixis::ai::compileBrain(":- sensor(far/199999999999999999999).\n", opt);
+    REQUIRE(b.diagnostics.size() == 1);
+    CHECK(deixis::ai::format(b.diagnostics[0]) ==
+          "b.pl:1:15: error: far/199999999999999999999: only unary and nullary predicates are supported");
+}

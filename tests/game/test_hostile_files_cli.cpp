@@ -1,0 +1,114 @@
+// Hostile files through the command line, as a user meets them: binary bytes, paths leading outside.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    std::string out, err;
+};
+
+/// A scratch directory of this test process (CTest runs test cases in parallel).
+fs::path scratch() {
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-tmp" / ("hostile-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write(const fs::path& p, const std::string& bytes) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << bytes;
+}
+
+Run deixis(const std::string& args) {
+    const fs::path dir = scratch();
+    const std::string cmd = std::string(DEIXIS_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
+                            (dir / "err").string();
+    Run r;
+    const int status = std::system(cmd.c_str());
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out");
+    r.err = slurp(dir / "err");
+    return r;
+}
+
+/// Every byte a terminal shows as itself: printable ASCII, line breaks between messages, UTF-8 above.
+bool cleanLines(const std::string& s) {
+    for (unsigned char c : s)
+        if ((c < 0x20 && c != '\n') || c == 0x7F) return false;
+    return true;
+}
+
+/// Bytes of a binary file: every control byte, a terminal escape sequence, invalid UTF-8.
+std::string binaryBytes() {
+    std::string b;
+    for (int i = 0; i < 256; ++i) b += static_cast<char>(i);
+    return "\x1b]0;owned\x07\x1b[2J" + b + "\xff\xfe\xc0\xaf\n= \x01\n";
+}
+
+}  // namespace
+
+TEST_CASE("cli: checking a binary file prints clean lines, never its raw bytes", "[cli][text]") {
+    const fs::path dir = scratch();
+    write(dir / "binary.lvl", binaryBytes());
+    write(dir / "binary.pl", binaryBytes());
+    const Run level = deixis("level check " + (dir / "binary.lvl").string());
+    CHECK(level.code == 1);
+    CHECK_FALSE(level.err.empty());
+    CHECK(cleanLines(level.err));
+    const Run brain = deixis("brain check " + (dir / "binary.pl").string());
+    CHECK(brain.code == 1);
+    CHECK_FALSE(brain.err.empty());
+    CHECK(cleanLines(brain.err));
+    CHECK_THAT(brain.err, Catch::Contains("\\x1b"));
+    fs::remove_all(scratch());
+}
+
+TEST_CASE("cli: a level whose brain path leads outside is refused at the value, unread", "[cli][paths]") {
+    const fs::path dir = scratch() / "shared";
+    const std::string map = "map:\n#####\n#@.X#\n#####\n";
+    write(dir / "escape.lvl", "name = x\nbrain.ghost = ../../../../../../../../../../etc/passwd\n" + map);
+    const Run escape = deixis("record " + (dir / "escape.lvl").string() + " --autopilot --ticks 1 --out " +
+                              (dir / "x.replay").string());
+    CHECK(escape.code != 0);
+    CHECK_THAT(escape.err, Catch::Contains("escape.lvl:2:15: error: brain.ghost: '../../../../../../../../../../etc/passwd' "
+                                           "leads to '/etc/passwd', outside this file's directory"));
+    CHECK_THAT(escape.err, !Catch::Contains("root:"));  // nothing of the file is read, let alone echoed
+    CHECK_FALSE(fs::exists(dir / "x.replay"));
+
+    fs::create_symlink("/etc/passwd", dir / "innocent.pl");
+    write(dir / "link.lvl", "name = x\n\nbrain.thief =   innocent.pl\n" + map);
+    const Run link = deixis("record " + (dir / "link.lvl").string() + " --autopilot --ticks 1 --out " +
+                            (dir / "y.replay").string());
+    CHECK(link.code != 0);
+    CHECK_THAT(link.err, Catch::Contains("link.lvl:3:17: error: brain.thief: 'innocent.pl' leads to '/etc/passwd' "
+                                         "through a symbolic link, outside"));
+    CHECK_FALSE(fs::exists(dir / "y.replay"));
+
+    // Its neighbours it may name: a brain shipped next to the level.
+    fs::copy_file(fs::path(DEIXIS_SOURCE_DIR) / "assets/brains/ghost.pl", dir / "my_ghost.pl",
+                  fs::copy_options::overwrite_existing);
+    write(dir / "ok.lvl", "name = x\nbrain.ghost = my_ghost.pl\n" + map);
+    const Run ok = deixis("record " + (dir / "ok.lvl").string() + " --autopilot --ticks 1 --out " + (dir / "z.replay").string());
+    CHECK(ok.code == 0);
+    CHECK(fs::exists(dir / "z.replay"));
+    fs::remove_all(scratch());
+}
