@@ -1,5 +1,6 @@
 // `brain eval`: the closure of a rule file over ground facts, 64 objects per chunk, printed as sorted atoms.
 #include <algorithm>
+#include <bit>
 #include <map>
 
 #include "rule_front.hpp"
@@ -8,6 +9,7 @@ namespace deixis::ai {
 namespace {
 
 constexpr const char* kFactsPrefix = "$facts:";  // hidden input predicate when a rule head also has facts
+constexpr int kChunksPerPass = 64;               // 64 objects a chunk: 4096 objects evaluated at a time
 
 // A constant as SWI-Prolog's writeq prints it (atoms quoted when needed, integers without leading zeros).
 std::string canonicalConstant(const detail::Term& t) {
@@ -177,25 +179,26 @@ ChunkMasks closure(const Program& prog, const BrainSpec& spec, const ChunkMasks&
     return result;
 }
 
-/// Every true atom of the closure as `pred(obj).` or `pred.`, sorted by byte order.
-std::vector<std::string> closureLines(const BrainSpec& spec, const ChunkMasks& result, const std::vector<std::string>& objects,
-                                      int chunks) {
-    std::vector<std::string> lines;
+/// Appends every true atom of one pass's closure as `pred(obj).` (and, in the first pass, `pred.`).
+/// The pass holds chunks [first, first + chunks); only set bits are visited, so the cost follows the
+/// answer, not predicates x objects.
+void appendClosureLines(const BrainSpec& spec, const ChunkMasks& result, const std::vector<std::string>& objects,
+                        int first, int chunks, std::vector<std::string>& lines) {
     for (std::size_t p = 0; p < spec.predicates.size(); ++p) {
         const PredicateInfo& info = spec.predicates[p];
         // '$facts:p' inputs and the built-in '$true' are the compiler's; functions have no truth value.
         if (info.name.rfind('$', 0) == 0 || info.kind == PredicateKind::Function) continue;
-        const std::string name = detail::quoteAtom(info.name);
         const RuleMask* row = result.data() + p * static_cast<std::size_t>(chunks);
         if (info.arity == 0) {
-            if (row[0] & 1u) lines.push_back(name + ".");
+            if (first == 0 && (row[0] & 1u)) lines.push_back(detail::quoteAtom(info.name) + ".");
             continue;
         }
-        for (std::size_t o = 0; o < objects.size(); ++o)
-            if ((row[o / 64] >> (o % 64)) & 1u) lines.push_back(name + "(" + objects[o] + ").");
+        for (int c = 0; c < chunks; ++c)
+            for (RuleMask m = row[c]; m; m &= m - 1) {
+                const std::size_t o = static_cast<std::size_t>(first + c) * 64 + static_cast<std::size_t>(std::countr_zero(m));
+                if (o < objects.size()) lines.push_back(detail::quoteAtom(info.name) + "(" + objects[o] + ").");
+            }
     }
-    std::sort(lines.begin(), lines.end());
-    return lines;
 }
 
 }  // namespace
@@ -217,17 +220,25 @@ EvalResult evalRulesAndFacts(std::string_view rules, std::string_view rulesFile,
     const Program prog = detail::compileFront(front, opt);
     if (!collect()) return out;
 
-    // Unary rules relate one object to itself only, so chunks of 64 objects are independent "NPCs".
+    // Unary rules relate one object to itself only, so chunks of 64 objects are independent "NPCs", and
+    // passes of kChunksPerPass chunks keep memory at predicates x 4096 objects however large FACTS is.
     const int chunks = std::max<int>(1, static_cast<int>((read.objects.size() + 63) / 64));
-    ChunkMasks in(front.spec.predicates.size() * static_cast<std::size_t>(chunks), 0);
-    for (const Facts::Fact& f : read.parsed) {
-        RuleMask* row = in.data() + static_cast<std::size_t>(f.predicate) * static_cast<std::size_t>(chunks);
-        if (f.object < 0)
-            for (int c = 0; c < chunks; ++c) row[c] = ~RuleMask{0};
-        else
-            row[f.object / 64] |= RuleMask{1} << (f.object % 64);
+    std::vector<Facts::Fact> byObject = read.parsed;  // by object, nullary ones (-1) first: one slice per pass
+    std::stable_sort(byObject.begin(), byObject.end(),
+                     [](const Facts::Fact& x, const Facts::Fact& y) { return x.object < y.object; });
+    const auto firstUnary = std::find_if(byObject.begin(), byObject.end(), [](const Facts::Fact& f) { return f.object >= 0; });
+    auto next = firstUnary;
+    const std::size_t np = front.spec.predicates.size();
+    for (int first = 0; first < chunks; first += kChunksPerPass) {
+        const int n = std::min(kChunksPerPass, chunks - first);
+        ChunkMasks in(np * static_cast<std::size_t>(n), 0);
+        auto row = [&](int predicate) { return in.data() + static_cast<std::size_t>(predicate) * static_cast<std::size_t>(n); };
+        for (auto f = byObject.begin(); f != firstUnary; ++f) std::fill_n(row(f->predicate), n, ~RuleMask{0});
+        for (; next != byObject.end() && next->object / 64 < first + n; ++next)
+            row(next->predicate)[next->object / 64 - first] |= RuleMask{1} << (next->object % 64);
+        appendClosureLines(front.spec, closure(prog, front.spec, in, n, engine), read.objects, first, n, out.lines);
     }
-    out.lines = closureLines(front.spec, closure(prog, front.spec, in, chunks, engine), read.objects, chunks);
+    std::sort(out.lines.begin(), out.lines.end());
     return out;
 }
 

@@ -300,7 +300,7 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
         c.message = std::move(message);
     };
     if (comparableBuildId(h.buildId) != comparableBuildId(DEIXIS_BUILD_ID))
-        refuse(true, "recorded by build '" + h.buildId + "', this is '" + DEIXIS_BUILD_ID + "'");
+        refuse(true, "recorded by build '" + ai::printable(h.buildId) + "', this is '" + DEIXIS_BUILD_ID + "'");
     if (h.box2dMajor != b2_version.major || h.box2dMinor != b2_version.minor || h.box2dRevision != b2_version.revision)
         refuse(true, "recorded with Box2D " + std::to_string(h.box2dMajor) + "." + std::to_string(h.box2dMinor) + "." +
                          std::to_string(h.box2dRevision) + ", this build uses " + std::to_string(b2_version.major) +
@@ -312,7 +312,7 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
                           std::to_string(kTickRate) + " Hz with " + std::to_string(kVelocityIterations) + "/" +
                           std::to_string(kPositionIterations));
     if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
-        refuse(true, "level " + h.levelPath + " has changed since recording (content hash " + hex(now) +
+        refuse(true, "level " + ai::printable(h.levelPath) + " has changed since recording (content hash " + hex(now) +
                          ", recorded " + hex(h.levelHash) + ")");
     return c;
 }

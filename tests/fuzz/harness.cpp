@@ -15,7 +15,10 @@ constexpr std::array kTargets = {
     Target{"input_script", &fuzzInputScript},
 };
 
-/// Whether `s` is one printable line: valid UTF-8 without C0 controls or DEL.
+std::string show(const ai::Diagnostic& d) { return ai::format(d); }
+
+}  // namespace
+
 bool printableLine(std::string_view s) {
     for (std::size_t i = 0; i < s.size();) {
         const auto b = static_cast<unsigned char>(s[i]);
@@ -28,10 +31,6 @@ bool printableLine(std::string_view s) {
     }
     return true;
 }
-
-std::string show(const ai::Diagnostic& d) { return ai::format(d); }
-
-}  // namespace
 
 std::span<const Target> targets() { return kTargets; }
 

@@ -46,6 +46,8 @@ void fuzzInputScript(std::span<const std::uint8_t> bytes);  // parseInputScript
 void expect(bool ok, const char* what);
 /// Throws BrokenPromise(what): for messages worth building only when a promise is broken.
 [[noreturn]] void fail(const std::string& what);
+/// Whether `s` prints as one clean line: valid UTF-8 without C0 controls or DEL.
+bool printableLine(std::string_view s);
 /// The bytes as text.
 std::string_view asText(std::span<const std::uint8_t> bytes);
 /// Every diagnostic names `file`, sits inside `text` (line <= lines, col <= that line's length + 1, after

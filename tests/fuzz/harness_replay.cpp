@@ -4,6 +4,7 @@
 #include "harness.hpp"
 #include "input/input_script.hpp"
 #include "replay/replay.hpp"
+#include "replay/replay_run.hpp"
 
 namespace deixis::fuzz {
 
@@ -33,6 +34,9 @@ void checkReplay(const game::Replay& r) {
         for (std::size_t e = 1; e < s.entities.size(); ++e)
             expect(s.entities[e - 1].id < s.entities[e].id, "digest entities not sorted by id");
     }
+    // Refusals quote the header's strings (build id, level path): they must print cleanly too.
+    const game::Compatibility c = game::checkCompatibility(r.header, {});
+    if (!c.ok && !printableLine(c.message)) fail("a compatibility refusal does not print as one clean line: " + c.message);
     const std::vector<std::uint8_t> again = game::encodeReplay(r);
     const game::ReplayParse back = game::parseReplay(again, kReplayFile);
     if (!back.replay) fail("a decoded replay, encoded again, is refused: " + back.error.message);
