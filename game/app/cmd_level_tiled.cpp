@@ -32,13 +32,6 @@ std::string tilesetSourceFor(const std::string& out) {
     return (rel.empty() ? tileset : rel).generic_string();
 }
 
-/// A level with the file-specific fields cleared, for "reads back the same" comparisons.
-game::Level playable(game::Level level) {
-    level.file.clear();
-    level.dependencies.clear();
-    return level;
-}
-
 /// Prints diagnostics; true when there is an error among them.
 bool report(const std::vector<ai::Diagnostic>& diagnostics) {
     bool failed = false;
@@ -85,7 +78,7 @@ int runLevelConvert(int argc, char** argv) {
     }
     // Read the result back (Tiled maps find the tileset relative to OUT) before anything is written.
     const game::LevelParse back = game::parseLevelFile(text, out);
-    if (!back.level || !(playable(*back.level) == playable(level))) {
+    if (!back.level || !(game::withoutOrigin(*back.level) == game::withoutOrigin(level))) {
         report(back.diagnostics);
         std::fprintf(stderr, "%s: error: the converted level does not read back the same (a bug in deixis)\n", out.c_str());
         return kExitCheckFailed;

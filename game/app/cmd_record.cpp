@@ -74,7 +74,9 @@ int runRecord(int argc, char** argv) {
     game::NpcOptions options;
     options.threads = threads;  // any count gives the same hashes: recordings do not store it
     game::Simulation sim(files->level, files->brains, options);
-    game::Recorder recorder(sim, *files, every, digestEvery);
+    const std::string storedLevel = game::replayLevelPath(files->levelFound, outPath);
+    if (const std::string w = game::replayLevelWarning(storedLevel, outPath); !w.empty()) std::fprintf(stderr, "%s\n", w.c_str());
+    game::Recorder recorder(sim, *files, storedLevel, every, digestEvery);
     game::AutopilotState pilot = seed ? game::AutopilotState(*seed) : game::AutopilotState{};  // --seed: its style too
     game::InputCursor cursor(script.runs);
 

@@ -13,6 +13,8 @@
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "files/files.hpp"
+#include "files/named_path.hpp"
+#include "level/brain_files.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
@@ -188,11 +190,22 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
 /// The level and brains a replay names, checked against what it recorded (each refusal one line).
 /// Null with *exitCode set when the replay cannot run.
 std::unique_ptr<game::RunFiles> loadReplayRun(const Options& o, const game::Replay& replay, int* exitCode) {
-    const std::string levelPath = o.levelOverride.empty() ? replay.header.levelPath : o.levelOverride;
-    game::RunFilesLoad load = game::loadRunFiles(levelPath, o.levelOverride.empty() ? o.file : std::string{});
+    std::string levelPath = o.levelOverride;
+    if (levelPath.empty()) {
+        // A shared replay may name a level only in its own folder tree or the project's assets/ and levels/.
+        const game::NamedPath where = game::resolveNamedPath(replay.header.levelPath, o.file, game::repoRoot());
+        if (!where.ok()) {
+            std::fprintf(stderr, "%s: error: level path %s\n", o.file.c_str(), ai::printable(where.error).c_str());
+            *exitCode = kExitCheckFailed;
+            return nullptr;
+        }
+        levelPath = where.path;
+    }
+    game::RunFilesLoad load = game::loadRunFiles(levelPath);
     *exitCode = load.exitCode;
     if (load.levelUnreadable) {
-        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(), levelPath.c_str());
+        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(),
+                     ai::printable(o.levelOverride.empty() ? replay.header.levelPath : levelPath).c_str());
         return nullptr;
     }
     for (const ai::Diagnostic& d : load.diagnostics) {

@@ -23,6 +23,7 @@ struct BrainSource {
 struct BrainFiles {
     std::vector<BrainSource> brains;
     std::vector<ai::Diagnostic> diagnostics;
+    bool refused = false;  // a brain path leads outside where it may (an invalid level, not a missing file)
     bool ok() const { return !ai::hasErrors(diagnostics); }
 };
 
@@ -34,9 +35,10 @@ std::string repoRoot();
 /// `<repoRoot>/assets/brains/<kind>.pl`.
 std::string defaultBrainPath(MonsterKind kind);
 
-/// Resolves the brain of every monster kind: the level's `brain.<kind>` path when set (absolute, else
-/// relative to the level file's directory, else to the working directory, else to the repo root), or
-/// the default. Reads each file once. Unreadable files are errors at the level's `brain.<kind>` key.
+/// Resolves the brain of every monster kind: the level's `brain.<kind>` path when set (relative to the
+/// level file's directory, else to the repo root, and only into the level's own directory tree or the
+/// repo's assets/ and levels/: resolveNamedPath), or the default. Reads each file once. A refused path or
+/// an unreadable file is an error at the level's `brain.<kind>` value (level.brainPos).
 BrainFiles loadBrainFiles(const Level& level);
 
 }  // namespace deixis::game

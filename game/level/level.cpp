@@ -61,7 +61,8 @@ std::string describeChar(char c) {
 
 class Parser {
 public:
-    Parser(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+    // A byte-order mark is dropped before the lines are split: it is neither part of the first key nor a column.
+    Parser(std::string_view text, std::string_view file) : text_(ai::withoutByteOrderMark(text)), file_(file) {}
 
     LevelParse run() {
         splitLines();
@@ -181,8 +182,15 @@ private:
     }
 
     void setKey(Level& level, const std::string& key, std::string_view value, int lineNo, int keyCol, int valueCol) {
-        if (std::optional<KeyProblem> p = setHeaderKey(level, key, value))
+        if (std::optional<KeyProblem> p = setHeaderKey(level, key, value)) {
             error(lineNo, p->atKey ? keyCol + (key.starts_with("brain.") ? 6 : 0) : valueCol, std::move(p->message));
+            return;
+        }
+        // Where a relative brain path leads is checked when the brain is loaded (brain_files.cpp), at this position.
+        if (key.starts_with("brain."))
+            for (int k = 0; k < kMonsterKindCount; ++k)
+                if (key.substr(6) == monsterKindName(static_cast<MonsterKind>(k)))
+                    level.brainPos[static_cast<std::size_t>(k)] = {lineNo, valueCol};
     }
 
     void parseMap(Level& level, std::size_t mapLine) {
@@ -247,7 +255,7 @@ private:
                         break;
                     case Cell::HeroStart:
                         if (hero) {
-                            error(lineNo, x + 1, "second hero start '" + std::string(1, c) + "' (expected exactly one)");
+                            error(lineNo, x + 1, "second hero start " + describeChar(c) + " (expected exactly one)");
                             break;
                         }
                         hero = true;
@@ -323,6 +331,13 @@ bool anyExitReachable(const Level& level) {
         }
     }
     return false;
+}
+
+Level withoutOrigin(Level level) {
+    level.file.clear();
+    level.dependencies.clear();
+    level.brainPos = {};
+    return level;
 }
 
 }  // namespace deixis::game

@@ -84,6 +84,12 @@ struct Placement {
     bool operator==(const Placement&) const = default;
 };
 
+/// Where a header value starts in the level file: 1-based line and byte column (0 = nowhere).
+struct TextPos {
+    int line = 0, col = 0;
+    bool operator==(const TextPos&) const = default;
+};
+
 /// A parsed, valid level. Tile (x, y) has its centre at world position (x + 0.5, y + 0.5) metres;
 /// the map's top text row is y = height - 1 (north is +y, as in TickInput).
 struct Level {
@@ -99,6 +105,9 @@ struct Level {
     /// Every file besides the level file itself that the level was built from (a Tiled map's external
     /// tilesets and tileset images), as opened: what a live reload must watch too. Empty for .lvl.
     std::vector<std::string> dependencies;
+
+    /// Where each brain.<kind> value is in the file: loading a brain reports a refused path there.
+    std::array<TextPos, kMonsterKindCount> brainPos{};
 
     bool operator==(const Level&) const = default;
 
@@ -124,5 +133,14 @@ bool anyExitReachable(const Level& level);
 
 /// The default legend as "char  meaning" lines (for --help and the README).
 const char* defaultLegendHelp();
+
+/// The level without what only says where it came from (its file name, the files it was built from,
+/// where its keys stood): levels read from different formats compare equal this way when they mean the
+/// same game.
+Level withoutOrigin(Level level);
+
+/// The numeric header keys as a markdown table (key, accepted range, default, meaning): the ranges the
+/// parser enforces, which README's Levels section shows verbatim (a test keeps the two the same).
+std::string levelKeyTable();
 
 }  // namespace deixis::game

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cstdio>
 
+#include "files/named_path.hpp"
+
 namespace deixis::game {
 
 namespace {
@@ -38,47 +40,48 @@ struct KeySpec {
     int GameParams::*i = nullptr;
     float minValue = 0;
     float maxValue = 1e9f;
+    const char* meaning = "";  // README's key table (levelKeyTable)
 };
 
 const std::vector<KeySpec>& keySpecs() {
     static const std::vector<KeySpec> specs = [] {
         std::vector<KeySpec> s;
-        auto f = [&](const char* k, float GameParams::*m, float lo, float hi) {
-            s.push_back({k, HeaderKeyType::Float, m, nullptr, lo, hi});
+        auto f = [&](const char* k, float GameParams::*m, float lo, float hi, const char* meaning) {
+            s.push_back({k, HeaderKeyType::Float, m, nullptr, lo, hi, meaning});
         };
-        auto i = [&](const char* k, int GameParams::*m, float lo, float hi) {
-            s.push_back({k, HeaderKeyType::Int, nullptr, m, lo, hi});
+        auto i = [&](const char* k, int GameParams::*m, float lo, float hi, const char* meaning) {
+            s.push_back({k, HeaderKeyType::Int, nullptr, m, lo, hi, meaning});
         };
         s.push_back({"name", HeaderKeyType::Name});
-        s.push_back({"seed", HeaderKeyType::Seed});
-        f("time_limit", &GameParams::timeLimit, 0, 86400);
-        f("hero_speed", &GameParams::heroSpeed, 0.1f, 50);
-        f("hero_accel", &GameParams::heroAccel, 0.1f, 1000);
-        f("hero_radius", &GameParams::heroRadius, 0.1f, 0.49f);
-        i("hero_health", &GameParams::heroHealth, 1, 100000);
-        i("hero_max_health", &GameParams::heroMaxHealth, 1, 100000);
-        f("health_drain", &GameParams::healthDrain, 0, 1000);
-        f("monster_speed", &GameParams::monsterSpeed, 0, 50);
-        f("monster_radius", &GameParams::monsterRadius, 0.1f, 0.49f);
-        f("perception_radius", &GameParams::perceptionRadius, 0, 1000);
-        i("wm_slots", &GameParams::wmSlots, 1, 64);
-        i("monster_damage", &GameParams::monsterDamage, 0, 100000);
-        f("monster_hit_interval", &GameParams::monsterHitInterval, 0, 3600);
-        i("ghost_damage", &GameParams::ghostDamage, 0, 100000);
-        f("bolt_speed", &GameParams::boltSpeed, 0.5f, 100);
-        f("bolt_range", &GameParams::boltRange, 0.1f, 1000);
-        f("fire_interval", &GameParams::fireInterval, 0, 3600);
-        i("bolt_damage", &GameParams::boltDamage, 0, 100000);
-        i("treasure_score", &GameParams::treasureScore, -1000000, 1000000);
-        i("kill_score", &GameParams::killScore, -1000000, 1000000);
-        i("generator_score", &GameParams::generatorScore, -1000000, 1000000);
-        i("food_health", &GameParams::foodHealth, 0, 100000);
-        f("potion_time", &GameParams::potionTime, 0, 3600);
-        f("generator_interval", &GameParams::generatorInterval, 0.05f, 3600);
-        i("generator_cap", &GameParams::generatorCap, 0, 10000);
-        i("generator_health", &GameParams::generatorHealth, 1, 100000);
-        f("block_speed", &GameParams::blockSpeed, 0.5f, 60);
-        f("egg_hatch", &GameParams::eggHatch, 0, 3600);
+        s.push_back({"seed", HeaderKeyType::Seed, nullptr, nullptr, 0, 0, "the world RNG seed"});
+        f("time_limit", &GameParams::timeLimit, 0, 86400, "seconds until time is up (0 = no limit)");
+        f("hero_speed", &GameParams::heroSpeed, 0.1f, 50, "m/s");
+        f("hero_accel", &GameParams::heroAccel, 0.1f, 1000, "m/s², how fast the hero's velocity follows the stick");
+        f("hero_radius", &GameParams::heroRadius, 0.1f, 0.49f, "m");
+        i("hero_health", &GameParams::heroHealth, 1, 100000, "starting hit points");
+        i("hero_max_health", &GameParams::heroMaxHealth, 1, 100000, "food cannot raise health above this");
+        f("health_drain", &GameParams::healthDrain, 0, 1000, "hit points lost per second, just for living");
+        f("monster_speed", &GameParams::monsterSpeed, 0, 50, "m/s (grunt; other kinds scale it)");
+        f("monster_radius", &GameParams::monsterRadius, 0.1f, 0.49f, "m");
+        f("perception_radius", &GameParams::perceptionRadius, 0, 1000, "m, how far monsters notice things");
+        i("wm_slots", &GameParams::wmSlots, 1, 64, "working-memory slots per monster");
+        i("monster_damage", &GameParams::monsterDamage, 0, 100000, "hit points per melee hit");
+        f("monster_hit_interval", &GameParams::monsterHitInterval, 0, 3600, "seconds between two hits of one monster");
+        i("ghost_damage", &GameParams::ghostDamage, 0, 100000, "hit points when a ghost touches the hero (it dies)");
+        f("bolt_speed", &GameParams::boltSpeed, 0.5f, 100, "m/s");
+        f("bolt_range", &GameParams::boltRange, 0.1f, 1000, "m before a bolt fizzles");
+        f("fire_interval", &GameParams::fireInterval, 0, 3600, "seconds between two shots");
+        i("bolt_damage", &GameParams::boltDamage, 0, 100000, "hit points per bolt");
+        i("treasure_score", &GameParams::treasureScore, -1000000, 1000000, "points per treasure");
+        i("kill_score", &GameParams::killScore, -1000000, 1000000, "points per monster shot or crushed");
+        i("generator_score", &GameParams::generatorScore, -1000000, 1000000, "points per generator destroyed");
+        i("food_health", &GameParams::foodHealth, 0, 100000, "hit points a food item restores");
+        f("potion_time", &GameParams::potionTime, 0, 3600, "seconds the hero stays powered");
+        f("generator_interval", &GameParams::generatorInterval, 0.05f, 3600, "seconds between two spawns of a generator");
+        i("generator_cap", &GameParams::generatorCap, 0, 10000, "live monsters per generator at most");
+        i("generator_health", &GameParams::generatorHealth, 1, 100000, "bolts to destroy a generator");
+        f("block_speed", &GameParams::blockSpeed, 0.5f, 60, "m/s of a sliding ice block");
+        f("egg_hatch", &GameParams::eggHatch, 0, 3600, "seconds until an egg hatches a sno-bee");
         return s;
     }();
     return specs;
@@ -99,17 +102,27 @@ int brainKind(std::string_view kind) {
 
 std::optional<KeyProblem> valueProblem(std::string message) { return KeyProblem{false, std::move(message)}; }
 
+/// A bound as the messages and README show it: integers exactly, floats as %g.
+std::string showBound(const KeySpec& s, float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, s.type == HeaderKeyType::Int ? "%.0f" : "%g", static_cast<double>(v));
+    return buf;
+}
+
+std::string showRange(const KeySpec& s) {
+    if (s.type == HeaderKeyType::Seed) return "0..18446744073709551615";
+    return showBound(s, s.minValue) + ".." + showBound(s, s.maxValue);
+}
+
 std::optional<KeyProblem> parseFloat(const KeySpec& s, std::string_view key, std::string_view value, float& out) {
     float v = 0;
     auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || ptr != value.data() + value.size() || !(v == v))
-        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) + ": expected a decimal number");
-    if (v < s.minValue || v > s.maxValue) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, " is out of range (expected %g..%g)", static_cast<double>(s.minValue),
-                      static_cast<double>(s.maxValue));
-        return valueProblem(std::string(key) + " = " + std::string(value) + buf);
-    }
+    const bool whole = ptr == value.data() + value.size();
+    if (!(ec == std::errc::result_out_of_range && whole) && (ec != std::errc() || !whole || !(v == v)))
+        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) +
+                            ": expected a decimal number in " + showRange(s));
+    if (ec == std::errc::result_out_of_range || v < s.minValue || v > s.maxValue)
+        return valueProblem(std::string(key) + " = " + std::string(value) + " is out of range (expected " + showRange(s) + ")");
     out = v;
     return std::nullopt;
 }
@@ -117,12 +130,12 @@ std::optional<KeyProblem> parseFloat(const KeySpec& s, std::string_view key, std
 std::optional<KeyProblem> parseInt(const KeySpec& s, std::string_view key, std::string_view value, int& out) {
     long long v = 0;
     auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || ptr != value.data() + value.size())
-        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) + ": expected an integer");
-    if (static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue)
-        return valueProblem(std::string(key) + " = " + std::string(value) + " is out of range (expected " +
-                            std::to_string(static_cast<long long>(s.minValue)) + ".." +
-                            std::to_string(static_cast<long long>(s.maxValue)) + ")");
+    const bool whole = ptr == value.data() + value.size();
+    if (!(ec == std::errc::result_out_of_range && whole) && (ec != std::errc() || !whole))
+        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) + ": expected an integer in " +
+                            showRange(s));
+    if (ec == std::errc::result_out_of_range || static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue)
+        return valueProblem(std::string(key) + " = " + std::string(value) + " is out of range (expected " + showRange(s) + ")");
     out = static_cast<int>(v);
     return std::nullopt;
 }
@@ -165,6 +178,9 @@ std::optional<KeyProblem> setHeaderKey(Level& level, std::string_view key, std::
         if (k < 0)
             return KeyProblem{true, "unknown monster kind '" + std::string(key.substr(6)) +
                                         "' (expected grunt, ghost, thief or snobee)"};
+        // What the text alone rules out (an absolute path, ...) is an error of the level itself; where a
+        // relative path leads is checked when the brain is loaded (brain_files.cpp).
+        if (const std::string why = namedPathTextError(value); !why.empty()) return valueProblem(std::string(key) + ": " + why);
         level.brains[static_cast<std::size_t>(k)] = std::string(value);
         return std::nullopt;
     }
@@ -179,7 +195,7 @@ std::optional<KeyProblem> setHeaderKey(Level& level, std::string_view key, std::
             std::uint64_t v = 0;
             auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
             if (ec != std::errc() || ptr != value.data() + value.size())
-                return valueProblem("bad number '" + std::string(value) + "' for seed: expected a non-negative integer");
+                return valueProblem("bad number '" + std::string(value) + "' for seed: expected an integer in " + showRange(*s));
             level.params.seed = v;
             return std::nullopt;
         }
@@ -254,6 +270,19 @@ std::string floatText(float v) {
     // Fixed notation, shortest digits that round-trip: "86400" and "0.05", never "1e+05" in a header.
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
     return ec == std::errc() ? std::string(buf, ptr) : std::string("0");
+}
+
+std::string levelKeyTable() {
+    const GameParams defaults;
+    std::string out = "| key | accepted range | default | meaning |\n| --- | --- | --- | --- |\n";
+    for (const KeySpec& s : keySpecs()) {
+        if (s.type == HeaderKeyType::Name) continue;
+        const std::string value = s.type == HeaderKeyType::Seed ? std::to_string(defaults.seed)
+                                  : s.type == HeaderKeyType::Int ? std::to_string(defaults.*(s.i))
+                                                                 : showBound(s, defaults.*(s.f));
+        out += std::string("| `") + s.key + "` | " + showRange(s) + " | " + value + " | " + s.meaning + " |\n";
+    }
+    return out;
 }
 
 }  // namespace deixis::game

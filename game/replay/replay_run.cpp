@@ -5,7 +5,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <system_error>
+
+#include "files/named_path.hpp"
 
 namespace deixis::game {
 
@@ -130,10 +133,35 @@ ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::strin
     return h;
 }
 
-Recorder::Recorder(const Simulation& sim, const RunFiles& files, std::uint32_t checkpointInterval,
+std::string replayLevelPath(const std::string& levelFound, const std::string& replayPath) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path level = fs::weakly_canonical(levelFound, ec);
+    if (ec) return levelFound;
+    auto inside = [&](const fs::path& base) -> std::optional<std::string> {
+        std::error_code e;
+        const fs::path rel = level.lexically_relative(fs::weakly_canonical(base, e));
+        if (e || rel.empty() || *rel.begin() == "..") return std::nullopt;
+        return rel.generic_string();
+    };
+    fs::path dir = fs::absolute(replayPath, ec).parent_path();
+    if (const auto rel = inside(dir)) return *rel;
+    if (const auto rel = inside(repoRoot())) return *rel;
+    return levelFound;
+}
+
+std::string replayLevelWarning(const std::string& levelPath, const std::string& replayPath) {
+    const NamedPath where = resolveNamedPath(levelPath, replayPath, repoRoot());
+    if (where.ok()) return {};
+    return replayPath + ": warning: the level " + ai::printable(levelPath) +
+           " is outside the replay's folder and the project's assets/ and levels/: `deixis replay` will refuse it "
+           "unless given --level (keep a level and its replays together)";
+}
+
+Recorder::Recorder(const Simulation& sim, const RunFiles& files, std::string levelPath, std::uint32_t checkpointInterval,
                    std::uint32_t digestInterval) {
     const World& world = sim.world();
-    replay_.header = makeHeader(sim, files.levelPath, files.levelBytes, brainStamps(files.brainSources));
+    replay_.header = makeHeader(sim, std::move(levelPath), files.levelBytes, brainStamps(files.brainSources));
     replay_.header.checkpointInterval = checkpointInterval ? checkpointInterval : kDefaultCheckpointInterval;
     // The digest interval must be a multiple of K (the format says so): round up.
     const std::uint32_t k = replay_.header.checkpointInterval;
@@ -324,7 +352,7 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
         c.message = std::move(message);
     };
     if (comparableBuildId(h.buildId) != comparableBuildId(DEIXIS_BUILD_ID))
-        refuse(true, "recorded by build '" + h.buildId + "', this is '" + DEIXIS_BUILD_ID + "'");
+        refuse(true, "recorded by build '" + ai::printable(h.buildId) + "', this is '" + DEIXIS_BUILD_ID + "'");
     if (h.box2dMajor != b2_version.major || h.box2dMinor != b2_version.minor || h.box2dRevision != b2_version.revision)
         refuse(true, "recorded with Box2D " + std::to_string(h.box2dMajor) + "." + std::to_string(h.box2dMinor) + "." +
                          std::to_string(h.box2dRevision) + ", this build uses " + std::to_string(b2_version.major) +
@@ -336,7 +364,7 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
                           std::to_string(kTickRate) + " Hz with " + std::to_string(kVelocityIterations) + "/" +
                           std::to_string(kPositionIterations));
     if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
-        refuse(true, "level " + h.levelPath + " has changed since recording (content hash " + hex(now) +
+        refuse(true, "level " + ai::printable(h.levelPath) + " has changed since recording (content hash " + hex(now) +
                          ", recorded " + hex(h.levelHash) + ")");
     return c;
 }

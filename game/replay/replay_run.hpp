@@ -50,11 +50,22 @@ std::vector<FileStamp> brainStamps(const std::vector<BrainSource>& brains);
 ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::string_view levelBytes,
                         std::vector<FileStamp> brains);
 
+/// The level path a replay written to `replayPath` should name for the level file at `levelFound`: relative
+/// to the replay's folder when the level lies in it (or below), else relative to the project root when it
+/// lies in the project, else as found. Replay refuses a level path that leads elsewhere
+/// (resolveNamedPath), so a replay and its level travel together.
+std::string replayLevelPath(const std::string& levelFound, const std::string& replayPath);
+/// Empty when a replay at `replayPath` naming its level as `levelPath` will replay; else why not, as a
+/// warning to print when recording (the level is elsewhere: replay will need --level).
+std::string replayLevelWarning(const std::string& levelPath, const std::string& replayPath);
+
 /// Records a live run. The simulation must be fresh (tick 0) when the recorder is made.
 class Recorder {
 public:
-    /// `files`: what `sim` was built from (the level path and bytes, the brain bytes are stamped).
-    Recorder(const Simulation& sim, const RunFiles& files, std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
+    /// `files`: what `sim` was built from (the level bytes and the brain bytes are stamped); `levelPath`:
+    /// what the header names the level by (replayLevelPath).
+    Recorder(const Simulation& sim, const RunFiles& files, std::string levelPath,
+             std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
              std::uint32_t digestInterval = kDefaultDigestInterval);
     /// Stores the input of the next tick and returns its quantized form: play the simulation on that.
     TickInput push(TickInput raw);

@@ -18,7 +18,7 @@ void addBrains(RunFiles& files, RunFilesLoad& out) {
     append(out.diagnostics, read.diagnostics);
     files.brainSources = std::move(read.brains);
     if (!read.ok()) {
-        out.exitCode = 2;
+        out.exitCode = read.refused ? 1 : 2;  // a path the level may not name is the level's fault
         return;
     }
     BrainSetBuild built = compileBrains(files.brainSources, files.level.params.wmSlots);

@@ -32,7 +32,7 @@ deixis_cli_test(cli.level_convert_usage EXIT 2 STDERR_RE "deixis level convert: 
                 COMMAND ${DEIXIS_BIN} level convert ${DEIXIS_RICH_TMX})
 # A Tiled map records and replays like a .lvl (the replay names the map and hashes its bytes).
 deixis_cli_test(cli.tiled_record_replay EXIT 0 STDOUT_RE "^verified 600 ticks"
-                COMMAND sh -c "mkdir -p '${DEIXIS_TILED_OUT}' && '${DEIXIS_BIN}' record '${DEIXIS_RICH_TMX}' --autopilot --ticks 600 --out '${DEIXIS_TILED_OUT}/rich.replay' > /dev/null && exec '${DEIXIS_BIN}' replay '${DEIXIS_TILED_OUT}/rich.replay' --verify")
+                COMMAND sh -c "mkdir -p '${DEIXIS_TILED_OUT}' && '${DEIXIS_BIN}' record '${DEIXIS_RICH_TMX}' --autopilot --ticks 600 --out '${DEIXIS_TILED_OUT}/rich.replay' > /dev/null && exec '${DEIXIS_BIN}' replay '${DEIXIS_TILED_OUT}/rich.replay' --level '${DEIXIS_RICH_TMX}' --verify")
 # The tileset command writes the committed .tsx byte for byte (the PNG is compared in the render tests).
 deixis_cli_test(cli.level_tileset EXIT 0 STDOUT_RE "wrote .*deixis.tsx and .*deixis.png \\(256 x 96 pixels\\)"
                 COMMAND sh -c "'${DEIXIS_BIN}' level tileset '${DEIXIS_TILED_OUT}/tileset' && exec cmp '${DEIXIS_TILED_OUT}/tileset/deixis.tsx' '${PROJECT_SOURCE_DIR}/assets/tiled/deixis.tsx'")

@@ -14,7 +14,7 @@ using namespace deixis::game;
 
 namespace {
 
-constexpr const char* kArena = DEIXIS_SOURCE_DIR "/tests/levels/replay_arena.lvl";
+constexpr const char* kArena = DEIXIS_SOURCE_DIR "/tests/replays/replay_arena.lvl";
 constexpr std::uint32_t kTicks = 600;
 
 std::string readText(const char* path) {
@@ -29,7 +29,7 @@ Level parse(const std::string& text) {
 }
 
 // The run files of a level held in memory (its brains read and compiled), as play and record load them.
-RunFiles filesOf(const Level& level, const std::string& bytes, const std::string& path = "tests/levels/replay_arena.lvl") {
+RunFiles filesOf(const Level& level, const std::string& bytes, const std::string& path = "tests/replays/replay_arena.lvl") {
     RunFilesLoad load = loadLevelBrains(level);
     REQUIRE(load.files);
     RunFiles files = std::move(*load.files);
@@ -44,7 +44,7 @@ std::shared_ptr<const BrainSet> brainsOf(const Level& level) { return filesOf(le
 std::vector<std::uint8_t> record(const Level& level, const std::string& bytes, std::uint32_t ticks) {
     const RunFiles files = filesOf(level, bytes);
     Simulation sim(level, files.brains);
-    Recorder rec(sim, files);
+    Recorder rec(sim, files, files.levelPath);
     AutopilotState pilot;
     while (rec.ticks() < ticks && sim.outcome() == Outcome::Running) {
         sim.tick(rec.push(autopilot(sim.world(), pilot)));
@@ -182,7 +182,7 @@ TEST_CASE("recording plays the world on the quantized input it stores", "[replay
     const Level level = parse(text);
     const RunFiles files = filesOf(level, text, "arena");
     Simulation live(level, files.brains);
-    Recorder rec(live, files);
+    Recorder rec(live, files, files.levelPath);
     // Out-of-range moves and unknown buttons are what a sloppy input source might produce.
     for (std::uint8_t t = 0; t < 120; ++t) {
         const TickInput raw{static_cast<std::uint8_t>(t % 12), static_cast<std::uint8_t>(t * 37)};

@@ -117,10 +117,6 @@ inline Level tiledLevel(const std::string& text, const std::string& name) {
 }
 
 /// A level with the fields that name files cleared: what two formats of one level share.
-inline Level playable(Level level) {
-    level.file.clear();
-    level.dependencies.clear();
-    return level;
-}
+inline Level playable(Level level) { return withoutOrigin(std::move(level)); }
 
 }  // namespace deixis::game::testing
