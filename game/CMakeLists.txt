@@ -1,6 +1,6 @@
 # The game, one library per folder. Each link line below states what a folder may use; nothing links
-# upward (core <- level <- world <- npc <- sim <- replay, input <- render <- app).
-add_subdirectory(files)   # deixis_files:  reading and writing files (the only place the product does)
+# upward (core <- level <- world <- npc <- sim <- replay, input <- render <- sweep <- app).
+add_subdirectory(files)   # deixis_files:  reading, writing and watching files (the only place the product does)
 add_subdirectory(core)    # deixis_core:   tick input, hash, RNG, task pool
 add_subdirectory(level)   # deixis_level:  level parser, game parameters, brain files
 add_subdirectory(world)   # deixis_world:  Box2D bodies, game mechanics, queries, grid, events
@@ -9,4 +9,5 @@ add_subdirectory(sim)     # deixis_sim:    Simulation: one run of a level, ownin
 add_subdirectory(replay)  # deixis_replay: the replay format, recording and re-simulation
 add_subdirectory(input)   # deixis_input:  the autopilot and input scripts
 add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or an OSMesa buffer
+add_subdirectory(sweep)   # deixis_sweep:  balance sweeps: many seeded runs, summaries, pictures
 add_subdirectory(app)     # deixis:        the command line

@@ -20,6 +20,7 @@ deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_s
 deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
 # The `deixis` binary driven as a player would: live editing, keys in a real window (Xvfb + xdotool).
 deixis_test_suite(deixis_app_tests    app    nlohmann_json::nlohmann_json PkgConfig::STB)
+deixis_test_suite(deixis_sweep_tests  sweep  deixis_sweep)
 deixis_test_suite(deixis_fuzz_tests   fuzz   deixis_replay deixis_input)  # fuzz seeds + regressions
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.

@@ -13,9 +13,9 @@
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
 #include "app/run_load.hpp"
-#include "app/sweep_pictures.hpp"
-#include "app/sweep_run.hpp"
-#include "app/sweep_summary.hpp"
+#include "sweep/sweep_pictures.hpp"
+#include "sweep/sweep_run.hpp"
+#include "sweep/sweep_summary.hpp"
 #include "files/files.hpp"
 
 namespace deixis::app {

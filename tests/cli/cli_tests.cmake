@@ -267,3 +267,8 @@ endif()
 add_test(NAME launcher.stamps COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/launcher_test.sh ${PROJECT_SOURCE_DIR}/deixis
                                       ${PROJECT_BINARY_DIR}/test-out/launcher)
 set_tests_properties(launcher.stamps PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "launcher test: ok")
+
+# --- sweep: shards, workers and a GNU parallel fan-out all give the unsharded run's files byte for byte ---
+add_test(NAME sweep.shards_jobs_parallel COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_test.sh ${DEIXIS_BIN}
+                                                 ${PROJECT_BINARY_DIR}/test-out/sweep ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl)
+set_tests_properties(sweep.shards_jobs_parallel PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep test: ok")

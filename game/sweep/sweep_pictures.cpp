@@ -1,5 +1,5 @@
 // The sweep's pictures: a damage heat map over the level (OSMesa) and an outcome plot (gnuplot).
-#include "app/sweep_pictures.hpp"
+#include "sweep/sweep_pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,10 +18,10 @@ namespace deixis::app {
 
 namespace {
 
-/// Transparent (nothing) -> yellow -> red (the worst cell), by share of the worst cell.
+/// Yellow (a little) -> red (the worst cell), by share of the worst cell; nothing stays untinted.
 render::Colour heat(double share) {
-    const float t = static_cast<float>(std::clamp(share, 0.0, 1.0));
-    return {1.0f, 1.0f - 0.85f * t, 0.1f, 0.25f + 0.55f * t};
+    const float t = static_cast<float>(std::sqrt(std::clamp(share, 0.0, 1.0)));  // light damage still shows
+    return {1.0f, 0.95f - 0.85f * t, 0.15f - 0.1f * t, 0.4f + 0.45f * t};
 }
 
 void drawCross(render::Renderer& r, float x, float y) {
@@ -63,9 +63,18 @@ bool writeDamageMap(const std::string& path, const game::Level& level, const std
             renderer->addRect({static_cast<float>(x), static_cast<float>(y)}, {static_cast<float>(x + 1), static_cast<float>(y + 1)},
                               heat(c / worst));
         }
+    int deaths = 0;
     for (const nlohmann::ordered_json* run : runs)
-        if (!(*run)["death"].is_null())
+        if (!(*run)["death"].is_null()) {
             drawCross(*renderer, (*run)["death"]["at"][0].get<float>(), (*run)["death"]["at"][1].get<float>());
+            ++deaths;
+        }
+    // The title sits in the band above the map (the HUD's place, unused here).
+    char title[160];
+    std::snprintf(title, sizeof title, "%s: damage the hero took in %zu runs (yellow a little, red the most), x: %d deaths",
+                  level.name.c_str(), runs.size(), deaths);
+    renderer->addLabel({static_cast<float>(level.width) * 0.5f, static_cast<float>(level.height) + 0.15f}, title,
+                       render::Colour{1, 1, 1, 1});
     renderer->draw(sim.world(), width, height, {0, false, 0});
     const render::Image image = render::readFramebuffer(ctx->gl(), width, height);
     renderer.reset();

@@ -1,5 +1,5 @@
 // Playing a sweep's runs: one Simulation and one seeded autopilot per run, runs shared out to worker threads.
-#include "app/sweep_run.hpp"
+#include "sweep/sweep_run.hpp"
 
 #include <unistd.h>
 
@@ -110,6 +110,7 @@ std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::u
     std::vector<RunRecord> records;
     for (int l = 0; l < static_cast<int>(plan.levels.size()); ++l)
         for (int r = plan.shard; r < plan.runs; r += plan.shards) records.push_back({l, r, {}});
+    const auto started = std::chrono::steady_clock::now();
     std::atomic<std::size_t> next{0}, done{0};
     auto worker = [&] {
         for (std::size_t i; (i = next.fetch_add(1)) < records.size();) {
@@ -130,6 +131,9 @@ std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::u
     mine.join();
     for (std::thread& t : threads) t.join();
     progress.show(done.load(), true);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "sweep: %zu runs in %.1f s on %d job%s: %.2f runs/s\n", records.size(), seconds, std::max(1, jobs),
+                 jobs > 1 ? "s" : "", seconds > 0 ? static_cast<double>(records.size()) / seconds : 0.0);
     return records;
 }
 

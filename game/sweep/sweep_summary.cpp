@@ -1,5 +1,5 @@
 // Sweep summaries from run lines: Wilson intervals, nearest-rank percentiles, tallies; JSON, CSV and a table.
-#include "app/sweep_summary.hpp"
+#include "sweep/sweep_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
