@@ -162,6 +162,54 @@ void BatchedExecutor::setMask(int npc, int predicate, RuleMask mask) {
     }
 }
 
+namespace {
+// dst[k] = src[k] & keep over n lanes, narrowed to the lane type: one loop GCC vectorizes.
+template <typename Lane, typename Source>
+void narrowInto(Lane* dst, const Source* src, std::size_t n, RuleMask keep) {
+    const Lane k = static_cast<Lane>(keep);
+    for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<Lane>(static_cast<Lane>(src[i]) & k);
+}
+}  // namespace
+
+template <class Source>
+void BatchedExecutor::setColumn(int predicate, int first, std::span<const Source> masks) {
+    if (predicate < 0 || predicate >= program_->numRegisters) return;
+    int begin = std::max(first, 0);
+    const int end = static_cast<int>(std::min<long long>(static_cast<long long>(first) + static_cast<long long>(masks.size()), npcs_));
+    const RuleMask keep = lowBits(slots_);
+    while (begin < end) {
+        const int block = begin / kBlock;
+        const int stop = std::min(end, (block + 1) * kBlock);
+        unsigned char* lanes = laneAddress(block, predicate) + static_cast<std::size_t>(begin % kBlock) * static_cast<std::size_t>(laneBytes_);
+        const Source* src = masks.data() + (begin - first);
+        const std::size_t n = static_cast<std::size_t>(stop - begin);
+        switch (laneBytes_) {
+            case 1: narrowInto(lanes, src, n, keep); break;
+            case 2: narrowInto(reinterpret_cast<std::uint16_t*>(lanes), src, n, keep); break;
+            case 4: narrowInto(reinterpret_cast<std::uint32_t*>(lanes), src, n, keep); break;
+            default: narrowInto(reinterpret_cast<std::uint64_t*>(lanes), src, n, keep); break;
+        }
+        begin = stop;
+    }
+}
+
+void BatchedExecutor::setMasks(int predicate, int first, std::span<const RuleMask> masks) {
+    setColumn(predicate, first, masks);
+}
+
+void BatchedExecutor::setMasks(int predicate, int first, std::span<const std::uint8_t> masks) {
+    setColumn(predicate, first, masks);
+}
+
+BatchedExecutor::MaskWriter BatchedExecutor::writer() {
+    MaskWriter w;
+    w.base_ = storage_.data();
+    w.registers_ = static_cast<std::size_t>(program_->numRegisters);
+    w.keep_ = lowBits(slots_);
+    w.laneBytes_ = laneBytes_;
+    return w;
+}
+
 RuleMask BatchedExecutor::mask(int npc, int predicate) const {
     const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(program_->numRegisters) +
                            static_cast<std::size_t>(predicate)) * kBlock + static_cast<std::size_t>(npc % kBlock);

@@ -80,13 +80,24 @@ struct GoalNetworkBuild;
 /// per slot). Make one with GoalNetwork::makeScratch and reuse it: evaluate never allocates.
 /// The active masks record which slots received a contribution; strengths outside them are exactly 0, so
 /// a call only clears and scans what the previous one touched (most goals are idle most of the time).
+/// evaluateBatch uses the lane arrays instead (and leaves the per-NPC arrays unspecified).
 struct GoalScratch {
     std::vector<float> nodeStrength;      // [node][slot]
     std::vector<float> behaviorStrength;  // [behavior][slot]
     std::vector<SlotMask> nodeActive;     // [node]: slots with a contribution
     std::vector<SlotMask> behaviorActive; // [behavior]: slots with a contribution
-    std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks: one NPC's masks, widened
+    std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks and more than 8 slots: one NPC's masks
+    std::vector<float> lanes;             // evaluateBatch up to 8 slots: [row][kGoalLaneBlock NPCs][8 slots]
+                                          //   (rows: the nodes that can reach a behavior, then the behaviors;
+                                          //   all 0 between calls; the first 32-byte aligned float is used)
+    std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row
+    std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
+    std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
 };
+
+/// NPCs evaluateBatch takes through the network at once (up to 8 slots): one 64-bit word says which of
+/// them a goal node touches, so a node visits only those, with no per-NPC branch.
+inline constexpr int kGoalLaneBlock = 64;
 
 /// Inputs and outputs of GoalNetwork::evaluateBatch (all NPCs sharing a brain). Pointers not marked
 /// "required" may be null. Exactly one of masks / byteMasks must be given.
@@ -94,7 +105,8 @@ struct GoalBatch {
     int npcs = 0;                           // in
     const SlotMask* masks = nullptr;        // in: NPC n's predicate p mask at masks[n * maskStride + p]
     std::size_t maskStride = 0;             // in: usually predicateCount
-    const std::uint8_t* byteMasks = nullptr;// in: predicate-major bytes, [p * npcs + n] (slots <= 8 only)
+    const std::uint8_t* byteMasks = nullptr;// in: predicate-major bytes, [p * byteMaskStride + n] (slots <= 8 only)
+    std::size_t byteMaskStride = 0;         // in: 0 = npcs. BatchedExecutor::byteLanes gives kBatchBlock
     const Tick* lastUsed = nullptr;         // in: [n * slots + slot] (WorkingMemoryPool layout); null = no recency
     const SlotMask* occupied = nullptr;     // in: [n] slots holding objects (WorkingMemoryPool::occupiedRow());
                                             //     null = every slot. Asserted goals never land outside it.
@@ -102,6 +114,50 @@ struct GoalBatch {
     const float* functions = nullptr;       // in: [n * functionCount * slots + f * slots + slot]
     BehaviorChoice* choices = nullptr;      // out, required: [n * behaviorCount + b]
 };
+
+namespace detail {
+/// evaluateBatch's form of a network (internal; built once by GoalNetwork::build). Only nodes from which
+/// strength can reach a behavior get a lane row: a node with neither preconditions nor a behavior (a sensor
+/// named as a precondition) is where strength ends, and its strength is never part of a choice.
+struct LaneNode {
+    int predicate = -1;
+    int behavior = -1;   // -1 = none
+    int row = -1;        // lane row of this node
+    int firstPre = 0;    // range into LaneProgram::pres
+    int preCount = 0;
+    /// +1: every strength it can receive is > 0 (plain preconditions of other nodes, positive unscaled
+    /// goals), -1: every one is < 0 (negated preconditions, negative unscaled goals), 0: either. When
+    /// known (and no host goals), a slot's sign is "received something": no per-NPC sign test is needed.
+    int sign = 0;
+};
+struct LanePre {
+    int predicate = -1;
+    int childRow = -1;   // -1: the precondition's node leads to no behavior (only its mask matters)
+    bool negated = false;
+};
+struct LaneAssertion {
+    int row = -1;
+    float strength = 0.0f;
+    int whenPredicate = -1;
+    int scaleFunction = -1;
+    bool whenNegated = false;
+    bool self = false;
+    bool nullaryWhen = false;
+};
+struct LaneProgram {
+    std::vector<LaneNode> nodes;            // topological order, rows 0..rows-1 in the same order
+    std::vector<LanePre> pres;
+    std::vector<LaneAssertion> assertions;  // declaration order; those on row-less nodes are left out
+    std::vector<int> nodeRow;               // network node -> lane row or -1 (hostGoals are per node)
+    std::vector<int> predicates;            // every predicate whose mask the lanes read, ascending
+    int rows = 0;                           // node rows; behavior b's row is rows + b
+};
+
+/// Which lane kernel evaluateBatch runs: 0 = the fastest this CPU has (the default), 1 = plain C++,
+/// 2 = SSE2, 3 = AVX2 (ignored when the CPU or build lacks it). All give the same bits; this exists so
+/// tests can check that on one machine. Not thread-safe: call it while no evaluateBatch runs.
+void useLaneKernel(int which);
+}  // namespace detail
 
 /// The compiled goal network of one brain, shared by all NPCs using it (immutable after build).
 ///
@@ -122,8 +178,12 @@ struct GoalBatch {
 ///   (default: all), since a negated or nullary condition is true of an empty slot too. Self goals (on a
 ///   nullary predicate, see GoalNetworkSpec::nullary) are about the NPC, not an object: they use slot 0
 ///   as their one lane, occupied or not, and their behavior's target slot means nothing.
-/// - *Layout*: flat arrays, one float row per node and behavior; at 8 slots propagation is branch-free
-///   (masks become 0/1 lane multipliers), other sizes loop over set bits. Both agree bit for bit (tested).
+/// - *Layout*: evaluate() keeps flat arrays, one float row per node and behavior; at 8 slots propagation is
+///   branch-free (masks select whole lanes), other sizes loop over set bits. evaluateBatch() up to 8 slots
+///   runs blocks of kGoalLaneBlock NPCs through the network node by node (8 float lanes per NPC and node,
+///   SSE2, or AVX2 when the CPU has it: the same IEEE additions in the same order, no fused multiply-add),
+///   visiting only the NPCs a node received strength for. Beyond 8 slots it runs evaluate() per NPC. All
+///   of these agree bit for bit on every input, overflowing sums included (tested).
 /// Re-firing when a precondition is clobbered needs no state: every tick recomputes from the masks.
 ///
 /// best(): the slot with the highest |strength|; ties by recency (larger lastUsed first), then lower slot
@@ -166,11 +226,24 @@ public:
     /// The behavior's target after evaluate; lastUsed = the NPC's slots recency ticks, or null.
     BehaviorChoice best(const GoalScratch& scratch, int behavior, const Tick* lastUsed) const;
 
-    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices.
+    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices (the same
+    /// slots and the same strength bits, far faster). Ranges of NPCs may be evaluated on several threads at
+    /// once, each with its own scratch.
     void evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const;
+
+    /// Canonical text of the network, one line per fact: a header (slots, sizes), every node in topological
+    /// order with its behavior and ordered preconditions (`\+` for negated ones), every brain-asserted goal
+    /// in declaration order with its strength (shortest text that reads back as the same float), condition
+    /// (`\+` when negated), self-goal flag, nullary-condition flag and scale function. Names come from the
+    /// arguments (missing or empty: `p<index>`, `b<index>`); every name is followed by `#index`, so two
+    /// networks evaluate alike exactly when their descriptions are equal, whatever the names.
+    std::string describe(const std::vector<std::string>& predicateNames,
+                         const std::vector<std::string>& behaviorNames) const;
 
 private:
     GoalNetwork() = default;
+    friend struct GoalNetworkCompiler;  // build(): fills the private tables
+    void evaluateBatchPerNpc(const GoalBatch& batch, GoalScratch& scratch) const;
     void propagate(const SlotMask* masks, const float* hostGoals, const float* functions, SlotMask occupied,
                    GoalScratch& scratch) const;
     template <int S>  // S = slots known at compile time (8, the default), or 0 = any
@@ -205,7 +278,12 @@ private:
     std::vector<std::uint8_t> preNegated_; // flattened preconditions: 1 = \+
     std::vector<Assertion> assertions_;    // brain-asserted goals (whenPredicate >= 0)
     std::vector<int> usedPredicates_;      // every predicate whose mask propagate() reads, ascending
+    detail::LaneProgram lanes_;            // evaluateBatch's form (up to 8 slots)
 };
+
+/// GoalNetwork::describe as a free function: the network's canonical text (see there).
+std::string describe(const GoalNetwork& network, const std::vector<std::string>& predicateNames,
+                     const std::vector<std::string>& behaviorNames);
 
 /// Result of GoalNetwork::build: a network, or the reasons there is none (positioned when the specs carry pos).
 struct GoalNetworkBuild {

@@ -55,6 +55,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <span>
@@ -262,9 +263,79 @@ public:
     BatchedExecutor(const Program& program, int npcs, int slots = 8);
     int npcs() const { return npcs_; }
     int slots() const { return slots_; }
-    /// Host writes a sensory mask of one NPC (bits >= slots are dropped).
+    /// Host writes a sensory mask of one NPC (bits >= slots are dropped). One call per mask: for many
+    /// masks per tick prefer setMasks (a column at a time) or lanes()/writer() (direct stores).
     void setMask(int npc, int predicate, RuleMask mask);
     void setNullary(int npc, int predicate, bool value) { setMask(npc, predicate, value ? ~RuleMask{0} : 0); }
+
+    // ---- Writing inputs at memory speed ---------------------------------------------------------------
+    // NPC n's mask of predicate p lives in block n / kBatchBlock, lane n % kBatchBlock, of laneBytes()
+    // bytes; a block's lanes of one predicate are contiguous, and its predicates follow each other. A host
+    // that senses predicate by predicate writes a column per call (setMasks); one that senses NPC by NPC
+    // stores straight into the lanes (writer()); one that computes masks in place fills lanes() itself.
+    // None of them allocates or checks more than the range once; results are those of setMask.
+
+    /// Bytes per lane: 1 up to 8 slots, 2 up to 16, 4 up to 32, else 8.
+    int laneBytes() const { return laneBytes_; }
+    /// Blocks of kBatchBlock NPCs (the last one may be partly used).
+    int blocks() const { return numBlocks_; }
+    /// Predicate `predicate`'s masks of NPCs [first, first + masks.size()), in one call (bits >= slots are
+    /// dropped). Any range works; one block's column (first a multiple of kBatchBlock, kBatchBlock masks)
+    /// is one contiguous narrowing copy. NPCs outside [0, npcs()) are ignored.
+    void setMasks(int predicate, int first, std::span<const RuleMask> masks);
+    /// The same from 8-bit masks (any slot count: bit i = slot i; slots above 8 are cleared).
+    void setMasks(int predicate, int first, std::span<const std::uint8_t> masks);
+    /// One block's lanes of one predicate, for a host that writes them itself: element k is NPC
+    /// block * kBatchBlock + k. L must be the unsigned type of laneBytes() bytes (std::uint8_t up to 8
+    /// slots), else the span is empty. Bits above slots() must be 0 (they would leak into the closure's
+    /// unused lanes, never into masks the executor returns, but keep them clear).
+    template <class L>
+    std::span<L> lanes(int block, int predicate) {
+        if (sizeof(L) != static_cast<std::size_t>(laneBytes_) || block < 0 || block >= numBlocks_ || predicate < 0 ||
+            predicate >= program_->numRegisters)
+            return {};
+        return {reinterpret_cast<L*>(laneAddress(block, predicate)), static_cast<std::size_t>(kBatchBlock)};
+    }
+    /// Read-only view of every register of one block for slots <= 8 (else null): predicate p of NPC
+    /// block * kBatchBlock + k at [p * kBatchBlock + k]. After run(), pass it to GoalNetwork::evaluateBatch
+    /// as GoalBatch::byteMasks with byteMaskStride = kBatchBlock: goals then read the closure in place.
+    const std::uint8_t* byteLanes(int block) const {
+        if (laneBytes_ != 1 || block < 0 || block >= numBlocks_) return nullptr;
+        return storage_.data() + static_cast<std::size_t>(block) * static_cast<std::size_t>(program_->numRegisters) * kBatchBlock;
+    }
+
+    /// Inline stores into the lanes, for a host that writes NPC by NPC: set() is setMask without the call
+    /// (a shift, a multiply-add and one store). Valid while the executor lives; copy it freely.
+    class MaskWriter {
+    public:
+        void set(int npc, int predicate, RuleMask mask) const {
+            const auto n = static_cast<std::size_t>(static_cast<unsigned>(npc));
+            const std::size_t at = ((n / kBatchBlock) * registers_ + static_cast<std::size_t>(predicate)) * kBatchBlock +
+                                   n % kBatchBlock;
+            mask &= keep_;
+            switch (laneBytes_) {
+                case 1: base_[at] = static_cast<std::uint8_t>(mask); break;
+                case 2: store<std::uint16_t>(at, mask); break;
+                case 4: store<std::uint32_t>(at, mask); break;
+                default: store<std::uint64_t>(at, mask); break;
+            }
+        }
+        void setNullary(int npc, int predicate, bool value) const { set(npc, predicate, value ? ~RuleMask{0} : 0); }
+
+    private:
+        friend class BatchedExecutor;
+        template <class L>
+        void store(std::size_t at, RuleMask mask) const {
+            const L v = static_cast<L>(mask);
+            std::memcpy(base_ + at * sizeof(L), &v, sizeof v);
+        }
+        unsigned char* base_ = nullptr;
+        std::size_t registers_ = 0;
+        RuleMask keep_ = 0;
+        int laneBytes_ = 1;
+    };
+    /// A MaskWriter for this executor (bits >= slots are dropped, as with setMask).
+    MaskWriter writer();
     /// Mask of one NPC after run(), restricted to the low `slots` bits.
     RuleMask mask(int npc, int predicate) const;
     /// Bulk mask(): for NPCs [first, last) and each of `predicates`, rows[npc * rowStride + predicate] =
@@ -281,6 +352,13 @@ public:
     std::size_t bytesPerNpc() const;
 
 private:
+    unsigned char* laneAddress(int block, int predicate) {
+        return storage_.data() + (static_cast<std::size_t>(block) * static_cast<std::size_t>(program_->numRegisters) +
+                                  static_cast<std::size_t>(predicate)) * kBatchBlock * static_cast<std::size_t>(laneBytes_);
+    }
+    template <class Source>
+    void setColumn(int predicate, int first, std::span<const Source> masks);
+
     const Program* program_;
     int npcs_;
     int slots_;

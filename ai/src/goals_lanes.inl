@@ -1,0 +1,566 @@
+// The block kernel of evaluateBatch, written once and compiled per instruction set by goals_lanes.cpp.
+// No include guard on purpose: goals_lanes.cpp includes this file once per ISA, with DEIXIS_LANES_NS naming
+// the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2; the AVX2 copy
+// inside `#pragma GCC target("avx2")`). Every version performs the same IEEE additions, negations and
+// comparisons in the same order (no multiply-add, no reassociation), so all give identical bits.
+//
+// Two kinds of lanes. Which slots a strength goes to is bit logic on one byte per NPC (8 slots), done for
+// the whole block at once in byte columns (B64: 64 NPCs, 32 per AVX2 instruction). The strengths
+// themselves are 8 float lanes per NPC (V8), touched only for the NPCs a node received strength for.
+
+namespace DEIXIS_LANES_NS {
+
+#if DEIXIS_LANES_ISA == 2
+struct V8 {
+    __m256 v;
+    static V8 load(const float* p) { return {_mm256_load_ps(p)}; }
+    static V8 broadcast(float x) { return {_mm256_set1_ps(x)}; }
+    static void storeZero(float* p) { _mm256_store_ps(p, _mm256_setzero_ps()); }
+    void store(float* p) const { _mm256_store_ps(p, v); }
+    V8 operator+(V8 o) const { return {_mm256_add_ps(v, o.v)}; }
+    V8 select(unsigned mask) const {
+        return {_mm256_and_ps(v, _mm256_load_ps(reinterpret_cast<const float*>(kLaneMasks.lanes[mask])))};
+    }
+    V8 negated() const { return {_mm256_xor_ps(v, _mm256_set1_ps(-0.0f))}; }
+    V8 magnitude() const { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), v)}; }
+    unsigned positive() const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_GT_OQ))); }
+    unsigned negative() const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_LT_OQ))); }
+    unsigned equal(float x) const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_set1_ps(x), _CMP_EQ_OQ))); }
+    float max() const {  // of lanes that are not NaN (the caller passes none)
+        __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+        m = _mm_max_ps(m, _mm_movehl_ps(m, m));
+        m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+        return _mm_cvtss_f32(m);
+    }
+    // Of the `tied` slots, the lowest one whose recency is the largest (8 recency values at r).
+    static int mostRecent(const Tick* r, unsigned tied) {
+        const __m256i all = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r));
+        const __m256i keep = _mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneMasks.lanes[tied]));
+        const __m256i ticks = _mm256_and_si256(all, keep);
+        __m128i m = _mm_max_epu32(_mm256_castsi256_si128(ticks), _mm256_extracti128_si256(ticks, 1));
+        m = _mm_max_epu32(m, _mm_shuffle_epi32(m, 0x4e));
+        m = _mm_max_epu32(m, _mm_shuffle_epi32(m, 0xb1));
+        const __m256i top = _mm256_broadcastd_epi32(m);
+        const unsigned at = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ticks, top))));
+        return std::countr_zero(at & tied);
+    }
+    // n choices from the block buffer to the caller's array; `stream`: with non-temporal stores, which do
+    // not read the destination lines first (a large output is written to memory anyway).
+    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool stream) {
+        if (!stream) {
+            std::memcpy(out, from, n * sizeof(BehaviorChoice));
+            return;
+        }
+        std::size_t i = 0;
+        for (; i < n && reinterpret_cast<std::uintptr_t>(out + i) % 32 != 0; ++i) out[i] = from[i];
+        for (; i + 4 <= n; i += 4)
+            _mm256_stream_si256(reinterpret_cast<__m256i*>(out + i), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(from + i)));
+        for (; i < n; ++i) out[i] = from[i];
+        _mm_sfence();
+    }
+};
+
+struct B64 {
+    __m256i a, b;
+    static B64 load(const std::uint8_t* p) {
+        return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 32))};
+    }
+    static B64 splat(unsigned x) {
+        const __m256i v = _mm256_set1_epi8(static_cast<char>(x));
+        return {v, v};
+    }
+    void store(std::uint8_t* p) const {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(p), a);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(p + 32), b);
+    }
+    B64 operator&(B64 o) const { return {_mm256_and_si256(a, o.a), _mm256_and_si256(b, o.b)}; }
+    B64 operator|(B64 o) const { return {_mm256_or_si256(a, o.a), _mm256_or_si256(b, o.b)}; }
+    B64 operator~() const {
+        const __m256i ones = _mm256_set1_epi8(-1);
+        return {_mm256_xor_si256(a, ones), _mm256_xor_si256(b, ones)};
+    }
+    B64 without(B64 o) const { return {_mm256_andnot_si256(o.a, a), _mm256_andnot_si256(o.b, b)}; }
+    std::uint64_t zeroBits() const {
+        const __m256i z = _mm256_setzero_si256();
+        const auto lo = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, z)));
+        const auto hi = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(b, z)));
+        return static_cast<std::uint64_t>(hi) << 32 | lo;
+    }
+    B64 nonzeroToOne() const {  // 1 where a byte is nonzero, else 0
+        const __m256i z = _mm256_setzero_si256();
+        const __m256i one = _mm256_set1_epi8(1);
+        return {_mm256_andnot_si256(_mm256_cmpeq_epi8(a, z), one), _mm256_andnot_si256(_mm256_cmpeq_epi8(b, z), one)};
+    }
+};
+#elif DEIXIS_LANES_ISA == 1
+struct V8 {
+    __m128 lo, hi;
+    static V8 load(const float* p) { return {_mm_load_ps(p), _mm_load_ps(p + 4)}; }
+    static V8 broadcast(float x) { return {_mm_set1_ps(x), _mm_set1_ps(x)}; }
+    static void storeZero(float* p) {
+        _mm_store_ps(p, _mm_setzero_ps());
+        _mm_store_ps(p + 4, _mm_setzero_ps());
+    }
+    void store(float* p) const {
+        _mm_store_ps(p, lo);
+        _mm_store_ps(p + 4, hi);
+    }
+    V8 operator+(V8 o) const { return {_mm_add_ps(lo, o.lo), _mm_add_ps(hi, o.hi)}; }
+    V8 select(unsigned mask) const {
+        const float* m = reinterpret_cast<const float*>(kLaneMasks.lanes[mask]);
+        return {_mm_and_ps(lo, _mm_load_ps(m)), _mm_and_ps(hi, _mm_load_ps(m + 4))};
+    }
+    V8 negated() const {
+        const __m128 sign = _mm_set1_ps(-0.0f);
+        return {_mm_xor_ps(lo, sign), _mm_xor_ps(hi, sign)};
+    }
+    V8 magnitude() const {
+        const __m128 sign = _mm_set1_ps(-0.0f);
+        return {_mm_andnot_ps(sign, lo), _mm_andnot_ps(sign, hi)};
+    }
+    static unsigned bits(__m128 a, __m128 b) {
+        return static_cast<unsigned>(_mm_movemask_ps(a)) | static_cast<unsigned>(_mm_movemask_ps(b)) << 4;
+    }
+    unsigned positive() const { return bits(_mm_cmpgt_ps(lo, _mm_setzero_ps()), _mm_cmpgt_ps(hi, _mm_setzero_ps())); }
+    unsigned negative() const { return bits(_mm_cmplt_ps(lo, _mm_setzero_ps()), _mm_cmplt_ps(hi, _mm_setzero_ps())); }
+    unsigned equal(float x) const {
+        const __m128 b = _mm_set1_ps(x);
+        return bits(_mm_cmpeq_ps(lo, b), _mm_cmpeq_ps(hi, b));
+    }
+    float max() const {
+        __m128 m = _mm_max_ps(lo, hi);
+        m = _mm_max_ps(m, _mm_movehl_ps(m, m));
+        m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+        return _mm_cvtss_f32(m);
+    }
+    static int mostRecent(const Tick* r, unsigned tied) {  // SSE2 has no unsigned 32-bit max: a short scan
+        int slot = std::countr_zero(tied);
+        for (tied &= tied - 1; tied != 0; tied &= tied - 1) {
+            const int i = std::countr_zero(tied);
+            if (r[i] > r[slot]) slot = i;
+        }
+        return slot;
+    }
+    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool stream) {
+        if (!stream) {
+            std::memcpy(out, from, n * sizeof(BehaviorChoice));
+            return;
+        }
+        std::size_t i = 0;
+        for (; i < n && reinterpret_cast<std::uintptr_t>(out + i) % 16 != 0; ++i) out[i] = from[i];
+        for (; i + 2 <= n; i += 2)
+            _mm_stream_si128(reinterpret_cast<__m128i*>(out + i), _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + i)));
+        for (; i < n; ++i) out[i] = from[i];
+        _mm_sfence();
+    }
+};
+
+struct B64 {
+    __m128i v[4];
+    static B64 load(const std::uint8_t* p) {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i));
+        return r;
+    }
+    static B64 splat(unsigned x) {
+        B64 r;
+        for (__m128i& q : r.v) q = _mm_set1_epi8(static_cast<char>(x));
+        return r;
+    }
+    void store(std::uint8_t* p) const {
+        for (int i = 0; i < 4; ++i) _mm_store_si128(reinterpret_cast<__m128i*>(p + 16 * i), v[i]);
+    }
+    B64 operator&(B64 o) const {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_and_si128(v[i], o.v[i]);
+        return r;
+    }
+    B64 operator|(B64 o) const {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_or_si128(v[i], o.v[i]);
+        return r;
+    }
+    B64 operator~() const {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_xor_si128(v[i], _mm_set1_epi8(-1));
+        return r;
+    }
+    B64 without(B64 o) const {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_andnot_si128(o.v[i], v[i]);
+        return r;
+    }
+    std::uint64_t zeroBits() const {
+        std::uint64_t m = 0;
+        for (int i = 0; i < 4; ++i)
+            m |= static_cast<std::uint64_t>(static_cast<std::uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v[i], _mm_setzero_si128()))))
+                 << (16 * i);
+        return m;
+    }
+    B64 nonzeroToOne() const {
+        B64 r;
+        for (int i = 0; i < 4; ++i) r.v[i] = _mm_andnot_si128(_mm_cmpeq_epi8(v[i], _mm_setzero_si128()), _mm_set1_epi8(1));
+        return r;
+    }
+};
+#else
+struct V8 {
+    float v[8];
+    static V8 load(const float* p) {
+        V8 r;
+        std::memcpy(r.v, p, sizeof r.v);
+        return r;
+    }
+    static V8 broadcast(float x) {
+        V8 r;
+        for (float& f : r.v) f = x;
+        return r;
+    }
+    static void storeZero(float* p) { std::fill(p, p + 8, 0.0f); }
+    void store(float* p) const { std::memcpy(p, v, sizeof v); }
+    V8 operator+(V8 o) const {
+        V8 r;
+        for (int i = 0; i < 8; ++i) r.v[i] = v[i] + o.v[i];
+        return r;
+    }
+    V8 select(unsigned mask) const {
+        V8 r;
+        for (int i = 0; i < 8; ++i) r.v[i] = ((mask >> i) & 1u) ? v[i] : 0.0f;
+        return r;
+    }
+    V8 negated() const {
+        V8 r;
+        for (int i = 0; i < 8; ++i) r.v[i] = -v[i];
+        return r;
+    }
+    V8 magnitude() const {
+        V8 r;
+        for (int i = 0; i < 8; ++i) r.v[i] = std::fabs(v[i]);
+        return r;
+    }
+    unsigned positive() const {
+        unsigned m = 0;
+        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] > 0.0f) << i;
+        return m;
+    }
+    unsigned negative() const {
+        unsigned m = 0;
+        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] < 0.0f) << i;
+        return m;
+    }
+    unsigned equal(float x) const {
+        unsigned m = 0;
+        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] == x) << i;
+        return m;
+    }
+    float max() const {
+        float m = v[0];
+        for (int i = 1; i < 8; ++i) m = v[i] > m ? v[i] : m;
+        return m;
+    }
+    static int mostRecent(const Tick* r, unsigned tied) {
+        int slot = std::countr_zero(tied);
+        for (tied &= tied - 1; tied != 0; tied &= tied - 1) {
+            const int i = std::countr_zero(tied);
+            if (r[i] > r[slot]) slot = i;
+        }
+        return slot;
+    }
+    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool) {
+        std::memcpy(out, from, n * sizeof(BehaviorChoice));
+    }
+};
+
+struct B64 {
+    std::uint8_t v[64];
+    static B64 load(const std::uint8_t* p) {
+        B64 r;
+        std::memcpy(r.v, p, sizeof r.v);
+        return r;
+    }
+    static B64 splat(unsigned x) {
+        B64 r;
+        std::memset(r.v, static_cast<int>(x & 0xffu), sizeof r.v);
+        return r;
+    }
+    void store(std::uint8_t* p) const { std::memcpy(p, v, sizeof v); }
+    template <class F>
+    B64 map(B64 o, F f) const {
+        B64 r;
+        for (int i = 0; i < 64; ++i) r.v[i] = static_cast<std::uint8_t>(f(v[i], o.v[i]));
+        return r;
+    }
+    B64 operator&(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x & y; }); }
+    B64 operator|(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x | y; }); }
+    B64 operator~() const { return map(*this, [](unsigned x, unsigned) { return ~x; }); }
+    B64 without(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x & ~y; }); }
+    std::uint64_t zeroBits() const {
+        std::uint64_t m = 0;
+        for (int i = 0; i < 64; ++i) m |= static_cast<std::uint64_t>(v[i] == 0) << i;
+        return m;
+    }
+    B64 nonzeroToOne() const { return map(*this, [](unsigned x, unsigned) { return x != 0 ? 1u : 0u; }); }
+};
+#endif
+
+inline float finiteOr0(float v) { return std::isfinite(v) ? v : 0.0f; }
+
+inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast<std::size_t>(row) * kLaneRowFloats; }
+
+// One block's byte columns: column(p)[k] = the slot bits of predicate p for NPC k of the block.
+struct Block {
+    int first = 0;
+    int count = 0;
+    std::uint64_t valid = 0;           // bit k: NPC k exists
+    const std::uint8_t* direct = nullptr;  // the batch's predicate-major bytes at NPC `first`, or null: staged
+    std::size_t stride = 0;
+    std::uint8_t* staged = nullptr;    // [predicate][64], zero past count
+    std::uint8_t* pos = nullptr;       // [64] slots with strength > 0 of the node at hand (0 outside its NPCs)
+    std::uint8_t* neg = nullptr;       // [64] slots with strength < 0
+    std::uint8_t* fire = nullptr;      // [64] slots whose strength goes to the behavior
+    std::uint8_t* when = nullptr;      // [64] slots an asserted goal lands on
+    std::uint8_t* occupied = nullptr;  // [64] the batch's occupancy, slot bits
+    std::uint8_t* give = nullptr;      // [64] slots whose strength goes to the precondition at hand
+    std::uint8_t* active = nullptr;    // [row][64] slots that received strength (0 after the row's node)
+    std::uint8_t* activeOf(int row) const { return active + static_cast<std::size_t>(row) * 64; }
+    const std::uint8_t* column(int p) const {
+        return direct != nullptr ? direct + static_cast<std::size_t>(p) * stride : staged + static_cast<std::size_t>(p) * 64;
+    }
+};
+
+Block makeBlock(const LaneRun& run, int first, int count) {
+    const GoalBatch& batch = *run.batch;
+    Block b;
+    b.first = first;
+    b.count = count;
+    b.valid = count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+    std::uint8_t* bytes = run.bytes;
+    b.pos = bytes;
+    b.neg = bytes + 64;
+    b.fire = bytes + 128;
+    b.when = bytes + 192;
+    b.occupied = bytes + 256;
+    b.give = bytes + 320;
+    b.active = bytes + 384;
+    b.staged = b.active + static_cast<std::size_t>(run.program->rows) * 64;
+    const unsigned all = static_cast<unsigned>(allSlots(run.slots));
+    for (int k = 0; k < 64; ++k)
+        b.occupied[k] = static_cast<std::uint8_t>(
+            k >= count ? 0u : all & (batch.occupied != nullptr ? static_cast<unsigned>(batch.occupied[first + k] & 0xffu) : 0xffu));
+    if (batch.masks == nullptr && count == 64) {
+        // Whole blocks read the caller's columns in place; a partial one is staged so no read passes its end.
+        b.stride = batch.byteMaskStride != 0 ? batch.byteMaskStride : static_cast<std::size_t>(batch.npcs);
+        b.direct = batch.byteMasks + first;
+        // Each predicate is its own stream, too many for the hardware prefetcher: fetch the next block's
+        // bytes now, while this block is worked on.
+        if (first + 128 <= batch.npcs)
+            for (int p : run.program->predicates) __builtin_prefetch(b.direct + static_cast<std::size_t>(p) * b.stride + 64);
+        return b;
+    }
+    const std::size_t byteStride = batch.byteMaskStride != 0 ? batch.byteMaskStride : static_cast<std::size_t>(batch.npcs);
+    for (int p : run.program->predicates) {
+        std::uint8_t* out = b.staged + static_cast<std::size_t>(p) * 64;
+        for (int k = 0; k < 64; ++k) {
+            std::uint8_t m = 0;
+            if (k < count)
+                m = batch.masks != nullptr
+                        ? static_cast<std::uint8_t>(batch.masks[static_cast<std::size_t>(first + k) * batch.maskStride + static_cast<std::size_t>(p)])
+                        : batch.byteMasks[static_cast<std::size_t>(p) * byteStride + static_cast<std::size_t>(first + k)];
+            out[k] = m;
+        }
+    }
+    return b;
+}
+
+// Host-asserted strengths start the rows (assignment: the rows are 0 here); non-finite ones count as 0.
+void hostGoals(const LaneRun& run, const Block& blk) {
+    const LaneProgram& prog = *run.program;
+    const std::size_t slots = static_cast<std::size_t>(run.slots);
+    const std::size_t perNpc = static_cast<std::size_t>(run.nodes) * slots;
+    for (int node = 0; node < run.nodes; ++node) {
+        const int row = prog.nodeRow[static_cast<std::size_t>(node)];
+        if (row < 0) continue;
+        std::uint64_t touched = 0;
+        for (int k = 0; k < blk.count; ++k) {
+            const float* in = run.batch->hostGoals + static_cast<std::size_t>(blk.first + k) * perNpc +
+                              static_cast<std::size_t>(node) * slots;
+            float* out = rowOf(run, row) + static_cast<std::size_t>(k) * 8;
+            bool any = false;
+            for (std::size_t i = 0; i < slots; ++i) {
+                out[i] = finiteOr0(in[i]);
+                any = any || out[i] != 0.0f;
+            }
+            touched |= static_cast<std::uint64_t>(any) << k;
+        }
+        run.npcsOf[row] |= touched;
+    }
+}
+
+// Brain-asserted goals, in declaration order (the summation order of evaluate()).
+void assertions(const LaneRun& run, const Block& blk) {
+    const GoalBatch& batch = *run.batch;
+    const B64 all = B64::splat(static_cast<unsigned>(allSlots(run.slots)));
+    const B64 universe = B64::load(blk.occupied);
+    const std::size_t functionRow = static_cast<std::size_t>(run.functions) * static_cast<std::size_t>(run.slots);
+    for (const LaneAssertion& a : run.program->assertions) {
+        B64 when = B64::load(blk.column(a.whenPredicate));
+        if (a.whenNegated) when = ~when;
+        when = a.self ? (when & (a.nullaryWhen ? all : universe)).nonzeroToOne() : when & universe;
+        when.store(blk.when);
+        (B64::load(blk.activeOf(a.row)) | when).store(blk.activeOf(a.row));
+        const std::uint64_t touched = ~when.zeroBits() & blk.valid;
+        float* row = rowOf(run, a.row);
+        const V8 strength = V8::broadcast(a.strength);
+        const bool scaled = a.scaleFunction >= 0 && batch.functions != nullptr;
+        for (std::uint64_t todo = touched; todo != 0; todo &= todo - 1) {
+            const int k = std::countr_zero(todo);
+            V8 add = strength;
+            if (scaled) {
+                alignas(32) float lanes[8] = {};
+                const float* f = batch.functions + static_cast<std::size_t>(blk.first + k) * functionRow +
+                                 static_cast<std::size_t>(a.scaleFunction) * static_cast<std::size_t>(run.slots);
+                for (int i = 0; i < run.slots; ++i) lanes[i] = finiteOr0(a.strength * f[i]);
+                add = V8::load(lanes);
+            }
+            float* target = row + static_cast<std::size_t>(k) * 8;
+            (V8::load(target) + add.select(blk.when[k])).store(target);
+        }
+        run.npcsOf[a.row] |= touched;
+    }
+}
+
+// row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0).
+template <bool Negate>
+void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs) {
+    for (; npcs != 0; npcs &= npcs - 1) {
+        const std::size_t lane = static_cast<std::size_t>(std::countr_zero(npcs)) * 8;
+        V8 s = V8::load(own + lane);
+        if constexpr (Negate) s = s.negated();
+        (V8::load(row + lane) + s.select(column[lane / 8])).store(row + lane);
+    }
+}
+
+// One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
+// strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
+// the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
+// The row is left 0 for the next block.
+void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
+    const std::uint64_t todo = run.npcsOf[node.row];
+    if (todo == 0) return;
+    run.npcsOf[node.row] = 0;
+    float* const own = rowOf(run, node.row);
+    const B64 zero = B64::splat(0);
+    B64 positive = zero;
+    B64 negative = zero;
+    if (node.sign != 0 && run.batch->hostGoals == nullptr) {
+        (node.sign > 0 ? positive : negative) = B64::load(blk.activeOf(node.row));
+    } else {
+        for (std::uint64_t t = todo; t != 0; t &= t - 1) {
+            const int k = std::countr_zero(t);
+            const V8 s = V8::load(own + static_cast<std::size_t>(k) * 8);
+            blk.pos[k] = static_cast<std::uint8_t>(s.positive());
+            blk.neg[k] = static_cast<std::uint8_t>(s.negative());
+        }
+        positive = B64::load(blk.pos);
+        negative = B64::load(blk.neg);
+        zero.store(blk.pos);
+        zero.store(blk.neg);
+    }
+    zero.store(blk.activeOf(node.row));
+    const B64 holds = B64::load(blk.column(node.predicate));
+    B64 pending = positive.without(holds);    // want P, P false: walk the preconditions
+    const B64 undo = negative & holds;        // want not-P, P true: the behavior undoes it
+    const LanePre* pre = run.program->pres.data() + node.firstPre;
+    for (int i = 0; i < node.preCount && (todo & ~pending.zeroBits()) != 0; ++i) {
+        const B64 q = B64::load(blk.column(pre[i].predicate));
+        const B64 unsatisfied = pre[i].negated ? q : ~q;
+        const B64 give = pending & unsatisfied;
+        pending = pending.without(unsatisfied);
+        if (pre[i].childRow < 0) continue;  // leads to no behavior: only its mask mattered
+        give.store(blk.give);
+        (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
+        const std::uint64_t npcs = ~give.zeroBits() & todo;
+        run.npcsOf[pre[i].childRow] |= npcs;
+        if (pre[i].negated)
+            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+        else
+            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+    }
+    if (node.behavior >= 0) {
+        const B64 fire = pending | undo;
+        fire.store(blk.fire);
+        const int row = run.program->rows + node.behavior;
+        const std::uint64_t npcs = ~fire.zeroBits() & todo;
+        run.npcsOf[row] |= npcs;
+        addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
+    }
+    for (std::uint64_t t = todo; t != 0; t &= t - 1) V8::storeZero(own + static_cast<std::size_t>(std::countr_zero(t)) * 8);
+}
+
+// best(): the largest |strength|, ties to the more recent slot, then the lower one. Row left 0.
+BehaviorChoice bestOf(float* at, const Tick* lastUsed, int slots) {
+    const V8 s = V8::load(at);
+    const V8 mag = s.magnitude();
+    const unsigned valid = mag.positive();  // not 0, not NaN
+    BehaviorChoice c;
+    if (valid != 0) {
+        const float top = mag.select(valid).max();
+        const unsigned tied = mag.equal(top) & valid;
+        int slot = std::countr_zero(tied);
+        if (lastUsed != nullptr) {
+            if (slots == 8) {
+                slot = V8::mostRecent(lastUsed, tied);  // branch-free where it is vector code: ties are common
+            } else if ((tied & (tied - 1)) != 0) {
+                alignas(32) Tick recency[8] = {};  // mostRecent reads 8 values; this NPC has fewer
+                std::copy(lastUsed, lastUsed + slots, recency);
+                slot = V8::mostRecent(recency, tied);
+            }
+        }
+        c.slot = slot;
+        c.strength = at[slot];
+    }
+    V8::storeZero(at);
+    return c;
+}
+
+// Each block's choices are assembled in a buffer that stays in cache (all inactive between blocks) and
+// copied out whole: the output is written once, front to back, instead of filled and then revisited.
+void choices(const LaneRun& run, const Block& blk) {
+    const GoalBatch& batch = *run.batch;
+    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
+    BehaviorChoice* const buf = run.choices;
+    for (int b = 0; b < run.behaviors; ++b) {
+        const int row = run.program->rows + b;
+        float* const lanes = rowOf(run, row);
+        for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1) {
+            const int k = std::countr_zero(todo);
+            const Tick* lastUsed = batch.lastUsed != nullptr
+                                       ? batch.lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots)
+                                       : nullptr;
+            buf[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(b)] =
+                bestOf(lanes + static_cast<std::size_t>(k) * 8, lastUsed, run.slots);
+        }
+    }
+    V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,
+                static_cast<std::size_t>(blk.count) * behaviors, run.streamChoices);
+    for (int b = 0; b < run.behaviors; ++b) {
+        const int row = run.program->rows + b;
+        for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1)
+            buf[static_cast<std::size_t>(std::countr_zero(todo)) * behaviors + static_cast<std::size_t>(b)] = BehaviorChoice{};
+        run.npcsOf[row] = 0;
+    }
+}
+
+
+void runBlocks(const LaneRun& run) {
+    const int npcs = run.batch->npcs;
+    for (int first = 0; first < npcs; first += kGoalLaneBlock) {
+        const Block blk = makeBlock(run, first, std::min(kGoalLaneBlock, npcs - first));
+        if (run.batch->hostGoals != nullptr) hostGoals(run, blk);
+        assertions(run, blk);
+        for (const LaneNode& node : run.program->nodes) propagate(run, blk, node);
+        choices(run, blk);
+    }
+}
+
+}  // namespace DEIXIS_LANES_NS
