@@ -3,8 +3,6 @@
 #include "timer.hpp"
 #include "workload.hpp"
 
-#include <deixis/ai/goals.hpp>
-
 #include <algorithm>
 #include <vector>
 
@@ -12,16 +10,72 @@ namespace deixis::bench {
 
 namespace {
 
-// The documented semantics of GoalNetwork (goals.hpp), written out plainly for one NPC: an independent
-// answer to check the library against. Goal specs are in index order, and the preconditions of a goal
-// only name later goals, so spec order is a topological order (parents first). Strengths are small
-// integers, so float sums are exact and the summation order cannot change a bit.
+// Goal i may name base predicates and later goals (j > i): parents before preconditions, acyclic.
+ai::GoalNetworkSpec makeNetwork(const GoalCaseSpec& s, Rng& rng) {
+    using namespace deixis::ai;
+    GoalNetworkSpec spec;
+    spec.predicateCount = s.basePredicates + s.goalPredicates;
+    spec.behaviorCount = s.goalPredicates;
+    spec.functionCount = 0;
+    spec.slots = s.slots;
+    spec.file = "<goal-bench>";
+    for (int i = 0; i < s.goalPredicates; ++i) {
+        GoalPredicateSpec g;
+        g.predicate = s.basePredicates + i;
+        g.behavior = i;
+        const int later = s.goalPredicates - 1 - i;
+        while (static_cast<int>(g.preconditions.size()) < s.preconditions) {
+            const bool goal = later > 0 && rng.below(2) == 0;
+            const int p = goal ? s.basePredicates + i + 1 + rng.below(later) : rng.below(s.basePredicates);
+            const bool negated = rng.below(5) == 0;
+            if (std::none_of(g.preconditions.begin(), g.preconditions.end(),
+                             [p](const Precondition& q) { return q.predicate == p; }))
+                g.preconditions.push_back({p, negated});
+        }
+        spec.goals.push_back(std::move(g));
+    }
+    for (int i = 0; i < std::min(s.assertedGoals, s.goalPredicates); ++i) {
+        GoalAssertionSpec a;
+        a.predicate = s.basePredicates + i;
+        a.strength = static_cast<float>(1 + i % 5) * (i % 7 == 6 ? -1.0f : 1.0f);
+        a.whenPredicate = rng.below(s.basePredicates);
+        spec.assertions.push_back(a);
+    }
+    return spec;
+}
+
+Rng networkRng(const GoalCaseSpec& s) { return Rng{s.seed ^ 0x60a15ull}; }
+
+}  // namespace
+
+ai::GoalNetworkSpec goalCaseNetwork(const GoalCaseSpec& spec) {
+    Rng rng = networkRng(spec);
+    return makeNetwork(spec, rng);
+}
+
+ai::GoalNetworkSpec remapNetwork(const ai::GoalNetworkSpec& spec, const std::vector<int>& map, int predicateCount) {
+    ai::GoalNetworkSpec out = spec;
+    auto to = [&](int p) { return p < 0 ? p : map[static_cast<std::size_t>(p)]; };
+    out.predicateCount = predicateCount;
+    for (ai::GoalPredicateSpec& g : out.goals) {
+        g.predicate = to(g.predicate);
+        for (ai::Precondition& q : g.preconditions) q.predicate = to(q.predicate);
+    }
+    for (ai::GoalAssertionSpec& a : out.assertions) {
+        a.predicate = to(a.predicate);
+        a.whenPredicate = to(a.whenPredicate);
+    }
+    out.predicateNames.clear();
+    out.nullary.clear();
+    return out;
+}
+
 void referenceChoices(const ai::GoalNetworkSpec& spec, const ai::SlotMask* masks, const ai::Tick* lastUsed,
-                      std::vector<float>& strength, std::vector<float>& behavior, std::vector<ai::BehaviorChoice>& out) {
+                      std::vector<ai::BehaviorChoice>& out) {
     const std::size_t slots = static_cast<std::size_t>(spec.slots);
     auto bit = [&](int p, std::size_t slot) { return (masks[p] >> slot & 1) != 0; };
-    strength.assign(static_cast<std::size_t>(spec.predicateCount) * slots, 0.0f);
-    behavior.assign(static_cast<std::size_t>(spec.behaviorCount) * slots, 0.0f);
+    std::vector<float> strength(static_cast<std::size_t>(spec.predicateCount) * slots, 0.0f);
+    std::vector<float> behavior(static_cast<std::size_t>(spec.behaviorCount) * slots, 0.0f);
     for (const ai::GoalAssertionSpec& a : spec.assertions)
         for (std::size_t s = 0; s < slots; ++s)
             if (bit(a.whenPredicate, s) != a.whenNegated)
@@ -59,6 +113,68 @@ void referenceChoices(const ai::GoalNetworkSpec& spec, const ai::SlotMask* masks
         }
 }
 
+std::vector<ai::Tick> randomRecency(int npcs, int slots, std::uint64_t seed) {
+    Rng rng{seed ^ 0x7ecull};
+    std::vector<ai::Tick> out(static_cast<std::size_t>(npcs) * static_cast<std::size_t>(slots));
+    for (ai::Tick& t : out) t = static_cast<ai::Tick>(rng.below(1000));
+    return out;
+}
+
+namespace {
+
+// Masks of every predicate (goal predicates too: whether a goal already holds) at density 1/2, both as
+// NPC-major words (per-NPC evaluate) and predicate-major bytes (the batched layout, up to 8 slots).
+struct GoalMasks {
+    std::vector<std::vector<ai::SlotMask>> words;  // [tick][npc * predicates + p]
+    std::vector<std::vector<std::uint8_t>> bytes;  // [tick][p * npcs + npc]
+};
+
+GoalMasks randomMasks(const GoalCaseSpec& s, int predicates, Rng& rng) {
+    GoalMasks m;
+    const std::size_t npcs = static_cast<std::size_t>(s.npcs);
+    const std::size_t preds = static_cast<std::size_t>(predicates);
+    const ai::SlotMask all = ai::allSlots(s.slots);
+    m.words.assign(static_cast<std::size_t>(s.ticks), std::vector<ai::SlotMask>(npcs * preds));
+    for (auto& tick : m.words)
+        for (ai::SlotMask& x : tick) x = rng.next() & all;
+    if (s.slots <= 8)
+        for (const auto& tick : m.words) {
+            std::vector<std::uint8_t>& b = m.bytes.emplace_back(npcs * preds);
+            for (std::size_t n = 0; n < npcs; ++n)
+                for (std::size_t p = 0; p < preds; ++p) b[p * npcs + n] = static_cast<std::uint8_t>(tick[n * preds + p]);
+        }
+    return m;
+}
+
+// Warm-up and check of one tick: every NPC's batched choices equal both evaluate() + best() for it alone
+// and the plain reference. Adds the tick's average active behaviors per NPC to res.activeBehaviorsPerNpc.
+void checkTick(const ai::GoalNetworkSpec& spec, const ai::GoalNetwork& net, const std::vector<ai::SlotMask>& words,
+               const std::vector<ai::Tick>& lastUsed, const std::vector<ai::BehaviorChoice>& choices, GoalCaseResult& res) {
+    const std::size_t preds = static_cast<std::size_t>(spec.predicateCount);
+    const std::size_t behaviors = static_cast<std::size_t>(spec.behaviorCount);
+    const std::size_t npcs = words.size() / preds;
+    ai::GoalScratch one = net.makeScratch();
+    std::vector<ai::BehaviorChoice> refChoices;
+    long active = 0;
+    for (std::size_t n = 0; n < npcs; ++n) {
+        const ai::Tick* recency = &lastUsed[n * static_cast<std::size_t>(spec.slots)];
+        net.evaluate(&words[n * preds], nullptr, nullptr, one);
+        referenceChoices(spec, &words[n * preds], recency, refChoices);
+        bool same = true;
+        for (std::size_t b = 0; b < behaviors; ++b) {
+            const ai::BehaviorChoice want = net.best(one, static_cast<int>(b), recency);
+            const ai::BehaviorChoice& got = choices[n * behaviors + b];
+            const ai::BehaviorChoice& ref = refChoices[b];
+            if (want.slot != got.slot || want.strength != got.strength) same = false;
+            if (ref.slot != got.slot || ref.strength != got.strength) same = false;
+            if (got.active()) ++active;
+        }
+        ++res.verifiedNpcTicks;
+        if (!same) ++res.mismatches;
+    }
+    res.activeBehaviorsPerNpc += static_cast<int>(active / static_cast<long>(npcs));
+}
+
 }  // namespace
 
 GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
@@ -69,37 +185,8 @@ GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
         res.error = "goal case: bad sizes";
         return res;
     }
-    Rng rng{s.seed ^ 0x60a15ull};
-    const int predicates = s.basePredicates + s.goalPredicates;
-    GoalNetworkSpec spec;
-    spec.predicateCount = predicates;
-    spec.behaviorCount = s.goalPredicates;
-    spec.functionCount = 0;
-    spec.slots = s.slots;
-    spec.file = "<goal-bench>";
-    // Goal i may name base predicates and later goals (j > i): parents before preconditions, acyclic.
-    for (int i = 0; i < s.goalPredicates; ++i) {
-        GoalPredicateSpec g;
-        g.predicate = s.basePredicates + i;
-        g.behavior = i;
-        const int later = s.goalPredicates - 1 - i;
-        while (static_cast<int>(g.preconditions.size()) < s.preconditions) {
-            const bool goal = later > 0 && rng.below(2) == 0;
-            const int p = goal ? s.basePredicates + i + 1 + rng.below(later) : rng.below(s.basePredicates);
-            const bool negated = rng.below(5) == 0;
-            if (std::none_of(g.preconditions.begin(), g.preconditions.end(),
-                             [p](const Precondition& q) { return q.predicate == p; }))
-                g.preconditions.push_back({p, negated});
-        }
-        spec.goals.push_back(std::move(g));
-    }
-    for (int i = 0; i < std::min(s.assertedGoals, s.goalPredicates); ++i) {
-        GoalAssertionSpec a;
-        a.predicate = s.basePredicates + i;
-        a.strength = static_cast<float>(1 + i % 5) * (i % 7 == 6 ? -1.0f : 1.0f);
-        a.whenPredicate = rng.below(s.basePredicates);
-        spec.assertions.push_back(a);
-    }
+    Rng rng = networkRng(s);
+    const GoalNetworkSpec spec = makeNetwork(s, rng);
     GoalNetworkBuild built = GoalNetwork::build(spec);
     if (!built.network) {
         res.error = "goal case: GoalNetwork::build failed" +
@@ -107,24 +194,9 @@ GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
         return res;
     }
     const GoalNetwork& net = *built.network;
-
-    // Masks of every predicate (goal predicates too: whether a goal already holds) at density 1/2,
-    // both as NPC-major words (per-NPC evaluate) and predicate-major bytes (the batched layout).
+    const GoalMasks masks = randomMasks(s, spec.predicateCount, rng);
     const std::size_t npcs = static_cast<std::size_t>(s.npcs);
-    const std::size_t preds = static_cast<std::size_t>(predicates);
-    const SlotMask all = allSlots(s.slots);
-    std::vector<std::vector<SlotMask>> words(static_cast<std::size_t>(s.ticks), std::vector<SlotMask>(npcs * preds));
-    std::vector<std::vector<std::uint8_t>> bytes(static_cast<std::size_t>(s.ticks));
-    for (auto& tick : words)
-        for (SlotMask& m : tick) m = rng.next() & all;
-    const bool byteLayout = s.slots <= 8;
-    if (byteLayout)
-        for (std::size_t t = 0; t < words.size(); ++t) {
-            bytes[t].resize(npcs * preds);
-            for (std::size_t n = 0; n < npcs; ++n)
-                for (std::size_t p = 0; p < preds; ++p)
-                    bytes[t][p * npcs + n] = static_cast<std::uint8_t>(words[t][n * preds + p]);
-        }
+    const std::size_t preds = static_cast<std::size_t>(spec.predicateCount);
     std::vector<Tick> lastUsed(npcs * static_cast<std::size_t>(s.slots));
     for (Tick& t : lastUsed) t = static_cast<Tick>(rng.below(1000));
 
@@ -134,10 +206,10 @@ GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
     auto batchOf = [&](std::size_t t) {
         GoalBatch b;
         b.npcs = s.npcs;
-        if (byteLayout) {
-            b.byteMasks = bytes[t].data();
+        if (!masks.bytes.empty()) {
+            b.byteMasks = masks.bytes[t].data();
         } else {
-            b.masks = words[t].data();
+            b.masks = masks.words[t].data();
             b.maskStride = preds;
         }
         b.lastUsed = lastUsed.data();
@@ -145,45 +217,23 @@ GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
         return b;
     };
 
-    // Warm-up and check: every NPC's batched choices equal both evaluate() + best() for it alone and
-    // the plain reference above.
-    GoalScratch one = net.makeScratch();
-    std::vector<float> refStrength;
-    std::vector<float> refBehavior;
-    std::vector<BehaviorChoice> refChoices;
-    long active = 0;
-    for (std::size_t t = 0; t < words.size(); ++t) {
+    for (std::size_t t = 0; t < masks.words.size(); ++t) {
         net.evaluateBatch(batchOf(t), scratch);
-        for (std::size_t n = 0; n < npcs; ++n) {
-            const Tick* recency = &lastUsed[n * static_cast<std::size_t>(s.slots)];
-            net.evaluate(&words[t][n * preds], nullptr, nullptr, one);
-            referenceChoices(spec, &words[t][n * preds], recency, refStrength, refBehavior, refChoices);
-            bool same = true;
-            for (std::size_t b = 0; b < behaviors; ++b) {
-                const BehaviorChoice want = net.best(one, static_cast<int>(b), recency);
-                const BehaviorChoice& got = choices[n * behaviors + b];
-                const BehaviorChoice& ref = refChoices[b];
-                if (want.slot != got.slot || want.strength != got.strength) same = false;
-                if (ref.slot != got.slot || ref.strength != got.strength) same = false;
-                if (got.active()) ++active;
-            }
-            ++res.verifiedNpcTicks;
-            if (!same) ++res.mismatches;
-        }
+        checkTick(spec, net, masks.words[t], lastUsed, choices, res);
     }
-    res.activeBehaviorsPerNpc = static_cast<int>(active / static_cast<long>(npcs * words.size()));
+    res.activeBehaviorsPerNpc /= static_cast<int>(masks.words.size());
 
-    ItemBest best(words.size());
+    ItemBest best(masks.words.size());
     double spent = 0;
     for (int rep = 0; rep < s.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
-        for (std::size_t t = 0; t < words.size(); ++t) {
+        for (std::size_t t = 0; t < masks.words.size(); ++t) {
             const Stopwatch sw;
             net.evaluateBatch(batchOf(t), scratch);
             const double wall = sw.wallNs();
             spent += wall;
             best.add(t, wall, sw.cpuNs());
         }
-    const double npcTicks = static_cast<double>(npcs * words.size());
+    const double npcTicks = static_cast<double>(npcs * masks.words.size());
     res.nsPerNpcTick = best.wall() / npcTicks;
     res.cpuNsPerNpcTick = best.cpu() / npcTicks;
     res.ok = true;

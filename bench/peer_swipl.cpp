@@ -123,6 +123,28 @@ struct TempDir {
     }
 };
 
+// Writes the program to dir and runs swipl on it: its standard output, or an error (one line).
+std::string runProgram(const TempDir& dir, const std::string& text, std::string& output) {
+    const std::string file = dir.path + "/kernel.pl";
+    {
+        std::ofstream out(file);
+        out << text;
+        if (!out) return "cannot write " + file;
+    }
+    const std::string cmd = "swipl -q -g main -t halt '" + file + "' 2>'" + dir.path + "/stderr.txt'";
+    std::FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return "cannot start swipl";
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
+    const int status = pclose(pipe);
+    if (status == 0) return {};
+    std::ifstream errFile(dir.path + "/stderr.txt");
+    std::string first;
+    std::getline(errFile, first);
+    return "swipl failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
+           (first.empty() ? "" : ": " + first);
+}
+
 }  // namespace
 
 PeerResult runSwipl(const Workload& w, int peerNpcTicks, int repetitions, bool tabled) {
@@ -137,31 +159,9 @@ PeerResult runSwipl(const Workload& w, int peerNpcTicks, int repetitions, bool t
         res.error = "cannot create a temporary directory";
         return res;
     }
-    const std::string file = dir.path + "/kernel.pl";
-    {
-        std::ofstream out(file);
-        out << program(w, peerNpcTicks, repetitions, tabled);
-        if (!out) {
-            res.error = "cannot write " + file;
-            return res;
-        }
-    }
-    const std::string cmd = "swipl -q -g main -t halt '" + file + "' 2>'" + dir.path + "/stderr.txt'";
-    std::FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) {
-        res.error = "cannot start swipl";
-        return res;
-    }
     std::string output;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-    const int status = pclose(pipe);
-    if (status != 0) {
-        std::ifstream errFile(dir.path + "/stderr.txt");
-        std::string first;
-        std::getline(errFile, first);
-        res.error = "swipl failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                    ")" + (first.empty() ? "" : ": " + first);
+    if (std::string err = runProgram(dir, program(w, peerNpcTicks, repetitions, tabled), output); !err.empty()) {
+        res.error = err;
         return res;
     }
 

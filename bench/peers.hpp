@@ -3,7 +3,10 @@
 
 #include "workload.hpp"
 
+#include <deixis/ai/goals.hpp>
+
 #include <string>
+#include <vector>
 
 namespace deixis::bench {
 
@@ -36,6 +39,16 @@ PeerResult runClipsFull(const Workload& w, int peerNpcTicks, int repetitions);
 /// changed base facts (10%) and runs. Rule bodies are `logical`, so truth maintenance retracts derived
 /// facts that lost their support: the closure stays exact, not just monotone.
 PeerResult runClipsIncremental(const Workload& w, int peerNpcTicks, int repetitions);
+
+/// CLIPS, end to end: per NPC tick (reset), assert the base facts and the slots' recency `(used S T)`,
+/// (run) the rules plus the goal network written as rules over strength facts -- asserted goals, each node
+/// passing `(str G S V)` to its first unsatisfied precondition or its behavior in salience (topological)
+/// order, contributions summed into one fact per node and slot, then one `(choice B S V)` per behavior
+/// (largest |V|, then the more recent slot, then the lower). `network` uses workload predicate indices,
+/// spec order topological, no host goals, functions or occupancy; lastUsed is [npc * slots + slot].
+/// Checked against referenceClosure + referenceChoices.
+PeerResult runClipsEndToEnd(const Workload& w, const ai::GoalNetworkSpec& network, const std::vector<ai::Tick>& lastUsed,
+                            int peerNpcTicks, int repetitions);
 
 /// SWI-Prolog in a subprocess (`swipl` on PATH) timing itself: statistics(cputime) and get_time/1. tabled=false:
 /// forward chaining in stratum order (each clause once, `forall(Body, assert new Head)`); tabled=true:

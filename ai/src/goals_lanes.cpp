@@ -91,7 +91,7 @@ void evaluateLanes(const LaneProgram& program, const GoalNetwork& network, const
     const std::size_t choices = static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(network.behaviorCount());
     if (scratch.laneChoices.size() < choices) scratch.laneChoices.assign(choices, BehaviorChoice{});
     run.choices = scratch.laneChoices.data();
-    run.streamChoices = static_cast<std::size_t>(batch.npcs) * static_cast<std::size_t>(network.behaviorCount()) *
+    run.streamChoices = batch.streamChoices || static_cast<std::size_t>(batch.npcs) * static_cast<std::size_t>(network.behaviorCount()) *
                             sizeof(BehaviorChoice) >= kStreamChoiceBytes;
     const std::uintptr_t byteAddress = reinterpret_cast<std::uintptr_t>(scratch.laneBytes.data());
     run.bytes = scratch.laneBytes.data() + (64 - byteAddress % 64) % 64;

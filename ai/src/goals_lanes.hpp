@@ -29,8 +29,11 @@ inline std::size_t laneFloats(const LaneProgram& program, int behaviors) {
 
 /// GoalScratch::laneBytes size: byte columns of one block (signs, routing, occupancy, staged masks, slots
 /// with strength per node row), aligned.
+/// Byte columns are always 64 bytes (the kernel's B64), whatever the block size up to 64.
+inline constexpr std::size_t kColumnBytes = 64;
+static_assert(kGoalLaneBlock >= 1 && kGoalLaneBlock <= 64, "one 64-bit word of NPCs per row");
 inline std::size_t laneByteCount(const LaneProgram& program, int predicates) {
-    return static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(6 + predicates + program.rows) + 64;
+    return kColumnBytes * static_cast<std::size_t>(6 + predicates + program.rows) + 64;
 }
 
 /// What one block of NPCs is evaluated with: the network's shape, the caller's batch, the scratch rows.

@@ -347,14 +347,15 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     for (int k = 0; k < 64; ++k)
         b.occupied[k] = static_cast<std::uint8_t>(
             k >= count ? 0u : all & (batch.occupied != nullptr ? static_cast<unsigned>(batch.occupied[first + k] & 0xffu) : 0xffu));
-    if (batch.masks == nullptr && count == 64) {
-        // Whole blocks read the caller's columns in place; a partial one is staged so no read passes its end.
+    if (batch.masks == nullptr && first + 64 <= batch.npcs) {
+        // The caller's columns are read in place (64 bytes from `first`, lanes past the block are ignored);
+        // near the end of the batch they are staged, so no read passes its end.
         b.stride = batch.byteMaskStride != 0 ? batch.byteMaskStride : static_cast<std::size_t>(batch.npcs);
         b.direct = batch.byteMasks + first;
         // Each predicate is its own stream, too many for the hardware prefetcher: fetch the next block's
         // bytes now, while this block is worked on.
-        if (first + 128 <= batch.npcs)
-            for (int p : run.program->predicates) __builtin_prefetch(b.direct + static_cast<std::size_t>(p) * b.stride + 64);
+        if (first + kGoalLaneBlock + 64 <= batch.npcs)
+            for (int p : run.program->predicates) __builtin_prefetch(b.direct + static_cast<std::size_t>(p) * b.stride + kGoalLaneBlock);
         return b;
     }
     const std::size_t byteStride = batch.byteMaskStride != 0 ? batch.byteMaskStride : static_cast<std::size_t>(batch.npcs);

@@ -37,7 +37,7 @@ if(TARGET deixis-bench)
   set(DEIXIS_BENCH_BIN ${PROJECT_BINARY_DIR}/deixis-bench)
   add_test(NAME bench.kernel_quick COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};kernel;--quick;--json"
     -DEXIT=0
-    "-DSTDOUT_RE=engine.: .batched.*engine.: .scalar.*engine.: .naive.*engine.: .clips.*engine.: .clips_incremental.*engine.: .swipl.*ai_state_bytes_per_npc.*goals.*ns_per_npc_tick.*correct.: true"
+    "-DSTDOUT_RE=engine.: .batched.*input_ns_per_npc_tick.*engine.: .scalar.*engine.: .naive.*engine.: .end_to_end.*engine.: .clips.*engine.: .clips_incremental.*engine.: .clips_end_to_end.*engine.: .swipl.*ai_state_bytes_per_npc.*goals.*ns_per_npc_tick.*targets.*correct.: true"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.kernel_bad_slots COMMAND ${CMAKE_COMMAND}
     "-DCMD=${DEIXIS_BENCH_BIN};kernel;--quick;--slots;65" -DEXIT=2 "-DSTDERR_RE=--slots must be between 1 and 64"

@@ -113,6 +113,10 @@ struct GoalBatch {
     const float* hostGoals = nullptr;       // in: [n * nodeCount * slots + node * slots + slot]
     const float* functions = nullptr;       // in: [n * functionCount * slots + f * slots + slot]
     BehaviorChoice* choices = nullptr;      // out, required: [n * behaviorCount + b]
+    /// in: write choices with non-temporal stores, past the caches. For outputs far larger than a cache
+    /// that are not read back at once (thousands of NPCs x dozens of behaviors); it halves their memory
+    /// traffic. Calls writing 4 MB or more do it anyway. Same results either way.
+    bool streamChoices = false;
 };
 
 namespace detail {

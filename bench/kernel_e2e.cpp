@@ -1,0 +1,170 @@
+// The kernel benchmark's end-to-end row: sensors in, closure, goals, each behavior's slot, for the library.
+#include "kernel_bench.hpp"
+#include "timer.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <span>
+
+namespace deixis::bench {
+
+ai::GoalNetworkSpec endToEndNetwork(const Workload& w, const GoalCaseSpec& shape) {
+    GoalCaseSpec s = shape;
+    s.basePredicates = w.spec.basePredicates;
+    s.goalPredicates = std::min(shape.goalPredicates, w.derivedPredicates);
+    s.preconditions = std::min(shape.preconditions, s.basePredicates);
+    s.slots = w.spec.slots;
+    // Goal i is derived predicate i * derived / goals: spread over the strata, each one distinct.
+    std::vector<int> map(static_cast<std::size_t>(s.basePredicates + s.goalPredicates));
+    std::iota(map.begin(), map.begin() + s.basePredicates, 0);
+    for (int g = 0; g < s.goalPredicates; ++g)
+        map[static_cast<std::size_t>(s.basePredicates + g)] = w.spec.basePredicates + g * w.derivedPredicates / s.goalPredicates;
+    return remapNetwork(goalCaseNetwork(s), map, w.predicateCount());
+}
+
+namespace {
+
+// The path a host runs every tick, one executor block (kBatchBlock NPCs) at a time, as a thread's part
+// of the NPCs would: the block's sensor columns, its closure, its goals read from its lanes in place (its
+// registers are still in the core's cache). Three steps, so each can be timed as well as the whole.
+struct Path {
+    static constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
+    const Workload& w;
+    const std::vector<int>& reg;
+    ai::BatchedExecutor exec;
+    const ai::GoalNetwork& net;
+    std::vector<std::vector<ai::RuleMask>> columns = sensorColumns(w);
+    std::vector<ai::Tick> lastUsed;
+    std::vector<ai::BehaviorChoice> choices;
+    ai::GoalScratch scratch = net.makeScratch();
+    std::vector<int> allPredicates;       // beyond 8 slots: what copyMasks copies for the goals
+    std::vector<ai::RuleMask> rows;
+
+    Path(const Workload& work, const CompiledWorkload& cw, const ai::GoalNetwork& network)
+        : w(work), reg(cw.reg), exec(cw.brain.program, work.spec.npcs, work.spec.slots), net(network),
+          lastUsed(randomRecency(work.spec.npcs, work.spec.slots, work.spec.seed)),
+          choices(static_cast<std::size_t>(work.spec.npcs) * static_cast<std::size_t>(network.behaviorCount())) {
+        if (exec.laneBytes() != 1) {
+            allPredicates.resize(static_cast<std::size_t>(cw.brain.program.numPredicates));
+            std::iota(allPredicates.begin(), allPredicates.end(), 0);
+            rows.resize(allPredicates.size() * static_cast<std::size_t>(work.spec.npcs));
+        }
+    }
+    int first(int block) const { return block * kBlock; }
+    int count(int block) const { return std::min(kBlock, w.spec.npcs - first(block)); }
+    void input(int t, int block) {
+        const std::size_t npcs = static_cast<std::size_t>(w.spec.npcs);
+        const ai::RuleMask* tick = columns[static_cast<std::size_t>(t)].data() + first(block);
+        for (int p = 0; p < w.spec.basePredicates; ++p)
+            exec.setMasks(reg[static_cast<std::size_t>(p)], first(block),
+                          std::span<const ai::RuleMask>(tick + static_cast<std::size_t>(p) * npcs, static_cast<std::size_t>(count(block))));
+    }
+    void closure(int block) { exec.run(first(block), first(block) + count(block)); }
+    void goals(int block) {
+        const std::size_t behaviors = static_cast<std::size_t>(net.behaviorCount());
+        const std::size_t slots = static_cast<std::size_t>(w.spec.slots);
+        const std::size_t at = static_cast<std::size_t>(first(block));
+        ai::GoalBatch batch;
+        batch.npcs = count(block);
+        if (exec.laneBytes() == 1) {
+            batch.byteMasks = exec.byteLanes(block);
+            batch.byteMaskStride = kBlock;
+        } else {
+            exec.copyMasks(allPredicates, rows.data(), allPredicates.size(), first(block), first(block) + count(block));
+            batch.masks = rows.data() + at * allPredicates.size();
+            batch.maskStride = allPredicates.size();
+        }
+        batch.lastUsed = lastUsed.data() + at * slots;
+        batch.choices = choices.data() + at * behaviors;
+        batch.streamChoices = true;  // 800 bytes per NPC, read by nobody this tick: past the caches
+        net.evaluateBatch(batch, scratch);
+    }
+};
+
+// Every NPC of tick t against the reference closure and the reference goal semantics.
+void verifyTick(const Path& path, const ai::GoalNetworkSpec& reference, int t, Row& row, long& active) {
+    std::vector<std::uint64_t> closure;
+    std::vector<ai::BehaviorChoice> want;
+    const std::size_t behaviors = static_cast<std::size_t>(reference.behaviorCount);
+    for (int n = 0; n < path.w.spec.npcs; ++n) {
+        referenceClosure(path.w, t, n, closure);
+        referenceChoices(reference, closure.data(), &path.lastUsed[static_cast<std::size_t>(n) * static_cast<std::size_t>(path.w.spec.slots)], want);
+        bool same = true;
+        for (std::size_t b = 0; b < behaviors; ++b) {
+            const ai::BehaviorChoice& got = path.choices[static_cast<std::size_t>(n) * behaviors + b];
+            if (got.slot != want[b].slot || got.strength != want[b].strength) same = false;
+            active += got.active();
+        }
+        ++row.r.verifiedNpcTicks;
+        if (!same) ++row.r.mismatches;
+    }
+}
+
+}  // namespace
+
+Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw, const GoalCaseSpec& shape) {
+    Row row;
+    row.r.engine = "end_to_end";
+    row.npcs = o.spec.npcs;
+    const ai::GoalNetworkSpec reference = endToEndNetwork(w, shape);
+    const ai::GoalNetworkBuild built =
+        ai::GoalNetwork::build(remapNetwork(reference, cw.reg, static_cast<int>(cw.brain.spec.predicates.size())));
+    if (!built.network) {
+        row.r.error = "end to end: GoalNetwork::build failed" +
+                      (built.diagnostics.empty() ? std::string() : ": " + ai::format(built.diagnostics.front()));
+        return row;
+    }
+    row.r.method = "per 512-NPC block: setMasks (a call per sensor column) + BatchedExecutor::run + "
+                   "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
+                   " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
+                   "behavior's slot";
+    Path path(w, cw, *built.network);
+    const int blocks = path.exec.blocks();
+    long active = 0;
+    for (int t = 0; t < w.spec.ticks; ++t) {  // warm-up pass, checked
+        for (int b = 0; b < blocks; ++b) {
+            path.input(t, b);
+            path.closure(b);
+            path.goals(b);
+        }
+        verifyTick(path, reference, t, row, active);
+    }
+    // Items of (tick, block): short enough (a fraction of a millisecond) that most get one undisturbed run.
+    const std::size_t items = static_cast<std::size_t>(w.spec.ticks * blocks);
+    ItemBest whole(items), input(items), closure(items), goals(items);
+    double spent = 0;
+    for (int rep = 0; rep < o.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
+        for (int t = 0; t < w.spec.ticks; ++t)
+            for (int b = 0; b < blocks; ++b) {
+                const std::size_t item = static_cast<std::size_t>(t * blocks + b);
+                const Stopwatch all;
+                Stopwatch part;
+                path.input(t, b);
+                input.add(item, part.wallNs(), part.cpuNs());
+                part = Stopwatch();
+                path.closure(b);
+                closure.add(item, part.wallNs(), part.cpuNs());
+                part = Stopwatch();
+                path.goals(b);
+                goals.add(item, part.wallNs(), part.cpuNs());
+                const double wall = all.wallNs();
+                whole.add(item, wall, all.cpuNs());
+                spent += wall;
+            }
+    verifyTick(path, reference, w.spec.ticks - 1, row, active);  // and the state after the timed runs
+    const double npcTicks = static_cast<double>(o.spec.npcs) * w.spec.ticks;
+    row.r.npcTicks = o.spec.npcs * w.spec.ticks;
+    row.r.nsPerNpcTick = whole.wall() / npcTicks;
+    row.r.cpuNsPerNpcTick = whole.cpu() / npcTicks;
+    row.inputNs = input.wall() / npcTicks;
+    row.inputCpuNs = input.cpu() / npcTicks;
+    row.parts = {{"closure_ns_per_npc_tick", closure.wall() / npcTicks},
+                 {"closure_cpu_ns_per_npc_tick", closure.cpu() / npcTicks},
+                 {"goals_ns_per_npc_tick", goals.wall() / npcTicks},
+                 {"goals_cpu_ns_per_npc_tick", goals.cpu() / npcTicks},
+                 {"active_behaviors_per_npc", static_cast<double>(active) / row.r.verifiedNpcTicks}};
+    row.r.ok = true;
+    return row;
+}
+
+}  // namespace deixis::bench
