@@ -250,6 +250,30 @@ TEST_CASE("evaluateBatch on part of the NPCs, as threads split them, writes only
     requireSame(got, want, 6);
 }
 
+TEST_CASE("Streamed choices (asked for, or an output of 4 MB and more) are the same choices", "[goals][batch]") {
+    std::mt19937 rng(17);
+    const GoalNetworkSpec spec = randomNetwork(rng, 60, 96, 8);
+    const GoalNetwork net = buildOrFail(spec);
+    constexpr int kNpcs = 5500;  // 5500 x 96 behaviors x 8 bytes: past the 4 MB threshold
+    const Inputs in = randomInputs(rng, spec, net, kNpcs);
+    const std::vector<BehaviorChoice> want = perNpc(net, in, kNpcs, false, true, true);
+    GoalScratch scratch = net.makeScratch();
+    for (const auto& [npcs, stream] : {std::pair{kNpcs, false}, std::pair{77, true}}) {
+        std::vector<BehaviorChoice> got(static_cast<std::size_t>(npcs) * 96, BehaviorChoice{7, 7.0f});
+        GoalBatch batch;
+        batch.npcs = npcs;
+        batch.masks = in.masks.data();
+        batch.maskStride = in.stride;
+        batch.lastUsed = in.lastUsed.data();
+        batch.occupied = in.occupied.data();
+        batch.functions = in.functions.data();
+        batch.choices = got.data() + 0;
+        batch.streamChoices = stream;
+        net.evaluateBatch(batch, scratch);
+        requireSame(got, std::vector<BehaviorChoice>(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(got.size())), 96);
+    }
+}
+
 TEST_CASE("evaluateBatch with a scratch made for another network resizes it and stays exact", "[goals][batch]") {
     std::mt19937 rng(5);
     const GoalNetworkSpec small = randomNetwork(rng, 14, 2, 8);
