@@ -263,6 +263,15 @@ struct GoalNetworkCompiler {
                                         a.nullaryWhen});
         }
         signClasses(lanes);
+        std::vector<int> sources(at(net.behaviorCount_), 0);
+        for (const detail::LaneNode& ln : lanes.nodes)
+            if (ln.behavior >= 0) ++sources[at(ln.behavior)];
+        lanes.soleBehavior.assign(at(net.behaviorCount_), 0);
+        for (detail::LaneNode& ln : lanes.nodes)
+            if (ln.behavior >= 0 && sources[at(ln.behavior)] == 1) {
+                ln.soleSource = true;
+                lanes.soleBehavior[at(ln.behavior)] = 1;
+            }
         std::vector<char> read(at(net.predicateCount_), 0);
         for (const detail::LaneNode& ln : lanes.nodes) read[at(ln.predicate)] = 1;
         for (const detail::LanePre& lp : lanes.pres) read[at(lp.predicate)] = 1;

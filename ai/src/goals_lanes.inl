@@ -441,6 +441,49 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
     }
 }
 
+// best(): the largest |strength| of s, ties to the more recent slot, then the lower one. The strength
+// returned is values[slot] (s's lane, from memory).
+BehaviorChoice bestIn(V8 s, const float* values, const Tick* lastUsed, int slots) {
+    const V8 mag = s.magnitude();
+    const unsigned valid = mag.positive();  // not 0, not NaN
+    BehaviorChoice c;
+    if (valid != 0) {
+        const float top = mag.select(valid).max();
+        const unsigned tied = mag.equal(top) & valid;
+        int slot = std::countr_zero(tied);
+        if (lastUsed != nullptr) {
+            if (slots == 8) {
+                slot = V8::mostRecent(lastUsed, tied);  // branch-free where it is vector code: ties are common
+            } else if ((tied & (tied - 1)) != 0) {
+                alignas(32) Tick recency[8] = {};  // mostRecent reads 8 values; this NPC has fewer
+                std::copy(lastUsed, lastUsed + slots, recency);
+                slot = V8::mostRecent(recency, tied);
+            }
+        }
+        c.slot = slot;
+        c.strength = values[slot];
+    }
+    return c;
+}
+
+inline const Tick* recencyOf(const LaneRun& run, const Block& blk, int k) {
+    const Tick* lastUsed = run.batch->lastUsed;
+    return lastUsed != nullptr ? lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots) : nullptr;
+}
+
+// The sole node reaching a behavior picks its slots here: the behavior's strength is this node's on the
+// slots that fire (0 + s = s), so its choice needs no row.
+void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int behavior, std::uint64_t npcs) {
+    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
+    for (; npcs != 0; npcs &= npcs - 1) {
+        const int k = std::countr_zero(npcs);
+        const std::size_t lane = static_cast<std::size_t>(k) * 8;
+        const V8 s = V8::load(own + lane).select(blk.fire[k]);
+        run.choices[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(behavior)] =
+            bestIn(s, own + lane, recencyOf(run, blk, k), run.slots);
+    }
+}
+
 // One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
 // strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
 // the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
@@ -492,36 +535,13 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         fire.store(blk.fire);
         const int row = run.program->rows + node.behavior;
         const std::uint64_t npcs = ~fire.zeroBits() & todo;
-        run.npcsOf[row] |= npcs;
-        addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
+        run.npcsOf[row] |= npcs;  // for a sole source: which choices to reset after the block
+        if (node.soleSource)
+            chooseDirect(run, blk, own, node.behavior, npcs);
+        else
+            addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
     }
     for (std::uint64_t t = todo; t != 0; t &= t - 1) V8::storeZero(own + static_cast<std::size_t>(std::countr_zero(t)) * 8);
-}
-
-// best(): the largest |strength|, ties to the more recent slot, then the lower one. Row left 0.
-BehaviorChoice bestOf(float* at, const Tick* lastUsed, int slots) {
-    const V8 s = V8::load(at);
-    const V8 mag = s.magnitude();
-    const unsigned valid = mag.positive();  // not 0, not NaN
-    BehaviorChoice c;
-    if (valid != 0) {
-        const float top = mag.select(valid).max();
-        const unsigned tied = mag.equal(top) & valid;
-        int slot = std::countr_zero(tied);
-        if (lastUsed != nullptr) {
-            if (slots == 8) {
-                slot = V8::mostRecent(lastUsed, tied);  // branch-free where it is vector code: ties are common
-            } else if ((tied & (tied - 1)) != 0) {
-                alignas(32) Tick recency[8] = {};  // mostRecent reads 8 values; this NPC has fewer
-                std::copy(lastUsed, lastUsed + slots, recency);
-                slot = V8::mostRecent(recency, tied);
-            }
-        }
-        c.slot = slot;
-        c.strength = at[slot];
-    }
-    V8::storeZero(at);
-    return c;
 }
 
 // Each block's choices are assembled in a buffer that stays in cache (all inactive between blocks) and
@@ -531,15 +551,15 @@ void choices(const LaneRun& run, const Block& blk) {
     const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
     BehaviorChoice* const buf = run.choices;
     for (int b = 0; b < run.behaviors; ++b) {
+        if (run.program->soleBehavior[static_cast<std::size_t>(b)]) continue;  // chosen in propagate
         const int row = run.program->rows + b;
         float* const lanes = rowOf(run, row);
         for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1) {
             const int k = std::countr_zero(todo);
-            const Tick* lastUsed = batch.lastUsed != nullptr
-                                       ? batch.lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots)
-                                       : nullptr;
+            float* at = lanes + static_cast<std::size_t>(k) * 8;
             buf[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(b)] =
-                bestOf(lanes + static_cast<std::size_t>(k) * 8, lastUsed, run.slots);
+                bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots);
+            V8::storeZero(at);
         }
     }
     V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,

@@ -133,6 +133,9 @@ struct LaneNode {
     /// goals), -1: every one is < 0 (negated preconditions, negative unscaled goals), 0: either. When
     /// known (and no host goals), a slot's sign is "received something": no per-NPC sign test is needed.
     int sign = 0;
+    /// The only node whose strength reaches its behavior (the usual case: one behavior per predicate):
+    /// the behavior's slot is picked right there, with no behavior row to sum into.
+    bool soleSource = false;
 };
 struct LanePre {
     int predicate = -1;
@@ -154,6 +157,7 @@ struct LaneProgram {
     std::vector<LaneAssertion> assertions;  // declaration order; those on row-less nodes are left out
     std::vector<int> nodeRow;               // network node -> lane row or -1 (hostGoals are per node)
     std::vector<int> predicates;            // every predicate whose mask the lanes read, ascending
+    std::vector<char> soleBehavior;         // per behavior: 1 = reached from one node only (see soleSource)
     int rows = 0;                           // node rows; behavior b's row is rows + b
 };
 
