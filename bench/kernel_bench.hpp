@@ -44,9 +44,20 @@ struct CompiledWorkload {
 };
 CompiledWorkload compileWorkload(const Workload& w);
 
-/// The NPC-tick sensor data a host hands the engine, predicate by predicate: [tick][p][npc] for the base
-/// predicates, as a sensing pass that writes one predicate's column at a time would leave it.
-std::vector<std::vector<ai::RuleMask>> sensorColumns(const Workload& w);
+/// The sensor data a host hands the engine each tick, as a sensing pass that fills one executor block's
+/// columns at a time would leave it: per tick, per block of kBatchBlock NPCs, per base predicate, the
+/// block's kBatchBlock masks (zero past the last NPC).
+struct SensorColumns {
+    std::vector<std::vector<ai::RuleMask>> ticks;  // [tick][(block * basePredicates + p) * kBatchBlock + k]
+    int basePredicates = 0;
+    /// Predicate p's masks of block b at tick t.
+    const ai::RuleMask* column(int t, int b, int p) const {
+        return ticks[static_cast<std::size_t>(t)].data() +
+               (static_cast<std::size_t>(b) * static_cast<std::size_t>(basePredicates) + static_cast<std::size_t>(p)) *
+                   ai::BatchedExecutor::kBatchBlock;
+    }
+};
+SensorColumns sensorColumns(const Workload& w);
 
 /// batched (with its three input paths), scalar and naive, each verified against the reference.
 /// disagreeWithNaive: project NPCs whose closure differs from naive's (last tick).

@@ -24,16 +24,17 @@ ai::GoalNetworkSpec endToEndNetwork(const Workload& w, const GoalCaseSpec& shape
 
 namespace {
 
-// The path a host runs every tick, one executor block (kBatchBlock NPCs) at a time, as a thread's part
-// of the NPCs would: the block's sensor columns, its closure, its goals read from its lanes in place (its
-// registers are still in the core's cache). Three steps, so each can be timed as well as the whole.
+// The path a host runs every tick, one executor block (kBatchBlock NPCs) at a time, as a thread's part of
+// the NPCs would: the host senses the block (untimed), then the library takes its sensor columns, runs its
+// closure, and evaluates its goals read in place from its lanes (still in cache). Each step is timed, and
+// the whole.
 struct Path {
     static constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
     const Workload& w;
     const std::vector<int>& reg;
     ai::BatchedExecutor exec;
     const ai::GoalNetwork& net;
-    std::vector<std::vector<ai::RuleMask>> columns = sensorColumns(w);
+    SensorColumns columns = sensorColumns(w);
     std::vector<ai::Tick> lastUsed;
     std::vector<ai::BehaviorChoice> choices;
     ai::GoalScratch scratch = net.makeScratch();
@@ -52,12 +53,15 @@ struct Path {
     }
     int first(int block) const { return block * kBlock; }
     int count(int block) const { return std::min(kBlock, w.spec.npcs - first(block)); }
-    void input(int t, int block) {
-        const std::size_t npcs = static_cast<std::size_t>(w.spec.npcs);
-        const ai::RuleMask* tick = columns[static_cast<std::size_t>(t)].data() + first(block);
+    std::vector<ai::RuleMask> sensed = std::vector<ai::RuleMask>(static_cast<std::size_t>(w.spec.basePredicates * kBlock));
+    // What the host's sensing of one block leaves in its buffer (untimed: sensing is not the library's).
+    void sense(int t, int block) {
+        std::copy(columns.column(t, block, 0), columns.column(t, block, 0) + sensed.size(), sensed.begin());
+    }
+    void input(int block) {
         for (int p = 0; p < w.spec.basePredicates; ++p)
             exec.setMasks(reg[static_cast<std::size_t>(p)], first(block),
-                          std::span<const ai::RuleMask>(tick + static_cast<std::size_t>(p) * npcs, static_cast<std::size_t>(count(block))));
+                          std::span<const ai::RuleMask>(sensed.data() + static_cast<std::size_t>(p * kBlock), static_cast<std::size_t>(count(block))));
     }
     void closure(int block) { exec.run(first(block), first(block) + count(block)); }
     void goals(int block) {
@@ -114,7 +118,7 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
                       (built.diagnostics.empty() ? std::string() : ": " + ai::format(built.diagnostics.front()));
         return row;
     }
-    row.r.method = "per 512-NPC block: setMasks (a call per sensor column) + BatchedExecutor::run + "
+    row.r.method = "per 512-NPC block just sensed: setMasks (a call per sensor column) + BatchedExecutor::run + "
                    "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
                    " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
                    "behavior's slot";
@@ -123,7 +127,8 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
     long active = 0;
     for (int t = 0; t < w.spec.ticks; ++t) {  // warm-up pass, checked
         for (int b = 0; b < blocks; ++b) {
-            path.input(t, b);
+            path.sense(t, b);
+            path.input(b);
             path.closure(b);
             path.goals(b);
         }
@@ -136,10 +141,11 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
     for (int rep = 0; rep < o.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
         for (int t = 0; t < w.spec.ticks; ++t)
             for (int b = 0; b < blocks; ++b) {
+                path.sense(t, b);
                 const std::size_t item = static_cast<std::size_t>(t * blocks + b);
                 const Stopwatch all;
                 Stopwatch part;
-                path.input(t, b);
+                path.input(b);
                 input.add(item, part.wallNs(), part.cpuNs());
                 part = Stopwatch();
                 path.closure(b);

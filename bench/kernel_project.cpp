@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <span>
+#include <tuple>
 
 namespace deixis::bench {
 
@@ -94,26 +95,71 @@ double timeInput(const Workload& w, int repetitions, Load&& load) {
     return best.wall() / (static_cast<double>(w.spec.npcs) * w.spec.ticks);
 }
 
+// The row's input figure: a host that has just sensed one block writes its 64 columns, one call each.
+// Sensing leaves them in cache, so the bench copies a block's columns into the host's buffer (untimed)
+// before timing the calls: items of (tick, block). Returns {wall, cpu} ns per NPC tick.
+std::pair<double, double> hotInput(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw,
+                                   const SensorColumns& columns, ai::BatchedExecutor& batched) {
+    constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
+    const int base = o.spec.basePredicates;
+    const int blocks = batched.blocks();
+    std::vector<ai::RuleMask> sensed(static_cast<std::size_t>(base * kBlock));
+    ItemBest best(static_cast<std::size_t>(o.spec.ticks * blocks));
+    double spent = 0;
+    for (int rep = 0; rep < o.repetitions || (spent < kMinTimedNs / 3 && rep < kMaxRepetitions); ++rep)
+        for (int t = 0; t < o.spec.ticks; ++t)
+            for (int b = 0; b < blocks; ++b) {
+                std::copy(columns.column(t, b, 0), columns.column(t, b, 0) + sensed.size(), sensed.begin());
+                const std::size_t count = static_cast<std::size_t>(std::min(kBlock, o.spec.npcs - b * kBlock));
+                const Stopwatch clock;
+                for (int p = 0; p < base; ++p)
+                    batched.setMasks(cw.reg[static_cast<std::size_t>(p)], b * kBlock,
+                                     std::span<const ai::RuleMask>(sensed.data() + static_cast<std::size_t>(p * kBlock), count));
+                const double wall = clock.wallNs();
+                best.add(static_cast<std::size_t>(t * blocks + b), wall, clock.cpuNs());
+                spent += wall;
+            }
+    const double npcTicks = static_cast<double>(o.spec.npcs) * o.spec.ticks;
+    return {best.wall() / npcTicks, best.cpu() / npcTicks};
+}
+
 // batched: every NPC in one predicate-major executor. Its inputs go in a column per call (setMasks, the
 // row's input figure); the other two ways a host can write them are timed on the same data too.
 Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw, ai::BatchedExecutor& batched) {
     const int npcs = o.spec.npcs;
     const int base = o.spec.basePredicates;
     const std::vector<int>& reg = cw.reg;
-    const std::vector<std::vector<ai::RuleMask>> columns = sensorColumns(w);
-    auto bulk = [&](int t) {
-        const std::vector<ai::RuleMask>& tick = columns[static_cast<std::size_t>(t)];
-        for (int p = 0; p < base; ++p)
-            batched.setMasks(reg[static_cast<std::size_t>(p)], 0,
-                             std::span<const ai::RuleMask>(tick.data() + static_cast<std::size_t>(p) * static_cast<std::size_t>(npcs),
-                                                           static_cast<std::size_t>(npcs)));
+    const SensorColumns columns = sensorColumns(w);
+    constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
+    auto bulk = [&](int t) {  // one call per predicate per block
+        for (int b = 0; b < batched.blocks(); ++b) {
+            const std::size_t count = static_cast<std::size_t>(std::min(kBlock, npcs - b * kBlock));
+            for (int p = 0; p < base; ++p)
+                batched.setMasks(reg[static_cast<std::size_t>(p)], b * kBlock, std::span<const ai::RuleMask>(columns.column(t, b, p), count));
+        }
     };
     Row row = measureProject(
         "batched",
         "ai::BatchedExecutor, all NPCs in " + std::to_string(ai::BatchedExecutor::kBatchBlock) +
-            "-NPC predicate-major blocks; input: setMasks, one call per sensor column",
+            "-NPC predicate-major blocks; input: setMasks, one call per sensor column of a block just sensed",
         w, npcs, o.repetitions, bulk, [&] { batched.run(); },
         [&](int n, int p) { return batched.mask(n, reg[static_cast<std::size_t>(p)]); });
+    // The load above read the columns of a whole tick, 20 MB over the ticks: as often from memory as from
+    // the shared cache. Reported, but the row's figure is the API's cost on masks just sensed.
+    row.parts.emplace_back("input_cold_ns_per_npc_tick", row.inputNs);
+    std::tie(row.inputNs, row.inputCpuNs) = hotInput(o, w, cw, columns, batched);
+    std::vector<std::vector<std::uint8_t>> bytes;  // the same columns as a host with 8-bit masks keeps them
+    for (const std::vector<ai::RuleMask>& tick : columns.ticks) bytes.emplace_back(tick.begin(), tick.end());
+    if (batched.slots() <= 8)
+        row.parts.emplace_back("input_bytes_ns_per_npc_tick", timeInput(w, o.repetitions, [&](int t) {
+            const std::vector<std::uint8_t>& tick = bytes[static_cast<std::size_t>(t)];
+            for (int b = 0; b < batched.blocks(); ++b) {
+                const std::size_t count = static_cast<std::size_t>(std::min(kBlock, npcs - b * kBlock));
+                for (int p = 0; p < base; ++p)
+                    batched.setMasks(reg[static_cast<std::size_t>(p)], b * kBlock,
+                                     std::span<const std::uint8_t>(tick.data() + (columns.column(t, b, p) - columns.ticks[static_cast<std::size_t>(t)].data()), count));
+            }
+        }));
     const ai::BatchedExecutor::MaskWriter writer = batched.writer();
     row.parts.emplace_back("input_writer_ns_per_npc_tick", timeInput(w, o.repetitions, [&](int t) {
         for (int n = 0; n < npcs; ++n)
@@ -209,15 +255,17 @@ CompiledWorkload compileWorkload(const Workload& w) {
     return c;
 }
 
-std::vector<std::vector<ai::RuleMask>> sensorColumns(const Workload& w) {
-    const std::size_t npcs = static_cast<std::size_t>(w.spec.npcs);
-    std::vector<std::vector<ai::RuleMask>> out(static_cast<std::size_t>(w.spec.ticks));
+SensorColumns sensorColumns(const Workload& w) {
+    constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
+    const int blocks = (w.spec.npcs + kBlock - 1) / kBlock;
+    SensorColumns out;
+    out.basePredicates = w.spec.basePredicates;
+    out.ticks.resize(static_cast<std::size_t>(w.spec.ticks));
     for (int t = 0; t < w.spec.ticks; ++t) {
-        std::vector<ai::RuleMask>& tick = out[static_cast<std::size_t>(t)];
-        tick.resize(static_cast<std::size_t>(w.spec.basePredicates) * npcs);
-        for (std::size_t n = 0; n < npcs; ++n)
+        out.ticks[static_cast<std::size_t>(t)].assign(static_cast<std::size_t>(blocks * w.spec.basePredicates * kBlock), 0);
+        for (int n = 0; n < w.spec.npcs; ++n)
             for (int p = 0; p < w.spec.basePredicates; ++p)
-                tick[static_cast<std::size_t>(p) * npcs + n] = w.baseMask(t, static_cast<int>(n), p);
+                const_cast<ai::RuleMask*>(out.column(t, n / kBlock, p))[n % kBlock] = w.baseMask(t, n, p);
     }
     return out;
 }

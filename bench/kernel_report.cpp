@@ -181,11 +181,13 @@ void printTable(const KernelReport& r) {
     for (const Row& row : r.rows)
         if (row.r.ok) std::printf("  %-18s %s\n", row.r.engine.c_str(), row.r.method.c_str());
     if (b)
-        std::printf("\ninputs, 64 masks per NPC tick: setMasks %s (cpu %s), writer().set %s, setMask %s\n", fmtNs(b->inputNs).c_str(),
-                    fmtNs(b->inputCpuNs).c_str(),
+        std::printf("\ninputs, 64 masks per NPC tick: setMasks %s (cpu %s; whole ticks from a 20 MB buffer %s, from "
+                    "8-bit columns %s), writer().set %s, setMask %s\n",
+                    fmtNs(b->inputNs).c_str(), fmtNs(b->inputCpuNs).c_str(), fmtNs(part(*b, "input_cold_ns_per_npc_tick")).c_str(),
+                    fmtNs(part(*b, "input_bytes_ns_per_npc_tick")).c_str(),
                     fmtNs(part(*b, "input_writer_ns_per_npc_tick")).c_str(), fmtNs(part(*b, "input_set_mask_ns_per_npc_tick")).c_str());
     if (const Row* e2e = findRow(r, "end_to_end")) {
-        std::printf("end to end, cpu: %s per NPC tick = input %s + closure %s + goals %s (each its best block), %.1f "
+        std::printf("end to end, cpu: %s per NPC tick = input %s + closure %s + goals %s (each block's best), %.1f "
                     "active behaviors per NPC",
                     fmtNs(e2e->r.cpuNsPerNpcTick).c_str(), fmtNs(e2e->inputCpuNs).c_str(),
                     fmtNs(part(*e2e, "closure_cpu_ns_per_npc_tick")).c_str(),
