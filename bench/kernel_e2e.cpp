@@ -24,10 +24,10 @@ ai::GoalNetworkSpec endToEndNetwork(const Workload& w, const GoalCaseSpec& shape
 
 namespace {
 
-// The path a host runs every tick, one executor block (kBatchBlock NPCs) at a time, as a thread's part of
-// the NPCs would: the host senses the block (untimed), then the library takes its sensor columns, runs its
-// closure, and evaluates its goals read in place from its lanes (still in cache). Each step is timed, and
-// the whole.
+// The path a host runs every tick, in the game's order (NpcSystem: a sense phase, then a think phase):
+// the host senses each executor block (kBatchBlock NPCs; untimed: sensing is not the library's) and
+// writes its sensor columns; then per block, as a thread's part of the NPCs would, its closure and its
+// goals, read in place from its lanes while they are in cache. Each step is timed, and the whole.
 struct Path {
     static constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
     const Workload& w;
@@ -118,8 +118,8 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
                       (built.diagnostics.empty() ? std::string() : ": " + ai::format(built.diagnostics.front()));
         return row;
     }
-    row.r.method = "per 512-NPC block just sensed: setMasks (a call per sensor column) + BatchedExecutor::run + "
-                   "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
+    row.r.method = "sense phase: setMasks (a call per sensor column) of each 512-NPC block just sensed; think phase, "
+                   "per block: BatchedExecutor::run + GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
                    " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
                    "behavior's slot";
     Path path(w, cw, *built.network);
@@ -129,39 +129,45 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
         for (int b = 0; b < blocks; ++b) {
             path.sense(t, b);
             path.input(b);
+        }
+        for (int b = 0; b < blocks; ++b) {
             path.closure(b);
             path.goals(b);
         }
         verifyTick(path, reference, t, row, active);
     }
-    // Items of (tick, block): short enough (a fraction of a millisecond) that most get one undisturbed run.
+    // Items of (tick, block), for the sense phase and for the think phase: short enough (a fraction of a
+    // millisecond) that most get one undisturbed run. The whole is the sum of the two phases.
     const std::size_t items = static_cast<std::size_t>(w.spec.ticks * blocks);
-    ItemBest whole(items), input(items), closure(items), goals(items);
+    ItemBest input(items), think(items), closure(items), goals(items);
     double spent = 0;
     for (int rep = 0; rep < o.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
-        for (int t = 0; t < w.spec.ticks; ++t)
+        for (int t = 0; t < w.spec.ticks; ++t) {
             for (int b = 0; b < blocks; ++b) {
                 path.sense(t, b);
-                const std::size_t item = static_cast<std::size_t>(t * blocks + b);
-                const Stopwatch all;
-                Stopwatch part;
+                const Stopwatch in;
                 path.input(b);
-                input.add(item, part.wallNs(), part.cpuNs());
-                part = Stopwatch();
+                input.add(static_cast<std::size_t>(t * blocks + b), in.wallNs(), in.cpuNs());
+            }
+            for (int b = 0; b < blocks; ++b) {
+                const std::size_t item = static_cast<std::size_t>(t * blocks + b);
+                const Stopwatch both;
+                Stopwatch part;
                 path.closure(b);
                 closure.add(item, part.wallNs(), part.cpuNs());
                 part = Stopwatch();
                 path.goals(b);
                 goals.add(item, part.wallNs(), part.cpuNs());
-                const double wall = all.wallNs();
-                whole.add(item, wall, all.cpuNs());
+                const double wall = both.wallNs();
+                think.add(item, wall, both.cpuNs());
                 spent += wall;
             }
+        }
     verifyTick(path, reference, w.spec.ticks - 1, row, active);  // and the state after the timed runs
     const double npcTicks = static_cast<double>(o.spec.npcs) * w.spec.ticks;
     row.r.npcTicks = o.spec.npcs * w.spec.ticks;
-    row.r.nsPerNpcTick = whole.wall() / npcTicks;
-    row.r.cpuNsPerNpcTick = whole.cpu() / npcTicks;
+    row.r.nsPerNpcTick = (input.wall() + think.wall()) / npcTicks;
+    row.r.cpuNsPerNpcTick = (input.cpu() + think.cpu()) / npcTicks;
     row.inputNs = input.wall() / npcTicks;
     row.inputCpuNs = input.cpu() / npcTicks;
     row.parts = {{"closure_ns_per_npc_tick", closure.wall() / npcTicks},

@@ -98,7 +98,7 @@ double timeInput(const Workload& w, int repetitions, Load&& load) {
 // The row's input figure: a host that has just sensed one block writes its 64 columns, one call each.
 // Sensing leaves them in cache, so the bench copies a block's columns into the host's buffer (untimed)
 // before timing the calls: items of (tick, block). Returns {wall, cpu} ns per NPC tick.
-std::pair<double, double> hotInput(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw,
+std::pair<double, double> hotInput(const KernelOptions& o, const CompiledWorkload& cw,
                                    const SensorColumns& columns, ai::BatchedExecutor& batched) {
     constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
     const int base = o.spec.basePredicates;
@@ -147,7 +147,7 @@ Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload
     // The load above read the columns of a whole tick, 20 MB over the ticks: as often from memory as from
     // the shared cache. Reported, but the row's figure is the API's cost on masks just sensed.
     row.parts.emplace_back("input_cold_ns_per_npc_tick", row.inputNs);
-    std::tie(row.inputNs, row.inputCpuNs) = hotInput(o, w, cw, columns, batched);
+    std::tie(row.inputNs, row.inputCpuNs) = hotInput(o, cw, columns, batched);
     std::vector<std::vector<std::uint8_t>> bytes;  // the same columns as a host with 8-bit masks keeps them
     for (const std::vector<ai::RuleMask>& tick : columns.ticks) bytes.emplace_back(tick.begin(), tick.end());
     if (batched.slots() <= 8)
