@@ -235,8 +235,9 @@ public:
     BehaviorChoice best(const GoalScratch& scratch, int behavior, const Tick* lastUsed) const;
 
     /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices (the same
-    /// slots and the same strength bits, far faster). Ranges of NPCs may be evaluated on several threads at
-    /// once, each with its own scratch.
+    /// slots and the same strength bits, about 10x faster at 100 goals). Disjoint ranges of NPCs may be
+    /// evaluated on several threads at once, each with its own scratch. The closure can be read in place:
+    /// byteMasks = BatchedExecutor::byteLanes(block), byteMaskStride = kBatchBlock, one call per block.
     void evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const;
 
     /// Canonical text of the network, one line per fact: a header (slots, sizes), every node in topological
@@ -244,7 +245,8 @@ public:
     /// in declaration order with its strength (shortest text that reads back as the same float), condition
     /// (`\+` when negated), self-goal flag, nullary-condition flag and scale function. Names come from the
     /// arguments (missing or empty: `p<index>`, `b<index>`); every name is followed by `#index`, so two
-    /// networks evaluate alike exactly when their descriptions are equal, whatever the names.
+    /// built networks are the same network (same tables, same evaluation) exactly when their descriptions
+    /// are equal, whatever names are passed.
     std::string describe(const std::vector<std::string>& predicateNames,
                          const std::vector<std::string>& behaviorNames) const;
 

@@ -274,6 +274,9 @@ public:
     // that senses predicate by predicate writes a column per call (setMasks); one that senses NPC by NPC
     // stores straight into the lanes (writer()); one that computes masks in place fills lanes() itself.
     // None of them allocates or checks more than the range once; results are those of setMask.
+    // Measured (`deixis bench kernel`, 64 sensors, 8 slots, 10k NPCs), per NPC tick: setMasks from a block's
+    // columns just sensed ~10 ns (from 8-bit columns ~3 ns); writer() ~90 ns, because NPC-major stores
+    // transpose into predicate-major lanes (64 cache lines per NPC); setMask ~170-220 ns.
 
     /// Bytes per lane: 1 up to 8 slots, 2 up to 16, 4 up to 32, else 8.
     int laneBytes() const { return laneBytes_; }
