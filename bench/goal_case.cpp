@@ -175,6 +175,43 @@ void checkTick(const ai::GoalNetworkSpec& spec, const ai::GoalNetwork& net, cons
     res.activeBehaviorsPerNpc += static_cast<int>(active / static_cast<long>(npcs));
 }
 
+// evaluateBatch timed per range of 512 NPCs, as a host's thread parts call it (each a fraction of a
+// millisecond, so most get one undisturbed run on a shared machine); the 8 MB of choices go past the
+// caches. batchOf(t) is the whole batch of tick t.
+template <class BatchOf>
+ItemBest timeParts(const GoalCaseSpec& s, const ai::GoalNetwork& net, ai::GoalScratch& scratch, BatchOf&& batchOf,
+                   std::size_t ticks) {
+    constexpr int kPart = 512;
+    const std::size_t npcs = static_cast<std::size_t>(s.npcs);
+    const std::size_t preds = static_cast<std::size_t>(net.predicateCount());
+    const std::size_t behaviors = static_cast<std::size_t>(net.behaviorCount());
+    const int parts = (s.npcs + kPart - 1) / kPart;
+    ItemBest best(ticks * static_cast<std::size_t>(parts));
+    double spent = 0;
+    for (int rep = 0; rep < s.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
+        for (std::size_t t = 0; t < ticks; ++t)
+            for (int part = 0; part < parts; ++part) {
+                const std::size_t first = static_cast<std::size_t>(part * kPart);
+                ai::GoalBatch b = batchOf(t);
+                b.npcs = std::min(kPart, s.npcs - part * kPart);
+                if (b.byteMasks != nullptr) {
+                    b.byteMasks += first;
+                    b.byteMaskStride = npcs;
+                } else {
+                    b.masks += first * preds;
+                }
+                b.lastUsed += first * static_cast<std::size_t>(s.slots);
+                b.choices += first * behaviors;
+                b.streamChoices = true;
+                const Stopwatch sw;
+                net.evaluateBatch(b, scratch);
+                const double wall = sw.wallNs();
+                spent += wall;
+                best.add(t * static_cast<std::size_t>(parts) + static_cast<std::size_t>(part), wall, sw.cpuNs());
+            }
+    return best;
+}
+
 }  // namespace
 
 GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
@@ -223,16 +260,7 @@ GoalCaseResult runGoalCase(const GoalCaseSpec& s) {
     }
     res.activeBehaviorsPerNpc /= static_cast<int>(masks.words.size());
 
-    ItemBest best(masks.words.size());
-    double spent = 0;
-    for (int rep = 0; rep < s.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
-        for (std::size_t t = 0; t < masks.words.size(); ++t) {
-            const Stopwatch sw;
-            net.evaluateBatch(batchOf(t), scratch);
-            const double wall = sw.wallNs();
-            spent += wall;
-            best.add(t, wall, sw.cpuNs());
-        }
+    const ItemBest best = timeParts(s, net, scratch, batchOf, masks.words.size());
     const double npcTicks = static_cast<double>(npcs * masks.words.size());
     res.nsPerNpcTick = best.wall() / npcTicks;
     res.cpuNsPerNpcTick = best.cpu() / npcTicks;
