@@ -484,6 +484,16 @@ void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int be
     }
 }
 
+// Zeroes a row's entries of the NPCs in `npcs`: for many of them, the whole row in straight stores (no
+// bit scan), else one entry at a time.
+inline void clearEntries(float* row, std::uint64_t npcs) {
+    if (std::popcount(npcs) > kGoalLaneBlock / 4) {
+        for (std::size_t i = 0; i < kLaneRowFloats; i += 8) V8::storeZero(row + i);
+        return;
+    }
+    for (; npcs != 0; npcs &= npcs - 1) V8::storeZero(row + static_cast<std::size_t>(std::countr_zero(npcs)) * 8);
+}
+
 // One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
 // strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
 // the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
@@ -541,7 +551,7 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         else
             addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
     }
-    for (std::uint64_t t = todo; t != 0; t &= t - 1) V8::storeZero(own + static_cast<std::size_t>(std::countr_zero(t)) * 8);
+    clearEntries(own, todo);
 }
 
 // Each block's choices are assembled in a buffer that stays in cache (all inactive between blocks) and
