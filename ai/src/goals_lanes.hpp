@@ -33,7 +33,7 @@ inline std::size_t laneFloats(const LaneProgram& program, int behaviors) {
 inline constexpr std::size_t kColumnBytes = 64;
 static_assert(kGoalLaneBlock >= 1 && kGoalLaneBlock <= 64, "one 64-bit word of NPCs per row");
 inline std::size_t laneByteCount(const LaneProgram& program, int predicates) {
-    return kColumnBytes * static_cast<std::size_t>(6 + predicates + program.rows) + 64;
+    return kColumnBytes * static_cast<std::size_t>(7 + predicates + program.rows) + 64;
 }
 
 /// What one block of NPCs is evaluated with: the network's shape, the caller's batch, the scratch rows.

@@ -320,6 +320,7 @@ struct Block {
     std::uint8_t* fire = nullptr;      // [64] slots whose strength goes to the behavior
     std::uint8_t* when = nullptr;      // [64] slots an asserted goal lands on
     std::uint8_t* occupied = nullptr;  // [64] the batch's occupancy, slot bits
+    std::uint8_t* exists = nullptr;    // [64] every slot, for the NPCs of the block (0 past the last one)
     std::uint8_t* give = nullptr;      // [64] slots whose strength goes to the precondition at hand
     std::uint8_t* active = nullptr;    // [row][64] slots that received strength (0 after the row's node)
     std::uint8_t* activeOf(int row) const { return active + static_cast<std::size_t>(row) * 64; }
@@ -341,12 +342,15 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     b.when = bytes + 192;
     b.occupied = bytes + 256;
     b.give = bytes + 320;
-    b.active = bytes + 384;
+    b.exists = bytes + 384;
+    b.active = bytes + 448;
     b.staged = b.active + static_cast<std::size_t>(run.program->rows) * 64;
     const unsigned all = static_cast<unsigned>(allSlots(run.slots));
-    for (int k = 0; k < 64; ++k)
+    for (int k = 0; k < 64; ++k) {
         b.occupied[k] = static_cast<std::uint8_t>(
             k >= count ? 0u : all & (batch.occupied != nullptr ? static_cast<unsigned>(batch.occupied[first + k] & 0xffu) : 0xffu));
+        b.exists[k] = static_cast<std::uint8_t>(k >= count ? 0u : all);
+    }
     if (batch.masks == nullptr && first + 64 <= batch.npcs) {
         // The caller's columns are read in place (64 bytes from `first`, lanes past the block are ignored);
         // near the end of the batch they are staged, so no read passes its end.
@@ -400,7 +404,7 @@ void hostGoals(const LaneRun& run, const Block& blk) {
 // Brain-asserted goals, in declaration order (the summation order of evaluate()).
 void assertions(const LaneRun& run, const Block& blk) {
     const GoalBatch& batch = *run.batch;
-    const B64 all = B64::splat(static_cast<unsigned>(allSlots(run.slots)));
+    const B64 all = B64::load(blk.exists);
     const B64 universe = B64::load(blk.occupied);
     const std::size_t functionRow = static_cast<std::size_t>(run.functions) * static_cast<std::size_t>(run.slots);
     for (const LaneAssertion& a : run.program->assertions) {
@@ -413,6 +417,13 @@ void assertions(const LaneRun& run, const Block& blk) {
         float* row = rowOf(run, a.row);
         const V8 strength = V8::broadcast(a.strength);
         const bool scaled = a.scaleFunction >= 0 && batch.functions != nullptr;
+        if (!scaled && run.npcsOf[a.row] == 0) {
+            // The row's first contribution this block (its entries are all 0): store every NPC's entry,
+            // 0 where the goal does not land, with no bit scan and no read.
+            for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(blk.when[k]).store(row + static_cast<std::size_t>(k) * 8);
+            run.npcsOf[a.row] = touched;
+            continue;
+        }
         for (std::uint64_t todo = touched; todo != 0; todo &= todo - 1) {
             const int k = std::countr_zero(todo);
             V8 add = strength;
