@@ -19,8 +19,9 @@ constexpr int kChunk = 64 / static_cast<int>(sizeof(L));
 // dst (|)= p0 & ... & p{NP-1} & ~(n0 | ... | n{NN-1}) over `lanes` lanes (a multiple of kChunk). The
 // fixed operand counts and chunk length let GCC unroll the operand loops and vectorize across lanes;
 // ivdep because dst may be an operand (recursive rules), which is harmless: lane v only reads lane v.
-// Defined twice: SSE2 (the x86-64 baseline) and AVX2, picked at run time. Only bitwise integer
-// operations, so both give identical bits (determinism does not depend on the CPU).
+// Defined three times: SSE2 (the x86-64 baseline), AVX2 and AVX-512 (BW), the widest the CPU has picked at
+// run time. Only bitwise integer operations, so all give identical bits (determinism does not depend on
+// the CPU).
 #define DEIXIS_CONJ_KERNEL(NAME, ATTR)                                                     \
     template <class L, int NP, int NN, bool Acc>                                           \
     ATTR void NAME(L* base, const std::uint32_t* off, std::uint32_t dst, int lanes) {      \
@@ -45,6 +46,7 @@ constexpr int kChunk = 64 / static_cast<int>(sizeof(L));
 DEIXIS_CONJ_KERNEL(conjKernel, )
 #if defined(__x86_64__) && defined(__GNUC__)
 DEIXIS_CONJ_KERNEL(conjKernelAvx2, __attribute__((target("avx2"))))
+DEIXIS_CONJ_KERNEL(conjKernelAvx512, __attribute__((target("avx512f,avx512bw"))))
 #define DEIXIS_HAVE_AVX2_KERNELS 1
 #endif
 #undef DEIXIS_CONJ_KERNEL
@@ -54,13 +56,17 @@ struct KernelSet {
     Kernel<L> k[2][kMaxInstrOperands + 1][kMaxInstrOperands + 1] = {};  // [accumulate][positives][negatives]
 };
 
-template <class L, bool Avx2>
+// Isa: 0 SSE2, 1 AVX2, 2 AVX-512 (BW).
+template <class L, int Isa>
 struct KernelTable : KernelSet<L> {
     template <int NP, int NN>
     constexpr void put() {
         if constexpr (NP + NN <= kMaxInstrOperands) {
 #ifdef DEIXIS_HAVE_AVX2_KERNELS
-            if constexpr (Avx2) {
+            if constexpr (Isa == 2) {
+                this->k[0][NP][NN] = &conjKernelAvx512<L, NP, NN, false>;
+                this->k[1][NP][NN] = &conjKernelAvx512<L, NP, NN, true>;
+            } else if constexpr (Isa == 1) {
                 this->k[0][NP][NN] = &conjKernelAvx2<L, NP, NN, false>;
                 this->k[1][NP][NN] = &conjKernelAvx2<L, NP, NN, true>;
             } else
@@ -76,21 +82,34 @@ struct KernelTable : KernelSet<L> {
     constexpr KernelTable() { put<0, 0>(); }
 };
 
-bool cpuHasAvx2() {
+// The widest kernels this CPU runs: 0 SSE2, 1 AVX2, 2 AVX-512 (F and BW).
+int widestIsa() {
 #ifdef DEIXIS_HAVE_AVX2_KERNELS
-    static const bool has = __builtin_cpu_supports("avx2");
-    return has;
+    return __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512f") ? 2
+           : __builtin_cpu_supports("avx2")                                          ? 1
+                                                                                     : 0;
 #else
-    return false;
+    return 0;
 #endif
 }
+
+int& chosenIsa() {
+    static int isa = widestIsa();
+    return isa;
+}
+
+int cpuIsa() { return chosenIsa(); }
 
 template <class L>
 void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* storage, int npcs, int firstBlock,
             int lastBlock) {
-    static constexpr KernelTable<L, false> sse2;
-    static constexpr KernelTable<L, true> avx2;
-    const KernelSet<L>& table = cpuHasAvx2() ? static_cast<const KernelSet<L>&>(avx2) : sse2;
+    static constexpr KernelTable<L, 0> sse2;
+    static constexpr KernelTable<L, 1> avx2;
+    static constexpr KernelTable<L, 2> avx512;
+    const int isa = cpuIsa();
+    const KernelSet<L>& table = isa == 2 ? static_cast<const KernelSet<L>&>(avx512)
+                                : isa == 1 ? static_cast<const KernelSet<L>&>(avx2)
+                                           : sse2;
     const std::size_t regs = static_cast<std::size_t>(prog.numRegisters);
     std::vector<L> before;
     for (int b = firstBlock; b < lastBlock; ++b) {
@@ -131,6 +150,13 @@ void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* st
 }
 
 }  // namespace
+
+namespace detail {
+void useRuleKernels(int which) {
+    const int widest = widestIsa();
+    chosenIsa() = which <= 0 ? widest : std::min(which - 1, widest);
+}
+}  // namespace detail
 
 BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots)
     : program_(&program),

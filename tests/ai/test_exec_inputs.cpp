@@ -1,4 +1,4 @@
-// BatchedExecutor's bulk inputs (setMasks, writer(), lanes()) and byteLanes(): the same closure as setMask.
+// BatchedExecutor: bulk inputs (setMasks, writer(), lanes()) and byteLanes() give setMask's closure; every ISA alike.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -180,4 +180,43 @@ TEST_CASE("Goals read the closure in place through byteLanes, with the choices o
         active += want[i].active();
     }
     CHECK(active > npcs);
+}
+
+TEST_CASE("Every rule kernel set (SSE2, AVX2, AVX-512) computes the naive executor's closure", "[rules][exec]") {
+    std::mt19937_64 rng(123);
+    for (std::uint64_t seed = 5000; seed < 5030; ++seed) {
+        const deixis::test::GenProgram g = deixis::test::generateProgram(seed);
+        const CompiledBrain b = compileBrain(g.rules, {});
+        REQUIRE(b.ok());
+        const int slots = 1 + static_cast<int>(seed % 64);
+        const int npcs = kBlock + 3;
+        const int preds = static_cast<int>(b.spec.predicates.size());
+        std::vector<std::vector<RuleMask>> in(static_cast<std::size_t>(npcs), std::vector<RuleMask>(static_cast<std::size_t>(preds), 0));
+        for (auto& row : in)
+            for (int p = 0; p < preds; ++p) {
+                const PredicateInfo& info = b.spec.predicates[static_cast<std::size_t>(p)];
+                if (info.kind == PredicateKind::Sensory) row[static_cast<std::size_t>(p)] = rng() & rng();
+                if (info.kind == PredicateKind::Nullary) row[static_cast<std::size_t>(p)] = (rng() & 1u) ? ~RuleMask{0} : 0;
+            }
+        for (int kernels = 1; kernels <= 3; ++kernels) {
+            detail::useRuleKernels(kernels);
+            BatchedExecutor e(b.program, npcs, slots);
+            for (int n = 0; n < npcs; ++n)
+                for (int p = 0; p < preds; ++p)
+                    if (isInput(b.spec.predicates[static_cast<std::size_t>(p)])) e.setMask(n, p, in[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)]);
+            e.run();
+            detail::useRuleKernels(0);
+            for (int n = 0; n < npcs; n += 37) {
+                NaiveExecutor naive(b.program, slots);
+                for (int p = 0; p < preds; ++p)
+                    if (isInput(b.spec.predicates[static_cast<std::size_t>(p)])) naive.setMask(p, in[static_cast<std::size_t>(n)][static_cast<std::size_t>(p)]);
+                naive.run();
+                for (int p = 0; p < preds; ++p) {
+                    INFO("seed " << seed << " kernels " << kernels << " slots " << slots << " npc " << n << " predicate "
+                                 << b.spec.predicates[static_cast<std::size_t>(p)].name);
+                    REQUIRE(e.mask(n, p) == naive.mask(p));
+                }
+            }
+        }
+    }
 }

@@ -249,8 +249,8 @@ private:
 
 /// All NPCs sharing a brain at once. Layout: blocks of kBatchBlock NPCs, inside a block predicate-major
 /// (`lane[register][npc]`), so every instruction is one branch-free loop over adjacent lanes that GCC
-/// vectorizes (SSE2 baseline; an AVX2 copy of the kernels is picked at run time when the CPU has it; both
-/// are bitwise integer code, so results are identical). Measured at 1000 rules x 5 conjuncts, 8 slots:
+/// vectorizes (SSE2 baseline; AVX2 and AVX-512 copies of the kernels are picked at run time when the CPU
+/// has them; all are bitwise integer code, so results are identical). Measured at 1000 rules x 5 conjuncts, 8 slots:
 /// 64-NPC blocks ~120 ns per NPC tick (dispatch not amortised), 512-NPC blocks ~65-75 ns with AVX2.
 /// Lane width follows the slot count: 1 byte up to 8 slots, then 2, 4, 8 bytes.
 /// Memory: numRegisters * laneBytes per NPC, rounded up to whole blocks.
@@ -370,6 +370,13 @@ private:
     std::vector<unsigned char> storage_;  // lanes of laneBytes_ (operator new aligns to 16)
     std::vector<std::uint32_t> offsets_;  // operand register * kBatchBlock, precomputed
 };
+
+namespace detail {
+/// Which kernels BatchedExecutor runs: 0 = the widest this CPU has (the default), 1 = SSE2, 2 = AVX2,
+/// 3 = AVX-512 (capped at what the CPU has). All give the same bits; this exists so tests can check that
+/// on one machine. Not thread-safe: call it while no executor runs.
+void useRuleKernels(int which);
+}  // namespace detail
 
 /// Which executor `brain eval` uses (all give identical results; tests compare them).
 enum class EvalEngine { Batched, Scalar, Naive };
