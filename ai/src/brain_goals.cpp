@@ -67,4 +67,12 @@ Brain loadBrain(std::string_view source, const CompileOptions& options, int slot
     return b;
 }
 
+std::string describeGoalNetwork(const Brain& brain) {
+    if (!brain.goals) return {};
+    std::vector<std::string> predicates, behaviors;
+    for (const PredicateInfo& p : brain.spec.predicates) predicates.push_back(p.name);
+    for (const BehaviorDecl& b : brain.spec.behaviors) behaviors.push_back(b.name);
+    return brain.goals->describe(predicates, behaviors);
+}
+
 }  // namespace deixis::ai

@@ -24,7 +24,8 @@ const char* const kBrainHelp =
     "       The universe is every constant of FACTS. Prints every true atom of the closure (input\n"
     "       facts included), one `pred(obj).` per line, sorted by the byte order of the whole line.\n"
     "       --engine picks the executor (all give identical output; default batched).\n"
-    "dump   print the compiled straight-line program of a brain file.\n\n"
+    "dump   print the compiled straight-line program of a brain file, then its goal network (the\n"
+    "       network the game installs for it, at the default 8 slots).\n\n"
     "exit codes: 0 ok, 1 invalid file, 2 bad usage or unreadable file\n";
 
 // Reads a whole file for a brain subcommand; unreadable: one line on stderr.
@@ -127,13 +128,14 @@ int dump(int argc, char** argv) {
     if (!readInput(argv[0], text)) return kExitUsage;
     ai::CompileOptions opt;
     opt.fileName = argv[0];
-    ai::CompiledBrain b = ai::compileBrain(text, opt);
+    const ai::Brain b = ai::loadBrain(text, opt);  // what the game runs: rules and goal network
     print(b.diagnostics);
     if (!b.ok()) return kExitCheckFailed;
     std::printf("%% %zu live rules (%d dead removed), %zu instructions, %d shared prefixes, %d registers\n",
                 b.program.rules.size(), b.program.deadRules, b.program.instrs.size(), b.program.sharedPrefixes,
                 b.program.numRegisters);
     std::fputs(b.program.dump(b.spec).c_str(), stdout);
+    std::printf("%% goal network (8 slots)\n%s", ai::describeGoalNetwork(b).c_str());
     return kExitOk;
 }
 

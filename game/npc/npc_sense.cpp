@@ -319,7 +319,7 @@ void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
         const SlotMask v = m[s] & all;
         if (row[pr] == v) continue;  // most masks do not change from one tick to the next
         row[pr] = v;
-        p.executor->setMask(npc, pr, v);
+        p.sensors.set(npc, pr, v);
     }
 }
 

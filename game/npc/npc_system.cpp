@@ -74,6 +74,7 @@ void NpcSystem::grow(NpcPopulation& p, int capacity) {
     const auto n = static_cast<std::size_t>(capacity);
     const auto slots = static_cast<std::size_t>(p.slots);
     p.executor = std::make_unique<ai::BatchedExecutor>(d.brain.program, capacity, p.slots);
+    p.sensors = p.executor->writer();
     p.memory.resize(capacity);
     p.arbiter.resize(capacity);
     p.entity.resize(n);
@@ -122,7 +123,7 @@ void NpcSystem::release(NpcPopulation& p, int n) {
     p.memory.acknowledge(n);
     p.visible[static_cast<std::size_t>(n)] = 0;
     std::fill_n(p.masks.begin() + static_cast<std::ptrdiff_t>(n) * p.stride, p.stride, SlotMask{0});
-    for (int pr : p.brain().sensorsUsed) p.executor->setMask(n, pr, 0);
+    for (int pr : p.brain().sensorsUsed) p.sensors.set(n, pr, 0);
     p.freeList.push_back(n);
     --p.live;
 }
@@ -221,24 +222,38 @@ void NpcSystem::thinkRange(int part) {
     for (auto& pp : kinds_) {
         if (!pp || pp->live == 0) continue;
         NpcPopulation& p = *pp;
-        const NpcBrainDef& d = p.brain();
-        // Parts split on executor blocks, so each one runs its own blocks' rules, then reads them back.
+        // Parts split on executor blocks, so each one runs its own blocks' rules, then their goals.
         const auto [first, last] = TaskPool::range(p.capacity, part, pool_->threads(), ai::BatchedExecutor::kBatchBlock);
         if (first >= last) continue;
         p.executor->run(first, last);
-        // Unused NPCs' rows get their (meaningless) derived masks too: cheaper than skipping them.
-        p.executor->copyMasks(d.derivedLive, p.masks.data(), static_cast<std::size_t>(p.stride), first, last);
-        const auto f = static_cast<std::size_t>(first);
-        ai::GoalBatch batch;
-        batch.npcs = last - first;
+        if (p.executor->laneBytes() == 1) {
+            // Up to 8 slots the goals read the closure where the executor left it, a block at a time.
+            for (int b = first; b < last; b += ai::BatchedExecutor::kBatchBlock) thinkBlock(p, part, b, std::min(last, b + ai::BatchedExecutor::kBatchBlock));
+        } else {
+            // Wider masks: an NPC-major copy of the derived masks first (unused NPCs' rows too: cheaper).
+            p.executor->copyMasks(p.brain().derivedLive, p.masks.data(), static_cast<std::size_t>(p.stride), first, last);
+            thinkBlock(p, part, first, last);
+        }
+    }
+}
+
+void NpcSystem::thinkBlock(NpcPopulation& p, int part, int first, int last) {
+    const NpcBrainDef& d = p.brain();
+    const auto f = static_cast<std::size_t>(first);
+    ai::GoalBatch batch;
+    batch.npcs = last - first;
+    if (p.executor->laneBytes() == 1) {
+        batch.byteMasks = p.executor->byteLanes(first / ai::BatchedExecutor::kBatchBlock);
+        batch.byteMaskStride = ai::BatchedExecutor::kBatchBlock;
+    } else {
         batch.masks = p.masks.data() + f * static_cast<std::size_t>(p.stride);
         batch.maskStride = static_cast<std::size_t>(p.stride);
-        batch.lastUsed = p.memory.lastUsedRow(first);
-        batch.occupied = p.memory.occupiedRow() + f;  // goals about objects never land on empty slots
-        if (d.functionCount() > 0) batch.functions = p.functions.row(first);
-        batch.choices = p.choices.data() + f * static_cast<std::size_t>(d.behaviorCount());
-        d.brain.goals->evaluateBatch(batch, p.partGoals[static_cast<std::size_t>(part)]);
     }
+    batch.lastUsed = p.memory.lastUsedRow(first);
+    batch.occupied = p.memory.occupiedRow() + f;  // goals about objects never land on empty slots
+    if (d.functionCount() > 0) batch.functions = p.functions.row(first);
+    batch.choices = p.choices.data() + f * static_cast<std::size_t>(d.behaviorCount());
+    d.brain.goals->evaluateBatch(batch, p.partGoals[static_cast<std::size_t>(part)]);
 }
 
 void NpcSystem::hashInto(Hasher& h) const {

@@ -52,6 +52,7 @@ struct NpcPopulation {
     int stride = 0;  // predicates per NPC in `masks`
 
     std::unique_ptr<ai::BatchedExecutor> executor;
+    ai::BatchedExecutor::MaskWriter sensors;        // sense's direct stores into the executor's lanes
     ai::WorkingMemoryPool memory;
     ai::ArbiterPool arbiter;
     mutable ai::GoalScratch scratch;                    // introspection only (traces from const views)
@@ -62,7 +63,8 @@ struct NpcPopulation {
     std::vector<EntityId> entity;
     std::vector<std::uint8_t> used;
     std::vector<int> freeList;
-    std::vector<ai::SlotMask> masks;           // [npc * stride + predicate]
+    std::vector<ai::SlotMask> masks;           // [npc * stride + predicate]: sensors as last written (derived
+                                               // ones too when slots > 8; else they are read in place)
     ai::FloatFunctions functions;              // per-slot values goals may scale by (distance, interest, valence)
     std::vector<ai::BehaviorChoice> choices;   // [npc * behaviors + b]
     std::vector<ai::ResourceGrant> grants;     // [npc * resources + r]
@@ -172,6 +174,7 @@ private:
 
     // Think (npc_system.cpp).
     void thinkRange(int part);
+    void thinkBlock(NpcPopulation& p, int part, int first, int last);
 
     // Act (npc_act.cpp).
     void actRange(World& world, int part);

@@ -36,6 +36,7 @@ namespace {
 struct Dump {
     ai::NpcView view;
     ai::NameTable names;
+    std::vector<ai::SlotMask> masks;  // every predicate of the NPC, as the executor holds them
 };
 
 // Goal strengths are recomputed for this one NPC (evaluateBatch keeps only the chosen targets).
@@ -46,7 +47,8 @@ void makeDump(const NpcPopulation& p, int npc, std::uint32_t tick, Dump& d) {
     for (const ai::BehaviorDecl& bd : spec.behaviors) d.names.behaviors.push_back(bd.name);
     d.names.resources = spec.resources;
     for (const int f : spec.functions) d.names.functions.push_back(spec.predicates[static_cast<std::size_t>(f)].name);
-    const ai::SlotMask* row = p.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.stride);
+    for (int pr = 0; pr < p.stride; ++pr) d.masks.push_back(p.executor->mask(npc, pr));
+    const ai::SlotMask* row = d.masks.data();
     const float* functions = def.functionCount() > 0 ? p.functions.row(npc) : nullptr;
     def.brain.goals->evaluate(row, nullptr, functions, p.scratch, p.memory.occupied(npc));
     d.view.npc = npc;

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -140,6 +142,88 @@ TEST_CASE("per-NPC trace is one JSON line with memory, masks, goals, behaviors a
     CHECK(line.find("\"name\":\"chase\"") != std::string::npos);
     CHECK(npc.traceJson(world, world.hero().id.index).empty());  // the hero is not an NPC
     CHECK(npc.memoryOf(world, grunt).size() == 1);                // it has the hero in mind
+}
+
+}  // namespace deixis::game
+
+namespace deixis::game {
+namespace {
+
+/// The goal network section of `deixis brain dump FILE`, run as a user would.
+std::string dumpedNetwork(const std::string& path) {
+    const std::string command = std::string(DEIXIS_EXE) + " brain dump '" + path + "' 2>/dev/null";
+    std::FILE* pipe = popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+    REQUIRE(pclose(pipe) == 0);
+    const std::string marker = "% goal network (8 slots)\n";
+    const auto at = out.find(marker);
+    REQUIRE(at != std::string::npos);
+    return out.substr(at + marker.size());
+}
+
+/// Every goal form a brain file can use, in a brain the game accepts.
+constexpr const char* kGoalForms =
+    ":- sensor([hero/1, heard/1, near/1, touching/1, far/1, watched/1]).\n"
+    ":- sensor([hero_powered/0, sees_hero/0]).\n"
+    ":- function(distance/1).\n"
+    "calm(X) :- hero(X), \\+ hero_powered.\n"
+    "threat(X) :- hero(X), heard(X), hero_powered.\n"
+    "goal(touching, 2.0, true).\n"            // every occupied slot
+    "goal(near, 1.0, host).\n"                // the host asserts it (the game: none, with a warning)
+    "goal(far, 3.0, threat).\n"               // a positive condition
+    "goal(watched, 0.5, \\+ calm).\n"         // a negated condition
+    "goal(sees_hero, 0.3, hero_powered).\n"   // a nullary goal on a nullary condition
+    "goal(touching, -1.5, calm, distance).\n" // scaled per slot by a function
+    "precondition(touching, [near, \\+ far]).\n"
+    "behavior(chase, near, [resource(legs, 2), resource(gaze, 1)]).\n"
+    "behavior(attack, touching, [resource(legs, 3)]).\n"
+    "behavior(flee, far, [resource(legs, 4)]).\n"
+    "behavior(look_at, watched, [resource(gaze, 2)]).\n"
+    "behavior(wander, sees_hero, [resource(legs, 1)]).\n";
+
+}  // namespace
+
+TEST_CASE("the goal network the game installs is the one `deixis brain dump` prints", "[npc][brains]") {
+    std::vector<std::pair<std::string, std::string>> brains;  // path, text
+    for (const char* kind : {"grunt", "ghost", "thief", "snobee"}) {
+        const std::string path = std::string(DEIXIS_SOURCE_DIR) + "/assets/brains/" + kind + ".pl";
+        brains.emplace_back(path, readAll(path));
+    }
+    const std::filesystem::path forms = std::filesystem::path(DEIXIS_BINARY_DIR) / "test-out" / "goal_forms.pl";
+    std::filesystem::create_directories(forms.parent_path());
+    std::ofstream(forms) << kGoalForms;
+    brains.emplace_back(forms.string(), kGoalForms);
+    const Level level = buildArena({});  // 8 working-memory slots, as brain dump assumes
+    for (const auto& [path, text] : brains) {
+        INFO(path);
+        BrainSource src;
+        src.kind = MonsterKind::Grunt;
+        src.path = path;
+        src.text = text;
+        const NpcBrainBuild built = compileNpcBrain(src, level.params.wmSlots);
+        INFO(formatAll(built.diagnostics));
+        REQUIRE(built.def);
+        auto set = std::make_shared<BrainSet>();
+        set->kinds[0] = built.def;
+        Simulation sim(level, set);  // the network as installed, read back from the running population
+        const NpcPopulation* grunts = sim.npcs().population(MonsterKind::Grunt);
+        REQUIRE(grunts != nullptr);
+        const std::string installed = ai::describeGoalNetwork(grunts->brain().brain);
+        CHECK(installed == dumpedNetwork(path));
+        if (path == forms.string()) {
+            // The forms are all there: `true`, negated, nullary and self, scaled; the host goal makes `near`
+            // a goal of the network but is asserted by nobody, so 5 of the 6 goals are the brain's.
+            CHECK(installed.find("when $true") != std::string::npos);
+            CHECK(installed.find("when \\+ calm") != std::string::npos);
+            CHECK(installed.find("self goal") != std::string::npos);
+            CHECK(installed.find("scale f0") != std::string::npos);
+            CHECK(installed.find("node 1 near#2") != std::string::npos);
+            CHECK(installed.find("5 asserted goals") != std::string::npos);
+        }
+    }
 }
 
 }  // namespace deixis::game

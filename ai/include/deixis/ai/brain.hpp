@@ -28,4 +28,9 @@ struct Brain {
 /// Compile a brain file held in memory and build its goal network, in one call. Never throws on bad input.
 Brain loadBrain(std::string_view source, const CompileOptions& options = {}, int slots = kDefaultSlots);
 
+/// The brain's goal network as canonical text (GoalNetwork::describe with the file's predicate and
+/// behavior names): what `deixis brain dump` prints, and what a host running the brain can compare with.
+/// Empty when the brain has no network (errors).
+std::string describeGoalNetwork(const Brain& brain);
+
 }  // namespace deixis::ai
