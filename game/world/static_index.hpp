@@ -1,4 +1,4 @@
-// StaticIndex: a chunked grid of the world's resting entities, so a radius query touches only nearby memory.
+// StaticIndex: a chunked grid of entity positions (the resting ones, or the moving ones), so a radius query touches only nearby memory.
 #pragma once
 
 #include <cmath>
@@ -7,14 +7,15 @@
 
 namespace deixis::game {
 
-/// The entities that do not move while they are in it (pickups, generators, eggs, doors, resting ice
-/// blocks), bucketed by position into square chunks of kChunkSide metres. Each chunk is one small
+/// Entity positions bucketed into square chunks of kChunkSide metres. Each chunk is one small
 /// contiguous array of compact records, so a query reads a few hundred bytes per chunk it overlaps
 /// instead of chasing Box2D tree nodes, fixtures and bodies scattered over a world-sized heap.
+/// World keeps two: the resting entities (pickups, generators, eggs, doors, resting ice blocks: they
+/// have no Box2D body of their own) and the moving ones (hero, monsters, bolts: moved after each step).
 ///
 /// The index knows nothing of World's types: kinds are the EntityKind values as small integers and
-/// `kinds` is the KindMask of World's queries (bit k = kind k). It never moves a record on its own;
-/// World inserts an entity when its body becomes static and removes it when it dies or starts moving.
+/// `kinds` is the KindMask of World's queries (bit k = kind k). It never moves a record on its own:
+/// World inserts, moves and removes entities as they appear, move and vanish.
 class StaticIndex {
 public:
     /// Chunk side in metres (one tile is one metre). A perception query of radius ~8 m then overlaps
@@ -36,13 +37,19 @@ public:
 
     /// Adds entity `index` at (x, y). It must not be in the index already. O(1) amortised.
     void insert(std::uint32_t index, std::uint32_t generation, std::uint8_t kind, float x, float y);
-    /// Removes entity `index` if present (returns whether it was). O(records in its chunk).
+    /// Removes entity `index` if present (returns whether it was). O(1) plus a pass over its chunk's
+    /// records when the removed kind may have been the chunk's last of that kind.
     bool remove(std::uint32_t index);
+    /// Gives indexed entity `index` a new position (contains(index) must hold): in place while it stays
+    /// in its chunk, else it changes chunk. O(1) in place.
+    void move(std::uint32_t index, float x, float y);
     bool contains(std::uint32_t index) const { return index < chunkOf_.size() && chunkOf_[index] != kAbsent; }
     /// The record of an indexed entity (contains(index) must hold).
     const Record& record(std::uint32_t index) const;
     /// Number of records.
     std::size_t size() const { return size_; }
+    /// Number of chunks (grid cells of the index), for tests and memory estimates.
+    std::size_t chunkCount() const { return chunks_.size(); }
 
     /// Calls visit(const Record&, float distance) for every record whose kind bit is in `kinds` and
     /// whose position p satisfies d2 <= radius * radius, d2 = dx * dx + dy * dy with dx = p.x - cx,
@@ -78,6 +85,10 @@ private:
         std::uint32_t kinds = 0;  // union of the records' kind bits: skip chunks without a wanted kind
     };
 
+    void place(std::uint32_t chunk, const Record& record);
+    /// Takes the record at `slot` out of chunk `chunk` (swap-and-pop) and fixes the moved record's slot.
+    void unplace(std::uint32_t chunk, std::uint32_t slot);
+
     /// Chunk column/row of a coordinate, clamped to the grid (NaN goes to 0).
     static int chunkCoord(float v, int count) {
         const float c = std::floor(v * (1.0f / static_cast<float>(kChunkSide)));
@@ -92,6 +103,7 @@ private:
     int chunksX_ = 1, chunksY_ = 1;
     std::vector<Chunk> chunks_ = std::vector<Chunk>(1);
     std::vector<std::uint32_t> chunkOf_;  // per entity slot: its chunk, or kAbsent
+    std::vector<std::uint32_t> slotOf_;   // per entity slot: its position in its chunk's records
     std::size_t size_ = 0;
 };
 

@@ -52,10 +52,15 @@ World::World(const Level& level) : level_(level), grid_(level), rng_(level.param
     physics_->SetContactListener(listener_.get());
     cellOwner_.assign(static_cast<std::size_t>(level.width * level.height), EntityId::kNone);
     resting_ = StaticIndex(level.width, level.height);
+    moving_ = StaticIndex(level.width, level.height);
+    solidChunksX_ = std::max(1, (level.width + kSolidChunkSide - 1) / kSolidChunkSide);
+    solidChunksY_ = std::max(1, (level.height + kSolidChunkSide - 1) / kSolidChunkSide);
+    solidChunks_.resize(static_cast<std::size_t>(solidChunksX_) * static_cast<std::size_t>(solidChunksY_));
     buildWalls();
 
     const Vec2 heroPos = cellCenter({level.heroX, level.heroY});
     heroIndex_ = createEntity(EntityKind::Hero, MonsterKind::Grunt, heroPos, Cause::Level);
+    heroStepStart_ = std::make_unique<b2Transform>(body_[heroIndex_]->GetTransform());
     for (int y = level.height - 1; y >= 0; --y)
         for (int x = 0; x < level.width; ++x)
             if (level.tile(x, y) == Tile::Door)
@@ -83,55 +88,6 @@ World::~World() {
     if (physics_) physics_->SetContactListener(nullptr);
 }
 
-void World::buildWalls() {
-    // Greedy merge: horizontal runs of wall tiles, then stack runs with the same span in consecutive
-    // rows into one rectangle. One static body, a few boxes, instead of one body per tile.
-    const int w = level_.width, h = level_.height;
-    b2BodyDef bd;
-    bd.type = b2_staticBody;
-    wallBody_ = physics_->CreateBody(&bd);
-    std::vector<std::uint8_t> used(static_cast<std::size_t>(w * h), 0);
-    auto isWall = [&](int x, int y) { return level_.tile(x, y) == Tile::Wall && !used[static_cast<std::size_t>(y * w + x)]; };
-    b2FixtureDef fd;
-    fd.friction = 0.0f;
-    fd.filter.categoryBits = kCatWall;
-    fd.filter.maskBits = kCatHero | kCatMonster | kCatBolt;
-    auto addBox = [&](float x0, float y0, float x1, float y1) {
-        b2PolygonShape box;
-        box.SetAsBox((x1 - x0) * 0.5f, (y1 - y0) * 0.5f, b2Vec2((x0 + x1) * 0.5f, (y0 + y1) * 0.5f), 0.0f);
-        fd.shape = &box;
-        wallBody_->CreateFixture(&fd);
-    };
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            if (!isWall(x, y)) continue;
-            int x1 = x;
-            while (x1 + 1 < w && isWall(x1 + 1, y)) ++x1;
-            int y1 = y;
-            for (;;) {
-                if (y1 + 1 >= h) break;
-                bool full = true;
-                for (int i = x; i <= x1 && full; ++i) full = isWall(i, y1 + 1);
-                // Only grow when the run above is exactly as wide (its ends are not wall), so rows
-                // stay maximal and the box count small.
-                if (full && (x > 0 && isWall(x - 1, y1 + 1))) full = false;
-                if (full && (x1 + 1 < w && isWall(x1 + 1, y1 + 1))) full = false;
-                if (!full) break;
-                ++y1;
-            }
-            for (int j = y; j <= y1; ++j)
-                for (int i = x; i <= x1; ++i) used[static_cast<std::size_t>(j * w + i)] = 1;
-            addBox(static_cast<float>(x), static_cast<float>(y), static_cast<float>(x1 + 1), static_cast<float>(y1 + 1));
-        }
-    }
-    // The map edge is a wall even where the map text has floor: nothing leaves the map.
-    const float fw = static_cast<float>(w), fh = static_cast<float>(h);
-    addBox(-1.0f, -1.0f, fw + 1.0f, 0.0f);
-    addBox(-1.0f, fh, fw + 1.0f, fh + 1.0f);
-    addBox(-1.0f, 0.0f, 0.0f, fh);
-    addBox(fw, 0.0f, fw + 1.0f, fh);
-}
-
 std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
     std::uint32_t i;
     if (!freeSlots_.empty()) {
@@ -144,7 +100,9 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
         monsterKind_.push_back(monsterKind);
         generation_.push_back(0);
         alive_.push_back(0);
+        positions_.push_back({});
         body_.push_back(nullptr);
+        fixture_.push_back(nullptr);
         radius_.push_back(0);
         facing_.push_back({1, 0});
         health_.push_back(0);
@@ -156,11 +114,17 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
         cell_.push_back({});
         hashCache_.push_back(0);
         hashValid_.push_back(0);
+        if (i % kHashGroupSlots == 0) {
+            groupHash_.push_back(0);
+            groupHashValid_.push_back(0);
+        }
     }
     kind_[i] = kind;
     monsterKind_[i] = monsterKind;
     alive_[i] = 1;
+    positions_[i] = {};
     body_[i] = nullptr;
+    fixture_[i] = nullptr;
     radius_[i] = 0;
     facing_[i] = {1, 0};
     health_[i] = 1;
@@ -174,80 +138,11 @@ std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
     return i;
 }
 
-namespace {
-
-/// How each kind of entity is built in Box2D. Ice blocks are static at rest (they cost the solver
-/// nothing) and kinematic while sliding: a kinematic body is an island of its own every step, and an
-/// ice field has hundreds of blocks.
-struct BodySpec {
-    b2BodyType type = b2_staticBody;
-    bool circle = true;
-    float size = 0;            // circle radius, or half side of the square
-    float shapeInset = 0;      // the square fixture is this much smaller than its tile
-    std::uint16_t category = 0, mask = 0;
-    bool sensor = false;       // reports overlaps, never shoves
-    bool bullet = false;
-    float density = 1.0f;
-    bool claimsCell = false;   // owns its map cell (blocks, doors, generators, eggs)
-    bool blocksWalkers = false;
-};
-
-BodySpec bodySpec(EntityKind kind, const GameParams& P) {
-    constexpr std::uint16_t kSolid = kCatHero | kCatMonster | kCatBolt;  // what resting things stop
-    switch (kind) {
-        case EntityKind::Hero:
-            return {b2_dynamicBody, true, P.heroRadius, 0, kCatHero,
-                    kCatWall | kCatMonster | kCatPickup | kCatBlock | kCatDoor | kCatGenerator | kCatEgg};
-        case EntityKind::Monster:
-            return {b2_dynamicBody, true, P.monsterRadius, 0, kCatMonster,
-                    kCatWall | kCatHero | kCatMonster | kCatBolt | kCatBlock | kCatDoor | kCatGenerator | kCatEgg};
-        case EntityKind::Bolt:  // a sensor: a bolt never shoves what it hits, it reports the overlap
-            return {b2_dynamicBody, true, kBoltRadius, 0, kCatBolt,
-                    kCatWall | kCatMonster | kCatBlock | kCatDoor | kCatGenerator | kCatEgg, true, true, 0.1f};
-        case EntityKind::Key:
-        case EntityKind::Treasure:
-        case EntityKind::Food:
-        case EntityKind::Potion:
-            return {b2_staticBody, true, kPickupRadius, 0, kCatPickup, kCatHero, true};
-        case EntityKind::Block:
-            return {b2_staticBody, false, kSquareHalf, 0.01f, kCatBlock, kSolid, false, false, 1.0f, true, true};
-        case EntityKind::Door:  // the Door tile already blocks walkers
-            return {b2_staticBody, false, kSquareHalf, 0, kCatDoor, kSolid, false, false, 1.0f, true, false};
-        case EntityKind::Generator:
-            return {b2_staticBody, false, kGeneratorHalf, 0, kCatGenerator, kSolid, false, false, 1.0f, true, true};
-        case EntityKind::Egg:
-            return {b2_staticBody, true, kEggRadius, 0, kCatEgg, kSolid, false, false, 1.0f, true, true};
-    }
-    return {};
-}
-
-}  // namespace
-
 std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2 position, Cause cause) {
     const std::uint32_t i = allocate(kind, monsterKind);
     const GameParams& P = level_.params;
     const BodySpec spec = bodySpec(kind, P);
-    b2BodyDef bd;
-    bd.type = spec.type;
-    bd.position = toB2(position);
-    bd.fixedRotation = true;
-    bd.bullet = spec.bullet;
-    bd.userData.pointer = static_cast<std::uintptr_t>(i) + 1;
-    b2CircleShape circle;
-    b2PolygonShape box;
-    b2FixtureDef fd;
-    fd.density = spec.density;
-    fd.friction = 0.0f;
-    fd.isSensor = spec.sensor;
-    fd.filter.categoryBits = spec.category;
-    fd.filter.maskBits = spec.mask;
-    if (spec.circle) {
-        circle.m_radius = spec.size;
-        fd.shape = &circle;
-    } else {
-        box.SetAsBox(spec.size - spec.shapeInset, spec.size - spec.shapeInset);
-        fd.shape = &box;
-    }
+    positions_[i] = position;
     radius_[i] = spec.size;
     if (spec.claimsCell) {
         const CellPos cell = cellOf(position);
@@ -271,10 +166,18 @@ std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2
         }
         default: break;
     }
-    body_[i] = physics_->CreateBody(&bd);
-    body_[i]->CreateFixture(&fd);
+    attachPhysics(i);
     invalidateHash(i);  // health, timer and cell were written
-    indexIfStatic(i);
+    // The indexes hold positions as Box2D reports them (a body's position is exactly its definition's),
+    // so queries compute bit-identical distances.
+    const auto k8 = static_cast<std::uint8_t>(kind);
+    if (body_[i]) {
+        movers_.insert(std::lower_bound(movers_.begin(), movers_.end(), i), i);
+        moving_.insert(i, generation_[i], k8, position.x, position.y);
+    } else {
+        resting_.insert(i, generation_[i], k8, position.x, position.y);
+    }
+    if (isTimed(kind)) timed_.insert(std::lower_bound(timed_.begin(), timed_.end(), i), i);
     if (kind == EntityKind::Monster) {
         // Sorted insert: a reused slot can have a lower index than monsters already listed.
         const EntityId id = idAt(i);
@@ -282,27 +185,6 @@ std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2
     }
     report(EventKind::Spawned, cause, i, {});
     return i;
-}
-
-void World::indexIfStatic(std::uint32_t i) {
-    // The index holds a body's position as Box2D reports it, so queries compute bit-identical distances.
-    if (body_[i]->GetType() != b2_staticBody) return;
-    const b2Vec2 p = body_[i]->GetPosition();
-    resting_.insert(i, generation_[i], static_cast<std::uint8_t>(kind_[i]), p.x, p.y);
-}
-
-void World::startSliding(std::uint32_t b) {
-    resting_.remove(b);
-    body_[b]->SetType(b2_kinematicBody);
-    sliding_.push_back(b);
-    invalidateHash(b);
-}
-
-void World::stopSliding(std::uint32_t b) {
-    body_[b]->SetType(b2_staticBody);
-    sliding_.erase(std::remove(sliding_.begin(), sliding_.end(), b), sliding_.end());
-    indexIfStatic(b);
-    invalidateHash(b);
 }
 
 void World::destroyEntity(std::uint32_t i, Cause cause, Actor by) {
@@ -325,9 +207,12 @@ void World::destroyEntity(std::uint32_t i, Cause cause, Actor by) {
     }
     if (!resting_.remove(i) && k == EntityKind::Block)
         sliding_.erase(std::remove(sliding_.begin(), sliding_.end(), i), sliding_.end());
-    physics_->DestroyBody(body_[i]);
-    body_[i] = nullptr;
+    moving_.remove(i);
+    if (body_[i]) movers_.erase(std::lower_bound(movers_.begin(), movers_.end(), i));
+    if (isTimed(k)) timed_.erase(std::lower_bound(timed_.begin(), timed_.end(), i));
+    detachPhysics(i);
     alive_[i] = 0;
+    invalidateHash(i);  // its slot group's word loses it
     freeSlots_.push_back(i);
 }
 
@@ -346,25 +231,14 @@ void World::flushPending() {
 }
 
 
-void World::physics() {
-    flushPending();
-    listener_->events.clear();
-    physics_->Step(kTickSeconds, kVelocityIterations, kPositionIterations);
-    if (forcesApplied_) {
-        physics_->ClearForces();
-        forcesApplied_ = false;
-    }
-}
-
-
 // --- Control -------------------------------------------------------------------------------------------
 
 void World::setVelocity(EntityId id, Vec2 velocity) {
-    if (alive(id) && body_[id.index]->GetType() == b2_dynamicBody) body_[id.index]->SetLinearVelocity(toB2(velocity));
+    if (alive(id) && body_[id.index] && body_[id.index]->GetType() == b2_dynamicBody) body_[id.index]->SetLinearVelocity(toB2(velocity));
 }
 
 void World::applyForce(EntityId id, Vec2 force) {
-    if (alive(id) && body_[id.index]->GetType() == b2_dynamicBody) {
+    if (alive(id) && body_[id.index] && body_[id.index]->GetType() == b2_dynamicBody) {
         body_[id.index]->ApplyForceToCenter(toB2(force), true);
         forcesApplied_ = true;
     }
@@ -379,7 +253,14 @@ void World::setFacing(EntityId id, Vec2 facing) {
 void World::setFlags(EntityId id, std::uint32_t set, std::uint32_t clear) {
     if (!alive(id)) return;
     flags_[id.index] = (flags_[id.index] & ~clear) | set;
+    if (set & kFlagHurt) hurt_.push_back(id.index);  // so that mechanics() clears it like its own
     invalidateHash(id.index);
+}
+
+void World::markHurt(std::uint32_t i) {
+    flags_[i] |= kFlagHurt;
+    hurt_.push_back(i);
+    invalidateHash(i);
 }
 
 void World::requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position) {
@@ -423,7 +304,7 @@ void World::report(EventKind kind, Cause cause, std::uint32_t subject, Actor by,
     e.byKind = by.kind;
     e.byMonster = by.monster;
     e.amount = amount;
-    e.position = body_[subject] ? positionAt(subject) : Vec2{};
+    e.position = positionAt(subject);
     events_.push_back(e);
 }
 

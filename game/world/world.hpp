@@ -1,4 +1,4 @@
-// The deterministic game world: Box2D bodies, entities (SoA, {index, generation} handles) and the game mechanics.
+// The deterministic game world: entities (SoA, {index, generation} handles), their Box2D bodies and the game mechanics.
 #pragma once
 
 #include <array>
@@ -17,6 +17,8 @@
 
 class b2World;
 class b2Body;
+class b2Fixture;
+struct b2Transform;
 
 namespace deixis::game {
 
@@ -24,9 +26,18 @@ namespace deixis::game {
 enum class FieldTarget : std::uint8_t { Hero, Treasure, Food, Key, Potion, Exit };
 inline constexpr int kFieldTargetCount = 6;
 
-/// The world of one run: Box2D bodies, entities and the game mechanics. Non-copyable and non-movable
-/// (Box2D keeps pointers into it). Built fresh per run from a Level; bodies are created in file order;
-/// identical level + inputs give identical hashes. Who moves the monsters is not the world's business:
+/// The world of one run: entities, their Box2D bodies and the game mechanics. Non-copyable and
+/// non-movable (Box2D keeps pointers into it). Built fresh per run from a Level; entities are created
+/// in file order; identical level + inputs give identical hashes.
+///
+/// What costs per tick follows what moves, not the world's size. Only moving things have a Box2D body
+/// of their own (hero, monsters, bolts, sliding ice): Box2D 2.4's step walks every body, static ones
+/// included. Resting solids (ice at rest, doors, generators, eggs) are fixtures on one static body per
+/// 8 m chunk, present only while something that moves is near that chunk (else they would still cost
+/// every step's broadphase queries), and so are the wall boxes: nothing can touch them otherwise, and
+/// line of sight tests the absent ones' shapes directly. Pickups are not in Box2D at all (only the hero touches them; its
+/// overlaps come from the resting index). The state hash keeps the resting entities' part per group of
+/// slots, so a tick rehashes what changed. Who moves the monsters is not the world's business:
 /// the Simulation (sim/simulation.hpp) runs the NPC system between applyInput and physics, and the NPC
 /// system steers through the control functions below. The world reports what happened in each tick
 /// as events().
@@ -40,7 +51,8 @@ public:
     // --- The world's phases of a tick (Simulation::tick runs them in order, NPC phases in between) ----
     void beginTick();                  // forgets the last tick's events
     void applyInput(TickInput input);  // hero velocity, facing, firing, pushing
-    void physics();                    // pending spawns/kills, then b2World::Step(1/60, 8, 3)
+    void physics();                    // pending spawns/kills, then b2World::Step(1/60, 8, 3), then
+                                       // the moving entities' positions are read back
     void mechanics();                  // game mechanics: contacts in id order, damage, pickups, doors,
                                        // sliding ice, timers, how the run ends; then tickCount + 1
     /// Everything that happened since beginTick (at tick 0: the level's own spawns), in order.
@@ -69,7 +81,8 @@ public:
     EntityId idAt(std::uint32_t index) const { return {index, generation_[index]}; }
     EntityKind kindAt(std::uint32_t index) const { return kind_[index]; }
     MonsterKind monsterKindAt(std::uint32_t index) const { return monsterKind_[index]; }
-    Vec2 positionAt(std::uint32_t index) const;
+    Vec2 positionAt(std::uint32_t index) const { return positions_[index]; }
+    /// Zero for entities without a body of their own (everything at rest).
     Vec2 velocityAt(std::uint32_t index) const;
     std::uint32_t flagsAt(std::uint32_t index) const { return flags_[index]; }
     std::int32_t healthAt(std::uint32_t index) const { return health_[index]; }
@@ -84,15 +97,19 @@ public:
     float monsterSpeed(MonsterKind kind) const;
 
     // --- Queries (NPC perception, autopilot) -----------------------------------------------------------
-    /// Live entities of the given kinds whose centre lies within `radius` of `center`, sorted by
-    /// distance then id. `out` is cleared first (pass a reused vector: no allocation in steady state).
-    /// Resting kinds come from a chunked index of static bodies, moving ones (hero, monsters, bolts)
-    /// from Box2D, sliding blocks from a short list: the cost follows what is near, not the world size.
+    /// Live entities of the given kinds whose centre lies within `radius` of `center` (distance
+    /// sqrt(dx * dx + dy * dy) in floats, dx = x - center.x), sorted by distance then id. `out` is
+    /// cleared first (pass a reused vector: no allocation in steady state). A negative or NaN radius
+    /// finds nothing. Resting kinds come from a chunked index, moving ones (hero, monsters, bolts) from
+    /// another one updated after each step, sliding blocks from a short list: the cost follows what
+    /// is near, not the world size.
     void queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const;
-    /// The same query answered by Box2D alone (b2World::QueryAABB over every body): the reference the
-    /// tests hold queryRadius to. Same contract and output.
+    /// The same query answered without either index: b2World::QueryAABB for everything that has a
+    /// Box2D fixture (its own body's position, as Box2D has it), and a scan of every slot for pickups
+    /// (they have no fixture). The reference the tests hold queryRadius to; same contract and output.
     void queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const;
-    /// True when the segment from -> to crosses no wall, closed door or ice block (Box2D ray cast).
+    /// True when the segment from -> to crosses no wall, closed door or ice block (Box2D ray cast; the
+    /// same shape test for resting blockers whose chunk has no fixtures at the moment).
     /// `ignore`: an entity slot whose own fixture does not block (the thing being looked at).
     bool lineOfSight(Vec2 from, Vec2 to, std::uint32_t ignore = EntityId::kNone) const;
     /// Whether a sliding ice block (other than `ignore`) lies near the segment a -> b: within its
@@ -135,13 +152,20 @@ public:
     /// Feeds everything about the world that matters into `hasher`: tick, outcome, RNG, hero status,
     /// every live entity (id, generation, kind, position, velocity, angle bit patterns, health, flags,
     /// timers), doors. The Simulation adds the NPCs' minds after it (Simulation::stateHash).
-    /// Entities at rest reuse their hash from the last call until a field of theirs is written (the
-    /// cache is filled here: call it from one thread at a time, as the tick does).
+    /// Layout (a pure function of the state): the header; then, per group of kHashGroupSlots slots in
+    /// slot order, one word combining the entity hashes of that group's resting entities in slot
+    /// order; then each moving entity's hash in slot order. A group's word and a resting entity's hash
+    /// are reused until something of theirs is written, so a tick costs what changed plus one word per
+    /// group (the caches are filled here: call it from one thread at a time, as the tick does).
     void hashInto(Hasher& hasher) const;
     /// hashInto with every entity rehashed from scratch (tests: the cache must never differ).
     void hashIntoUncached(Hasher& hasher) const;
     /// The per-entity parts of the hash, in slot order.
     std::vector<EntityState> entityStates() const;
+    /// Slots per group of the hash's resting part (see hashInto).
+    static constexpr std::uint32_t kHashGroupSlots = 256;
+    /// Bodies in the Box2D world (tests: resting things must not add any).
+    int box2dBodyCount() const;
 
 private:
     struct ContactListener;
@@ -166,6 +190,21 @@ private:
 
     std::uint32_t allocate(EntityKind kind, MonsterKind monsterKind);
     std::uint32_t createEntity(EntityKind kind, MonsterKind monsterKind, Vec2 position, Cause cause);
+    /// Gives entity `index` its Box2D presence at positions_[index], as its kind and state ask: a body
+    /// of its own (moving things, sliding ice), membership of its solid chunk (resting solids: a
+    /// fixture while the chunk is active), or none (pickups). detachPhysics removes whichever it has.
+    void attachPhysics(std::uint32_t index);
+    void detachPhysics(std::uint32_t index);
+    /// The solid chunk containing `p` (positions off the map: the nearest edge chunk).
+    std::uint32_t solidChunkAt(Vec2 p) const;
+    /// Gives a solid chunk its static body and its solids their fixtures, or takes them away.
+    void activateChunk(std::uint32_t chunk);
+    void deactivateChunk(std::uint32_t chunk);
+    /// Before a step: activates every chunk a moving thing is near, deactivates those nothing came
+    /// near for a while.
+    void activateNearMovers();
+    /// Reads the moving entities' positions back from Box2D after a step (positions_, moving_).
+    void syncMovers();
     /// Removes an entity and reports its death (cause, who did it).
     void destroyEntity(std::uint32_t index, Cause cause, Actor by);
     Actor actorAt(std::uint32_t index) const;
@@ -176,18 +215,21 @@ private:
     void buildWalls();
     std::uint64_t entityHash(std::uint32_t index) const;
     void hashWorld(Hasher& hasher, bool useCache) const;
-    /// Appends (unsorted) the live entities of `kinds` within `radius` found by b2World::QueryAABB,
-    /// skipping fixtures whose collision category is not in `categories`.
-    void collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_t categories, std::vector<Neighbor>& out) const;
-    /// Drops entity `index`'s cached hash. Called by every path that writes a field entityHash reads
-    /// (flags, health, timer, cooldown, facing, parent, slideDir, cell, body type or transform), so a
-    /// cached hash is never stale. The one exception is documented at the hurt-flag clear in mechanics().
-    void invalidateHash(std::uint32_t index) { hashValid_[index] = 0; }
-    /// Moves a block between the resting index (static body) and the sliding list (kinematic body).
+    /// The combined word of one slot group's resting entities (hashInto's layout).
+    std::uint64_t groupHash(std::uint32_t group, bool useCache) const;
+    /// Drops entity `index`'s cached hash and its slot group's word. Called by every path that writes a
+    /// field entityHash reads (flags, health, timer, cooldown, facing, parent, slideDir, cell, position,
+    /// body) and by every change of whether it rests (birth, death, sliding), so no cache is ever stale.
+    void invalidateHash(std::uint32_t index) {
+        hashValid_[index] = 0;
+        groupHashValid_[index / kHashGroupSlots] = 0;
+    }
+    /// Sets kFlagHurt (the display flash); mechanics() clears it at the start of the next tick.
+    void markHurt(std::uint32_t index);
+    /// Moves a block between the resting index (a fixture on its chunk body) and the sliding list (a
+    /// kinematic body of its own).
     void startSliding(std::uint32_t block);
     void stopSliding(std::uint32_t block);
-    /// Adds the entity to resting_ when its body is static, at the body's exact position.
-    void indexIfStatic(std::uint32_t index);
     void fireBolt();
     void tryPush();
     void updateBlocks();
@@ -206,14 +248,37 @@ private:
     std::unique_ptr<b2World> physics_;
     std::unique_ptr<ContactListener> listener_;
     b2Body* wallBody_ = nullptr;
+    // Resting solids by kSolidChunkSide-metre chunk. While something that moves is near a chunk, it has
+    // a static body carrying its solids' fixtures; the others cost Box2D nothing (no body, no proxy).
+    struct SolidChunk {
+        b2Body* body = nullptr;               // while active: at the chunk's corner
+        std::vector<std::uint32_t> solids;    // resting solids whose position lies in the chunk
+        std::vector<std::uint32_t> walls;     // wall boxes overlapping the chunk
+        std::uint32_t neededUntil = 0;        // tick until which it stays active without a mover near
+    };
+    // One box of the merged walls; a fixture of wallBody_ while any chunk it overlaps is active.
+    struct WallBox {
+        Vec2 lo, hi;
+        b2Fixture* fixture = nullptr;
+        std::uint32_t activeChunks = 0;
+    };
+    std::vector<SolidChunk> solidChunks_;
+    std::vector<WallBox> wallBoxes_;
+    std::vector<std::uint32_t> activeChunks_;
+    int solidChunksX_ = 1, solidChunksY_ = 1;
+    // The hero's transform as the last step began: Box2D's sensor contacts report overlaps at that
+    // moment, so pickups (which have no fixture) are tested there too (heroTouches).
+    std::unique_ptr<b2Transform> heroStepStart_;
 
-    // Entity slots, structure-of-arrays: the mechanics loop touches kind/alive/flags/timers of all
-    // entities every tick, while positions live in Box2D bodies.
+    // Entity slots, structure-of-arrays: per-tick passes touch only the lists below (movers, timed,
+    // hurt), so their cost follows what moves or ticks, not the number of slots.
     std::vector<EntityKind> kind_;
     std::vector<MonsterKind> monsterKind_;
     std::vector<std::uint32_t> generation_;
     std::vector<std::uint8_t> alive_;
-    std::vector<b2Body*> body_;
+    std::vector<Vec2> positions_;            // every entity's position (movers: read back after each step)
+    std::vector<b2Body*> body_;              // a body of its own: hero, monsters, bolts, sliding ice; else null
+    std::vector<b2Fixture*> fixture_;        // a resting solid's fixture on its chunk body; else null
     std::vector<float> radius_;
     std::vector<Vec2> facing_;
     std::vector<std::int32_t> health_;
@@ -226,16 +291,25 @@ private:
     std::vector<std::uint32_t> cellOwner_;   // per grid cell: slot of the door/block/generator/egg there
     std::vector<std::uint32_t> freeSlots_;   // LIFO; deterministic reuse
     std::vector<EntityId> monsters_;         // sorted by id
-    // Query acceleration: every live entity with a static body is in resting_ (at its body position);
-    // every block with a kinematic body is in sliding_. Hero, monsters and bolts stay Box2D-only.
+    std::vector<std::uint32_t> movers_;      // sorted slots with a body of their own (body_ not null)
+    std::vector<std::uint32_t> timed_;       // sorted slots with a timer: bolts, monsters, eggs, generators
+    std::vector<std::uint32_t> timedScan_;   // updateTimers' copy of timed_ (entities die during the pass)
+    std::vector<std::uint32_t> hurt_;        // slots given kFlagHurt since the last mechanics()
+    // Query acceleration: every live entity without a body of its own is in resting_; hero, monsters
+    // and bolts are in moving_ (at their body positions after the last step); every sliding block is
+    // in sliding_.
     StaticIndex resting_;
+    StaticIndex moving_;
     std::vector<std::uint32_t> sliding_;
     std::vector<std::uint32_t> slidingScan_;  // updateBlocks' sorted copy of sliding_ (reused)
     bool forcesApplied_ = false;              // applyForce since the last step: clear forces after it
-    // State-hash cache: hashCache_[i] is entityHash(i) while hashValid_[i]; only entities at rest
-    // (in resting_) are ever marked valid, since Box2D changes the others every step.
+    // State-hash caches: hashCache_[i] is entityHash(i) while hashValid_[i]; only entities at rest
+    // (in resting_) are ever marked valid, since Box2D changes the others every step. groupHash_[g] is
+    // the combined word of group g's resting entities while groupHashValid_[g].
     mutable std::vector<std::uint64_t> hashCache_;
     mutable std::vector<std::uint8_t> hashValid_;
+    mutable std::vector<std::uint64_t> groupHash_;
+    mutable std::vector<std::uint8_t> groupHashValid_;
     std::vector<Pending> pendingSpawns_;
     std::vector<PendingKill> pendingKills_;
     std::vector<WorldEvent> events_;

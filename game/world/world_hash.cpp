@@ -1,4 +1,4 @@
-// The world's part of the state hash, with the per-entity cache for things at rest.
+// The world's part of the state hash, with per-entity and per-slot-group caches for things at rest.
 #include "world/world.hpp"
 
 #include <algorithm>
@@ -16,14 +16,17 @@ std::uint64_t World::entityHash(std::uint32_t i) const {
     h.u32(i);
     h.u32(generation_[i]);
     h.u32(static_cast<std::uint32_t>(kind_[i]) | static_cast<std::uint32_t>(monsterKind_[i]) << 8);
-    const b2Vec2 p = body_[i]->GetPosition();
-    const b2Vec2 v = body_[i]->GetLinearVelocity();
+    // Resting things have no body of their own; they hash as a static body would: zero velocity and
+    // angle, so their words are those they had when every entity had a body.
+    const b2Body* body = body_[i];
+    const b2Vec2 p = body ? body->GetPosition() : toB2(positions_[i]);
+    const b2Vec2 v = body ? body->GetLinearVelocity() : b2Vec2(0.0f, 0.0f);
     h.f32(p.x);
     h.f32(p.y);
     h.f32(v.x);
     h.f32(v.y);
-    h.f32(body_[i]->GetAngle());
-    h.f32(body_[i]->GetAngularVelocity());
+    h.f32(body ? body->GetAngle() : 0.0f);
+    h.f32(body ? body->GetAngularVelocity() : 0.0f);
     h.f32(facing_[i].x);
     h.f32(facing_[i].y);
     h.i32(health_[i]);
@@ -54,24 +57,43 @@ void World::hashWorld(Hasher& h, bool useCache) const {
     h.u32(usePressed_ ? 1u : 0u);
     h.i32(doorsOpened_);
     h.u32(static_cast<std::uint32_t>(entityCapacity()));
-    for (std::uint32_t i = 0; i < entityCapacity(); ++i) {
-        if (!alive_[i]) continue;
+    // Resting entities by slot group, then the moving ones (bodies of their own) one by one: every
+    // live entity is exactly one of the two, and both parts go in slot order.
+    const auto groups = static_cast<std::uint32_t>(groupHash_.size());
+    for (std::uint32_t g = 0; g < groups; ++g) {
+        if (useCache && groupHashValid_[g]) {
+            h.u64(groupHash_[g]);
+            continue;
+        }
+        const std::uint64_t word = groupHash(g, useCache);
+        if (useCache) {
+            groupHash_[g] = word;
+            groupHashValid_[g] = 1;
+        }
+        h.u64(word);
+    }
+    for (const std::uint32_t i : movers_) h.u64(entityHash(i));
+}
+
+std::uint64_t World::groupHash(std::uint32_t g, bool useCache) const {
+    // Resting entities' state changes only through World's own writes, each of which invalidates the
+    // entity (and so its group): their hashes and the group's word hold until then.
+    Hasher h;
+    const std::uint32_t end = std::min(entityCapacity(), (g + 1) * kHashGroupSlots);
+    for (std::uint32_t i = g * kHashGroupSlots; i < end; ++i) {
+        if (!alive_[i] || !resting_.contains(i)) continue;
         if (useCache && hashValid_[i]) {
             h.u64(hashCache_[i]);
             continue;
         }
         const std::uint64_t e = entityHash(i);
-        // A static body's Box2D state only changes through SetTransform/SetType, which World calls
-        // only when the block leaves or re-enters resting_ (and invalidates it), so its hash holds
-        // until one of World's own fields for it is written (invalidateHash). Moving bodies change
-        // every step. A hurt entity is not cached either: mechanics() clears that flag on every slot
-        // without invalidating.
-        if (useCache && resting_.contains(i) && !(flags_[i] & kFlagHurt)) {
+        if (useCache) {
             hashCache_[i] = e;
             hashValid_[i] = 1;
         }
         h.u64(e);
     }
+    return h.value();
 }
 
 std::vector<EntityState> World::entityStates() const {

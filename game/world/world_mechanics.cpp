@@ -88,9 +88,13 @@ void World::tryPush() {
 
 
 void World::mechanics() {
-    // Last tick's hurt flash ends. No invalidateHash needed: an entity whose hurt flag is set never has
-    // a cached hash (hashWorld does not cache it), so this pass stays a plain vectorised clear.
-    for (std::uint32_t& f : flags_) f &= ~kFlagHurt;
+    // Last tick's hurt flash ends, for the few it was set on (a pass over every slot would cost the
+    // world's size each tick). A slot reused since holds a new entity: clearing it again is harmless.
+    for (const std::uint32_t i : hurt_) {
+        flags_[i] &= ~kFlagHurt;
+        invalidateHash(i);
+    }
+    hurt_.clear();
     heroHurtBy_ = Cause::None;
     heroHurtActor_ = {};
     processContacts();
@@ -106,11 +110,12 @@ void World::mechanics() {
 }
 
 void World::updateTimers() {
-    // One pass over all slots for timers: bolts fizzle, generators spawn, eggs hatch, monsters rearm.
-    // New entities are queued and created after the pass, so the pass never sees its own spawns.
+    // One pass in slot order over what has a timer: bolts fizzle, generators spawn, eggs hatch,
+    // monsters rearm. New entities are queued and created after the pass, so the pass never sees its
+    // own spawns, and no slot is reused during it (a copy of the list, since entities die during it).
     const GameParams& P = level_.params;
-    const std::uint32_t n = entityCapacity();
-    for (std::uint32_t i = 0; i < n; ++i) {
+    timedScan_.assign(timed_.begin(), timed_.end());
+    for (const std::uint32_t i : timedScan_) {
         if (!alive_[i]) continue;
         switch (kind_[i]) {  // every case writes a timer or cooldown: invalidateHash(i) in each
             case EntityKind::Bolt:
@@ -232,8 +237,7 @@ void World::processContacts() {
             case EntityKind::Monster: damageMonster(o, P.boltDamage, Cause::Bolt, shooter); break;
             case EntityKind::Generator:
                 health_[o] -= P.boltDamage;
-                flags_[o] |= kFlagHurt;
-                invalidateHash(o);
+                markHurt(o);
                 report(EventKind::DamageDealt, Cause::Bolt, o, shooter, P.boltDamage);
                 if (health_[o] <= 0) {
                     destroyEntity(o, Cause::Bolt, shooter);
@@ -251,16 +255,27 @@ void World::processContacts() {
 }
 
 void World::heroTouches() {
-    // Everything touching the hero after the step, sorted by id: melee, pickups (sensors), doors.
+    // Everything touching the hero after the step, sorted by id: melee, pickups, doors.
     static thread_local std::vector<EntityId> touching;
     touching.clear();
-    for (b2ContactEdge* edge = body_[heroIndex_]->GetContactList(); edge; edge = edge->next) {
+    b2Body* heroBody = body_[heroIndex_];
+    for (b2ContactEdge* edge = heroBody->GetContactList(); edge; edge = edge->next) {
         if (!edge->contact->IsTouching()) continue;
-        const auto p = edge->other->GetUserData().pointer;
-        if (p == 0) continue;
-        const std::uint32_t o = static_cast<std::uint32_t>(p - 1);
-        if (aliveAt(o)) touching.push_back(idAt(o));
+        const std::uint32_t o = otherEntity(edge->contact, heroBody);
+        if (o != EntityId::kNone && aliveAt(o)) touching.push_back(idAt(o));
     }
+    // Pickups have no fixture. A Box2D sensor contact's touching state is its b2TestOverlap at the
+    // start of the step that just ran (b2Contact::Update runs in Collide, before the solver moves
+    // anything), so the same test at the same transforms picks the same pickups on the same tick.
+    const b2Shape* heroShape = heroBody->GetFixtureList()->GetShape();
+    b2CircleShape pickup;
+    pickup.m_radius = kPickupRadius;
+    const b2Transform& at = *heroStepStart_;
+    const float reach = heroShape->m_radius + kPickupRadius + 0.01f;  // more than the test's tolerance
+    resting_.forEachWithin(at.p.x, at.p.y, reach, kPickupKinds, [&](const StaticIndex::Record& r, float) {
+        const b2Transform xf(b2Vec2(r.x, r.y), b2Rot(0.0f));
+        if (b2TestOverlap(heroShape, 0, &pickup, 0, at, xf)) touching.push_back({r.index, r.generation});
+    });
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
     const GameParams& P = level_.params;
@@ -275,11 +290,11 @@ void World::heroTouches() {
                     damageMonster(o, health_[o], Cause::Trampled, hero);  // a powered hero tramples monsters
                 } else if (monsterKind_[o] == MonsterKind::Ghost) {
                     hurtHero(P.ghostDamage, Cause::Ghost, actorAt(o));  // ghosts spend themselves in one hit
-                    flags_[heroIndex_] |= kFlagHurt;
+                    markHurt(heroIndex_);
                     destroyEntity(o, Cause::Ghost, hero);
                 } else if (cooldown_[o] == 0) {
                     hurtHero(P.monsterDamage, Cause::Melee, actorAt(o));
-                    flags_[heroIndex_] |= kFlagHurt;
+                    markHurt(heroIndex_);
                     cooldown_[o] = std::max(1, secondsToTicks(P.monsterHitInterval));
                     invalidateHash(o);
                 }
@@ -330,8 +345,7 @@ void World::openDoor(std::uint32_t door) {
 void World::damageMonster(std::uint32_t i, std::int32_t damage, Cause cause, Actor by) {
     const GameParams& P = level_.params;
     health_[i] -= std::max(1, damage);
-    flags_[i] |= kFlagHurt;
-    invalidateHash(i);
+    markHurt(i);
     report(EventKind::DamageDealt, cause, i, by, std::max(1, damage));
     if (health_[i] > 0) return;
     const Vec2 p = positionAt(i);
@@ -359,10 +373,8 @@ void World::updateBlocks() {
         const Vec2 bp = positionAt(b);
         for (b2ContactEdge* edge = body_[b]->GetContactList(); edge; edge = edge->next) {
             if (!edge->contact->IsTouching()) continue;
-            const auto p = edge->other->GetUserData().pointer;
-            if (p == 0) continue;
-            const std::uint32_t o = static_cast<std::uint32_t>(p - 1);
-            if (!aliveAt(o)) continue;
+            const std::uint32_t o = otherEntity(edge->contact, body_[b]);
+            if (o == EntityId::kNone || !aliveAt(o)) continue;
             const Vec2 op = positionAt(o);
             const float ahead = (op.x - bp.x) * static_cast<float>(step.x) + (op.y - bp.y) * static_cast<float>(step.y);
             if (ahead <= 0.25f) continue;
@@ -374,14 +386,13 @@ void World::updateBlocks() {
             if (alive(v)) damageMonster(v.index, health_[v.index], Cause::Crushed, actorAt(b));
         CellPos c = cell_[b];
         auto stopAt = [&](CellPos at) {
-            body_[b]->SetTransform(toB2(cellCenter(at)), 0.0f);
-            body_[b]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+            positions_[b] = cellCenter(at);
             flags_[b] &= ~kFlagSliding;
             slideDir_[b] = 0;
             cell_[b] = at;
             grid_.occupy(at.x, at.y);
             cellOwner_[static_cast<std::size_t>(grid_.index(at.x, at.y))] = b;
-            stopSliding(b);  // static again: re-enters the resting index at its final position
+            stopSliding(b);  // at rest again: back on its chunk body and in the resting index
         };
         if (hitHero) {
             stopAt(c);

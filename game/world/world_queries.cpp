@@ -11,16 +11,17 @@ namespace deixis::game {
 
 using namespace world_detail;
 
-Vec2 World::positionAt(std::uint32_t index) const { return fromB2(body_[index]->GetPosition()); }
-Vec2 World::velocityAt(std::uint32_t index) const { return fromB2(body_[index]->GetLinearVelocity()); }
+Vec2 World::velocityAt(std::uint32_t index) const {
+    return body_[index] ? fromB2(body_[index]->GetLinearVelocity()) : Vec2{};
+}
 
 EntityView World::entity(std::uint32_t i) const {
     EntityView v;
     v.id = idAt(i);
     v.kind = kind_[i];
     v.monsterKind = monsterKind_[i];
-    if (body_[i]) {
-        v.position = positionAt(i);
+    v.position = positionAt(i);
+    if (body_[i]) {  // resting things have no body of their own: no velocity, angle 0 (as a static body's)
         v.velocity = velocityAt(i);
         v.angle = body_[i]->GetAngle();
     }
@@ -71,30 +72,29 @@ float World::monsterSpeed(MonsterKind kind) const {
 
 namespace {
 
-// Kinds whose bodies Box2D moves: only these are looked up in its tree by queryRadius.
+// Kinds with a body of their own that Box2D moves: queryRadius finds them in moving_.
 constexpr KindMask kMovingKinds = kindBit(EntityKind::Hero) | kindBit(EntityKind::Monster) | kindBit(EntityKind::Bolt);
-constexpr std::uint16_t kMovingCats = kCatHero | kCatMonster | kCatBolt;
 
 }  // namespace
 
-void World::collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_t categories,
-                         std::vector<Neighbor>& out) const {
+void World::queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
+    out.clear();
+    if (!(radius >= 0.0f)) return;
     struct Collect final : b2QueryCallback {
         const World* world;
         Vec2 c;
         float r2;
         KindMask kinds;
-        std::uint16_t categories;
         std::vector<Neighbor>* out;
         bool ReportFixture(b2Fixture* f) override {
-            // The category sits in the fixture: skipping unwanted ones here saves reading their body
-            // and World's arrays (in a big world most fixtures in range are resting ones).
-            if (!(f->GetFilterData().categoryBits & categories)) return true;
             const std::uint32_t i = entityOf(f);
             if (i == EntityId::kNone || !world->aliveAt(i)) return true;
             const EntityKind k = world->kind_[i];
             if (!(kinds & kindBit(k))) return true;
-            const b2Vec2 p = f->GetBody()->GetPosition();
+            // A body of its own: where Box2D has it. A resting solid's fixture lies on its chunk's
+            // body; finding the fixture here is what this checks, its centre is the entity's.
+            const b2Body* own = world->body_[i];
+            const Vec2 p = own ? fromB2(own->GetPosition()) : world->positions_[i];
             const float dx = p.x - c.x, dy = p.y - c.y;
             const float d2 = dx * dx + dy * dy;
             if (d2 <= r2) out->push_back({world->idAt(i), k, std::sqrt(d2)});
@@ -105,44 +105,40 @@ void World::collectBox2D(Vec2 center, float radius, KindMask kinds, std::uint16_
     cb.c = center;
     cb.r2 = radius * radius;
     cb.kinds = kinds;
-    cb.categories = categories;
     cb.out = &out;
     b2AABB box;
     box.lowerBound.Set(center.x - radius, center.y - radius);
     box.upperBound.Set(center.x + radius, center.y + radius);
     physics_->QueryAABB(&cb, box);
-}
-
-void World::queryRadiusBox2D(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
-    out.clear();
-    collectBox2D(center, radius, kinds, 0xffff, out);
+    // Without a fixture (pickups, and resting solids while nothing moves near their chunk): every slot.
+    for (std::uint32_t i = 0; i < entityCapacity(); ++i) {
+        if (!alive_[i] || body_[i] || fixture_[i] || !(kinds & kindBit(kind_[i]))) continue;
+        const float dx = positions_[i].x - center.x, dy = positions_[i].y - center.y;
+        const float d2 = dx * dx + dy * dy;
+        if (d2 <= cb.r2) out.push_back({idAt(i), kind_[i], std::sqrt(d2)});
+    }
     std::sort(out.begin(), out.end(), byDistanceThenId);
 }
 
 void World::queryRadius(Vec2 center, float radius, KindMask kinds, std::vector<Neighbor>& out) const {
-    // A negative or NaN radius gives Box2D an inverted box, whose answer is an artefact of its tree
-    // test; keep exactly that answer rather than imitate it.
-    if (!(radius >= 0.0f)) {
-        queryRadiusBox2D(center, radius, kinds, out);
-        return;
-    }
     out.clear();
+    if (!(radius >= 0.0f)) return;
     const float r2 = radius * radius;
-    // Resting entities (static bodies): the chunked index, at their exact body positions.
-    if (kinds & ~kMovingKinds)
-        resting_.forEachWithin(center.x, center.y, radius, kinds, [&](const StaticIndex::Record& r, float distance) {
-            out.push_back({{r.index, r.generation}, static_cast<EntityKind>(r.kind), distance});
-        });
+    auto report = [&](const StaticIndex::Record& r, float distance) {
+        out.push_back({{r.index, r.generation}, static_cast<EntityKind>(r.kind), distance});
+    };
+    // Resting entities: the chunked index, at their exact positions.
+    if (kinds & ~kMovingKinds) resting_.forEachWithin(center.x, center.y, radius, kinds & ~kMovingKinds, report);
     // Sliding ice blocks (kinematic bodies): few at a time, tested directly.
     if (kinds & kindBit(EntityKind::Block))
         for (const std::uint32_t b : sliding_) {
-            const b2Vec2 p = body_[b]->GetPosition();
+            const Vec2 p = positions_[b];
             const float dx = p.x - center.x, dy = p.y - center.y;
             const float d2 = dx * dx + dy * dy;
             if (d2 <= r2) out.push_back({idAt(b), EntityKind::Block, std::sqrt(d2)});
         }
-    // Hero, monsters and bolts: Box2D's tree, which Step keeps up to date.
-    if (kinds & kMovingKinds) collectBox2D(center, radius, kinds & kMovingKinds, kMovingCats, out);
+    // Hero, monsters and bolts: the moving index, at their positions after the last step.
+    if (kinds & kMovingKinds) moving_.forEachWithin(center.x, center.y, radius, kinds & kMovingKinds, report);
     // (distance, id) is a total order on distinct entities, so the merge order above cannot show.
     std::sort(out.begin(), out.end(), byDistanceThenId);
 }
@@ -176,7 +172,35 @@ bool World::lineOfSight(Vec2 from, Vec2 to, std::uint32_t ignore) const {
     } cb;
     cb.ignore = ignore;
     physics_->RayCast(&cb, toB2(from), toB2(to));
-    return !cb.blocked;
+    if (cb.blocked) return false;
+    // Resting blockers and wall boxes of chunks that have no fixtures now: the ray test their fixtures
+    // would get (the same shape on the same body transform), for those near the segment.
+    const float pad = kSquareHalf + 0.1f;
+    const std::uint32_t lo = solidChunkAt({std::fmin(from.x, to.x) - pad, std::fmin(from.y, to.y) - pad});
+    const std::uint32_t hi = solidChunkAt({std::fmax(from.x, to.x) + pad, std::fmax(from.y, to.y) + pad});
+    const auto nx = static_cast<std::uint32_t>(solidChunksX_);
+    b2RayCastInput ray;
+    ray.p1 = toB2(from);
+    ray.p2 = toB2(to);
+    ray.maxFraction = 1.0f;
+    for (std::uint32_t cy = lo / nx; cy <= hi / nx; ++cy)
+        for (std::uint32_t cx = lo % nx; cx <= hi % nx; ++cx) {
+            const SolidChunk& chunk = solidChunks_[cy * nx + cx];
+            if (chunk.body) continue;  // its fixtures were in the cast above
+            const b2Transform corner(chunkCorner(cx, cy), b2Rot(0.0f));
+            b2RayCastOutput hit;
+            for (const std::uint32_t s : chunk.solids) {
+                const BodySpec spec = bodySpec(kind_[s], level_.params);
+                if (s == ignore || !(spec.category & kSightBlockers)) continue;
+                const SolidShape shape = solidShape(spec, toB2(positions_[s]), corner.p);
+                if (shape.get()->RayCast(&hit, ray, corner, 0)) return false;
+            }
+            for (const std::uint32_t k : chunk.walls) {
+                const WallBox& box = wallBoxes_[k];
+                if (!box.fixture && wallShape(box.lo, box.hi).RayCast(&hit, ray, wallBody_->GetTransform(), 0)) return false;
+            }
+        }
+    return true;
 }
 
 const DistanceField& World::field(FieldTarget target) const {

@@ -235,7 +235,7 @@ Coverage runQueryChecks(Simulation& sim, int ticks, std::uint64_t seed, bool pok
     return checks.cov;
 }
 
-TEST_CASE("StaticIndex: queries equal a brute-force scan under random inserts and removals", "[static_index]") {
+TEST_CASE("StaticIndex: queries equal a brute-force scan under random inserts, moves and removals", "[static_index]") {
     Rng rng(42, 1);
     const int w = 37, h = 21;  // not multiples of the chunk side
     StaticIndex index(w, h);
@@ -250,7 +250,20 @@ TEST_CASE("StaticIndex: queries equal a brute-force scan under random inserts an
     for (int step = 0; step < 4000; ++step) {
         const std::uint32_t i = rng.below(static_cast<std::uint32_t>(items.size()));
         Item& it = items[i];
-        if (it.in) {
+        if (it.in && rng.below(2) == 0) {
+            // A move: often a small step (mostly within the chunk), sometimes a jump across the map.
+            if (rng.below(3) == 0) {
+                it.x = -3.0f + rng.unit() * (w + 6.0f);
+                it.y = -3.0f + rng.unit() * (h + 6.0f);
+            } else {
+                it.x += rng.unit() - 0.5f;
+                it.y += rng.unit() - 0.5f;
+            }
+            index.move(i, it.x, it.y);
+            REQUIRE(index.record(i).x == it.x);
+            REQUIRE(index.record(i).y == it.y);
+            REQUIRE(index.record(i).generation == it.generation);
+        } else if (it.in) {
             REQUIRE(index.remove(i));
             REQUIRE_FALSE(index.remove(i));
             it.in = false;
@@ -328,6 +341,88 @@ TEST_CASE("queryRadius equals the Box2D reference on the shipped levels", "[stat
             CHECK(sim->stats().blocksPushed > 0);
             CHECK(cov.slidingFound > 0);
         }
+    }
+}
+
+TEST_CASE("things at rest add no Box2D bodies: the step walks moving things and a few chunk bodies", "[static_index][world]") {
+    // 25% of the objects are ice blocks: as bodies of their own they would be hundreds, then thousands.
+    int bodies[2] = {};
+    for (const int size : {0, 1}) {
+        ArenaSpec spec;
+        spec.npcs = 50;
+        spec.worldObjects = size == 0 ? 1000 : 20000;
+        spec.seed = 4;
+        const Level level = buildArena(spec);
+        auto sim = thinking(level);
+        testing::run(*sim, 30);
+        const int movers = 1 + static_cast<int>(sim->world().monsters().size());  // hero and monsters
+        const int chunks = ((level.width + 7) / 8) * ((level.height + 7) / 8);    // one per 8 m chunk at most
+        bodies[size] = sim->world().box2dBodyCount();
+        INFO("objects " << spec.worldObjects << ", bodies " << bodies[size] << ", movers " << movers);
+        CHECK(bodies[size] <= 1 + movers + chunks);  // + the walls' body
+        CHECK(bodies[size] > 1 + movers);            // the chunks around the monsters have bodies
+    }
+    INFO("bodies at 1,000 objects: " << bodies[0] << ", at 20,000: " << bodies[1]);
+    CHECK(bodies[1] < bodies[0] + 50);  // 4,750 more blocks, far from the monsters: next to no bodies more
+}
+
+TEST_CASE("a sliding ice block has a Box2D body of its own only while it slides", "[static_index][world][blocks]") {
+    auto sim = thinking(levelFrom("health_drain = 0\nmap:\n##########\n#@=......#\n##########\n"));
+    World& world = sim->world();
+    const std::uint32_t b = testing::firstOf(world, EntityKind::Block);
+    sim->tick({});
+    const int resting = world.box2dBodyCount();  // walls, hero, the chunk around them
+    sim->tick({0, TickInput::kUse});
+    REQUIRE((world.flagsAt(b) & kFlagSliding) != 0);
+    CHECK(world.box2dBodyCount() == resting + 1);
+    CHECK(world.velocityAt(b).x > 0.0f);
+    for (int t = 0; t < 90 && (world.flagsAt(b) & kFlagSliding); ++t) sim->tick({});
+    REQUIRE((world.flagsAt(b) & kFlagSliding) == 0);
+    CHECK(world.box2dBodyCount() == resting);
+    CHECK(world.velocityAt(b).x == 0.0f);
+    CHECK(world.positionAt(b).x == 8.5f);
+    // Back at rest it is solid again: the hero walking at it stops against it.
+    for (int t = 0; t < 120; ++t) sim->tick({1, 0});
+    CHECK(world.hero().position.x < 8.0f - world.params().heroRadius + 0.02f);
+}
+
+TEST_CASE("far from anything that moves, resting things have no fixtures yet stop what comes at them", "[static_index][world]") {
+    const std::string row(46, '.');
+    SECTION("a long walk ends against an ice block") {
+        auto sim = testing::mindless(levelFrom("health_drain = 0\nmap:\n" + std::string(50, '#') + "\n#@" + row + "=#\n" +
+                                               std::string(50, '#') + "\n"));
+        World& w = sim->world();
+        sim->tick({});
+        CHECK(w.box2dBodyCount() == 3);  // walls, hero, the hero's chunk: the block's chunk is far
+        for (int t = 0; t < 900; ++t) sim->tick({1, 0});
+        CHECK(w.hero().position.x > 47.0f);
+        CHECK(w.hero().position.x < 48.0f - w.params().heroRadius + 0.02f);  // against the block in cell 48
+    }
+    SECTION("a long shot hits a generator") {
+        auto sim = testing::mindless(levelFrom("health_drain = 0\nbolt_range = 60\ngenerator_cap = 0\nmap:\n" +
+                                               std::string(50, '#') + "\n#@" + row + "G#\n" + std::string(50, '#') + "\n"));
+        World& w = sim->world();
+        const std::uint32_t g = testing::firstOf(w, EntityKind::Generator);
+        const std::int32_t health = w.healthAt(g);
+        sim->tick({1, 0});                              // face east
+        sim->tick({0, TickInput::kFire});               // one bolt, 46 m to fly
+        CHECK(w.box2dBodyCount() == 4);                 // walls, hero, the bolt, the hero's chunk
+        for (int t = 0; t < 300; ++t) sim->tick({});
+        CHECK(w.healthAt(g) == health - w.params().boltDamage);
+    }
+    SECTION("line of sight sees resting ice whose chunk has no fixtures") {
+        const std::string wall(50, '#'), open(48, '.');
+        auto sim = testing::mindless(levelFrom("health_drain = 0\nmap:\n" + wall + "\n#@" + open.substr(1) + "#\n#" +
+                                               open.substr(0, 23) + "=" + open.substr(24) + "#\n#" + open + "#\n" + wall + "\n"));
+        World& w = sim->world();
+        sim->tick({});
+        REQUIRE(w.box2dBodyCount() == 3);
+        const std::uint32_t b = testing::firstOf(w, EntityKind::Block);
+        REQUIRE(w.positionAt(b).x == 24.5f);
+        CHECK_FALSE(w.lineOfSight({20.5f, 2.5f}, {28.5f, 2.5f}));
+        CHECK(w.lineOfSight({20.5f, 2.5f}, {28.5f, 2.5f}, b));
+        CHECK(w.lineOfSight({20.5f, 3.5f}, {28.5f, 3.5f}));
+        CHECK_FALSE(w.lineOfSight({24.5f, 1.5f}, {24.5f, 3.5f}));  // across it
     }
 }
 

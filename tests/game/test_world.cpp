@@ -113,6 +113,28 @@ TEST_CASE("pickups: treasure scores, food heals up to the cap, a potion powers t
     CHECK((w.entity(w.hero().id).flags & kFlagPowered) == 0);
 }
 
+TEST_CASE("the hero takes a pickup on the tick after its circle first overlaps it", "[world][pickups]") {
+    // Pickups have no Box2D fixture; the world tests the overlap where a sensor contact would, at the
+    // hero's position as the step began, so a pickup is taken exactly when a sensor would report it.
+    auto sim = testing::mindless(levelFrom("health_drain = 0\nmap:\n#########\n#@....$.#\n#########\n"));
+    World& w = sim->world();
+    const std::uint32_t t = firstOf(w, EntityKind::Treasure);
+    const Vec2 tp = w.positionAt(t);
+    const float touch = w.params().heroRadius + w.radiusAt(t);
+    auto gap = [&](Vec2 p) { return std::hypot(p.x - tp.x, p.y - tp.y); };
+    std::vector<Vec2> after{w.hero().position};  // after[k]: the hero after tick k
+    int taken = 0;
+    for (int k = 1; k <= 120 && taken == 0; ++k) {
+        sim->tick(kEast);
+        after.push_back(w.hero().position);
+        if (!w.aliveAt(t)) taken = k;
+    }
+    REQUIRE(taken > 2);
+    CHECK(w.hero().score == w.params().treasureScore);
+    CHECK(gap(after[static_cast<std::size_t>(taken - 1)]) <= touch);  // overlapping as tick `taken` stepped
+    CHECK(gap(after[static_cast<std::size_t>(taken - 2)]) > touch);   // not yet one tick before
+}
+
 TEST_CASE("bolts fly in the facing direction and damage then kill a monster", "[world][bolts]") {
     auto sim = testing::thinking(levelFrom("health_drain = 0\nmonster_speed = 0\nfire_interval = 0.5\nmap:\n###########\n#@.......g#\n###########\n"));
     World& w = sim->world();
@@ -381,7 +403,31 @@ TEST_CASE("queries: radius results sorted by distance then id, line of sight blo
     CHECK(w.lineOfSight(hero, {5.5f, 3.5f}));        // open floor
     CHECK_FALSE(w.lineOfSight({3.5f, 2.5f}, {5.5f, 2.5f}));  // the wall tile at (4, 2)
     CHECK_FALSE(w.lineOfSight({3.5f, 1.5f}, {5.5f, 1.5f}));  // the ice block at (4, 1)
+    CHECK(w.lineOfSight({3.5f, 1.5f}, {5.5f, 1.5f}, firstOf(w, EntityKind::Block)));  // unless it is what is looked at
     CHECK(w.lineOfSight(hero, hero));
+    w.queryRadius(hero, -1.0f, kAllKinds, near);  // no radius, no answer
+    CHECK(near.empty());
+    w.queryRadius(hero, NAN, kAllKinds, near);
+    CHECK(near.empty());
+}
+
+TEST_CASE("a closed door blocks sight and bolts; an opened one neither", "[world][doors][sight]") {
+    auto shoot = [](Simulation& sim) {
+        sim.tick(kEast);                                  // face east
+        for (int t = 0; t < 40; ++t) sim.tick(kFire);     // a few bolts at the grunt 6 m away
+        return sim.stats().monstersKilled;
+    };
+    auto open = testing::mindless(levelFrom("health_drain = 0\nmap:\n##########\n#@k....g.#\n##########\n"));
+    CHECK(shoot(*open) == 1);
+    auto sim = testing::mindless(levelFrom("health_drain = 0\nmap:\n##########\n#@k..D.g.#\n##########\n"));
+    World& w = sim->world();
+    const Vec2 eye{4.5f, 1.5f}, far{7.5f, 1.5f};
+    CHECK_FALSE(w.lineOfSight(eye, far));
+    CHECK(w.lineOfSight(eye, far, firstOf(w, EntityKind::Door)));
+    CHECK(shoot(*sim) == 0);
+    run(*sim, 60, kEast);  // fetch the key, open the door
+    REQUIRE(countOf(w, EntityKind::Door) == 0);
+    CHECK(w.lineOfSight(eye, far));
 }
 
 TEST_CASE("distance fields route around walls and are shared within a tick", "[world][grid]") {
