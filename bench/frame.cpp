@@ -36,7 +36,7 @@ struct FrameOptions {
     std::string outDir = "out/bench";
     bool json = false;
     bool quick = false;
-    int reps = 3;             // runs per scenario, each in a fresh world; the least disturbed one is kept
+    int runs = 5;             // whole sweeps; each figure reported is the median of its runs
 };
 
 enum Phase { kInput, kSense, kThink, kAct, kPhysics, kMechanics, kHash, kPhaseCount };  // = game::TickPhase
@@ -47,11 +47,12 @@ struct Result {
     int worldObjects = 0;
     int liveNpcsEnd = 0;
     int arenaSide = 0;
-    double ms[kPhaseCount] = {};  // mean per tick
+    double ms[kPhaseCount] = {};  // mean per tick (over runs: the median of the runs' means)
     double total = 0;
     double wallTotal = 0;         // wall-clock ms per tick (includes time lost to other processes)
     double aiUsPerNpc = 0;        // (sense + think + act) / NPCs alive
-    std::vector<std::pair<std::string, std::uint64_t>> behaviors;
+    // With several runs: every run's total and AI per NPC, in run order (the raw figures of a median).
+    std::vector<double> runTotals, runAiUsPerNpc;
 };
 
 // Phases are timed on this thread's CPU clock: the machine is shared, and wall time would charge this
@@ -63,7 +64,7 @@ double wallNs() {
 
 // Marks the end of every phase of a tick on the chosen clock.
 struct PhaseClock final : game::TickObserver {
-    explicit PhaseClock(int threads) : threads(threads) {}
+    explicit PhaseClock(int npcThreads) : threads(npcThreads) {}
     int threads;
     double mark[kPhaseCount + 1] = {};
     double now() const { return threads > 1 ? wallNs() : Stopwatch::threadCpuNs(); }
@@ -110,7 +111,6 @@ Result runScenario(const FrameOptions& o, int npcs, int objects, int threads) {
     const double aiNs = sum[kSense] + sum[kThink] + sum[kAct];
     r.aiUsPerNpc = npcTicks > 0 ? aiNs / npcTicks / 1e3 : 0;
     r.liveNpcsEnd = static_cast<int>(sim.world().monsters().size());
-    r.behaviors = sim.npcs().behaviorTicks();
     return r;
 }
 
@@ -120,13 +120,17 @@ std::string fmt(double v, const char* f = "%.3f") {
     return b;
 }
 
-// The issue's targets, checked against this run's results (only those the run has the scenarios for).
+// The issue's targets, checked against one run of the sweep (only those it has the scenarios for).
 struct Target {
     std::string name;     // JSON key
     std::string text;     // one line for the table
     double value = 0, bar = 0;
     bool met = false;
+    std::vector<double> runs;  // the value in each run of the sweep, when there are several
 };
+
+// "1k", "100k", "2500": world sizes in target names.
+std::string countName(int n) { return n % 1000 == 0 ? std::to_string(n / 1000) + "k" : std::to_string(n); }
 
 std::vector<Target> checkTargets(const FrameOptions& o, const std::vector<Result>& rs) {
     std::vector<Target> out;
@@ -136,25 +140,79 @@ std::vector<Target> checkTargets(const FrameOptions& o, const std::vector<Result
         return nullptr;
     };
     if (const Result* r = find(5000, o.fixedObjects, 1)) {
-        out.push_back({"total_ms_5000_npcs", "5,000 NPCs, total ms per tick (one core)", r->total, 16.6, r->total <= 16.6});
-        out.push_back({"ai_us_per_npc_5000_npcs", "5,000 NPCs, AI us per NPC (one core)", r->aiUsPerNpc, 0.3, r->aiUsPerNpc <= 0.3});
+        out.push_back({"total_ms_5000_npcs", "5,000 NPCs, total ms per tick (one core)", r->total, 16.6, r->total <= 16.6, {}});
+        out.push_back({"ai_us_per_npc_5000_npcs", "5,000 NPCs, AI us per NPC (one core)", r->aiUsPerNpc, 0.3, r->aiUsPerNpc <= 0.3, {}});
     }
     if (!o.objectSweep.empty()) {
+        // The world grows, the NPCs stay: what a tick costs must not grow with it (both scenarios come
+        // from the same run of the sweep, so they saw the same machine).
         const int lo = *std::min_element(o.objectSweep.begin(), o.objectSweep.end());
         const int hi = *std::max_element(o.objectSweep.begin(), o.objectSweep.end());
         const Result* a = find(o.fixedNpcs, lo, 1);
         const Result* b = find(o.fixedNpcs, hi, 1);
-        if (a && b && lo != hi && a->aiUsPerNpc > 0) {
-            const double ratio = b->aiUsPerNpc / a->aiUsPerNpc;
-            out.push_back({"ai_per_npc_growth", "AI per NPC, " + std::to_string(hi) + " / " + std::to_string(lo) +
-                                                    " objects (one core)", ratio, 1.25, ratio <= 1.25});
+        if (a && b && lo != hi && a->total > 0 && a->aiUsPerNpc > 0) {
+            const std::string span = countName(lo) + "_to_" + countName(hi);
+            const std::string of = std::to_string(hi) + " / " + std::to_string(lo) + " objects, " +
+                                   std::to_string(o.fixedNpcs) + " NPCs (one core)";
+            const double total = b->total / a->total, ai = b->aiUsPerNpc / a->aiUsPerNpc;
+            out.push_back({"total_per_tick_growth_" + span, "total ms per tick, " + of, total, 1.25, total <= 1.25, {}});
+            out.push_back({"ai_per_npc_growth_" + span, "AI per NPC, " + of, ai, 1.15, ai <= 1.15, {}});
         }
     }
     for (const Result& r : rs)
         if (r.threads > 1)
             out.push_back({"stretch_wall_ms_" + std::to_string(r.npcs) + "_npcs_" + std::to_string(r.threads) + "_threads",
                            std::to_string(r.npcs) + " NPCs on " + std::to_string(r.threads) +
-                               " threads, wall ms per tick (stretch)", r.wallTotal, 16.6, r.wallTotal <= 16.6});
+                               " threads, wall ms per tick (stretch)", r.wallTotal, 16.6, r.wallTotal <= 16.6, {}});
+    return out;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// Each target's median over the runs of the sweep, each run's value kept beside it.
+std::vector<Target> medianTargets(const FrameOptions& o, const std::vector<std::vector<Result>>& runs) {
+    std::vector<Target> out;
+    for (const std::vector<Result>& run : runs)
+        for (const Target& t : checkTargets(o, run)) {
+            auto at = std::find_if(out.begin(), out.end(), [&](const Target& x) { return x.name == t.name; });
+            if (at == out.end()) at = out.insert(out.end(), t);
+            at->runs.push_back(t.value);
+        }
+    for (Target& t : out) {
+        t.value = median(t.runs);
+        t.met = t.value <= t.bar;
+    }
+    return out;
+}
+
+// Per scenario, every figure's median over the runs (total is the median total, not a sum of medians).
+std::vector<Result> medianResults(const std::vector<std::vector<Result>>& runs) {
+    std::vector<Result> out;
+    if (runs.empty()) return out;
+    for (std::size_t j = 0; j < runs.front().size(); ++j) {
+        Result m = runs.front()[j];
+        auto med = [&](auto field) {
+            std::vector<double> v;
+            for (const std::vector<Result>& run : runs) v.push_back(field(run[j]));
+            return median(v);
+        };
+        for (int p = 0; p < kPhaseCount; ++p) m.ms[p] = med([p](const Result& r) { return r.ms[p]; });
+        m.total = med([](const Result& r) { return r.total; });
+        m.wallTotal = med([](const Result& r) { return r.wallTotal; });
+        m.aiUsPerNpc = med([](const Result& r) { return r.aiUsPerNpc; });
+        m.runTotals.clear();
+        m.runAiUsPerNpc.clear();
+        for (const std::vector<Result>& run : runs) {
+            m.runTotals.push_back(run[j].threads > 1 ? run[j].wallTotal : run[j].total);
+            m.runAiUsPerNpc.push_back(run[j].aiUsPerNpc);
+        }
+        out.push_back(std::move(m));
+    }
     return out;
 }
 
@@ -222,7 +280,8 @@ std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
     app.add_option("--stretch-threads", o.stretchThreads,
                    "then run the largest NPC count with this many NPC threads (0 = skip)")
         ->capture_default_str();
-    app.add_option("--reps", o.reps, "runs per scenario, each in a fresh world; the one with the lowest total is shown")
+    app.add_option("--runs", o.runs,
+                   "runs of the whole sweep, each scenario in a fresh world; every figure is the median of its runs")
         ->capture_default_str();
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
@@ -237,14 +296,14 @@ std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
         unless("--npcs", o.npcSweep, std::vector<int>{100, 500});
         unless("--object-sweep", o.objectSweep, std::vector<int>{1000, 4000});
         unless("--sweep-npcs", o.fixedNpcs, 200);
-        unless("--reps", o.reps, 1);
+        unless("--runs", o.runs, 1);
     }
     if (o.ticks < 1 || o.warmup < 0 || o.senseInterval < 1 || o.senseInterval > 64) {
         std::fprintf(stderr, "deixis bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
         return kBenchUsage;
     }
-    if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16 || o.reps < 1) {
-        std::fprintf(stderr, "deixis bench frame: --threads must be 1..16, --stretch-threads 0..16, --reps >= 1\n");
+    if (o.threads < 1 || o.threads > 16 || o.stretchThreads < 0 || o.stretchThreads > 16 || o.runs < 1) {
+        std::fprintf(stderr, "deixis bench frame: --threads must be 1..16, --stretch-threads 0..16, --runs >= 1\n");
         return kBenchUsage;
     }
     for (int n : o.npcSweep)
@@ -272,28 +331,30 @@ std::vector<Job> planJobs(const FrameOptions& o) {
     return jobs;
 }
 
-std::vector<Result> runJobs(const FrameOptions& o, const std::vector<Job>& jobs) {
-    std::vector<Result> results;
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-        // The machine is shared: of several runs, keep the one other processes disturbed least (lowest
-        // total; wall-clock total for threaded runs), as the kernel bench keeps its best repetition.
-        Result best;
-        for (int r = 0; r < o.reps; ++r) {
-            std::fprintf(stderr, "\rframe: scenario %zu/%zu: %d NPCs, %d objects, %d thread(s), %d ticks, run %d/%d...   ",
-                         i + 1, jobs.size(), jobs[i].npcs, jobs[i].objects, jobs[i].threads, o.warmup + o.ticks, r + 1,
-                         o.reps);
+// runs[r][j]: run r of job j. The whole sweep repeats, rather than each scenario several times in a
+// row, so that a spell of load on the shared machine falls on every scenario of one run alike, and
+// the growth targets compare scenarios measured side by side.
+std::vector<std::vector<Result>> runSweeps(const FrameOptions& o, const std::vector<Job>& jobs) {
+    std::vector<std::vector<Result>> runs(static_cast<std::size_t>(o.runs));
+    for (int r = 0; r < o.runs; ++r)
+        for (std::size_t i = 0; i < jobs.size(); ++i) {
+            std::fprintf(stderr, "\rframe: run %d/%d, scenario %zu/%zu: %d NPCs, %d objects, %d thread(s), %d ticks...   ",
+                         r + 1, o.runs, i + 1, jobs.size(), jobs[i].npcs, jobs[i].objects, jobs[i].threads,
+                         o.warmup + o.ticks);
             std::fflush(stderr);
-            Result run = runScenario(o, jobs[i].npcs, jobs[i].objects, jobs[i].threads);
-            const auto cost = [](const Result& x) { return x.threads > 1 ? x.wallTotal : x.total; };
-            if (r == 0 || cost(run) < cost(best)) best = std::move(run);
+            runs[static_cast<std::size_t>(r)].push_back(runScenario(o, jobs[i].npcs, jobs[i].objects, jobs[i].threads));
         }
-        results.push_back(std::move(best));
-    }
-    std::fprintf(stderr, "\rframe: %zu scenarios done.%40s\n", jobs.size(), "");
-    return results;
+    std::fprintf(stderr, "\rframe: %d run(s) of %zu scenarios done.%40s\n", o.runs, jobs.size(), "");
+    return runs;
 }
 
-void printJson(const FrameOptions& o, const std::vector<Result>& results) {
+std::string jsonList(const std::vector<double>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + fmt(v[i], "%.6f");
+    return out + "]";
+}
+
+void printJson(const FrameOptions& o, const std::vector<Result>& results, const std::vector<Target>& targets) {
     std::string out = "{\"scenarios\":[";
     for (std::size_t i = 0; i < results.size(); ++i) {
         const Result& r = results[i];
@@ -304,21 +365,22 @@ void printJson(const FrameOptions& o, const std::vector<Result>& results) {
                fmt(r.ms[kMechanics], "%.6f") + ",\"total\":" + fmt(r.total, "%.6f") + "},\"wall_ms_per_tick\":" +
                fmt(r.wallTotal, "%.6f") + ",\"threads\":" + std::to_string(r.threads) + ",\"clock\":\"" +
                (r.threads > 1 ? "wall" : "thread_cpu") + "\",\"ai_us_per_npc\":" +
-               fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) + "}";
+               fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) +
+               ",\"runs\":{\"total\":" + jsonList(r.runTotals) + ",\"ai_us_per_npc\":" + jsonList(r.runAiUsPerNpc) + "}}";
     }
     out += "],\"targets\":{";
-    const std::vector<Target> targets = checkTargets(o, results);
     for (std::size_t i = 0; i < targets.size(); ++i)
         out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
-               ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") + "}";
+               ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") +
+               ",\"runs\":" + jsonList(targets[i].runs) + "}";
     out += "},\"ticks\":" + std::to_string(o.ticks) + ",\"warmup\":" + std::to_string(o.warmup) +
-           ",\"sense_interval\":" + std::to_string(o.senseInterval) + ",\"reps\":" + std::to_string(o.reps) + "}";
+           ",\"sense_interval\":" + std::to_string(o.senseInterval) + ",\"runs\":" + std::to_string(o.runs) + "}";
     std::printf("%s\n", out.c_str());
 }
 
-void printTable(const FrameOptions& o, const std::vector<Result>& results) {
-    std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks, best of %d run(s)\n",
-                o.ticks, o.warmup, o.senseInterval, o.reps);
+void printTable(const FrameOptions& o, const std::vector<Result>& results, const std::vector<Target>& targets) {
+    std::printf("deixis frame benchmark: %d timed ticks after %d warm-up, full sense every %d ticks, median of %d run(s)\n",
+                o.ticks, o.warmup, o.senseInterval, o.runs);
     std::printf("%7s %3s %8s %6s | %7s %7s %7s %8s %7s %8s | %9s %8s %s\n", "npcs", "thr", "objects", "side", "sense",
                 "think", "act", "physics", "mech", "total", "AI us/npc", "wall", "");
     for (const Result& r : results) {
@@ -326,11 +388,20 @@ void printTable(const FrameOptions& o, const std::vector<Result>& results) {
                     r.worldObjects, r.arenaSide, r.ms[kSense], r.ms[kThink], r.ms[kAct], r.ms[kPhysics], r.ms[kMechanics],
                     r.total, r.aiUsPerNpc, r.wallTotal, r.total <= 16.6 ? "" : "(over 16.6 ms)");
     }
-    std::printf("(ms per tick, mean: thread CPU time with 1 thread, wall clock with several ('thr'); 'wall' =\n"
-                " wall-clock ms per tick; 'side' = arena side in cells; AI = sense + think + act per live NPC;\n"
-                " total includes input and hash; mech = game mechanics)\n");
-    for (const Target& t : checkTargets(o, results))
-        std::printf("target: %-58s %9.3f  bar %6.3f  %s\n", t.text.c_str(), t.value, t.bar, t.met ? "met" : "MISSED");
+    std::printf("(ms per tick: the mean over the timed ticks, then the median over the runs; thread CPU time with 1\n"
+                " thread, wall clock with several ('thr'); 'wall' = wall-clock ms per tick; 'side' = arena side in\n"
+                " cells; AI = sense + think + act per live NPC; total includes input and hash; mech = game mechanics;\n"
+                " a target is the median of its value in each run, each run's value in parentheses)\n");
+    for (const Target& t : targets) {
+        std::string runs;
+        if (t.runs.size() > 1) {
+            runs = "  (runs:";
+            for (double v : t.runs) runs += " " + fmt(v);
+            runs += ")";
+        }
+        std::printf("target: %-62s %9.3f  bar %6.3f  %s%s\n", t.text.c_str(), t.value, t.bar, t.met ? "met" : "MISSED",
+                    runs.c_str());
+    }
 }
 
 }  // namespace
@@ -338,12 +409,14 @@ void printTable(const FrameOptions& o, const std::vector<Result>& results) {
 int runFrameBench(int argc, char** argv) {
     FrameOptions o;
     if (const std::optional<int> rc = parseFrameOptions(argc, argv, o)) return *rc;
-    const std::vector<Result> results = runJobs(o, planJobs(o));
+    const std::vector<std::vector<Result>> runs = runSweeps(o, planJobs(o));
+    const std::vector<Result> results = medianResults(runs);
+    const std::vector<Target> targets = medianTargets(o, runs);
     if (o.json) {
-        printJson(o, results);
+        printJson(o, results, targets);
         return kBenchOk;
     }
-    printTable(o, results);
+    printTable(o, results, targets);
     writeCsvAndPlot(o, results);
     return kBenchOk;
 }
