@@ -164,7 +164,7 @@ public:
     std::vector<EntityState> entityStates() const;
     /// Slots per group of the hash's resting part (see hashInto).
     static constexpr std::uint32_t kHashGroupSlots = 256;
-    /// Bodies in the Box2D world (tests: resting things must not add any).
+    /// Bodies in the Box2D world (tests: things at rest add one per active chunk at most).
     int box2dBodyCount() const;
 
 private:
@@ -248,8 +248,9 @@ private:
     std::unique_ptr<b2World> physics_;
     std::unique_ptr<ContactListener> listener_;
     b2Body* wallBody_ = nullptr;
-    // Resting solids by kSolidChunkSide-metre chunk. While something that moves is near a chunk, it has
-    // a static body carrying its solids' fixtures; the others cost Box2D nothing (no body, no proxy).
+    // Resting solids and wall boxes by kSolidChunkSide-metre chunk. While something that moves is near a
+    // chunk, it has a static body carrying its solids' fixtures and its wall boxes have theirs on
+    // wallBody_; the other chunks cost Box2D nothing (no body, no proxy).
     struct SolidChunk {
         b2Body* body = nullptr;               // while active: at the chunk's corner
         std::vector<std::uint32_t> solids;    // resting solids whose position lies in the chunk
