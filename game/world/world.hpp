@@ -197,6 +197,11 @@ private:
     void detachPhysics(std::uint32_t index);
     /// The solid chunk containing `p` (positions off the map: the nearest edge chunk).
     std::uint32_t solidChunkAt(Vec2 p) const;
+    /// The columns x0..x1 and rows y0..y1 of the solid chunks the box lo..hi overlaps (clamped likewise).
+    struct ChunkRange {
+        std::uint32_t x0, y0, x1, y1;
+    };
+    ChunkRange solidChunksIn(Vec2 lo, Vec2 hi) const;
     /// Gives a solid chunk its static body and its solids their fixtures, or takes them away.
     void activateChunk(std::uint32_t chunk);
     void deactivateChunk(std::uint32_t chunk);

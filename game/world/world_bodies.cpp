@@ -57,10 +57,10 @@ void World::buildWalls() {
     auto addBox = [&](float x0, float y0, float x1, float y1) {
         const auto index = static_cast<std::uint32_t>(wallBoxes_.size());
         wallBoxes_.push_back({{x0, y0}, {x1, y1}, nullptr, 0});
-        const std::uint32_t lo = solidChunkAt({x0, y0}), hi = solidChunkAt({x1, y1});
+        const ChunkRange r = solidChunksIn({x0, y0}, {x1, y1});
         const auto nx = static_cast<std::uint32_t>(solidChunksX_);
-        for (std::uint32_t cy = lo / nx; cy <= hi / nx; ++cy)
-            for (std::uint32_t cx = lo % nx; cx <= hi % nx; ++cx) solidChunks_[cy * nx + cx].walls.push_back(index);
+        for (std::uint32_t cy = r.y0; cy <= r.y1; ++cy)
+            for (std::uint32_t cx = r.x0; cx <= r.x1; ++cx) solidChunks_[cy * nx + cx].walls.push_back(index);
     };
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
@@ -105,13 +105,24 @@ SolidShape world_detail::solidShape(const BodySpec& spec, b2Vec2 position, b2Vec
     return s;
 }
 
+namespace {
+
+// Chunk column or row of a coordinate, clamped to 0..count-1 (NaN goes to 0).
+std::uint32_t chunkCoord(float v, int count) {
+    const float c = std::floor(v * (1.0f / static_cast<float>(kSolidChunkSide)));
+    if (!(c >= 0.0f)) return 0;
+    return static_cast<std::uint32_t>(c >= static_cast<float>(count - 1) ? count - 1 : static_cast<int>(c));
+}
+
+}  // namespace
+
 std::uint32_t World::solidChunkAt(Vec2 p) const {
-    auto coord = [](float v, int count) {
-        const float c = std::floor(v * (1.0f / static_cast<float>(kSolidChunkSide)));
-        if (!(c >= 0.0f)) return 0;
-        return c >= static_cast<float>(count - 1) ? count - 1 : static_cast<int>(c);
-    };
-    return static_cast<std::uint32_t>(coord(p.y, solidChunksY_) * solidChunksX_ + coord(p.x, solidChunksX_));
+    return chunkCoord(p.y, solidChunksY_) * static_cast<std::uint32_t>(solidChunksX_) + chunkCoord(p.x, solidChunksX_);
+}
+
+World::ChunkRange World::solidChunksIn(Vec2 lo, Vec2 hi) const {
+    return {chunkCoord(lo.x, solidChunksX_), chunkCoord(lo.y, solidChunksY_), chunkCoord(hi.x, solidChunksX_),
+            chunkCoord(hi.y, solidChunksY_)};
 }
 
 namespace {
@@ -224,10 +235,10 @@ void World::activateNearMovers() {
         if (kind_[i] == EntityKind::Block) continue;
         const Vec2 p = positions_[i];
         const float r = radius_[i] + kActivationMargin;
-        const std::uint32_t lo = solidChunkAt({p.x - r, p.y - r}), hi = solidChunkAt({p.x + r, p.y + r});
+        const ChunkRange near = solidChunksIn({p.x - r, p.y - r}, {p.x + r, p.y + r});
         const auto nx = static_cast<std::uint32_t>(solidChunksX_);
-        for (std::uint32_t cy = lo / nx; cy <= hi / nx; ++cy)
-            for (std::uint32_t cx = lo % nx; cx <= hi % nx; ++cx) {
+        for (std::uint32_t cy = near.y0; cy <= near.y1; ++cy)
+            for (std::uint32_t cx = near.x0; cx <= near.x1; ++cx) {
                 SolidChunk& chunk = solidChunks_[cy * nx + cx];
                 chunk.neededUntil = until;
                 if (!chunk.body) activateChunk(cy * nx + cx);

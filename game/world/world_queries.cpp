@@ -176,15 +176,15 @@ bool World::lineOfSight(Vec2 from, Vec2 to, std::uint32_t ignore) const {
     // Resting blockers and wall boxes of chunks that have no fixtures now: the ray test their fixtures
     // would get (the same shape on the same body transform), for those near the segment.
     const float pad = kSquareHalf + 0.1f;
-    const std::uint32_t lo = solidChunkAt({std::fmin(from.x, to.x) - pad, std::fmin(from.y, to.y) - pad});
-    const std::uint32_t hi = solidChunkAt({std::fmax(from.x, to.x) + pad, std::fmax(from.y, to.y) + pad});
+    const ChunkRange near = solidChunksIn({std::fmin(from.x, to.x) - pad, std::fmin(from.y, to.y) - pad},
+                                          {std::fmax(from.x, to.x) + pad, std::fmax(from.y, to.y) + pad});
     const auto nx = static_cast<std::uint32_t>(solidChunksX_);
     b2RayCastInput ray;
     ray.p1 = toB2(from);
     ray.p2 = toB2(to);
     ray.maxFraction = 1.0f;
-    for (std::uint32_t cy = lo / nx; cy <= hi / nx; ++cy)
-        for (std::uint32_t cx = lo % nx; cx <= hi % nx; ++cx) {
+    for (std::uint32_t cy = near.y0; cy <= near.y1; ++cy)
+        for (std::uint32_t cx = near.x0; cx <= near.x1; ++cx) {
             const SolidChunk& chunk = solidChunks_[cy * nx + cx];
             if (chunk.body) continue;  // its fixtures were in the cast above
             const b2Transform corner(chunkCorner(cx, cy), b2Rot(0.0f));
