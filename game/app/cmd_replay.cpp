@@ -269,7 +269,7 @@ int runReplay(int argc, char** argv) {
     options.threads = o.threads;  // any count gives the same hashes
     game::ReplayRunner run(replay, files->level, files->brains, options, /*stopAtMismatch=*/headless);
     if (!headless)
-        if (const std::optional<int> rc = runWindow(o, run)) return *rc;
+        if (const std::optional<int> windowRc = runWindow(o, run)) return *windowRc;
     return runHeadless(o, run);
 }
 
