@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 
 #include "files/files.hpp"
 #include "render/context.hpp"
+#include "render/font.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot.hpp"
 #include "sim/simulation.hpp"
@@ -69,10 +71,15 @@ bool writeDamageMap(const std::string& path, const game::Level& level, const std
             drawCross(*renderer, (*run)["death"]["at"][0].get<float>(), (*run)["death"]["at"][1].get<float>());
             ++deaths;
         }
-    // The title sits in the band above the map (the HUD's place, unused here).
-    char title[160];
+    // The title sits in the band above the map (the HUD's place, unused here), shortened when the
+    // map is too narrow for the whole sentence (labels use the HUD's font scale on large tiles).
+    char title[200];
     std::snprintf(title, sizeof title, "%s: damage the hero took in %zu runs (yellow a little, red the most), x: %d deaths",
                   level.name.c_str(), runs.size(), deaths);
+    const int glyphPixels = render::kGlyphAdvance * render::hudFontScale(height);
+    if (static_cast<int>(std::strlen(title)) * glyphPixels > width - 2 * glyphPixels)
+        std::snprintf(title, sizeof title, "%s: damage in %zu runs (yellow-red), x: %d deaths", level.name.c_str(),
+                      runs.size(), deaths);
     renderer->addLabel({static_cast<float>(level.width) * 0.5f, static_cast<float>(level.height) + 0.15f}, title,
                        render::Colour{1, 1, 1, 1});
     renderer->draw(sim.world(), width, height, {0, false, 0});

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace deixis::app {
 
@@ -51,6 +53,11 @@ nlohmann::ordered_json levelSummary(const std::string& level, const std::vector<
     return s;
 }
 
+std::string padRight(std::string text, int width) {
+    if (static_cast<int>(text.size()) < width) text.resize(static_cast<std::size_t>(width), ' ');
+    return text;
+}
+
 std::string number(const nlohmann::ordered_json& v) { return v.is_null() ? "" : v.dump(); }
 
 }  // namespace
@@ -81,30 +88,53 @@ nlohmann::ordered_json summarize(const std::vector<std::string>& levels, const s
     return out;
 }
 
+// A CSV field: quoted when it holds a comma, a quote or a line break, as spreadsheets expect.
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    quoted += '"';
+    return quoted;
+}
+
 std::string summaryCsv(const nlohmann::ordered_json& summary) {
     std::string csv = "level,runs,wins,win_rate,win_rate_lo,win_rate_hi,ticks_median,ticks_p90,deaths";
-    for (const char* k : kKinds) csv += std::string(",deaths_") + k;
+    for (const char* k : kKinds) csv.append(",deaths_").append(k);
     csv += ",deaths_drain";
-    for (const char* k : kKinds) csv += std::string(",damage_") + k;
-    csv += "\n";
+    for (const char* k : kKinds) csv.append(",damage_").append(k);
+    csv += '\n';
     for (const auto& s : summary["levels"]) {
-        csv += s["level"].get<std::string>() + "," + s["runs"].dump() + "," + s["wins"].dump() + "," + s["win_rate"].dump() +
-               "," + s["win_rate_ci95"][0].dump() + "," + s["win_rate_ci95"][1].dump() + "," + number(s["ticks_median"]) +
-               "," + number(s["ticks_p90"]) + "," + s["deaths"].dump();
-        for (const char* k : kKinds) csv += "," + s["deaths_by_kind"][k].dump();
-        csv += "," + s["deaths_by_kind"]["drain"].dump();
-        for (const char* k : kKinds) csv += "," + s["damage_by_kind"][k].dump();
-        csv += "\n";
+        std::vector<std::string> row = {csvField(s["level"].get<std::string>()), s["runs"].dump(), s["wins"].dump(),
+                                        s["win_rate"].dump(), s["win_rate_ci95"][0].dump(), s["win_rate_ci95"][1].dump(),
+                                        number(s["ticks_median"]), number(s["ticks_p90"]), s["deaths"].dump()};
+        for (const char* k : kKinds) row.push_back(s["deaths_by_kind"][k].dump());
+        row.push_back(s["deaths_by_kind"]["drain"].dump());
+        for (const char* k : kKinds) row.push_back(s["damage_by_kind"][k].dump());
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            if (i > 0) csv += ',';
+            csv += row[i];
+        }
+        csv += '\n';
     }
     return csv;
 }
 
 std::string summaryTable(const nlohmann::ordered_json& summary) {
+    // The level column is as wide as the longest name, so paths of any length keep the columns lined up.
+    int width = 5;
+    for (const auto& s : summary["levels"]) width = std::max(width, static_cast<int>(s["level"].get<std::string>().size()));
     std::string out;
-    char line[512];
-    std::snprintf(line, sizeof line, "%-24s %5s %5s %17s %9s %9s %6s  %-34s %s\n", "level", "runs", "wins",
-                  "win rate [95% CI]", "median s", "p90 s", "deaths", "deaths by (grunt ghost thief snobee drain)",
-                  "damage by (grunt ghost thief snobee)");
+    char line[256];
+    std::snprintf(line, sizeof line, " %5s %5s %17s %9s %9s %6s  %-30s %s\n", "runs", "wins", "win rate [95% CI]",
+                  "median s", "p90 s", "deaths", "deaths by kind", "damage by kind");
+    out += padRight("level", width);
+    out += line;
+    std::snprintf(line, sizeof line, " %5s %5s %17s %9s %9s %6s  %-30s %s\n", "", "", "", "", "", "",
+                  "grunt ghost thief snobee drain", "grunt ghost thief snobee");
+    out += padRight("", width);
     out += line;
     for (const auto& s : summary["levels"]) {
         auto secs = [](const nlohmann::ordered_json& t) {
@@ -116,16 +146,17 @@ std::string summaryTable(const nlohmann::ordered_json& summary) {
         char rate[40], deaths[64], damage[64];
         std::snprintf(rate, sizeof rate, "%3.0f%% [%2.0f-%3.0f%%]", 100 * s["win_rate"].get<double>(),
                       100 * s["win_rate_ci95"][0].get<double>(), 100 * s["win_rate_ci95"][1].get<double>());
-        std::snprintf(deaths, sizeof deaths, "%d %d %d %d %d", s["deaths_by_kind"]["grunt"].get<int>(),
+        std::snprintf(deaths, sizeof deaths, "%5d %5d %5d %6d %5d", s["deaths_by_kind"]["grunt"].get<int>(),
                       s["deaths_by_kind"]["ghost"].get<int>(), s["deaths_by_kind"]["thief"].get<int>(),
                       s["deaths_by_kind"]["snobee"].get<int>(), s["deaths_by_kind"]["drain"].get<int>());
-        std::snprintf(damage, sizeof damage, "%lld %lld %lld %lld", s["damage_by_kind"]["grunt"].get<long long>(),
+        std::snprintf(damage, sizeof damage, "%5lld %5lld %5lld %6lld", s["damage_by_kind"]["grunt"].get<long long>(),
                       s["damage_by_kind"]["ghost"].get<long long>(), s["damage_by_kind"]["thief"].get<long long>(),
                       s["damage_by_kind"]["snobee"].get<long long>());
-        std::snprintf(line, sizeof line, "%-24s %5d %5d %17s %9s %9s %6d  %-34s %s\n", s["level"].get<std::string>().c_str(),
-                      s["runs"].get<int>(), s["wins"].get<int>(), rate, secs(s["ticks_median"]).c_str(),
-                      secs(s["ticks_p90"]).c_str(), s["deaths"].get<int>(), deaths, damage);
-        out += line;
+        std::snprintf(line, sizeof line, " %5d %5d %17s %9s %9s %6d  %-30s %s\n", s["runs"].get<int>(),
+                      s["wins"].get<int>(), rate, secs(s["ticks_median"]).c_str(), secs(s["ticks_p90"]).c_str(),
+                      s["deaths"].get<int>(), deaths, damage);
+        out += padRight(s["level"].get<std::string>(), width);
+    out += line;
     }
     return out;
 }

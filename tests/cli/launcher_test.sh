@@ -66,4 +66,15 @@ rc=0
 rc=0
 ./deixis 0 > /dev/null 2> err || rc=$?
 [ "$rc" = 2 ] || fail "the call after a failed build exited $rc, not 2 (it skipped the build)"
+# 6. Many launchers at once after an edit (a sweep's GNU parallel jobs): one builds, the others wait for
+#    it, and every one runs the new binary; two ninjas in one build directory would fail some of them.
+printf 'int helper() { return 3; }\n' > src/helper.cpp
+write_main three
+for i in 1 2 3 4; do (./deixis 0 > "par$i.out" 2> "par$i.err"; echo $? > "par$i.rc") & done
+wait
+for i in 1 2 3 4; do
+  [ "$(cat "par$i.rc")" = 0 ] || { cp "par$i.err" err; fail "concurrent call $i exited $(cat "par$i.rc")"; }
+  [ "$(cat "par$i.out")" = three ] || fail "concurrent call $i printed '$(cat "par$i.out")', not 'three'"
+done
+[ "$(cat par*.err | grep -c "built Release")" = 1 ] || fail "not exactly one of the concurrent calls built"
 echo "launcher test: ok"

@@ -79,3 +79,28 @@ TEST_CASE("a summary counts wins, deaths by what killed, damage by kind, and tim
     CHECK(summaryCsv(s).find("a.lvl,4,2,0.5,") != std::string::npos);
     CHECK(summaryTable(s).find("a.lvl") != std::string::npos);
 }
+
+TEST_CASE("the CSV quotes a level path with a comma and the table lines up under long paths", "[sweep]") {
+    nlohmann::ordered_json r;
+    r["level"] = "levels/odd,\"name\".lvl";
+    r["outcome"] = "completed";
+    r["ticks"] = 600;
+    r["damage_by_kind"] = {{"grunt", 0}, {"ghost", 0}, {"thief", 0}, {"snobee", 0}};
+    r["death"] = nullptr;
+    nlohmann::ordered_json shortRun = r;
+    shortRun["level"] = "a.lvl";
+    const nlohmann::ordered_json s = summarize({r["level"], "a.lvl"}, {r, shortRun});
+    const std::string csv = summaryCsv(s);
+    CHECK(csv.find("\n\"levels/odd,\"\"name\"\".lvl\",1,1,") != std::string::npos);
+    CHECK(csv.find("\na.lvl,1,1,") != std::string::npos);
+    // Every row of the table starts its numbers in the same column, whatever the path's length.
+    const std::string table = summaryTable(s);
+    std::vector<std::size_t> runsColumn;
+    std::size_t start = 0;
+    for (std::size_t end; (end = table.find('\n', start)) != std::string::npos; start = end + 1) {
+        const std::string line = table.substr(start, end - start);
+        if (line.find(".lvl") != std::string::npos) runsColumn.push_back(line.find(" 1 "));
+    }
+    REQUIRE(runsColumn.size() == 2);
+    CHECK(runsColumn[0] == runsColumn[1]);
+}
