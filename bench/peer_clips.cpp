@@ -100,6 +100,14 @@ public:
             }
         }
     }
+    /// Asserts every base fact of one NPC tick: `(p s)` for each bit s set in base mask p.
+    void assertBase(const Workload& w, NpcTick at) {
+        for (int p = 0; p < w.spec.basePredicates; ++p) {
+            const std::uint64_t m = w.baseMask(at.tick, at.npc, p);
+            for (int s = 0; s < w.spec.slots; ++s)
+                if (m >> s & 1) assertFact(static_cast<std::size_t>(p * w.spec.slots + s));
+        }
+    }
     /// Asserts base fact number `bit` = predicate * slots + slot; returns the fact (for EnvRetract).
     void* assertFact(std::size_t bit) {
         void* tmpl = templates_[bit / static_cast<std::size_t>(slots_)];
@@ -147,11 +155,7 @@ PeerResult runClipsFull(const Workload& w, int peerNpcTicks, int repetitions) {
     FactAsserter facts(e.env, w);
     auto oneNpcTick = [&](NpcTick at) {
         EnvReset(e.env);
-        for (int p = 0; p < w.spec.basePredicates; ++p) {
-            const std::uint64_t m = w.baseMask(at.tick, at.npc, p);
-            for (int s = 0; s < w.spec.slots; ++s)
-                if (m >> s & 1) facts.assertFact(static_cast<std::size_t>(p * w.spec.slots + s));
-        }
+        facts.assertBase(w, at);
         EnvRun(e.env, -1);
     };
     // Warm-up pass doubles as the correctness check of every NPC tick.
@@ -161,17 +165,7 @@ PeerResult runClipsFull(const Workload& w, int peerNpcTicks, int repetitions) {
         ++res.verifiedNpcTicks;
         if (!matchesReference(e.env, w, at)) ++res.mismatches;
     }
-    ItemBest best(static_cast<std::size_t>(peerNpcTicks));
-    for (int rep = 0; rep < repetitions; ++rep)
-        for (int k = 0; k < peerNpcTicks; ++k) {
-            const Stopwatch sw;
-            oneNpcTick(peerNpcTick(w, k));
-            best.add(static_cast<std::size_t>(k), sw.wallNs(), sw.cpuNs());
-        }
-    res.npcTicks = peerNpcTicks;
-    res.nsPerNpcTick = best.wall() / peerNpcTicks;
-    res.cpuNsPerNpcTick = best.cpu() / peerNpcTicks;
-    res.ok = true;
+    res.setTimes(timeEachItem(peerNpcTicks, repetitions, [&](int k) { oneNpcTick(peerNpcTick(w, k)); }), peerNpcTicks);
     return res;
 }
 
@@ -425,11 +419,7 @@ PeerResult runClipsEndToEnd(const Workload& w, const ai::GoalNetworkSpec& networ
     FactAsserter facts(e.env, w);
     auto oneNpcTick = [&](NpcTick at) {
         EnvReset(e.env);
-        for (int p = 0; p < w.spec.basePredicates; ++p) {
-            const std::uint64_t m = w.baseMask(at.tick, at.npc, p);
-            for (int s = 0; s < w.spec.slots; ++s)
-                if (m >> s & 1) facts.assertFact(static_cast<std::size_t>(p * w.spec.slots + s));
-        }
+        facts.assertBase(w, at);
         for (int s = 0; s < w.spec.slots; ++s) {
             const std::string used =
                 cat("(used ", std::to_string(s), " ", std::to_string(lastUsed[static_cast<std::size_t>(at.npc * w.spec.slots + s)]), ")");
@@ -451,17 +441,7 @@ PeerResult runClipsEndToEnd(const Workload& w, const ai::GoalNetworkSpec& networ
         ++res.verifiedNpcTicks;
         if (!same) ++res.mismatches;
     }
-    ItemBest best(static_cast<std::size_t>(peerNpcTicks));
-    for (int rep = 0; rep < repetitions; ++rep)
-        for (int k = 0; k < peerNpcTicks; ++k) {
-            const Stopwatch sw;
-            oneNpcTick(peerNpcTick(w, k));
-            best.add(static_cast<std::size_t>(k), sw.wallNs(), sw.cpuNs());
-        }
-    res.npcTicks = peerNpcTicks;
-    res.nsPerNpcTick = best.wall() / peerNpcTicks;
-    res.cpuNsPerNpcTick = best.cpu() / peerNpcTicks;
-    res.ok = true;
+    res.setTimes(timeEachItem(peerNpcTicks, repetitions, [&](int k) { oneNpcTick(peerNpcTick(w, k)); }), peerNpcTicks);
     return res;
 }
 

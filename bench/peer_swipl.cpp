@@ -202,10 +202,7 @@ PeerResult runSwipl(const Workload& w, int peerNpcTicks, int repetitions, bool t
                 break;
             }
     }
-    res.npcTicks = peerNpcTicks;
-    res.nsPerNpcTick = best.wall() / peerNpcTicks;
-    res.cpuNsPerNpcTick = best.cpu() / peerNpcTicks;
-    res.ok = true;
+    res.setTimes(best, peerNpcTicks);
     return res;
 }
 

@@ -1,6 +1,7 @@
 // The kernel benchmark's peers: the same workload run by CLIPS 6.30 (embedded) and SWI-Prolog 9 (subprocess).
 #pragma once
 
+#include "timer.hpp"
 #include "workload.hpp"
 
 #include <deixis/ai/goals.hpp>
@@ -22,6 +23,15 @@ struct PeerResult {
     int verifiedNpcTicks = 0;    // NPC ticks whose derived facts were compared with the reference
     int mismatches = 0;          // of those, how many differed
     std::string method;          // how it was run and timed, for the report
+
+    /// Takes the times of one timed pass over timedNpcTicks NPC ticks (each its best repetition) and
+    /// marks the result as run.
+    void setTimes(const ItemBest& best, int timedNpcTicks) {
+        npcTicks = timedNpcTicks;
+        nsPerNpcTick = best.wall() / timedNpcTicks;
+        cpuNsPerNpcTick = best.cpu() / timedNpcTicks;
+        ok = true;
+    }
 };
 
 /// Which NPC tick the k-th peer NPC tick is: NPCs 0, 1, ... first, then the next tick of facts.

@@ -53,4 +53,17 @@ struct ItemBest {
     }
 };
 
+/// Runs item(k) for k = 0..count-1, `repetitions` times over, timing each call: the best of each item.
+template <class Item>
+ItemBest timeEachItem(int count, int repetitions, Item&& item) {
+    ItemBest best(static_cast<std::size_t>(count));
+    for (int rep = 0; rep < repetitions; ++rep)
+        for (int k = 0; k < count; ++k) {
+            const Stopwatch sw;
+            item(k);
+            best.add(static_cast<std::size_t>(k), sw.wallNs(), sw.cpuNs());
+        }
+    return best;
+}
+
 }  // namespace deixis::bench

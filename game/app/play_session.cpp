@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/command.hpp"
+#include "app/play_loops.hpp"
 #include "app/run_report.hpp"
 #include "files/files.hpp"
 #include "render/context.hpp"
@@ -161,6 +162,10 @@ bool PlaySession::writeFrame(render::RenderContext& ctx, render::Renderer& rende
     buildScene(scene);
     if (overlay) render::drawNpcOverlay(*sim_, renderer);
     renderer.draw(scene, ctx.width(), ctx.height(), {});
+    return saveFramebuffer(ctx, path);
+}
+
+bool saveFramebuffer(render::RenderContext& ctx, const std::string& path) {
     const render::Image image = render::readFramebuffer(ctx.gl(), ctx.width(), ctx.height());
     std::string error;
     if (!render::writePng(path, image, &error)) {

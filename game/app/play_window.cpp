@@ -12,7 +12,6 @@
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
-#include "render/screenshot.hpp"
 
 namespace deixis::app {
 
@@ -151,16 +150,6 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     const int rc = session.finish();
     session.printSummary("window");
     return rc;
-}
-
-bool saveFramebuffer(render::RenderContext& ctx, const std::string& path) {
-    const render::Image image = render::readFramebuffer(ctx.gl(), ctx.width(), ctx.height());
-    std::string error;
-    if (!render::writePng(path, image, &error)) {
-        std::fprintf(stderr, "%s\n", error.c_str());
-        return false;
-    }
-    return true;
 }
 
 }  // namespace deixis::app

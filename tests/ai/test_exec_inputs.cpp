@@ -11,6 +11,7 @@
 #include "deixis/ai/brain.hpp"
 #include "deixis/ai/rules.hpp"
 #include "test_rule_gen.hpp"
+#include "test_files.hpp"
 
 using namespace deixis::ai;
 
@@ -28,13 +29,6 @@ void fillLanes(BatchedExecutor& e, const std::vector<std::vector<RuleMask>>& in,
         for (int k = 0; k < kBlock && b * kBlock + k < e.npcs(); ++k)
             lanes[static_cast<std::size_t>(k)] = static_cast<L>(in[static_cast<std::size_t>(b * kBlock + k)][static_cast<std::size_t>(p)] & keep);
     }
-}
-
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream text;
-    text << f.rdbuf();
-    return text.str();
 }
 
 }  // namespace
@@ -126,7 +120,7 @@ TEST_CASE("setMasks from bytes: bit i is slot i, and slots above the lane's bits
 
 TEST_CASE("Goals read the closure in place through byteLanes, with the choices of copyMasks", "[rules][exec][inputs][goals]") {
     const std::filesystem::path path = std::filesystem::path(DEIXIS_SOURCE_DIR) / "assets" / "brains" / "thief.pl";
-    const Brain brain = loadBrain(readFile(path), {}, 8);
+    const Brain brain = loadBrain(deixis::test::readFile(path), {}, 8);
     REQUIRE(brain.ok());
     const GoalNetwork& net = *brain.goals;
     const int npcs = 3 * kBlock - 100;

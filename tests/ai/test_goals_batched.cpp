@@ -14,6 +14,7 @@
 
 #include "deixis/ai/brain.hpp"
 #include "deixis/ai/goals.hpp"
+#include "test_files.hpp"
 
 using namespace deixis::ai;
 
@@ -132,13 +133,6 @@ void requireSame(const std::vector<BehaviorChoice>& got, const std::vector<Behav
         REQUIRE(got[i].slot == want[i].slot);
         REQUIRE(std::bit_cast<std::uint32_t>(got[i].strength) == std::bit_cast<std::uint32_t>(want[i].strength));
     }
-}
-
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream text;
-    text << f.rdbuf();
-    return text.str();
 }
 
 }  // namespace
@@ -303,7 +297,7 @@ TEST_CASE("evaluateBatch equals the per-NPC path on the shipped brains", "[goals
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         if (entry.path().extension() != ".pl") continue;
         INFO(entry.path().string());
-        const Brain brain = loadBrain(readFile(entry.path()), {}, 8);
+        const Brain brain = loadBrain(deixis::test::readFile(entry.path()), {}, 8);
         REQUIRE(brain.ok());
         GoalNetworkSpec spec = goalNetworkSpec(brain.spec, 8);
         const GoalNetwork& net = *brain.goals;

@@ -10,6 +10,7 @@
 
 #include "deixis/ai/brain.hpp"
 #include "deixis/ai/goals.hpp"
+#include "test_files.hpp"
 
 using namespace deixis::ai;
 
@@ -31,13 +32,6 @@ std::string dumpOf(const std::string& text) {
     for (const PredicateInfo& p : b.spec.predicates) predicates.push_back(p.name);
     for (const BehaviorDecl& d : b.spec.behaviors) behaviors.push_back(d.name);
     return describe(*b.goals, predicates, behaviors);
-}
-
-std::string readFile(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream text;
-    text << f.rdbuf();
-    return text.str();
 }
 
 }  // namespace
@@ -110,7 +104,7 @@ TEST_CASE("describe without names falls back to indices, still canonical", "[goa
 
 TEST_CASE("describe of a shipped brain's network lists each of its goals", "[goals][describe][brains]") {
     const std::filesystem::path path = std::filesystem::path(DEIXIS_SOURCE_DIR) / "assets" / "brains" / "grunt.pl";
-    const std::string text = readFile(path);
+    const std::string text = deixis::test::readFile(path);
     const Brain b = loadBrain(text, {}, 8);
     REQUIRE(b.ok());
     std::vector<std::string> names;
@@ -136,5 +130,5 @@ TEST_CASE("describe of a shipped brain's network lists each of its goals", "[goa
     CHECK(dump.find("(nullary condition) self goal") != std::string::npos);  // sees_hero, when true
     CHECK(dump.find("behavior attack#1 preconditions [near#") != std::string::npos);
     // A different brain is a different network.
-    CHECK(dumpOf(readFile(path.parent_path() / "ghost.pl")) != dump);
+    CHECK(dumpOf(deixis::test::readFile(path.parent_path() / "ghost.pl")) != dump);
 }

@@ -3,6 +3,7 @@
 
 #include "input/autopilot.hpp"
 #include "level/level.hpp"
+#include "headless.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
@@ -13,6 +14,8 @@
 #include <string>
 
 using namespace deixis;
+
+using deixis::test::Headless;
 
 namespace {
 
@@ -33,20 +36,6 @@ struct ThinkingDungeon {
     }
 };
 
-struct Headless {
-    std::unique_ptr<render::RenderContext> context;
-    std::unique_ptr<render::Renderer> renderer;
-    Headless() {
-        std::string error;
-        context = render::createOsmesaContext(640, 360, &error);
-        INFO(error);
-        REQUIRE(context);
-        renderer = render::Renderer::create(context->gl(), &error);
-        INFO(error);
-        REQUIRE(renderer);
-    }
-    ~Headless() { renderer.reset(); }
-};
 
 }  // namespace
 

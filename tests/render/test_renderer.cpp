@@ -1,6 +1,7 @@
 // Headless (OSMesa) renderer tests: pixels land where the camera says, screenshots round-trip, 10k monsters.
 #include <catch2/catch.hpp>
 
+#include "headless.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
 #include "sim/run_files.hpp"
@@ -27,6 +28,8 @@ using render::Colour;
 using render::Image;
 using render::Point;
 
+using deixis::test::Headless;
+
 namespace {
 
 std::string readText(const std::string& path) {
@@ -44,23 +47,6 @@ game::Level fixtureLevel() {
     return *parsed.level;
 }
 
-// One OSMesa context and renderer per test case; both die at the end of it (renderer first).
-struct Headless {
-    std::unique_ptr<render::RenderContext> context;
-    std::unique_ptr<render::Renderer> renderer;
-
-    Headless(int w, int h) {
-        std::string error;
-        context = render::createOsmesaContext(w, h, &error);
-        INFO(error);
-        REQUIRE(context);
-        renderer = render::Renderer::create(context->gl(), &error);
-        INFO(error);
-        REQUIRE(renderer);
-    }
-    ~Headless() { renderer.reset(); }
-    Image frame() { return render::readFramebuffer(context->gl(), context->width(), context->height()); }
-};
 
 // Largest channel difference between a pixel and a palette colour (alpha ignored), in 0..255.
 int colourDistance(Image::Rgba px, Colour c) {
