@@ -56,6 +56,16 @@ std::string buildRules(void* env, const Workload& w, bool logical) {
     return {};
 }
 
+// A fresh environment holding the workload's rules, or false with res.error saying why not.
+bool withRules(const Environment& e, const Workload& w, PeerResult& res) {
+    if (!e.env) {
+        res.error = "CreateEnvironment failed";
+        return false;
+    }
+    res.error = buildRules(e.env, w, false);
+    return res.error.empty();
+}
+
 // The derived facts now in working memory, as masks per derived predicate.
 std::vector<std::uint64_t> derivedMasks(void* env, const Workload& w) {
     std::vector<std::uint64_t> masks(static_cast<std::size_t>(w.derivedPredicates), 0);
@@ -144,14 +154,7 @@ PeerResult runClipsFull(const Workload& w, int peerNpcTicks, int repetitions) {
     res.engine = "clips";
     res.method = "CLIPS 6.30 libclips, (reset) + assert base facts (EnvCreateFact/EnvAssert) + (run) per NPC tick";
     Environment e;
-    if (!e.env) {
-        res.error = "CreateEnvironment failed";
-        return res;
-    }
-    if (std::string err = buildRules(e.env, w, false); !err.empty()) {
-        res.error = err;
-        return res;
-    }
+    if (!withRules(e, w, res)) return res;
     FactAsserter facts(e.env, w);
     auto oneNpcTick = [&](NpcTick at) {
         EnvReset(e.env);
@@ -398,14 +401,7 @@ PeerResult runClipsEndToEnd(const Workload& w, const ai::GoalNetworkSpec& networ
                      " goal nodes as rules over strength facts (salience in topological order, sums merged per node and "
                      "slot), then one choice per behavior");
     Environment e;
-    if (!e.env) {
-        res.error = "CreateEnvironment failed";
-        return res;
-    }
-    if (std::string err = buildRules(e.env, w, false); !err.empty()) {
-        res.error = err;
-        return res;
-    }
+    if (!withRules(e, w, res)) return res;
     std::vector<std::string> goalRules = mergeRules();
     for (std::string& r : nodeRules(w, network)) goalRules.push_back(std::move(r));
     std::string slots = "(deffacts slots";

@@ -221,9 +221,7 @@ private:
         level.width = width;
         level.height = height;
         level.tiles.assign(static_cast<std::size_t>(width * height), Tile::Floor);
-        bool hero = false;
-        int exits = 0;
-        std::vector<CellPosLite> exitCells;
+        MapScan scan;
         for (int r = 0; r < height; ++r) {
             const int lineNo = static_cast<int>(first) + r + 1;
             const std::string_view row = rows[static_cast<std::size_t>(r)];
@@ -233,62 +231,68 @@ private:
                                        std::to_string(width) + " like the first row (rows are not padded)");
                 continue;
             }
-            const int y = height - 1 - r;
-            for (int x = 0; x < width; ++x) {
-                const char c = row[static_cast<std::size_t>(x)];
-                auto it = legend_.find(c);
-                if (it == legend_.end()) {
-                    error(lineNo, x + 1, "unknown map character " + describeChar(c) +
-                                             " (expected one of # . @ D k $ f ! X g o t s G O T S = e, space, or a legend entry)");
-                    continue;
-                }
-                const LegendEntry e = it->second;
-                Tile& t = level.tiles[static_cast<std::size_t>(y * width + x)];
-                switch (e.cell) {
-                    case Cell::Floor: t = Tile::Floor; break;
-                    case Cell::Wall: t = Tile::Wall; break;
-                    case Cell::Door: t = Tile::Door; break;
-                    case Cell::Exit:
-                        t = Tile::Exit;
-                        ++exits;
-                        exitCells.push_back({x, y, lineNo, x + 1});
-                        break;
-                    case Cell::HeroStart:
-                        if (hero) {
-                            error(lineNo, x + 1, "second hero start " + describeChar(c) + " (expected exactly one)");
-                            break;
-                        }
-                        hero = true;
-                        level.heroX = x;
-                        level.heroY = y;
-                        break;
-                    default: {
-                        Placement p;
-                        p.cell = e.cell;
-                        p.kind = e.kind;
-                        p.x = x;
-                        p.y = y;
-                        level.placements.push_back(p);
-                        break;
-                    }
-                }
-            }
+            for (int x = 0; x < width; ++x) placeCell(level, scan, row[static_cast<std::size_t>(x)], x, height - 1 - r, lineNo);
         }
         if (ai::hasErrors(diags_)) return;
-        if (!hero) {
+        if (!scan.hero) {
             error(mapLineNo, 1, "missing hero start: expected one '@' (or a 'legend c = hero' character) in the map");
             return;
         }
-        if (exits == 0) {
+        if (scan.exits.empty()) {
             warning(mapLineNo, 1, "no exit 'X' in the map: the level can only end by death or time limit");
             return;
         }
-        warnUnreachableExits(level, exitCells);
+        warnUnreachableExits(level, scan.exits);
     }
 
     struct CellPosLite {
         int x, y, line, col;
     };
+
+    // What the map rows have shown so far, for the checks after the last row.
+    struct MapScan {
+        bool hero = false;
+        std::vector<CellPosLite> exits;
+    };
+
+    // One map character at cell (x, y), written on line lineNo at column x + 1.
+    void placeCell(Level& level, MapScan& scan, char c, int x, int y, int lineNo) {
+        auto it = legend_.find(c);
+        if (it == legend_.end()) {
+            error(lineNo, x + 1, "unknown map character " + describeChar(c) +
+                                     " (expected one of # . @ D k $ f ! X g o t s G O T S = e, space, or a legend entry)");
+            return;
+        }
+        const LegendEntry e = it->second;
+        Tile& t = level.tiles[static_cast<std::size_t>(y * level.width + x)];
+        switch (e.cell) {
+            case Cell::Floor: t = Tile::Floor; break;
+            case Cell::Wall: t = Tile::Wall; break;
+            case Cell::Door: t = Tile::Door; break;
+            case Cell::Exit:
+                t = Tile::Exit;
+                scan.exits.push_back({x, y, lineNo, x + 1});
+                break;
+            case Cell::HeroStart:
+                if (scan.hero) {
+                    error(lineNo, x + 1, "second hero start " + describeChar(c) + " (expected exactly one)");
+                    break;
+                }
+                scan.hero = true;
+                level.heroX = x;
+                level.heroY = y;
+                break;
+            default: {
+                Placement p;
+                p.cell = e.cell;
+                p.kind = e.kind;
+                p.x = x;
+                p.y = y;
+                level.placements.push_back(p);
+                break;
+            }
+        }
+    }
 
     void warnUnreachableExits(const Level& level, const std::vector<CellPosLite>& exits) {
         if (anyExitReachable(level)) return;

@@ -6,8 +6,6 @@
 #include <memory>
 #include <string>
 
-struct SDL_Window;
-
 namespace deixis::render {
 
 /// Where frames go. Kept this small on purpose: OSMesa is gone from Mesa 25.1, and an
@@ -47,9 +45,5 @@ struct WindowDef {
 /// An SDL2 window with a GL 3.3 core context. Initializes the SDL video subsystem if needed.
 /// Returns nullptr and a one-line reason in *error (no display, no GL, ...).
 std::unique_ptr<RenderContext> createSdlWindowContext(const WindowDef& def, std::string* error);
-
-/// The SDL window behind a context from createSdlWindowContext (nullptr for any other context), for
-/// the play loop's event handling.
-SDL_Window* sdlWindowOf(RenderContext& context);
 
 }  // namespace deixis::render

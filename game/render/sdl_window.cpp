@@ -55,7 +55,6 @@ public:
     const GlApi& gl() const override { return gl_; }
     void present() override { SDL_GL_SwapWindow(window_); }
     std::string description() const override { return "SDL2 window (" + renderer_ + ")"; }
-    SDL_Window* window() const { return window_; }
 
 private:
     static bool fail(std::string* error, const char* what) {
@@ -75,11 +74,6 @@ std::unique_ptr<RenderContext> createSdlWindowContext(const WindowDef& def, std:
     auto context = std::make_unique<SdlWindowContext>();
     if (!context->open(def, error)) return nullptr;
     return context;
-}
-
-SDL_Window* sdlWindowOf(RenderContext& context) {
-    auto* sdl = dynamic_cast<SdlWindowContext*>(&context);
-    return sdl ? sdl->window() : nullptr;
 }
 
 }  // namespace deixis::render
