@@ -1,8 +1,9 @@
 // The block kernel of evaluateBatch, written once and compiled per instruction set by goals_lanes.cpp.
 // No include guard on purpose: goals_lanes.cpp includes this file once per ISA, with DEIXIS_LANES_NS naming
 // the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2; the AVX2 copy
-// inside `#pragma GCC target("avx2")`). Every version performs the same IEEE additions, negations and
-// comparisons in the same order (no multiply-add, no reassociation), so all give identical bits.
+// inside a region with the avx2 target: `#pragma GCC target`, or `#pragma clang attribute` for clang).
+// Every version performs the same IEEE additions, negations and comparisons in the same order (no
+// multiply-add, no reassociation), so all give identical bits.
 //
 // Two kinds of lanes. Which slots a strength goes to is bit logic on one byte per NPC (8 slots), done for
 // the whole block at once in byte columns (B64: 64 NPCs, 32 per AVX2 instruction). The strengths

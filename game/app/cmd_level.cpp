@@ -12,6 +12,7 @@
 #include "app/command.hpp"
 #include "files/files.hpp"
 #include "level/level_file.hpp"
+#include "sim/run_files.hpp"
 
 namespace deixis::app {
 namespace {
@@ -21,7 +22,8 @@ void printHelp(std::FILE* out) {
                  "usage: deixis level check [--watch] FILE...\n"
                  "       deixis level convert IN OUT     (.lvl <-> Tiled .tmx/.tmj/.json; --help for more)\n"
                  "       deixis level tileset OUT_DIR    (writes the Tiled tileset deixis.tsx + deixis.png)\n\n"
-                 "Parses each level file (.lvl, or a Tiled map: .tmx, .tmj, .json) and prints every problem as\n"
+                 "Parses each level file (.lvl, or a Tiled map: .tmx, .tmj, .json) and the brains it uses, and\n"
+                 "prints every problem as\n"
                  "file:line:col: error|warning: message (JSON maps name the bad value by its JSON path).\n"
                  "Prints 'FILE: ok (W x H, N objects)' for each valid file.\n"
                  "--watch: then check each file again on every save, until Ctrl-C (exit 0).\n"
@@ -42,6 +44,11 @@ int checkLevel(const std::string& path) {
     for (const ai::Diagnostic& d : parsed.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     if (!parsed.level) return kExitCheckFailed;
     const game::Level& l = *parsed.level;
+    // The brains it names, as play would load them: a path leading outside, a missing file or a brain
+    // that does not compile makes the level unplayable, so check says so at the brain.<kind> value.
+    const game::RunFilesLoad brains = game::loadLevelBrains(l);
+    for (const ai::Diagnostic& d : brains.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    if (brains.exitCode != 0) return brains.exitCode;
     std::printf("%s: ok (%d x %d, %zu objects)\n", path.c_str(), l.width, l.height, l.placements.size());
     return kExitOk;
 }

@@ -117,6 +117,12 @@ add_test(NAME cli.level_check_unreadable COMMAND ${CMAKE_COMMAND}
 deixis_cli_test(cli.level_check_absolute_brain EXIT 1
   STDERR_RE "bad_brain_path.lvl:3:15: error: brain.grunt: '/etc/passwd' is an absolute path"
   COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_path.lvl)
+deixis_cli_test(cli.level_check_escaping_brain EXIT 1
+  STDERR_RE "bad_brain_escape.lvl:3:15: error: brain.grunt: '[./]+etc/passwd' leads to '/etc/passwd', outside"
+  COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_escape.lvl)
+deixis_cli_test(cli.level_check_broken_brain EXIT 1
+  STDERR_RE "bad_thief.pl:4:1: error: expected an operator or '.'"
+  COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_syntax.lvl)
 deixis_cli_test(cli.play_absolute_brain EXIT 1 STDERR_RE "bad_brain_path.lvl:3:15: error: brain.grunt: "
   COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_path.lvl --headless --ticks 1)
 add_test(NAME cli.level_check_usage COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BIN};level;check" -DEXIT=2
