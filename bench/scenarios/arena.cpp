@@ -34,8 +34,10 @@ Level buildArena(const ArenaSpec& spec) {
     GameParams& P = level.params;
     P.timeLimit = 0;
     P.healthDrain = 0;
-    P.heroHealth = 1 << 30;
-    P.heroMaxHealth = 1 << 30;
+    if (!spec.mortalHero) {
+        P.heroHealth = 1 << 30;
+        P.heroMaxHealth = 1 << 30;
+    }
     P.seed = spec.seed;
 
     // Free cells in a seeded order; keep the hero's 3x3 clear so nothing spawns on it.
@@ -49,32 +51,38 @@ Level buildArena(const ArenaSpec& spec) {
     // Monsters start in a zone around the hero whose size depends on their number only; objects spread
     // over the whole arena. So the neighbourhood an NPC perceives looks the same whatever the world size.
     const int half = static_cast<int>(std::ceil(std::sqrt(static_cast<float>(std::max(1, spec.npcs)) * spec.cellsPerEntity) / 2.0f));
+    const auto kindOf = [](int i) {
+        const int r = i % 5;
+        return r < 2 ? MonsterKind::Grunt : r == 2 ? MonsterKind::Ghost : r == 3 ? MonsterKind::Thief : MonsterKind::SnoBee;
+    };
     std::vector<std::uint8_t> taken(static_cast<std::size_t>(side * side), 0);
     std::vector<Placement> placed;
-    placed.reserve(static_cast<std::size_t>(entities));
-    int monsters = 0;
-    for (int c : cells) {
-        if (monsters == spec.npcs) break;
-        if (std::abs(c % side - level.heroX) > half || std::abs(c / side - level.heroY) > half) continue;
+    placed.reserve(static_cast<std::size_t>(entities + std::max(0, spec.generators)));
+    // Deals `count` things onto the free cells in the shuffled order (only inside the monsters' zone
+    // when `zoned`); thing(i) is the i-th of them.
+    auto deal = [&](int count, bool zoned, auto thing) {
+        int dealt = 0;
+        for (int c : cells) {
+            if (dealt >= count) break;
+            if (taken[static_cast<std::size_t>(c)]) continue;
+            if (zoned && (std::abs(c % side - level.heroX) > half || std::abs(c / side - level.heroY) > half)) continue;
+            Placement p = thing(dealt++);
+            p.x = c % side;
+            p.y = c / side;
+            taken[static_cast<std::size_t>(c)] = 1;
+            placed.push_back(p);
+        }
+    };
+    const auto thing = [](Cell cell, MonsterKind kind) {
         Placement p;
-        p.x = c % side;
-        p.y = c / side;
-        p.cell = Cell::Monster;
-        const int r = monsters++ % 5;
-        p.kind = r < 2 ? MonsterKind::Grunt : r == 2 ? MonsterKind::Ghost : r == 3 ? MonsterKind::Thief : MonsterKind::SnoBee;
-        taken[static_cast<std::size_t>(c)] = 1;
-        placed.push_back(p);
-    }
-    int objects = 0;
-    for (int c : cells) {
-        if (objects == spec.worldObjects) break;
-        if (taken[static_cast<std::size_t>(c)]) continue;
-        Placement p;
-        p.x = c % side;
-        p.y = c / side;
-        p.cell = objects++ % 4 == 3 ? Cell::Block : Cell::Treasure;
-        placed.push_back(p);
-    }
+        p.cell = cell;
+        p.kind = kind;
+        return p;
+    };
+    deal(spec.npcs, true, [&](int i) { return thing(Cell::Monster, kindOf(i)); });
+    // Generators after the monsters, in the same zone: adding them leaves every monster where it was.
+    deal(spec.generators, true, [&](int i) { return thing(Cell::Generator, kindOf(i)); });
+    deal(spec.worldObjects, false, [&](int i) { return thing(i % 4 == 3 ? Cell::Block : Cell::Treasure, MonsterKind::Grunt); });
     // Placements are in file order: rows top to bottom (y descending), columns left to right.
     std::sort(placed.begin(), placed.end(), [](const Placement& a, const Placement& b) {
         return a.y != b.y ? a.y > b.y : a.x < b.x;

@@ -15,12 +15,15 @@ struct ArenaSpec {
     int worldObjects = 1000;    // 75% treasure, 25% ice blocks
     float cellsPerEntity = 4.0f;
     int pillarSpacing = 12;     // a 2x2 wall pillar every this many cells (routing has something to do)
+    int generators = 0;         // placed among the monsters, kinds mixed as theirs (the soak's respawning)
+    bool mortalHero = false;    // true: the hero has the level defaults' health and can die (no drain still)
     std::uint64_t seed = 1;
 };
 
-/// The arena as a Level (no file behind it): border walls, pillars, hero in the middle (immortal, no
-/// time limit, no drain, so every tick of the benchmark is a playing tick), monsters and objects
-/// scattered over free cells by a seeded shuffle.
+/// The arena as a Level (no file behind it): border walls, pillars, hero in the middle (immortal unless
+/// `mortalHero`, no time limit, no drain, so every tick of the benchmark is a playing tick), monsters,
+/// generators and objects scattered over free cells by a seeded shuffle. Without generators the level
+/// is the same as before they existed (the frame benchmark's worlds do not change).
 Level buildArena(const ArenaSpec& spec);
 
 }  // namespace deixis::game
