@@ -1,4 +1,4 @@
-// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot ...`, run by `./deixis bench`).
+// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot|soak ...`, run by `./deixis bench`).
 #pragma once
 
 namespace deixis::bench {
@@ -16,5 +16,9 @@ int runFrameBench(int argc, char** argv);
 /// `pilot`: the autopilot's cost on a large generated map, as a ratio to the same run with the hero idle
 /// (bench/pilot.cpp). argv[0] is "pilot".
 int runPilotBench(int argc, char** argv);
+
+/// `soak`: simulated minutes of a crowded arena with a lockstep twin, invariants checked every tick and
+/// resident memory for growth; exit 1 when any check failed (bench/soak.cpp). argv[0] is "soak".
+int runSoakBench(int argc, char** argv);
 
 }  // namespace deixis::bench

@@ -44,6 +44,25 @@ if(TARGET deixis-bench)
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.unknown COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};frobnicate" -DEXIT=2
     "-DSTDERR_RE=unknown benchmark 'frobnicate'" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  # Soak: half a simulated minute, every check at zero, the JSON's keys in order with every kind of
+  # violation present, at least one restart. Then with 600 NPCs on two threads against the one-thread
+  # twin (512 live NPCs or more fan out). Bad arguments: one stderr line, exit 2.
+  set(_soak_keys "^[{].ticks.:1800,.ticks_per_s.:[0-9.e+]+,.peak_rss_bytes.:[1-9][0-9]*,.rss_growth_bytes.:-?[0-9]+,")
+  string(APPEND _soak_keys ".violations.:[{].nonfinite.:0,.outside_map.:0,.count_mismatch.:0,.population_mismatch.:0,")
+  string(APPEND _soak_keys ".hash_mismatch.:0,.hash_cache.:0,.rss_growth.:0[}],.first_violations.:[{][}],.npcs.:200,")
+  string(APPEND _soak_keys ".*.restarts.:[1-9].*.targets.:")
+  add_test(NAME bench.soak_quick COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};soak;--quick;--json" -DEXIT=0
+    "-DSTDOUT_RE=${_soak_keys}" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.soak_threads COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${DEIXIS_BENCH_BIN};soak;--npcs;600;--minutes;0.2;--threads;2" -DEXIT=0
+    "-DSTDOUT_RE=hash_mismatch +0\n.*target: violations of every kind +0  bar +0  met"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.soak_bad_minutes COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};soak;--minutes;0" -DEXIT=2
+    "-DSTDERR_RE=^deixis bench soak: --minutes must be a number above 0 \\(up to 100000\\)\n$"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  add_test(NAME bench.soak_bad_npcs COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};soak;--npcs;lots" -DEXIT=2
+    "-DSTDERR_RE=^deixis bench soak: Could not convert: --npcs = lots \\(try deixis bench soak --help\\)\n$"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
 endif()
 
 # --- render: play in a window (Xvfb) and headless, screenshots ------------------------------------
