@@ -1,12 +1,16 @@
 // Whole-file reading and writing, and finding files that other files name.
 #include "files/files.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 namespace deixis::game {
@@ -18,12 +22,42 @@ std::optional<std::string> readFile(const std::string& path, std::string* error)
         if (error) *error = why;
         return std::nullopt;
     };
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) return fail("is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return fail(errno == ENOENT ? "no such file" : errno == EACCES ? "permission denied" : "cannot open");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) return fail("read error");
+    // Opened without blocking and judged by what was opened (not by the name, which could change in
+    // between): only a regular file is read. A FIFO would block the open until a writer came, and a
+    // device such as /dev/zero never ends; a level or brain named by another file could be either.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return fail(errno == ENOENT || errno == ENOTDIR ? "no such file" : errno == EACCES ? "permission denied" : "cannot open");
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        const bool directory = S_ISDIR(st.st_mode);
+        ::close(fd);
+        return fail(directory ? "is a directory" : "not a regular file (a device, FIFO or socket)");
+    }
+    // Every file the product reads is far below this; /proc/kcore, a regular file to stat, claims 128 TB.
+    constexpr off_t kMaxBytes = off_t{1} << 30;
+    if (st.st_size > kMaxBytes) {
+        ::close(fd);
+        return fail("larger than 1 GiB");
+    }
+    std::string bytes;
+    bytes.reserve(static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)));
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n > 0) {
+            bytes.append(buffer, static_cast<std::size_t>(n));
+            if (bytes.size() > static_cast<std::size_t>(kMaxBytes)) {
+                ::close(fd);
+                return fail("larger than 1 GiB");
+            }
+        } else if (n == 0) {
+            break;
+        } else if (errno != EINTR) {
+            ::close(fd);
+            return fail("read error");
+        }
+    }
+    ::close(fd);
     return bytes;
 }
 

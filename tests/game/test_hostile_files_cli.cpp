@@ -1,6 +1,7 @@
 // Hostile files through the command line, as a user meets them: binary bytes, paths leading outside.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,5 +111,22 @@ TEST_CASE("cli: a level whose brain path leads outside is refused at the value, 
     const Run ok = deixis("record " + (dir / "ok.lvl").string() + " --autopilot --ticks 1 --out " + (dir / "z.replay").string());
     CHECK(ok.code == 0);
     CHECK(fs::exists(dir / "z.replay"));
+    fs::remove_all(scratch());
+}
+
+TEST_CASE("cli: a FIFO or a device given as a level is refused at once, not waited on or read forever", "[cli][files]") {
+    const fs::path dir = scratch();
+    const fs::path fifo = dir / "fifo.tmx";
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    fs::create_symlink("/dev/zero", dir / "zero.tmj");
+    for (const fs::path& level : {fifo, dir / "zero.tmj"}) {
+        const Run check = deixis("level check " + level.string());
+        CHECK(check.code == 2);
+        CHECK(check.err == level.string() + ": error: cannot read file: not a regular file (a device, FIFO or socket)\n");
+        const Run record = deixis("record " + level.string() + " --autopilot --ticks 1 --out " + (dir / "x.replay").string());
+        CHECK(record.code == 2);
+        CHECK_THAT(record.err, Catch::Contains("not a regular file (a device, FIFO or socket)"));
+    }
+    CHECK_FALSE(fs::exists(dir / "x.replay"));
     fs::remove_all(scratch());
 }
