@@ -21,7 +21,7 @@ int Reading::addDocument(std::string path, std::string text, bool json) {
     return static_cast<int>(docs_.size()) - 1;
 }
 
-void Reading::add(const Where& where, ai::Severity severity, std::string message) {
+TextPos Reading::position(const Where& where) const {
     const Document& d = docs_[static_cast<std::size_t>(where.doc)];
     std::size_t offset = where.offset;
     if (d.json && !where.path.empty()) {
@@ -31,17 +31,25 @@ void Reading::add(const Where& where, ai::Severity severity, std::string message
             const std::size_t cut = path.find_last_of(".[");
             path = cut == std::string_view::npos ? std::string_view{} : path.substr(0, cut);
         }
-        message = where.path + ": " + message;
     } else if (d.json && offset == kNoOffset) {
         offset = jsonPathOffset(d.text, "");
     }
-    ai::Diagnostic diag{d.path, 0, 0, severity, std::move(message)};
+    TextPos pos;
     if (offset != kNoOffset && offset <= d.text.size()) {
         const auto line = std::upper_bound(d.lineStarts.begin(), d.lineStarts.end(), offset) - 1;
-        diag.line = static_cast<int>(line - d.lineStarts.begin()) + 1;
-        diag.col = static_cast<int>(offset - *line) + 1;
+        pos.line = static_cast<int>(line - d.lineStarts.begin()) + 1;
+        // A byte-order mark is not a column (both parsers count its bytes in their offsets).
+        const std::size_t start = line == d.lineStarts.begin() ? std::min(offset, d.text.size() - ai::withoutByteOrderMark(d.text).size()) : *line;
+        pos.col = static_cast<int>(offset - start) + 1;
     }
-    diagnostics_.push_back(std::move(diag));
+    return pos;
+}
+
+void Reading::add(const Where& where, ai::Severity severity, std::string message) {
+    const Document& d = docs_[static_cast<std::size_t>(where.doc)];
+    if (d.json && !where.path.empty()) message = where.path + ": " + message;
+    const TextPos pos = position(where);
+    diagnostics_.push_back({d.path, pos.line, pos.col, severity, std::move(message)});
     diagnosticDocs_.push_back(where.doc);
 }
 
@@ -333,8 +341,14 @@ private:
                                            typeWanted(*want) + " (change its type in Map > Map Properties)");
                 continue;
             }
-            if (auto problem = setHeaderKey(header_, prop.name, prop.value))
+            if (auto problem = setHeaderKey(header_, prop.name, prop.value)) {
                 r_.error(problem->atKey ? prop.nameAt : prop.valueAt, "map property: " + problem->message);
+                continue;
+            }
+            // Where a brain path stands, so that a path refused when the level is played is reported there.
+            for (int k = 0; k < kMonsterKindCount; ++k)
+                if (prop.name == "brain." + std::string(monsterKindName(static_cast<MonsterKind>(k))))
+                    header_.brainPos[static_cast<std::size_t>(k)] = r_.position(prop.valueAt);
         }
     }
 

@@ -1,8 +1,9 @@
 // The Tiled JSON reader (nlohmann-json): .tmj/.json maps and .tsj tilesets into the shared form, each value with its JSON path.
 #include <nlohmann/json.hpp>
 
-#include <cmath>
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "level/tiled_map.hpp"
 
@@ -25,18 +26,56 @@ std::string numberText(const Json& v) {
     return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
+/// A SAX pass that keeps nlohmann's first error and where it is, and builds nothing.
+struct ErrorFinder final : nlohmann::json_sax<Json> {
+    std::size_t offset = 0;
+    std::string message = "JSON syntax error";
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
+        // `position` is the byte count read so far (a byte-order mark included). A number too large
+        // for a double (out_of_range 406) is placed at its first byte (`token` is its text); a syntax
+        // error at the last byte read, as nlohmann's own line and column are, and its text
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..." loses
+        // everything up to that position.
+        if (e.id == 406) {
+            offset = position >= token.size() ? position - token.size() : 0;
+            message = "JSON number out of range: " + token + " is beyond a double";
+            return false;
+        }
+        offset = position > 0 ? position - 1 : 0;
+        message = e.what();
+        if (const std::size_t column = message.find("column"); column != std::string::npos)
+            if (const std::size_t colon = message.find(": ", column); colon != std::string::npos) message = message.substr(colon + 2);
+        message = "JSON syntax error: " + message;
+        return false;
+    }
+};
+
 class JsonReader {
 public:
     JsonReader(Reading& reading, int doc) : r_(reading), doc_(doc) {}
 
     bool load() {
-        try {
-            json_ = Json::parse(r_.document(doc_).text);
-        } catch (const Json::parse_error& e) {
-            // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-            std::string what = e.what();
-            if (const std::size_t colon = what.find(": ", what.find("column")); colon != std::string::npos) what = what.substr(colon + 2);
-            r_.error(Where{doc_, e.byte > 0 ? static_cast<std::size_t>(e.byte - 1) : 0, {}}, "JSON syntax error: " + what);
+        // Without exceptions: nlohmann reports a syntax error as parse_error but a number too large
+        // for a double (`1e400`) as out_of_range, and an exception that escapes is an abort. On a
+        // failure a second pass finds where, as every reader of this project says it.
+        const std::string& text = r_.document(doc_).text;
+        json_ = Json::parse(text, nullptr, false);
+        if (json_.is_discarded()) {
+            ErrorFinder finder;
+            Json::sax_parse(text, &finder);
+            r_.error(Where{doc_, std::min(finder.offset, text.size()), {}}, finder.message);
             return false;
         }
         if (!json_.is_object()) {
@@ -116,7 +155,10 @@ private:
             if (required) r_.error(where(path), std::string("missing \"") + key + "\"");
             return !required;
         }
-        if (!it->is_number_integer() || it->get<std::int64_t>() < -2147483647 || it->get<std::int64_t>() > 2147483647) {
+        // Unsigned first: one beyond INT64_MAX read as a signed number would wrap to a small negative one.
+        const bool fits = it->is_number_unsigned() ? it->get<std::uint64_t>() <= 2147483647u
+                          : it->is_number_integer() && it->get<std::int64_t>() >= -2147483647 && it->get<std::int64_t>() <= 2147483647;
+        if (!fits) {
             r_.error(where(join(path, key)), std::string("expected an integer for \"") + key + "\"");
             return false;
         }
@@ -351,8 +393,9 @@ bool readJsonTileset(Reading& reading, int doc, Tileset& tileset) {
 
 std::size_t jsonPathOffset(std::string_view text, std::string_view path) {
     // Walks the text along the path (`key`, `.key`, `[n]` segments) without building a document:
-    // only called to place a diagnostic, on text nlohmann has already accepted.
-    std::size_t p = skipBlanks(text, 0);
+    // only called to place a diagnostic, on text nlohmann has already accepted (which skips a
+    // byte-order mark).
+    std::size_t p = skipBlanks(text, text.size() - ai::withoutByteOrderMark(text).size());
     std::size_t s = 0;
     while (s < path.size()) {
         if (path[s] == '.') ++s;

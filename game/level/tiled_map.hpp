@@ -110,6 +110,8 @@ public:
     void error(const Where& where, std::string message) { add(where, ai::Severity::Error, std::move(message)); }
     void warning(const Where& where, std::string message) { add(where, ai::Severity::Warning, std::move(message)); }
     bool failed() const { return ai::hasErrors(diagnostics_); }
+    /// The line and byte column of `where` in its document (0, 0 when it has none).
+    TextPos position(const Where& where) const;
     /// Every diagnostic in file order: the map's by position, then each tileset's.
     std::vector<ai::Diagnostic> takeDiagnostics();
 
