@@ -30,14 +30,24 @@ static_assert(sizeof(BehaviorChoice) == 8 && offsetof(BehaviorChoice, slot) == 0
 #undef DEIXIS_LANES_NS
 #undef DEIXIS_LANES_ISA
 
+// GCC takes a target for the whole region; clang ignores that pragma (the fuzz build compiles this
+// file with clang-14) and wants the attribute on every function of the region instead.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 #define DEIXIS_LANES_NS avx2
 #define DEIXIS_LANES_ISA 2
 #include "goals_lanes.inl"
 #undef DEIXIS_LANES_NS
 #undef DEIXIS_LANES_ISA
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 
 namespace {
