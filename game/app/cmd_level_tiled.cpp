@@ -69,10 +69,15 @@ int runLevelConvert(int argc, char** argv) {
     const game::LevelFormat format = game::levelFormatOf(out);
     if (format == game::LevelFormat::Lvl) {
         const std::vector<std::string> losses = game::levelTextLosses(level);
-        for (const std::string& loss : losses) std::fprintf(stderr, "%s: error: a .lvl file cannot say this: %s\n", out.c_str(), loss.c_str());
+        for (const std::string& loss : losses)
+            std::fprintf(stderr, "%s: error: a .lvl file cannot say this: %s\n", ai::printable(out).c_str(), ai::printable(loss).c_str());
         if (!losses.empty()) return kExitCheckFailed;
         text = game::writeLevelText(level);
     } else {
+        const std::vector<std::string> losses = game::tiledMapLosses(level, format);
+        for (const std::string& loss : losses)
+            std::fprintf(stderr, "%s: error: a Tiled map cannot say this: %s\n", ai::printable(out).c_str(), ai::printable(loss).c_str());
+        if (!losses.empty()) return kExitCheckFailed;
         const std::string tileset = tilesetSourceFor(out);
         text = format == game::LevelFormat::Tmx ? game::writeTmx(level, tileset) : game::writeTmj(level, tileset);
     }

@@ -38,6 +38,10 @@ std::vector<std::string> levelTextLosses(const Level& level);
 /// Map properties hold the header keys. Reads back to an equal level.
 std::string writeTmx(const Level& level, std::string_view tilesetSource);
 std::string writeTmj(const Level& level, std::string_view tilesetSource);
+/// What a Tiled map of `format` (Tmx or Tmj) cannot hold, one line each: header text (the name, a brain
+/// path) that is not UTF-8, and for TMX control characters XML does not allow. Empty when the writers'
+/// map reads back to an equal level; otherwise they still return a map, with such bytes replaced.
+std::vector<std::string> tiledMapLosses(const Level& level, LevelFormat format);
 
 /// The shipped tileset's .tsx text: one tile per legend name (legendNames() order, class = name) in a
 /// sheet of `columns` columns of tileSize-pixel tiles, image file `imageSource`.

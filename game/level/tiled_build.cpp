@@ -36,6 +36,8 @@ TextPos Reading::position(const Where& where) const {
     }
     TextPos pos;
     if (offset != kNoOffset && offset <= d.text.size()) {
+        // At the LF of a CR LF, the line end starts one byte earlier: the same column as in the text with LF.
+        if (offset > 0 && offset < d.text.size() && d.text[offset] == '\n' && d.text[offset - 1] == '\r') --offset;
         const auto line = std::upper_bound(d.lineStarts.begin(), d.lineStarts.end(), offset) - 1;
         pos.line = static_cast<int>(line - d.lineStarts.begin()) + 1;
         // A byte-order mark is not a column (both parsers count its bytes in their offsets).

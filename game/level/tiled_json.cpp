@@ -43,7 +43,7 @@ struct ErrorFinder final : nlohmann::json_sax<Json> {
     bool start_array(std::size_t) override { return true; }
     bool end_array() override { return true; }
     bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
-        // `position` is the byte count read so far (a byte-order mark included). A number too large
+        // `position` is the byte count read so far (after any byte-order mark). A number too large
         // for a double (out_of_range 406) is placed at its first byte (`token` is its text); a syntax
         // error at the last byte read, as nlohmann's own line and column are, and its text
         // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..." loses
@@ -55,8 +55,19 @@ struct ErrorFinder final : nlohmann::json_sax<Json> {
         }
         offset = position > 0 ? position - 1 : 0;
         message = e.what();
+        // A string that runs into a line end: said so, without quoting the line (CR or LF: the same message).
+        if (message.find("control character U+000A (LF)") != std::string::npos ||
+            message.find("control character U+000D (CR)") != std::string::npos) {
+            message = "JSON syntax error: a string runs past the end of its line (close it with \" on the line it starts)";
+            return false;
+        }
         if (const std::size_t column = message.find("column"); column != std::string::npos)
             if (const std::size_t colon = message.find(": ", column); colon != std::string::npos) message = message.substr(colon + 2);
+        // The excerpt nlohmann quotes ("last read: '2,<U+000D><U+000A>y'") shows a line end as the bytes
+        // it read: CR LF, or the CR alone when it stopped there. Shown as one LF, the message is the same
+        // whichever line ends the file has.
+        for (std::size_t at; (at = message.find("<U+000D><U+000A>")) != std::string::npos;) message.erase(at, 8);
+        for (std::size_t at; (at = message.find("<U+000D>")) != std::string::npos;) message.replace(at, 8, "<U+000A>");
         message = "JSON syntax error: " + message;
         return false;
     }
@@ -70,12 +81,16 @@ public:
         // Without exceptions: nlohmann reports a syntax error as parse_error but a number too large
         // for a double (`1e400`) as out_of_range, and an exception that escapes is an abort. On a
         // failure a second pass finds where, as every reader of this project says it.
+        // A byte-order mark is cut off here rather than left to nlohmann, which would quote it in
+        // excerpts and read a file starting with half of one as a broken mark rather than a bad value.
         const std::string& text = r_.document(doc_).text;
-        json_ = Json::parse(text, nullptr, false);
+        const std::string_view body = ai::withoutByteOrderMark(text);
+        const std::size_t bom = text.size() - body.size();
+        json_ = Json::parse(body.begin(), body.end(), nullptr, false);
         if (json_.is_discarded()) {
             ErrorFinder finder;
-            Json::sax_parse(text, &finder);
-            r_.error(Where{doc_, std::min(finder.offset, text.size()), {}}, finder.message);
+            Json::sax_parse(body.begin(), body.end(), &finder);
+            r_.error(Where{doc_, bom + std::min(finder.offset, body.size()), {}}, finder.message);
             return false;
         }
         if (!json_.is_object()) {
@@ -240,7 +255,7 @@ private:
         }
     }
 
-    void layerList(const Json& layers, const std::string& listPath, Map& m) {
+    void layerList(const Json& layers, const std::string& listPath, Map& m, int depth = 0) {
         for (std::size_t i = 0; i < layers.size(); ++i) {
             const std::string path = index(listPath, i);
             const Json& l = layers[i];
@@ -252,8 +267,10 @@ private:
             const std::string kind = type->get<std::string>();
             if (kind == "tilelayer") m.layers.push_back(tileLayer(l, path));
             if (kind == "objectgroup") m.layers.push_back(objectLayer(l, path));
-            if (kind == "group")
-                if (const Json* sub = member(l, path, "layers", Json::value_t::array)) layerList(*sub, join(path, "layers"), m);
+            if (kind == "group" && depth >= kMaxGroupDepth)
+                r_.error(where(path), "group layers nested deeper than " + std::to_string(kMaxGroupDepth));
+            else if (kind == "group")
+                if (const Json* sub = member(l, path, "layers", Json::value_t::array)) layerList(*sub, join(path, "layers"), m, depth + 1);
         }
     }
 

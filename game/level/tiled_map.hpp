@@ -18,6 +18,10 @@ inline constexpr std::size_t kNoOffset = static_cast<std::size_t>(-1);
 /// its layers would ask for gigabytes.
 inline constexpr int kMaxMapSide = 4096;
 
+/// Group layers nested deeper than this are an error: Tiled maps nest a few, and each level is a
+/// reader's recursion (a file of 100,000 nested groups overflowed the stack).
+inline constexpr int kMaxGroupDepth = 64;
+
 /// True when a layer of width x height may be decoded (1..kMaxMapSide on each side).
 inline bool sideOk(int width, int height) { return width >= 1 && height >= 1 && width <= kMaxMapSide && height <= kMaxMapSide; }
 

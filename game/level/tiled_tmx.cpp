@@ -168,12 +168,15 @@ private:
     }
 
     /// Tile and object layers in document order, group layers flattened.
-    void layers(pugi::xml_node parent, Map& m) {
+    void layers(pugi::xml_node parent, Map& m, int depth = 0) {
         for (pugi::xml_node child : parent.children()) {
             const std::string_view name = child.name();
             if (name == "layer") m.layers.push_back(tileLayer(child));
             if (name == "objectgroup") m.layers.push_back(objectLayer(child));
-            if (name == "group") layers(child, m);
+            if (name == "group" && depth >= kMaxGroupDepth)
+                r_.error(at(child), "group layers nested deeper than " + std::to_string(kMaxGroupDepth));
+            else if (name == "group")
+                layers(child, m, depth + 1);
         }
     }
 
@@ -220,11 +223,37 @@ private:
         return l;
     }
 
+    /// Offsets in the document of the bytes of a text node's value, read left to right. pugixml made
+    /// CR LF and a lone CR one LF and decoded entities, so past any of those the value is shorter than
+    /// the text it came from: the walk steps over the document's bytes beside the value's. After an
+    /// entity (which CSV tile data has no use for) every offset is the text's start.
+    class TextOffsets {
+    public:
+        TextOffsets(std::string_view doc, std::size_t start) : doc_(doc), start_(start), raw_(start) {}
+        std::size_t at(std::size_t valueIndex) {
+            if (start_ == kNoOffset) return kNoOffset;
+            while (!lost_ && value_ < valueIndex) {
+                if (raw_ >= doc_.size() || doc_[raw_] == '&') {
+                    lost_ = true;
+                    break;
+                }
+                raw_ += doc_[raw_] == '\r' && raw_ + 1 < doc_.size() && doc_[raw_ + 1] == '\n' ? 2 : 1;
+                ++value_;
+            }
+            return lost_ ? start_ : raw_;
+        }
+
+    private:
+        std::string_view doc_;
+        std::size_t start_, raw_, value_ = 0;
+        bool lost_ = false;
+    };
+
     void csv(pugi::xml_node data, Layer& l) {
         const pugi::xml_node text = data.first_child();
         if (!text || text.type() != pugi::node_pcdata) return;
         const std::string_view s = text.value();
-        const std::size_t base = at(text).offset;
+        TextOffsets where(text_, at(text).offset);
         std::size_t p = 0;
         while (p < s.size()) {
             while (p < s.size() && (isSpace(s[p]) || s[p] == ',')) ++p;
@@ -233,14 +262,13 @@ private:
             auto [ptr, ec] = std::from_chars(s.data() + p, s.data() + s.size(), v);
             const std::size_t end = static_cast<std::size_t>(ptr - s.data());
             if (ec != std::errc() || v > 0xFFFFFFFFull || (end < s.size() && !isSpace(s[end]) && s[end] != ',')) {
-                r_.error(Where{doc_, base == kNoOffset ? kNoOffset : base + p, {}},
-                         "tile layer '" + l.name + "': bad CSV tile data (expected comma-separated tile numbers)");
+                r_.error(Where{doc_, where.at(p), {}}, "tile layer '" + l.name + "': bad CSV tile data (expected comma-separated tile numbers)");
                 l.gids.clear();
                 l.gidOffsets.clear();
                 return;
             }
             l.gids.push_back(static_cast<std::uint32_t>(v));
-            l.gidOffsets.push_back(base == kNoOffset ? kNoOffset : base + p);
+            l.gidOffsets.push_back(where.at(p));
             p = end;
         }
     }

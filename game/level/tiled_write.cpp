@@ -81,7 +81,10 @@ std::string xmlEscape(std::string_view s) {
             case '<': out += "&lt;"; break;
             case '>': out += "&gt;"; break;
             case '"': out += "&quot;"; break;
+            // As character references: a reader turns a raw tab, CR or LF in an attribute into a space.
+            case '\t': out += "&#9;"; break;
             case '\n': out += "&#10;"; break;
+            case '\r': out += "&#13;"; break;
             default: out += c;
         }
     }
@@ -111,6 +114,25 @@ struct ObjectBox {
 };
 ObjectBox objectBox(const Level& level, const Placement& p) { return {p.x * kTilePixels, (level.height - p.y) * kTilePixels}; }
 
+/// Whether `s` is well-formed UTF-8 as JSON and XML parsers take it: no stray or missing continuation
+/// bytes, no overlong forms, no surrogates, nothing above U+10FFFF.
+bool wellFormedUtf8(std::string_view s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const auto b = static_cast<unsigned char>(s[i]);
+        const std::size_t n = b < 0x80 ? 1 : b >= 0xC2 && b <= 0xDF ? 2 : b >= 0xE0 && b <= 0xEF ? 3 : b >= 0xF0 && b <= 0xF4 ? 4 : 0;
+        if (n == 0 || s.size() - i < n) return false;
+        std::uint32_t cp = n == 1 ? b : n == 2 ? (b & 0x1Fu) : n == 3 ? (b & 0x0Fu) : (b & 0x07u);
+        for (std::size_t k = 1; k < n; ++k) {
+            const auto c = static_cast<unsigned char>(s[i + k]);
+            if ((c & 0xC0) != 0x80) return false;
+            cp = cp << 6 | (c & 0x3Fu);
+        }
+        if ((n == 3 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF))) return false;
+        i += n;
+    }
+    return true;
+}
+
 /// A JSON number from decimal text (so 2.2 prints as 2.2, not as the float's binary expansion).
 double decimal(const std::string& text) {
     double v = 0;
@@ -119,6 +141,23 @@ double decimal(const std::string& text) {
 }
 
 }  // namespace
+
+std::vector<std::string> tiledMapLosses(const Level& level, LevelFormat format) {
+    std::vector<std::string> losses;
+    for (const auto& [key, value] : headerValues(level)) {
+        if (!wellFormedUtf8(value)) {
+            losses.push_back(key + " '" + value + "' is not UTF-8 text (a Tiled map is UTF-8)");
+            continue;
+        }
+        if (format == LevelFormat::Tmx)
+            for (const char c : value)
+                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+                    losses.push_back(key + " '" + value + "' holds a control character, which XML cannot carry");
+                    break;
+                }
+    }
+    return losses;
+}
 
 std::string writeTmx(const Level& level, std::string_view tilesetSource) {
     const Cells cells = cellsOf(level);
@@ -203,7 +242,8 @@ std::string writeTmj(const Level& level, std::string_view tilesetSource) {
     map["type"] = "map";
     map["version"] = "1.8";
     map["width"] = level.width;
-    return map.dump(1) + "\n";
+    // Text that is not UTF-8 (tiledMapLosses names it) becomes U+FFFD rather than an exception.
+    return map.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 int tilesetRows(int columns) {

@@ -130,3 +130,16 @@ TEST_CASE("cli: a FIFO or a device given as a level is refused at once, not wait
     CHECK_FALSE(fs::exists(dir / "x.replay"));
     fs::remove_all(scratch());
 }
+
+TEST_CASE("cli: converting a level whose name is not UTF-8 to a Tiled map is refused by name, not aborted", "[cli][tiled]") {
+    const fs::path dir = scratch();
+    write(dir / "latin1.lvl", "name = caf\xe9\nmap:\n####\n#@X#\n####\n");
+    for (const char* ext : {".tmj", ".tmx"}) {
+        const fs::path out = dir / (std::string("latin1") + ext);
+        const Run r = deixis("level convert " + (dir / "latin1.lvl").string() + " " + out.string());
+        CHECK(r.code == 1);
+        CHECK(r.err == out.string() + ": error: a Tiled map cannot say this: name 'caf\\xe9' is not UTF-8 text (a Tiled map is UTF-8)\n");
+        CHECK_FALSE(fs::exists(out));
+    }
+    fs::remove_all(scratch());
+}

@@ -130,3 +130,85 @@ TEST_CASE("a Tiled map's brain path leading outside is an error at its property 
     CHECK(positionOf(d) == positionOf(t, "../../../../../../etc/passwd"));
     CHECK_THAT(d.message, Catch::StartsWith("brain.ghost: '../../../../../../etc/passwd' leads to '/etc/passwd'"));
 }
+
+namespace {
+
+/// `text` as a Windows editor saves it: CR LF line ends.
+std::string crlf(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '\n') out += '\r';
+        out += c;
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("CR LF line ends move no diagnostic: CSV cells, XML errors at a line end, strings past a line end", "[tiled][errors][text]") {
+    // A second hero and a bad CSV cell rows into the data: pugixml hands the CSV over with CR LF made
+    // LF, so offsets inside it used to drift one column per row.
+    const std::vector<std::string> room = {"######", "#@...#", "#....#", "#....#", "#..@X#", "######"};
+    const std::string heroes = tmxMap({room});
+    const Diagnostic lf = onlyErrorOf(heroes, "heroes.tmx");
+    CHECK(lf.message.starts_with("second hero at tile 3,4"));
+    CHECK(positionOf(onlyErrorOf(crlf(heroes), "heroes.tmx")) == positionOf(lf));
+    const std::string bad = replaceFirst(tmxMap({room}), ",4,", ",4x,");  // the exit's gid
+    CHECK(positionOf(onlyErrorOf(bad, "csv.tmx")) == positionOf(bad, "4x"));
+    CHECK(positionOf(onlyErrorOf(crlf(bad), "csv.tmx")) == positionOf(bad, "4x"));
+    CHECK(onlyErrorOf(bad, "csv.tmx").message == "tile layer 'layer1': bad CSV tile data (expected comma-separated tile numbers)");
+
+    // XML that breaks at the end of a line: the same column whichever line end follows.
+    const std::string xml = "<map width=\"3\">\n <layer\n</map>\n";
+    CHECK(positionOf(onlyErrorOf(crlf(xml), "eol.tmx")) == positionOf(onlyErrorOf(xml, "eol.tmx")));
+
+    // A JSON string left open at a line end: one message for LF and CR LF, no line quoted.
+    const std::string open = replaceFirst(roomTmj(), "\"orthogonal\"", "\"orthogonal");
+    const Diagnostic s = onlyErrorOf(open, "open.tmj");
+    CHECK(s.message == "JSON syntax error: a string runs past the end of its line (close it with \" on the line it starts)");
+    CHECK(positionOf(onlyErrorOf(crlf(open), "open.tmj")) == positionOf(s));
+    CHECK(onlyErrorOf(crlf(open), "open.tmj").message == s.message);
+    // Nor does a byte-order mark show in the excerpt of a bad first token.
+    CHECK(onlyErrorOf(kBom + "x", "x.tmj").message == onlyErrorOf("x", "x.tmj").message);
+}
+
+TEST_CASE("group layers nest 64 deep at most: deeper is an error, not a stack overflow", "[tiled][errors]") {
+    auto nested = [](int depth) {
+        std::string groups;
+        for (int i = 0; i < depth; ++i) groups += "<group name=\"g" + std::to_string(i) + "\">";
+        for (int i = 0; i < depth; ++i) groups += "</group>";
+        return tmxMap({kRoom}, "", groups + "\n");
+    };
+    CHECK(tiledLevel(nested(64), "ok.tmx").width == 6);
+    const std::string deep = nested(65);
+    const Diagnostic d = onlyErrorOf(deep, "deep.tmx");
+    CHECK(d.message == "group layers nested deeper than 64");
+    CHECK(positionOf(d) == positionOf(deep, "group name=\"g64\""));
+    // 20,000 deep (a file that crashed the reader): still one error.
+    CHECK(onlyErrorOf(nested(20000), "deeper.tmx").message == "group layers nested deeper than 64");
+
+    std::string groups;
+    for (int i = 0; i < 20000; ++i) groups += "{\"type\": \"group\", \"layers\": [";
+    for (int i = 0; i < 20000; ++i) groups += "]}";
+    const std::string json = replaceFirst(roomTmj(), "\"layers\": [\n", "\"layers\": [\n" + groups + ",\n");
+    const Diagnostic jd = onlyErrorOf(json, "deep.tmj");
+    CHECK_THAT(jd.message, Catch::StartsWith("layers[0].layers[0].") && Catch::EndsWith(".layers[0]: group layers nested deeper than 64"));
+}
+
+TEST_CASE("a name that is not UTF-8 cannot go into a Tiled map: said, not an abort; tabs and CRs survive", "[tiled][write]") {
+    Level level = levelFrom("map:\n####\n#@X#\n####\n", "latin1.lvl");
+    level.name = "caf\xe9";
+    CHECK(tiledMapLosses(level, LevelFormat::Tmj) == std::vector<std::string>{"name 'caf\xe9' is not UTF-8 text (a Tiled map is UTF-8)"});
+    CHECK(tiledMapLosses(level, LevelFormat::Tmx).size() == 1);
+    CHECK_NOTHROW(writeTmj(level, "deixis.tsx"));  // nlohmann's dump threw type_error 316: an abort in `level convert`
+    level.name = "tab\there\r\nand a bell \x07";
+    CHECK(tiledMapLosses(level, LevelFormat::Tmj).empty());
+    CHECK(tiledMapLosses(level, LevelFormat::Tmx) ==
+          std::vector<std::string>{"name 'tab\there\r\nand a bell \x07' holds a control character, which XML cannot carry"});
+    level.name = "tab\there\r\nand no bell";
+    CHECK(tiledMapLosses(level, LevelFormat::Tmx).empty());
+    for (const bool json : {false, true}) {
+        const std::string text = json ? writeTmj(level, "../../assets/tiled/deixis.tsx") : writeTmx(level, "../../assets/tiled/deixis.tsx");
+        CHECK(tiledLevel(text, json ? "back.tmj" : "back.tmx").name == level.name);
+    }
+}
