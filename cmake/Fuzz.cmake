@@ -21,6 +21,8 @@ add_library(deixis_fuzz_harness STATIC ${_fuzz_harness})
 target_include_directories(deixis_fuzz_harness PUBLIC ${_fuzz_dir})
 target_link_libraries(deixis_fuzz_harness PUBLIC deixis_replay deixis_input deixis_level deixis_ai
                                           PRIVATE deixis_warnings)
+# The Tiled harnesses read their inputs as maps beside the shipped tileset (tests/levels/ of this tree).
+target_compile_definitions(deixis_fuzz_harness PRIVATE DEIXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_custom_target(deixis_fuzz)
 file(STRINGS ${_fuzz_dir}/targets.txt _fuzz_lines REGEX "^[a-z_]+")

@@ -13,6 +13,8 @@ constexpr std::array kTargets = {
     Target{"brain_eval", &fuzzBrainEval},
     Target{"replay", &fuzzReplay},
     Target{"input_script", &fuzzInputScript},
+    Target{"level_tmx", &fuzzLevelTmx},
+    Target{"level_tmj", &fuzzLevelTmj},
 };
 
 std::string show(const ai::Diagnostic& d) { return ai::format(d); }

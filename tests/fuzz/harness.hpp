@@ -15,6 +15,10 @@
 
 #include "deixis/ai/diagnostic.hpp"
 
+namespace deixis::game {
+struct Level;
+}
+
 namespace deixis::fuzz {
 
 /// A reader broke a promise of its header on some input (not: it refused the input, which is its job).
@@ -39,6 +43,8 @@ void fuzzBrain(std::span<const std::uint8_t> bytes);        // loadBrain (what `
 void fuzzBrainEval(std::span<const std::uint8_t> bytes);    // evalRulesAndFacts: FACTS, optionally after RULES
 void fuzzReplay(std::span<const std::uint8_t> bytes);       // parseReplay, as given and re-sealed
 void fuzzInputScript(std::span<const std::uint8_t> bytes);  // parseInputScript
+void fuzzLevelTmx(std::span<const std::uint8_t> bytes);     // the Tiled TMX reader (readTiledLevel), shipped tileset
+void fuzzLevelTmj(std::span<const std::uint8_t> bytes);     // the Tiled JSON reader, likewise
 
 // Checks the harnesses share.
 
@@ -58,5 +64,13 @@ void checkDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, std::strin
 std::string asWindowsText(std::string_view text);
 /// Equal diagnostics (file, line, col, severity, message); the message names `what` on failure.
 void expectSameDiagnostics(const std::vector<ai::Diagnostic>& a, const std::vector<ai::Diagnostic>& b, const char* what);
+
+// Checks of a parsed level (harness_level.cpp), whatever format it came from.
+
+/// What a valid level promises: tiles for every cell, the hero on the map and not in a wall, placements
+/// on the map and not terrain, brain paths its own rule accepts, wm_slots in range.
+void checkLevel(const game::Level& level);
+/// Everything a parsed level holds apart from its file name, as one comparable string.
+std::string describeLevel(const game::Level& level);
 
 }  // namespace deixis::fuzz

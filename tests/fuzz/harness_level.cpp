@@ -1,4 +1,4 @@
-// Fuzz harness of the level reader (parseLevel); the Tiled readers get theirs here too (see targets.txt).
+// Fuzz harness of the level reader (parseLevel), and the checks of a parsed level the Tiled harnesses share.
 #include <cstring>
 
 #include "files/named_path.hpp"
@@ -11,18 +11,23 @@ namespace {
 
 constexpr std::string_view kFile = "fuzz.lvl";
 
-/// Everything a parsed level holds apart from its file name, as one comparable string.
-std::string describe(const game::Level& l) {
+}  // namespace
+
+std::string describeLevel(const game::Level& l) {
     std::string out = l.name + '\n' + std::to_string(l.width) + 'x' + std::to_string(l.height) + ' ' +
                       std::to_string(l.heroX) + ',' + std::to_string(l.heroY) + '\n';
     for (game::Tile t : l.tiles) out += static_cast<char>('0' + static_cast<int>(t));
-    for (const game::Placement& p : l.placements)
+    for (const game::Placement& p : l.placements) {
         out += ' ' + std::to_string(static_cast<int>(p.cell)) + '/' + std::to_string(static_cast<int>(p.kind)) + '@' +
                std::to_string(p.x) + ',' + std::to_string(p.y);
+        if (p.generatorInterval) out.append("i").append(reinterpret_cast<const char*>(&*p.generatorInterval), sizeof(float));
+        if (p.generatorCap) out += "c" + std::to_string(*p.generatorCap);
+    }
     for (std::size_t k = 0; k < l.brains.size(); ++k)
         out += '\n' + l.brains[k] + ' ' + std::to_string(l.brainPos[k].line) + ':' + std::to_string(l.brainPos[k].col);
     // GameParams is 4-byte numbers and one trailing u64, without padding: its bytes are its values.
     out.append(reinterpret_cast<const char*>(&l.params), sizeof l.params);
+    for (const std::string& d : l.dependencies) out += '\n' + d;
     return out;
 }
 
@@ -46,8 +51,6 @@ void checkLevel(const game::Level& l) {
     expect(l.params.wmSlots >= 1 && l.params.wmSlots <= 64, "wm_slots outside 1..64");
 }
 
-}  // namespace
-
 void fuzzLevel(std::span<const std::uint8_t> bytes) {
     const std::string_view text = asText(bytes);
     const game::LevelParse p = game::parseLevel(text, kFile);
@@ -62,7 +65,7 @@ void fuzzLevel(std::span<const std::uint8_t> bytes) {
         const game::LevelParse w = game::parseLevel(windows, kFile);
         expectSameDiagnostics(p.diagnostics, w.diagnostics, "level with a BOM and CRLF");
         expect(p.level.has_value() == w.level.has_value(), "a BOM and CRLF change whether the level is valid");
-        if (p.level) expect(describe(*p.level) == describe(*w.level), "a BOM and CRLF change the level");
+        if (p.level) expect(describeLevel(*p.level) == describeLevel(*w.level), "a BOM and CRLF change the level");
     }
 }
 

@@ -90,6 +90,8 @@ TEST_CASE("fuzz corpus: brain seeds and regressions hold", "[fuzz]") { CHECK(run
 TEST_CASE("fuzz corpus: brain_eval seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("brain_eval") >= 2); }
 TEST_CASE("fuzz corpus: replay seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("replay") >= 7); }
 TEST_CASE("fuzz corpus: input_script seeds and regressions hold", "[fuzz]") { CHECK(runCorpus("input_script") >= 3); }
+TEST_CASE("fuzz corpus: level_tmx seeds and regressions hold", "[fuzz][tiled]") { CHECK(runCorpus("level_tmx") >= 5); }
+TEST_CASE("fuzz corpus: level_tmj seeds and regressions hold", "[fuzz][tiled]") { CHECK(runCorpus("level_tmj") >= 8); }
 
 // What the regressions were: each input is now refused with a clear message instead of breaking a promise.
 TEST_CASE("fuzz regressions: 64-bit lengths that wrapped a replay's counters are refused as corrupt", "[fuzz][replay]") {
