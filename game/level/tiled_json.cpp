@@ -1,8 +1,9 @@
 // The Tiled JSON reader (nlohmann-json): .tmj/.json maps and .tsj tilesets into the shared form, each value with its JSON path.
 #include <nlohmann/json.hpp>
 
-#include <cmath>
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "level/tiled_map.hpp"
 
@@ -25,18 +26,71 @@ std::string numberText(const Json& v) {
     return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
+/// A SAX pass that keeps nlohmann's first error and where it is, and builds nothing.
+struct ErrorFinder final : nlohmann::json_sax<Json> {
+    std::size_t offset = 0;
+    std::string message = "JSON syntax error";
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) override {
+        // `position` is the byte count read so far (after any byte-order mark). A number too large
+        // for a double (out_of_range 406) is placed at its first byte (`token` is its text); a syntax
+        // error at the last byte read, as nlohmann's own line and column are, and its text
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..." loses
+        // everything up to that position.
+        if (e.id == 406) {
+            offset = position >= token.size() ? position - token.size() : 0;
+            message = "JSON number out of range: " + token + " is beyond a double";
+            return false;
+        }
+        offset = position > 0 ? position - 1 : 0;
+        message = e.what();
+        // A string that runs into a line end: said so, without quoting the line (CR or LF: the same message).
+        if (message.find("control character U+000A (LF)") != std::string::npos ||
+            message.find("control character U+000D (CR)") != std::string::npos) {
+            message = "JSON syntax error: a string runs past the end of its line (close it with \" on the line it starts)";
+            return false;
+        }
+        if (const std::size_t column = message.find("column"); column != std::string::npos)
+            if (const std::size_t colon = message.find(": ", column); colon != std::string::npos) message = message.substr(colon + 2);
+        // The excerpt nlohmann quotes ("last read: '2,<U+000D><U+000A>y'") shows a line end as the bytes
+        // it read: CR LF, or the CR alone when it stopped there. Shown as one LF, the message is the same
+        // whichever line ends the file has.
+        for (std::size_t at; (at = message.find("<U+000D><U+000A>")) != std::string::npos;) message.erase(at, 8);
+        for (std::size_t at; (at = message.find("<U+000D>")) != std::string::npos;) message.replace(at, 8, "<U+000A>");
+        message = "JSON syntax error: " + message;
+        return false;
+    }
+};
+
 class JsonReader {
 public:
     JsonReader(Reading& reading, int doc) : r_(reading), doc_(doc) {}
 
     bool load() {
-        try {
-            json_ = Json::parse(r_.document(doc_).text);
-        } catch (const Json::parse_error& e) {
-            // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-            std::string what = e.what();
-            if (const std::size_t colon = what.find(": ", what.find("column")); colon != std::string::npos) what = what.substr(colon + 2);
-            r_.error(Where{doc_, e.byte > 0 ? static_cast<std::size_t>(e.byte - 1) : 0, {}}, "JSON syntax error: " + what);
+        // Without exceptions: nlohmann reports a syntax error as parse_error but a number too large
+        // for a double (`1e400`) as out_of_range, and an exception that escapes is an abort. On a
+        // failure a second pass finds where, as every reader of this project says it.
+        // A byte-order mark is cut off here rather than left to nlohmann, which would quote it in
+        // excerpts and read a file starting with half of one as a broken mark rather than a bad value.
+        const std::string& text = r_.document(doc_).text;
+        const std::string_view body = ai::withoutByteOrderMark(text);
+        const std::size_t bom = text.size() - body.size();
+        json_ = Json::parse(body.begin(), body.end(), nullptr, false);
+        if (json_.is_discarded()) {
+            ErrorFinder finder;
+            Json::sax_parse(body.begin(), body.end(), &finder);
+            r_.error(Where{doc_, bom + std::min(finder.offset, body.size()), {}}, finder.message);
             return false;
         }
         if (!json_.is_object()) {
@@ -116,7 +170,10 @@ private:
             if (required) r_.error(where(path), std::string("missing \"") + key + "\"");
             return !required;
         }
-        if (!it->is_number_integer() || it->get<std::int64_t>() < -2147483647 || it->get<std::int64_t>() > 2147483647) {
+        // Unsigned first: one beyond INT64_MAX read as a signed number would wrap to a small negative one.
+        const bool fits = it->is_number_unsigned() ? it->get<std::uint64_t>() <= 2147483647u
+                          : it->is_number_integer() && it->get<std::int64_t>() >= -2147483647 && it->get<std::int64_t>() <= 2147483647;
+        if (!fits) {
             r_.error(where(join(path, key)), std::string("expected an integer for \"") + key + "\"");
             return false;
         }
@@ -198,7 +255,7 @@ private:
         }
     }
 
-    void layerList(const Json& layers, const std::string& listPath, Map& m) {
+    void layerList(const Json& layers, const std::string& listPath, Map& m, int depth = 0) {
         for (std::size_t i = 0; i < layers.size(); ++i) {
             const std::string path = index(listPath, i);
             const Json& l = layers[i];
@@ -210,8 +267,10 @@ private:
             const std::string kind = type->get<std::string>();
             if (kind == "tilelayer") m.layers.push_back(tileLayer(l, path));
             if (kind == "objectgroup") m.layers.push_back(objectLayer(l, path));
-            if (kind == "group")
-                if (const Json* sub = member(l, path, "layers", Json::value_t::array)) layerList(*sub, join(path, "layers"), m);
+            if (kind == "group" && depth >= kMaxGroupDepth)
+                r_.error(where(path), "group layers nested deeper than " + std::to_string(kMaxGroupDepth));
+            else if (kind == "group")
+                if (const Json* sub = member(l, path, "layers", Json::value_t::array)) layerList(*sub, join(path, "layers"), m, depth + 1);
         }
     }
 
@@ -351,8 +410,9 @@ bool readJsonTileset(Reading& reading, int doc, Tileset& tileset) {
 
 std::size_t jsonPathOffset(std::string_view text, std::string_view path) {
     // Walks the text along the path (`key`, `.key`, `[n]` segments) without building a document:
-    // only called to place a diagnostic, on text nlohmann has already accepted.
-    std::size_t p = skipBlanks(text, 0);
+    // only called to place a diagnostic, on text nlohmann has already accepted (which skips a
+    // byte-order mark).
+    std::size_t p = skipBlanks(text, text.size() - ai::withoutByteOrderMark(text).size());
     std::size_t s = 0;
     while (s < path.size()) {
         if (path[s] == '.') ++s;
