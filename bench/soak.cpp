@@ -256,7 +256,7 @@ void printTable(const SoakOptions& o, const SoakReport& r, const RssTrack& rss, 
     std::printf("%-12s %llu in %.1f s wall, %.1f s CPU (%.0f ticks/s on the wall; each tick runs twice, the run and its twin)\n",
                 "ticks", static_cast<unsigned long long>(r.ticks), r.wallS, r.cpuS,
                 r.wallS > 0 ? static_cast<double>(r.ticks) / r.wallS : 0.0);
-    std::printf("%-12s %d (%d restarts: the hero died)\n", "runs", r.runs, r.runs - 1);
+    std::printf("%-12s %d (%d restart%s: the hero died)\n", "runs", r.runs, r.runs - 1, r.runs == 2 ? "" : "s");
     std::printf("%-12s min %zu, max %zu, %zu at the end; %llu spawned by generators, %llu died\n", "monsters", r.monstersMin,
                 r.monstersMax, r.monstersEnd, static_cast<unsigned long long>(r.generatorSpawns),
                 static_cast<unsigned long long>(r.monsterDeaths));
@@ -337,6 +337,11 @@ int runSoakBench(int argc, char** argv) {
     report.generators = generatorsFor(o.npcs);
     report.arenaSide = level.width;
     RssTrack rss(report.warmupTicks);
+    // The soak's own records (about 70 bytes a simulated second) are in place before the first sample.
+    const std::size_t samples = static_cast<std::size_t>(ticks / static_cast<std::uint64_t>(o.rssEvery)) + 1;
+    rss.reserve(samples);
+    report.rows.resize(samples);
+    report.rows.clear();
     Soak soak(o, level, load.files->brains);
     soak.play(ticks, rss, report);
     report.peakRss = peakResidentBytes();

@@ -177,6 +177,12 @@ std::uint64_t peakResidentBytes() {
     return 0;
 }
 
+void RssTrack::reserve(std::size_t count) {
+    // resize writes every element (so its pages are resident), clear keeps the capacity.
+    samples_.resize(count);
+    samples_.clear();
+}
+
 void RssTrack::sample(std::uint64_t tick, std::uint64_t bytes) { samples_.push_back({tick, bytes}); }
 
 std::size_t RssTrack::judged() const {

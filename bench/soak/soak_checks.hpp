@@ -116,6 +116,9 @@ class RssTrack {
 public:
     /// Samples at ticks before `warmupTicks` are kept (peak, CSV) but not judged.
     explicit RssTrack(std::uint64_t warmupTicks) : warmup_(warmupTicks) {}
+    /// Room for `count` samples, written once now: the samples of a long soak are memory too, and
+    /// taken as they come they would be growth of their own.
+    void reserve(std::size_t count);
     void sample(std::uint64_t tick, std::uint64_t bytes);
 
     struct Sample {

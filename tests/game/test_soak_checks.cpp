@@ -137,7 +137,7 @@ TEST_CASE("soak: NPC populations against the world's monsters, valid right after
     CHECK_FALSE(observer.found);
 }
 
-TEST_CASE("soak: a twin on another seed is a hash mismatch; one on the same seed agrees tick for tick", "[soak]") {
+TEST_CASE("soak: a twin on another seed is a hash mismatch, one on the same seed agrees tick for tick", "[soak]") {
     ArenaSpec spec;
     spec.npcs = 40;
     spec.worldObjects = 20;
@@ -178,6 +178,11 @@ TEST_CASE("soak: RSS growth compares medians of windows after the warm-up", "[so
     // 100 bytes a tick: the last tenth's median (tick 960) against the first tenth's (tick 140).
     CHECK(leak.growth() == 100 * (960 - 140));
     CHECK(spike.growth() == 0);  // one sample on a spike, even among the last ones, is not growth
+
+    RssTrack reserved(0);
+    reserved.reserve(1000);  // room made, nothing sampled
+    CHECK(reserved.samples().empty());
+    CHECK(reserved.growth() == 0);
 
     RssTrack short_(100);
     short_.sample(200, 5);

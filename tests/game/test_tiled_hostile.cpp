@@ -195,7 +195,7 @@ TEST_CASE("group layers nest 64 deep at most: deeper is an error, not a stack ov
     CHECK_THAT(jd.message, Catch::StartsWith("layers[0].layers[0].") && Catch::EndsWith(".layers[0]: group layers nested deeper than 64"));
 }
 
-TEST_CASE("a name that is not UTF-8 cannot go into a Tiled map: said, not an abort; tabs and CRs survive", "[tiled][write]") {
+TEST_CASE("a name that is not UTF-8 cannot go into a Tiled map: said, not an abort, and tabs and CRs survive", "[tiled][write]") {
     Level level = levelFrom("map:\n####\n#@X#\n####\n", "latin1.lvl");
     level.name = "caf\xe9";
     CHECK(tiledMapLosses(level, LevelFormat::Tmj) == std::vector<std::string>{"name 'caf\xe9' is not UTF-8 text (a Tiled map is UTF-8)"});
