@@ -9,9 +9,11 @@
 
 namespace deixis::game {
 
-Level buildArena(const ArenaSpec& spec) {
-    const int entities = std::max(1, spec.npcs) + std::max(0, spec.worldObjects);
-    const int side = std::max(24, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(entities) * spec.cellsPerEntity))) + 2);
+namespace {
+
+// The room itself: side x side cells, walled, with 2x2 pillars every pillarSpacing cells, the hero in
+// the middle, and the parameters a benchmark wants (no time limit, no drain, an immortal hero unless asked).
+Level arenaRoom(const ArenaSpec& spec, int side) {
     Level level;
     level.file = "<arena>";
     level.name = "Arena " + std::to_string(spec.npcs) + " NPCs / " + std::to_string(spec.worldObjects) + " objects";
@@ -39,6 +41,16 @@ Level buildArena(const ArenaSpec& spec) {
         P.heroMaxHealth = 1 << 30;
     }
     P.seed = spec.seed;
+    return level;
+}
+
+}  // namespace
+
+Level buildArena(const ArenaSpec& spec) {
+    const int entities = std::max(1, spec.npcs) + std::max(0, spec.worldObjects);
+    const int side = std::max(24, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(entities) * spec.cellsPerEntity))) + 2);
+    Level level = arenaRoom(spec, side);
+    auto at = [&](int x, int y) -> Tile& { return level.tiles[static_cast<std::size_t>(y * side + x)]; };
 
     // Free cells in a seeded order; keep the hero's 3x3 clear so nothing spawns on it.
     std::vector<int> cells;
