@@ -231,10 +231,11 @@ void World::deactivateChunk(std::uint32_t c) {
 void World::activateNearMovers() {
     // Sliding ice is kinematic: it never touches resting things, so it needs no chunk.
     const std::uint32_t until = tick_ + kActivationLinger;
+    const float margin = activationMargin(params());
     for (const std::uint32_t i : movers_) {
         if (kind_[i] == EntityKind::Block) continue;
         const Vec2 p = positions_[i];
-        const float r = radius_[i] + kActivationMargin;
+        const float r = radius_[i] + margin;
         const ChunkRange near = solidChunksIn({p.x - r, p.y - r}, {p.x + r, p.y + r});
         const auto nx = static_cast<std::uint32_t>(solidChunksX_);
         for (std::uint32_t cy = near.y0; cy <= near.y1; ++cy)

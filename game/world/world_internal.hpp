@@ -39,9 +39,11 @@ inline constexpr int kSolidChunkSide = 8;
 inline b2Vec2 chunkCorner(std::uint32_t cx, std::uint32_t cy) {
     return {static_cast<float>(cx * kSolidChunkSide), static_cast<float>(cy * kSolidChunkSide)};
 }
-// A chunk is active while the square around a moving thing, its radius plus this margin, overlaps it. Nothing moves
-// more than 0.2 m in a step and no resting solid reaches more than 0.5 m past its chunk, so every
-// pair that could touch in the coming step has both fixtures in Box2D before the step begins.
+// A chunk is active while the square around a moving thing, its radius plus a margin, overlaps it. No
+// resting solid reaches more than 0.5 m past its chunk, so a margin of 0.5 m plus the farthest anything
+// moves in one step puts both fixtures of every pair that could touch in the coming step into Box2D
+// before the step begins. At the default speeds nothing moves 0.2 m in a step; the margin is at least
+// kActivationMargin, and grows with the speeds a level sets (activationMargin).
 inline constexpr float kActivationMargin = 2.0f;
 // Ticks a chunk stays active after the last mover left its margin (no flicker at a crowd's edge).
 inline constexpr std::uint32_t kActivationLinger = 120;
@@ -109,6 +111,14 @@ inline int secondsToTicks(float s) { return static_cast<int>(std::lround(static_
 
 // Per-kind monster tuning relative to monster_speed; health in hit points.
 inline constexpr float kKindSpeed[kMonsterKindCount] = {1.0f, 1.2f, 1.35f, 1.1f};
+
+/// The activation margin for a level's speeds: the fastest mover's step (bolts, the hero, monsters of
+/// the fastest kind) plus 0.5 m of reach and 0.5 m of slack, and never under kActivationMargin.
+inline float activationMargin(const GameParams& p) {
+    float fastest = std::fmax(p.heroSpeed, p.boltSpeed);
+    for (float scale : kKindSpeed) fastest = std::fmax(fastest, p.monsterSpeed * scale);
+    return std::fmax(kActivationMargin, 1.0f + fastest * kTickSeconds);
+}
 inline constexpr std::int32_t kKindHealth[kMonsterKindCount] = {2, 1, 1, 2};
 
 /// 4-way direction (TickInput 1 E, 3 N, 5 W, 7 S) nearest to a facing vector; horizontal wins ties.

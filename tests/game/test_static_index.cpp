@@ -410,6 +410,17 @@ TEST_CASE("far from anything that moves, resting things have no fixtures yet sto
         for (int t = 0; t < 300; ++t) sim->tick({});
         CHECK(w.healthAt(g) == health - w.params().boltDamage);
     }
+    SECTION("a shot at the fastest bolt_speed a level may set hits a generator too") {
+        auto sim = testing::mindless(levelFrom("health_drain = 0\nbolt_range = 60\nbolt_speed = 100\ngenerator_cap = 0\nmap:\n" +
+                                               std::string(50, '#') + "\n#@" + row + "G#\n" + std::string(50, '#') + "\n"));
+        World& w = sim->world();
+        const std::uint32_t g = testing::firstOf(w, EntityKind::Generator);
+        const std::int32_t health = w.healthAt(g);
+        sim->tick({1, 0});
+        sim->tick({0, TickInput::kFire});
+        for (int t = 0; t < 120; ++t) sim->tick({});
+        CHECK(w.healthAt(g) == health - w.params().boltDamage);
+    }
     SECTION("line of sight sees resting ice whose chunk has no fixtures") {
         const std::string wall(50, '#'), open(48, '.');
         auto sim = testing::mindless(levelFrom("health_drain = 0\nmap:\n" + wall + "\n#@" + open.substr(1) + "#\n#" +
