@@ -6,6 +6,8 @@
 #include <tuple>
 
 #include "files/files.hpp"
+#include "files/named_path.hpp"
+#include "level/brain_files.hpp"
 #include "level/level_schema.hpp"
 #include "level/tiled_map.hpp"
 
@@ -147,9 +149,13 @@ private:
         return !r_.failed();
     }
 
-    std::string resolve(int doc, const std::string& relative) const {
-        const fs::path p(relative);
-        return p.is_absolute() ? relative : (fs::path(r_.document(doc).path).parent_path() / p).string();
+    // A file a map or tileset names (a tileset, an image) resolves like a level's brain: only inside the
+    // naming file's own tree or the project's assets/ and levels/, so a shared map cannot make the game
+    // open /etc/passwd. Empty with the reason in *why when it leads elsewhere.
+    std::string resolve(int doc, const std::string& named, std::string* why) const {
+        NamedPath where = resolveNamedPath(named, r_.document(doc).path, repoRoot());
+        if (!where.ok()) *why = std::move(where.error);
+        return where.path;
     }
 
     void depend(const std::string& file) {
@@ -161,8 +167,12 @@ private:
         for (Tileset& t : m_.tilesets) {
             if (!t.source.empty() && !loadExternal(t)) continue;
             for (const auto& [image, at] : t.images) {
-                const std::string file = resolve(t.doc, image);
                 std::string why;
+                const std::string file = image.empty() ? std::string() : resolve(t.doc, image, &why);
+                if (!why.empty()) {
+                    r_.error(at, "tileset image " + why);
+                    continue;
+                }
                 if (image.empty() || !readFile(file, &why))
                     r_.error(at, "cannot read tileset image '" + image + "'" + (why.empty() ? "" : " (" + why + ")"));
                 depend(file);
@@ -173,8 +183,12 @@ private:
     }
 
     bool loadExternal(Tileset& t) {
-        const std::string file = resolve(t.doc, t.source);
         std::string why;
+        const std::string file = resolve(t.doc, t.source, &why);
+        if (!why.empty()) {
+            r_.error(t.at, "tileset " + why);
+            return false;
+        }
         std::optional<std::string> text = readFile(file, &why);
         depend(file);
         if (!text) {

@@ -109,15 +109,38 @@ TEST_CASE("devices and FIFOs are not files: refused at once, never read forever 
     CHECK_FALSE(readFile(scratch().string(), &why));
     CHECK(why == "is a directory");
 
-    // Named by a map as its tileset: an error at the name.
-    for (const std::string& source : {std::string("/dev/zero"), fifo.string()}) {
-        const std::string t = tmxMap({kRoom}, "", "", "orientation=\"orthogonal\"",
-                                     "<tileset firstgid=\"1\" source=\"" + source + "\"/>");
-        const Diagnostic d = onlyErrorOf(t, "device.tmx");
-        CHECK(d.message == "cannot read tileset '" + source + "' (not a regular file (a device, FIFO or socket))");
-        CHECK(positionOf(d) == positionOf(t, source));
-    }
+    // Named by a map beside it as its tileset: an error at the name, not a wait.
+    const std::string t = tmxMap({kRoom}, "", "", "orientation=\"orthogonal\"", "<tileset firstgid=\"1\" source=\"fifo.tmx\"/>");
+    const LevelParse p = parseLevelFile(t, (scratch() / "device.tmx").string());
+    REQUIRE_FALSE(p.level.has_value());
+    REQUIRE(p.diagnostics.size() == 1);
+    CHECK(p.diagnostics[0].message == "cannot read tileset 'fifo.tmx' (not a regular file (a device, FIFO or socket))");
+    CHECK(positionOf(p.diagnostics[0]) == positionOf(t, "fifo.tmx"));
     fs::remove_all(scratch());
+}
+
+TEST_CASE("a map's tileset and image paths stay inside: absolute or escaping paths are refused unread", "[tiled][paths]") {
+    SECTION("tilesets") {
+        for (const std::string source : {"/dev/zero", "/etc/passwd", "../../../../../../../../../../etc/passwd"}) {
+            const std::string t = tmxMap({kRoom}, "", "", "orientation=\"orthogonal\"", "<tileset firstgid=\"1\" source=\"" + source + "\"/>");
+            const Diagnostic d = onlyErrorOf(t, "outside.tmx");
+            CHECK_THAT(d.message, Catch::StartsWith("tileset '" + source + "' "));
+            CHECK_THAT(d.message, Catch::Contains("absolute path") || Catch::Contains("leads to '/etc/passwd', outside"));
+            CHECK(positionOf(d) == positionOf(t, source));
+        }
+    }
+    SECTION("an embedded tileset's image") {
+        const std::string source = "../../../../../../../../../../etc/passwd";
+        const std::string t = tmxMap({kRoom}, "", "", "orientation=\"orthogonal\"",
+                                     "<tileset firstgid=\"1\" name=\"own\" tilewidth=\"32\" tileheight=\"32\" tilecount=\"1\" columns=\"1\">"
+                                     "<image source=\"" + source + "\" width=\"32\" height=\"32\"/></tileset>");
+        const LevelParse p = parseLevelFile(t, fixturePath("outside_image.tmx"));
+        bool refused = false;
+        for (const Diagnostic& d : p.diagnostics)
+            refused = refused || (d.message.starts_with("tileset image '" + source + "' leads to '/etc/passwd', outside") &&
+                                  positionOf(d) == positionOf(t, source));
+        CHECK(refused);
+    }
 }
 
 TEST_CASE("a Tiled map's brain path leading outside is an error at its property value", "[tiled][paths]") {
