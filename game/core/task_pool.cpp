@@ -53,9 +53,15 @@ void TaskPool::work(int part) {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             --pending_;
+            ++workerParts_;
         }
         done_.notify_one();
     }
+}
+
+std::uint64_t TaskPool::workerParts() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return workerParts_;
 }
 
 std::pair<int, int> TaskPool::range(int count, int part, int parts, int align) {

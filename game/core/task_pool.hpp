@@ -30,16 +30,20 @@ public:
     /// are multiples of `align` (so two parts never share a cache line of per-item bytes).
     static std::pair<int, int> range(int count, int part, int parts, int align = 64);
 
+    /// Parts the worker threads (not the caller) have run so far: tests check that threads really ran.
+    std::uint64_t workerParts() const;
+
 private:
     void work(int part);
 
     std::vector<std::thread> workers_;
-    std::mutex mutex_;
+    mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::condition_variable done_;
     const std::function<void(int)>* job_ = nullptr;
     std::uint64_t generation_ = 0;  // bumped per run(); workers run each generation once
     int pending_ = 0;               // workers still running the current job
+    std::uint64_t workerParts_ = 0; // parts run by workers, ever
     bool stop_ = false;
 };
 

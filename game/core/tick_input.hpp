@@ -6,6 +6,10 @@
 
 namespace deixis::game {
 
+/// One of the eight directions of TickInput::move, counter-clockwise from east (y grows upward,
+/// north is +y), or None. The values are TickInput::move's, so they convert both ways with a cast.
+enum class Direction : std::uint8_t { None, E, NE, N, NW, W, SW, S, SE };
+
 /// Quantized hero command for one tick (DOOM's ticcmd_t idea). Keyboard, replay file, script and
 /// autopilot all produce exactly this; recording writes it and the live game plays on what was written.
 struct TickInput {
@@ -32,6 +36,8 @@ inline MoveVector moveVector(std::uint8_t move) {
     constexpr MoveVector table[9] = {{0, 0}, {1, 0}, {d, d}, {0, 1}, {-d, d}, {-1, 0}, {-d, -d}, {0, -1}, {d, -d}};
     return move <= 8 ? table[move] : table[0];
 }
+
+inline MoveVector moveVector(Direction d) { return moveVector(static_cast<std::uint8_t>(d)); }
 
 /// A run of identical inputs.
 struct InputRun {

@@ -8,6 +8,7 @@
 #include "core/hash.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
+#include "level/monster_kinds.hpp"
 
 namespace deixis::game {
 
@@ -39,7 +40,7 @@ std::string repoRoot() {
 }
 
 std::string defaultBrainPath(MonsterKind kind) {
-    return (fs::path(repoRoot()) / "assets" / "brains" / (std::string(monsterKindName(kind)) + ".pl")).string();
+    return (fs::path(repoRoot()) / monsterKindDef(kind).defaultBrain).string();
 }
 
 BrainFiles loadBrainFiles(const Level& level) {

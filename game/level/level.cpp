@@ -2,6 +2,7 @@
 #include "level/level.hpp"
 
 #include "level/level_schema.hpp"
+#include "level/monster_kinds.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,13 +15,8 @@ using ai::Diagnostic;
 using ai::Severity;
 
 const char* monsterKindName(MonsterKind kind) {
-    switch (kind) {
-        case MonsterKind::Grunt: return "grunt";
-        case MonsterKind::Ghost: return "ghost";
-        case MonsterKind::Thief: return "thief";
-        case MonsterKind::SnoBee: return "snobee";
-    }
-    return "grunt";
+    const auto k = static_cast<int>(kind);
+    return kMonsterKinds[k >= 0 && k < kMonsterKindCount ? k : 0].name;
 }
 
 const char* defaultLegendHelp() {

@@ -1,16 +1,20 @@
 // The one table of level header keys and legend names that the .lvl and Tiled readers and writers share.
 #include "level/level_schema.hpp"
 
+#include <array>
 #include <charconv>
+#include <iterator>
 #include <cstdio>
 
 #include "files/named_path.hpp"
+#include "level/monster_kinds.hpp"
 
 namespace deixis::game {
 
 namespace {
 
-constexpr LegendName kLegendNames[] = {
+// Terrain, the hero and items; then every monster kind's monster and generator, from its row.
+constexpr LegendName kFixedNames[] = {
     {"floor", {Cell::Floor, MonsterKind::Grunt}, '.'},
     {"wall", {Cell::Wall, MonsterKind::Grunt}, '#'},
     {"door", {Cell::Door, MonsterKind::Grunt}, 'D'},
@@ -22,15 +26,20 @@ constexpr LegendName kLegendNames[] = {
     {"potion", {Cell::Potion, MonsterKind::Grunt}, '!'},
     {"block", {Cell::Block, MonsterKind::Grunt}, '='},
     {"egg", {Cell::Egg, MonsterKind::SnoBee}, 'e'},
-    {"grunt", {Cell::Monster, MonsterKind::Grunt}, 'g'},
-    {"ghost", {Cell::Monster, MonsterKind::Ghost}, 'o'},
-    {"thief", {Cell::Monster, MonsterKind::Thief}, 't'},
-    {"snobee", {Cell::Monster, MonsterKind::SnoBee}, 's'},
-    {"generator.grunt", {Cell::Generator, MonsterKind::Grunt}, 'G'},
-    {"generator.ghost", {Cell::Generator, MonsterKind::Ghost}, 'O'},
-    {"generator.thief", {Cell::Generator, MonsterKind::Thief}, 'T'},
-    {"generator.snobee", {Cell::Generator, MonsterKind::SnoBee}, 'S'},
 };
+constexpr std::size_t kFixedCount = std::size(kFixedNames);
+
+constexpr std::array<LegendName, kFixedCount + 2 * kMonsterKindCount> kLegendNames = [] {
+    std::array<LegendName, kFixedCount + 2 * kMonsterKindCount> a{};
+    for (std::size_t i = 0; i < kFixedCount; ++i) a[i] = kFixedNames[i];
+    for (int k = 0; k < kMonsterKindCount; ++k) {
+        const MonsterKindDef& d = kMonsterKinds[k];
+        const auto kind = static_cast<MonsterKind>(k);
+        a[kFixedCount + static_cast<std::size_t>(k)] = {d.name, {Cell::Monster, kind}, d.legend};
+        a[kFixedCount + kMonsterKindCount + static_cast<std::size_t>(k)] = {d.generatorName, {Cell::Generator, kind}, d.generatorLegend};
+    }
+    return a;
+}();
 
 /// A numeric header key: where its value goes and the accepted range (inclusive).
 struct KeySpec {

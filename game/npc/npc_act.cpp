@@ -12,7 +12,7 @@ void NpcSystem::act(World& world) {
     // Serial first: the shared hero field (read by every part), then the parts, then in NPC order the
     // steps that draw on the world's one RNG or take and break things, exactly as a single pass would.
     heroField_.update(world, static_cast<int>(std::ceil(perception_)) + 8);  // perception + room to route round a corner
-    fanOut([&](int part) { actRange(world, part); });
+    fanOut(world, [&](int part) { actRange(world, part); });
     for (auto& pp : kinds_) {
         if (!pp || pp->live == 0) continue;
         for (PartScratch& ps : parts_)
@@ -35,7 +35,8 @@ void NpcSystem::writeBodies(World& world) {
             if (!p.used[static_cast<std::size_t>(n)]) continue;
             if (body.steering) world.setVelocity(p.entity[static_cast<std::size_t>(n)], body.steer);
             if (body.turned) world.setFacing(p.entity[static_cast<std::size_t>(n)], body.facing);
-            body.steering = body.turned = 0;
+            if (body.scared) world.setFlags(p.entity[static_cast<std::size_t>(n)], body.afraid ? kFlagAfraid : 0, body.afraid ? 0 : kFlagAfraid);
+            body.steering = body.turned = body.scared = 0;
         }
     }
 }
@@ -101,10 +102,11 @@ void NpcSystem::actNpc(World& world, NpcPopulation& p, int npc, int part, PartSc
     turnGaze(world, p, npc);
     const bool afraid = d.legs >= 0 && grants[d.legs].behavior >= 0 &&
                         d.leaf[static_cast<std::size_t>(grants[d.legs].behavior)] == LeafBehavior::Flee;
-    // The afraid flag is this system's alone (the world never changes it): compare with what was last set.
+    // The afraid flag is this system's alone (the world never changes it): compare with what was last set,
+    // and write it with the steering in the serial pass (the world is locked while the parts run).
     if (afraid != (body.afraid != 0)) {
         body.afraid = afraid ? 1 : 0;
-        world.setFlags(p.entity[static_cast<std::size_t>(npc)], afraid ? kFlagAfraid : 0, afraid ? 0 : kFlagAfraid);
+        body.scared = 1;
     }
 }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "level/monster_kinds.hpp"
+
 namespace deixis::game {
 
 const char* sensorName(int sensor) {
@@ -15,23 +17,18 @@ const char* sensorName(int sensor) {
 
 AppraisalValue appraise(MonsterKind self, EntityKind kind, std::uint32_t flags, float distance, float radius,
                         bool heroPowered) {
-    AppraisalValue a;
+    // What differs by kind is in its row (level/monster_kinds.hpp); threats are threats to everyone.
+    const MonsterKindDef& me = monsterKindDef(self);
+    AppraisalValue a{0.02f, 0.0f};
     switch (kind) {
-        case EntityKind::Hero:
-            a.interest = 1.0f;
-            a.valence = heroPowered ? -1.0f : (self == MonsterKind::Thief ? -0.5f : 1.0f);
-            break;
+        case EntityKind::Hero: a = {1.0f, heroPowered ? -1.0f : me.heroValence}; break;
         case EntityKind::Treasure:
-        case EntityKind::Key:
-            if (self == MonsterKind::Thief) a = {0.8f, 0.8f};
-            else a = {0.02f, 0.0f};
-            break;
+        case EntityKind::Key: a = {me.loot.interest, me.loot.valence}; break;
         case EntityKind::Block:
             if (flags & kFlagSliding) a = {1.0f, -1.0f};
-            else if (self == MonsterKind::SnoBee) a = {0.5f, 0.0f};
-            else a = {0.02f, 0.0f};
+            else a = {me.restingIce.interest, me.restingIce.valence};
             break;
-        default: a = {0.02f, 0.0f}; break;
+        default: break;
     }
     // Closer things matter more, but never drop below half: a far hero is still the hero.
     const float fade = radius > 0 ? 1.0f - 0.5f * std::fmin(distance / radius, 1.0f) : 1.0f;

@@ -61,6 +61,7 @@ struct NpcBody {
     std::uint8_t afraid = 0;        // kFlagAfraid as last set on the entity
     std::uint8_t steering = 0;      // act chose a velocity (steer) to write to the body this tick
     std::uint8_t turned = 0;        // act changed the facing: write it to the entity this tick
+    std::uint8_t scared = 0;        // act changed `afraid`: write kFlagAfraid to the entity this tick
     Vec2 steer;
 };
 
@@ -86,8 +87,9 @@ struct Candidate {
 };
 
 /// Interest (monitoring priority, 0..1) and valence (-1 threat .. +1 desire) of an object for an NPC of
-/// `self` kind: the hero matters to everyone (a threat while powered, and to a thief), treasure and keys
-/// to thieves, ice blocks to sno-bees, a sliding block to everyone; interest fades with distance.
+/// `self` kind: the hero matters to everyone (a threat while powered), and the rest as the kind's row
+/// says (level/monster_kinds.hpp: thieves want loot, sno-bees watch ice); a sliding block threatens
+/// everyone; interest fades with distance.
 struct AppraisalValue {
     float interest = 0, valence = 0;
 };

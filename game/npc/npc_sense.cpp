@@ -29,7 +29,7 @@ void NpcSystem::sense(const World& world) {
                                                        std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
     else if (shoveWatch_ > 0) --shoveWatch_;
     gatherBodies(world);
-    fanOut([&](int part) { senseRange(world, part, shove); });
+    fanOut(world, [&](int part) { senseRange(world, part, shove); });
 }
 
 void NpcSystem::gatherBodies(const World& world) {

@@ -14,6 +14,7 @@ NpcSystem::NpcSystem(const World& world, std::shared_ptr<const BrainSet> brains,
     options_.senseInterval = std::clamp(options_.senseInterval, 1, 64);
     options_.scanInterval = std::clamp(options_.scanInterval, 1, 1024);
     options_.threads = std::clamp(options_.threads, 1, 16);
+    options_.minParallelNpcs = std::max(options_.minParallelNpcs, 0);
     options_.scanInterval = (options_.scanInterval + options_.senseInterval - 1) / options_.senseInterval * options_.senseInterval;
     perception_ = world.params().perceptionRadius;
     pool_ = std::make_unique<TaskPool>(options_.threads);
@@ -201,21 +202,22 @@ void NpcSystem::applyPopulation(const World& world) {
     arrivals_.clear();
 }
 
-void NpcSystem::fanOut(const std::function<void(int)>& job) {
+void NpcSystem::fanOut(const World& world, const std::function<void(int)>& job) {
     // Waking the workers costs tens of microseconds a phase: below a few hundred NPCs that is more than
     // the work, so the parts then run one after another here (the same parts, so the same results).
+    const World::Lock lock(world);
     int live = 0;
     for (const auto& p : kinds_)
         if (p) live += p->live;
-    if (live >= kParallelNpcs) {
+    if (live >= options_.minParallelNpcs) {
         pool_->run(job);
         return;
     }
     for (int part = 0; part < pool_->threads(); ++part) job(part);
 }
 
-void NpcSystem::think() {
-    fanOut([&](int part) { thinkRange(part); });
+void NpcSystem::think(const World& world) {
+    fanOut(world, [&](int part) { thinkRange(part); });
 }
 
 void NpcSystem::thinkRange(int part) {

@@ -39,6 +39,10 @@ struct NpcOptions {
     /// phase splits every kind's NPCs into contiguous parts; what touches shared state (the RNG, kills,
     /// loot) runs afterwards in NPC order, so the hashes are the same for any thread count.
     int threads = 1;
+    /// Live NPCs from which the phases run their parts on the pool's threads; below it they run one after
+    /// another on the calling thread (waking workers costs more than a few hundred NPCs' work). The same
+    /// parts either way, so the same hashes. Tests set 0 to run the workers on small levels.
+    int minParallelNpcs = 512;
 };
 
 /// Every NPC of one monster kind, structure-of-arrays, running that kind's brain. NPCs are addressed by
@@ -91,8 +95,9 @@ public:
     /// Perception into working memory and sensor masks. Reads the world, and its events so far this
     /// tick (a shoved ice block is heard at once).
     void sense(const World& world);
-    /// Every kind's rules to closure, batched, then its goal network: each behavior's target slot.
-    void think();
+    /// Every kind's rules to closure, batched, then its goal network: each behavior's target slot. Reads
+    /// nothing of the world (which it locks while the parts run).
+    void think(const World& world);
     /// Arbitration of legs, gaze and hands, then the granted behaviors steer, take and break things.
     void act(World& world);
     /// Notes the tick's Spawned and Died monster events; the population follows at the next sense (a
@@ -127,6 +132,8 @@ public:
     std::pair<int, int> memoryUse(std::uint32_t entityIndex) const;
     /// The population of one kind, or null when the kind has no brain.
     const NpcPopulation* population(MonsterKind kind) const { return kinds_[static_cast<std::size_t>(kind)].get(); }
+    /// Parts of the NPC phases that ran on worker threads so far (0 with one thread or few NPCs).
+    std::uint64_t workerParts() const { return pool_->workerParts(); }
 
 private:
     /// Per-part scratch of the parallel phases (no allocation per tick in steady state).
@@ -157,10 +164,10 @@ private:
     void release(NpcPopulation& p, int npc);
     void applyPopulation(const World& world);
     void grow(NpcPopulation& p, int capacity);
-    /// Runs job(part) for every part: on the pool's threads with kParallelNpcs live NPCs or more,
-    /// else one after another on this thread.
-    void fanOut(const std::function<void(int)>& job);
-    static constexpr int kParallelNpcs = 512;
+    /// Runs job(part) for every part: on the pool's threads with options_.minParallelNpcs live NPCs or
+    /// more, else one after another on this thread. The world is locked meanwhile (World::Lock): the
+    /// parts only read it, and write their own NPCs' rows.
+    void fanOut(const World& world, const std::function<void(int)>& job);
 
     // Sense (npc_sense.cpp).
     void gatherBodies(const World& world);

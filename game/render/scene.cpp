@@ -22,20 +22,10 @@ Instance tileInstance(int x, int y, Shape shape, Colour colour) {
     return inst;
 }
 
-Shape monsterShape(game::MonsterKind kind) {
-    switch (kind) {
-        case game::MonsterKind::Grunt: return Shape::Grunt;
-        case game::MonsterKind::Ghost: return Shape::Ghost;
-        case game::MonsterKind::Thief: return Shape::Thief;
-        case game::MonsterKind::SnoBee: return Shape::SnoBee;
-    }
-    return Shape::Grunt;
-}
+// A monster's look is its kind's row (level/monster_kinds.hpp): the shader's shape and the body colour.
+Shape monsterShape(game::MonsterKind kind) { return static_cast<Shape>(game::monsterKindDef(kind).sprite); }
 
-Colour monsterColour(game::MonsterKind kind) {
-    const auto i = static_cast<std::size_t>(kind);
-    return i < 4 ? palette::kMonster[i] : palette::kGrunt;
-}
+Colour monsterColour(game::MonsterKind kind) { return palette::kMonster[static_cast<std::size_t>(kind)]; }
 
 // Draw layer of an entity kind: items under blocks under walkers under bolts. Doors are drawn with the
 // terrain (a closed door is a Door tile), so they get no entity instance.

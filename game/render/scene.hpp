@@ -1,9 +1,12 @@
 // World -> instance lists: what the renderer draws, in world metres, plus the HUD numbers and the palette.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "level/monster_kinds.hpp"
 
 namespace deixis::game {
 class World;
@@ -96,10 +99,6 @@ inline constexpr Colour kWall{0.42f, 0.36f, 0.56f, 1};
 inline constexpr Colour kDoor{0.60f, 0.38f, 0.16f, 1};
 inline constexpr Colour kExit{0.10f, 0.75f, 0.55f, 1};
 inline constexpr Colour kHero{0.20f, 0.62f, 1.00f, 1};
-inline constexpr Colour kGrunt{0.86f, 0.22f, 0.18f, 1};
-inline constexpr Colour kGhost{0.88f, 0.86f, 0.96f, 0.9f};
-inline constexpr Colour kThief{0.30f, 0.78f, 0.26f, 1};
-inline constexpr Colour kSnoBee{1.00f, 0.52f, 0.12f, 1};
 inline constexpr Colour kAfraid{0.22f, 0.30f, 0.95f, 1};
 inline constexpr Colour kTreasure{1.00f, 0.82f, 0.18f, 1};
 inline constexpr Colour kFood{0.92f, 0.30f, 0.30f, 1};
@@ -112,8 +111,15 @@ inline constexpr Colour kHudPanel{0.0f, 0.0f, 0.0f, 0.72f};
 inline constexpr Colour kHudText{0.92f, 0.92f, 0.95f, 1};
 inline constexpr Colour kHudHealth{0.30f, 0.85f, 0.35f, 1};
 inline constexpr Colour kHudHealthLow{0.95f, 0.25f, 0.20f, 1};
-/// Body colour of a monster kind (index = game::MonsterKind).
-inline constexpr Colour kMonster[4] = {kGrunt, kGhost, kThief, kSnoBee};
+/// Body colour of a monster kind (index = game::MonsterKind): its row's (level/monster_kinds.hpp).
+inline constexpr std::array<Colour, game::kMonsterKindCount> kMonster = [] {
+    std::array<Colour, game::kMonsterKindCount> a{};
+    for (int k = 0; k < game::kMonsterKindCount; ++k) {
+        const float* c = game::kMonsterKinds[k].colour;
+        a[static_cast<std::size_t>(k)] = {c[0], c[1], c[2], c[3]};
+    }
+    return a;
+}();
 }  // namespace palette
 
 }  // namespace deixis::render

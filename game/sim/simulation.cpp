@@ -27,7 +27,7 @@ std::uint64_t Simulation::tick(TickInput input, TickObserver* observer) {
     done(TickPhase::Input);
     npcs_->sense(*world_);      // perception into working memory, sensor masks
     done(TickPhase::Sense);
-    npcs_->think();             // rules to closure, goals -> each behavior's target
+    npcs_->think(*world_);           // rules to closure, goals -> each behavior's target
     done(TickPhase::Think);
     npcs_->act(*world_);        // arbitration -> steering, loot, broken ice
     done(TickPhase::Act);

@@ -1,4 +1,8 @@
-# deixis_world: the Box2D world: entities and bodies, game mechanics, queries, the grid, the state hash, events.
-add_library(deixis_world STATIC world.cpp world_bodies.cpp world_mechanics.cpp world_queries.cpp world_hash.cpp events.cpp
-                                grid.cpp static_index.cpp)
+# deixis_world: the world of one run: the entity table, the Box2D bridge, the game's rules, queries, the grid, events.
+add_library(deixis_world STATIC
+  world.cpp world_queries.cpp world_state.cpp   # the facade, its queries, births and deaths
+  entity_table.cpp                              # entities: columns, side rows, rosters, the hash cache
+  physics_bridge.cpp                            # everything Box2D knows
+  rules_hero.cpp rules_damage.cpp rules_pickups.cpp rules_doors.cpp rules_generators.cpp rules_ice.cpp
+  events.cpp grid.cpp static_index.cpp)
 target_link_libraries(deixis_world PUBLIC deixis_level deixis_core box2d::box2d PRIVATE deixis_warnings)

@@ -43,6 +43,14 @@ enum class Cause : std::uint8_t {
 const char* eventKindName(EventKind kind);
 const char* causeName(Cause cause);
 
+/// Who did something, as an event names it (invalid id when nobody); its kinds describe it even after
+/// it is gone.
+struct EventActor {
+    EntityId id;
+    EntityKind kind = EntityKind::Hero;
+    MonsterKind monster = MonsterKind::Grunt;
+};
+
 /// One thing that happened. `by` is who did it (a monster, the hero, a block, a generator), when
 /// anyone did; `byKind`/`byMonster` describe it even after it is gone. Positions are where the
 /// subject was at that moment (metres).

@@ -1,32 +1,18 @@
-// The world: builds Box2D bodies from a level, owns the entity slots and applies control requests between steps.
+// The world's facade: building a level's entities in file order, the phases of a tick, control between ticks, the hash.
 #include "world/world.hpp"
 
 #include <algorithm>
-#include <box2d/box2d.h>
+#include <cassert>
 #include <cmath>
 
-#include "world/world_internal.hpp"
+#include "level/monster_kinds.hpp"
+#include "world/entity_kinds.hpp"
+#include "world/world_rules.hpp"
+#include "world/world_state.hpp"
 
 namespace deixis::game {
 
-using namespace world_detail;
-
-const char* entityKindName(EntityKind kind) {
-    switch (kind) {
-        case EntityKind::Hero: return "hero";
-        case EntityKind::Monster: return "monster";
-        case EntityKind::Generator: return "generator";
-        case EntityKind::Bolt: return "bolt";
-        case EntityKind::Key: return "key";
-        case EntityKind::Treasure: return "treasure";
-        case EntityKind::Food: return "food";
-        case EntityKind::Potion: return "potion";
-        case EntityKind::Block: return "block";
-        case EntityKind::Egg: return "egg";
-        case EntityKind::Door: return "door";
-    }
-    return "?";
-}
+const char* entityKindName(EntityKind kind) { return entityKindDef(kind).name; }
 
 const char* outcomeName(Outcome outcome) {
     switch (outcome) {
@@ -38,288 +24,206 @@ const char* outcomeName(Outcome outcome) {
     return "?";
 }
 
-World::World(const Level& level) : level_(level), grid_(level), rng_(level.params.seed) {
-    physics_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
-    // Box2D's automatic ClearForces walks every body after every step; forces are rare here (steering
-    // sets velocities), so physics() clears them only after a step that had some.
-    physics_->SetAutoClearForces(false);
-    physics_->SetAllowSleeping(false);  // fixed sleep setting: nothing sleeps, nothing wakes by surprise
-    // No continuous collision: nothing here is fast or thin enough to tunnel (walls are 1 m, the
-    // fastest walker moves 0.1 m per tick, bolts are sensors), so the TOI pass would be pure cost.
-    physics_->SetContinuousPhysics(false);
-    listener_ = std::make_unique<ContactListener>();
-    listener_->world = this;
-    physics_->SetContactListener(listener_.get());
-    cellOwner_.assign(static_cast<std::size_t>(level.width * level.height), EntityId::kNone);
-    resting_ = StaticIndex(level.width, level.height);
-    moving_ = StaticIndex(level.width, level.height);
-    solidChunksX_ = std::max(1, (level.width + kSolidChunkSide - 1) / kSolidChunkSide);
-    solidChunksY_ = std::max(1, (level.height + kSolidChunkSide - 1) / kSolidChunkSide);
-    solidChunks_.resize(static_cast<std::size_t>(solidChunksX_) * static_cast<std::size_t>(solidChunksY_));
-    buildWalls();
+namespace {
 
-    const Vec2 heroPos = cellCenter({level.heroX, level.heroY});
-    heroIndex_ = createEntity(EntityKind::Hero, MonsterKind::Grunt, heroPos, Cause::Level);
-    heroStepStart_ = std::make_unique<b2Transform>(body_[heroIndex_]->GetTransform());
+/// The chunk activation margin for a level's speeds: the fastest mover's step (bolts, the hero,
+/// monsters of the fastest kind) plus 0.5 m of reach and 0.5 m of slack, never under kActivationMargin.
+float activationMargin(const GameParams& p) {
+    float fastest = std::fmax(p.heroSpeed, p.boltSpeed);
+    for (const MonsterKindDef& k : kMonsterKinds) fastest = std::fmax(fastest, p.monsterSpeed * k.speedScale);
+    return std::fmax(kActivationMargin, 1.0f + fastest * kTickSeconds);
+}
+
+EntityKind placedKind(Cell cell) {
+    switch (cell) {
+        case Cell::Key: return EntityKind::Key;
+        case Cell::Treasure: return EntityKind::Treasure;
+        case Cell::Food: return EntityKind::Food;
+        case Cell::Potion: return EntityKind::Potion;
+        case Cell::Block: return EntityKind::Block;
+        case Cell::Egg: return EntityKind::Egg;
+        case Cell::Monster: return EntityKind::Monster;
+        case Cell::Generator: return EntityKind::Generator;
+        default: return EntityKind::Door;  // terrain: not placed as an entity
+    }
+}
+
+}  // namespace
+
+World::World(const Level& level) : level_(level), state_(std::make_unique<WorldState>(level_, entities_)) {
+    WorldState& w = *state_;
+    // Bodies in file order: the hero, the doors (top row first), then the placements as the file has them.
+    const std::uint32_t hero = w.create(EntityKind::Hero, MonsterKind::Grunt, cellCenter({level.heroX, level.heroY}), Cause::Level);
+    HeroRow row;
+    row.entity = entities_.idAt(hero);
+    w.heroes.push_back(row);
     for (int y = level.height - 1; y >= 0; --y)
         for (int x = 0; x < level.width; ++x)
-            if (level.tile(x, y) == Tile::Door)
-                createEntity(EntityKind::Door, MonsterKind::Grunt, cellCenter({x, y}), Cause::Level);
+            if (level.tile(x, y) == Tile::Door) w.create(EntityKind::Door, MonsterKind::Grunt, cellCenter({x, y}), Cause::Level);
     for (const Placement& p : level.placements) {
-        const Vec2 pos = cellCenter({p.x, p.y});
-        switch (p.cell) {
-            case Cell::Key: createEntity(EntityKind::Key, p.kind, pos, Cause::Level); break;
-            case Cell::Treasure: createEntity(EntityKind::Treasure, p.kind, pos, Cause::Level); break;
-            case Cell::Food: createEntity(EntityKind::Food, p.kind, pos, Cause::Level); break;
-            case Cell::Potion: createEntity(EntityKind::Potion, p.kind, pos, Cause::Level); break;
-            case Cell::Block: createEntity(EntityKind::Block, p.kind, pos, Cause::Level); break;
-            case Cell::Egg: createEntity(EntityKind::Egg, MonsterKind::SnoBee, pos, Cause::Level); break;
-            case Cell::Monster: createEntity(EntityKind::Monster, p.kind, pos, Cause::Level); break;
-            case Cell::Generator: {
-                const std::uint32_t g = createEntity(EntityKind::Generator, p.kind, pos, Cause::Level);
-                // A Tiled object's own interval/cap; unset keeps the level-wide values createEntity set.
-                if (p.generatorInterval) timer_[g] = spawnInterval_[g] = std::max(1, secondsToTicks(*p.generatorInterval));
-                if (p.generatorCap) spawnCap_[g] = *p.generatorCap;
-                break;
-            }
-            default: break;
+        const EntityKind kind = placedKind(p.cell);
+        if (kind == EntityKind::Door) continue;
+        const MonsterKind mk = kind == EntityKind::Egg ? MonsterKind::SnoBee : p.kind;
+        const std::uint32_t i = w.create(kind, mk, cellCenter({p.x, p.y}), Cause::Level);
+        if (kind != EntityKind::Generator) continue;
+        // A Tiled object's own interval and cap; unset keeps the level-wide values create set.
+        GeneratorRow schedule = entities_.generators()[i];
+        if (p.generatorInterval) {
+            schedule.interval = std::max(1, secondsToTicks(*p.generatorInterval));
+            entities_.setTimer(i, schedule.interval);
         }
+        if (p.generatorCap) schedule.cap = *p.generatorCap;
+        entities_.setSchedule(i, schedule);
     }
-    health_[heroIndex_] = level.params.heroHealth;
-    invalidateHash(heroIndex_);
 }
 
-World::~World() {
-    // The listener and bodies die with the b2World; drop the listener pointer first.
-    if (physics_) physics_->SetContactListener(nullptr);
+World::~World() = default;
+
+void World::assertUnlocked() const { assert(!locked_ && "the world is locked: a parallel part may only read it"); }
+
+// --- Phases --------------------------------------------------------------------------------------------
+
+void World::beginTick() {
+    assertUnlocked();
+    state_->events.clear();
 }
 
-std::uint32_t World::allocate(EntityKind kind, MonsterKind monsterKind) {
-    std::uint32_t i;
-    if (!freeSlots_.empty()) {
-        i = freeSlots_.back();
-        freeSlots_.pop_back();
-        ++generation_[i];
-    } else {
-        i = static_cast<std::uint32_t>(kind_.size());
-        kind_.push_back(kind);
-        monsterKind_.push_back(monsterKind);
-        generation_.push_back(0);
-        alive_.push_back(0);
-        positions_.push_back({});
-        body_.push_back(nullptr);
-        fixture_.push_back(nullptr);
-        radius_.push_back(0);
-        facing_.push_back({1, 0});
-        health_.push_back(0);
-        flags_.push_back(0);
-        timer_.push_back(0);
-        cooldown_.push_back(0);
-        spawnInterval_.push_back(0);
-        spawnCap_.push_back(0);
-        parent_.push_back({});
-        slideDir_.push_back(0);
-        cell_.push_back({});
-        hashCache_.push_back(0);
-        hashValid_.push_back(0);
-        if (i % kHashGroupSlots == 0) {
-            groupHash_.push_back(0);
-            groupHashValid_.push_back(0);
-        }
-    }
-    kind_[i] = kind;
-    monsterKind_[i] = monsterKind;
-    alive_[i] = 1;
-    positions_[i] = {};
-    body_[i] = nullptr;
-    fixture_[i] = nullptr;
-    radius_[i] = 0;
-    facing_[i] = {1, 0};
-    health_[i] = 1;
-    flags_[i] = 0;
-    timer_[i] = 0;
-    cooldown_[i] = 0;
-    spawnInterval_[i] = 0;
-    spawnCap_[i] = 0;
-    parent_[i] = {};
-    slideDir_[i] = 0;
-    cell_[i] = {};
-    invalidateHash(i);
-    return i;
+void World::applyInput(TickInput input) {
+    assertUnlocked();
+    rules::heroInput(*state_, state_->heroes.front(), input);
 }
 
-std::uint32_t World::createEntity(EntityKind kind, MonsterKind monsterKind, Vec2 position, Cause cause) {
-    const std::uint32_t i = allocate(kind, monsterKind);
-    const GameParams& P = level_.params;
-    const BodySpec spec = bodySpec(kind, P);
-    positions_[i] = position;
-    radius_[i] = spec.size;
-    if (spec.claimsCell) {
-        const CellPos cell = cellOf(position);
-        cell_[i] = cell;
-        if (grid_.inside(cell.x, cell.y)) cellOwner_[static_cast<std::size_t>(grid_.index(cell.x, cell.y))] = i;
-        if (spec.blocksWalkers) grid_.occupy(cell.x, cell.y);
-    }
-    switch (kind) {  // starting hit points and timers
-        case EntityKind::Hero: health_[i] = P.heroHealth; break;
-        case EntityKind::Monster: health_[i] = kKindHealth[static_cast<int>(monsterKind)]; break;
-        case EntityKind::Generator:
-            health_[i] = P.generatorHealth;
-            timer_[i] = spawnInterval_[i] = std::max(1, secondsToTicks(P.generatorInterval));
-            spawnCap_[i] = P.generatorCap;
-            break;
-        case EntityKind::Egg: {
-            // Eggs hatch at staggered times (world RNG, in creation order) so a field does not burst at once.
-            const int base = std::max(1, secondsToTicks(P.eggHatch));
-            const std::uint32_t jitter = rng_.below(static_cast<std::uint32_t>(base / 2 + 1));
-            timer_[i] = base + static_cast<std::int32_t>(jitter);
-            break;
-        }
-        default: break;
-    }
-    attachPhysics(i);
-    invalidateHash(i);  // health, timer and cell were written
-    // The indexes hold positions as Box2D reports them (a body's position is exactly its definition's),
-    // so queries compute bit-identical distances.
-    const auto k8 = static_cast<std::uint8_t>(kind);
-    if (body_[i]) {
-        movers_.insert(std::lower_bound(movers_.begin(), movers_.end(), i), i);
-        moving_.insert(i, generation_[i], k8, position.x, position.y);
-    } else {
-        resting_.insert(i, generation_[i], k8, position.x, position.y);
-    }
-    if (isTimed(kind)) timed_.insert(std::lower_bound(timed_.begin(), timed_.end(), i), i);
-    if (kind == EntityKind::Monster) {
-        // Sorted insert: a reused slot can have a lower index than monsters already listed.
-        const EntityId id = idAt(i);
-        monsters_.insert(std::lower_bound(monsters_.begin(), monsters_.end(), id), id);
-    }
-    report(EventKind::Spawned, cause, i, {});
-    return i;
+void World::physics() {
+    assertUnlocked();
+    WorldState& w = *state_;
+    w.flushPending();
+    w.physics.step(w.tick, activationMargin(w.params), w.heroSlots());
+    for (const std::uint32_t i : entities_.movers())  // sliding ice has its own list
+        if (entities_.kind(i) != EntityKind::Block) w.index.moving.move(i, entities_.position(i).x, entities_.position(i).y);
 }
 
-void World::destroyEntity(std::uint32_t i, Cause cause, Actor by) {
-    if (!aliveAt(i)) return;
-    report(EventKind::Died, cause, i, by);
-    const EntityKind k = kind_[i];
-    if (k == EntityKind::Block || k == EntityKind::Generator || k == EntityKind::Egg || k == EntityKind::Door) {
-        const CellPos c = cell_[i];
-        if (grid_.inside(c.x, c.y)) {
-            auto& owner = cellOwner_[static_cast<std::size_t>(grid_.index(c.x, c.y))];
-            if (owner == i) owner = EntityId::kNone;
-            const bool blocked = k != EntityKind::Door && !(k == EntityKind::Block && (flags_[i] & kFlagSliding));
-            if (blocked) grid_.vacate(c.x, c.y);
-        }
+void World::mechanics() {
+    assertUnlocked();
+    WorldState& w = *state_;
+    // Last tick's hurt flash ends, for the few it was set on (a pass over every slot would cost the
+    // world's size each tick). A slot reused since holds a new entity: clearing it again is harmless.
+    for (const std::uint32_t i : w.hurt) entities_.setFlags(i, 0, kFlagHurt);
+    w.hurt.clear();
+    for (HeroRow& h : w.heroes) {
+        h.hurtBy = Cause::None;
+        h.hurtActor = {};
     }
-    if (k == EntityKind::Monster) {
-        const EntityId id = idAt(i);
-        const auto at = std::lower_bound(monsters_.begin(), monsters_.end(), id);
-        if (at != monsters_.end() && *at == id) monsters_.erase(at);
-    }
-    if (!resting_.remove(i) && k == EntityKind::Block)
-        sliding_.erase(std::remove(sliding_.begin(), sliding_.end(), i), sliding_.end());
-    moving_.remove(i);
-    if (body_[i]) movers_.erase(std::lower_bound(movers_.begin(), movers_.end(), i));
-    if (isTimed(k)) timed_.erase(std::lower_bound(timed_.begin(), timed_.end(), i));
-    detachPhysics(i);
-    alive_[i] = 0;
-    invalidateHash(i);  // its slot group's word loses it
-    freeSlots_.push_back(i);
+    rules::boltHits(w);
+    for (HeroRow& h : w.heroes) rules::heroTouches(w, h);
+    rules::updateBlocks(w);
+    rules::updateTimers(w);
+    rules::updateHeroes(w);
+    w.flushPending();
+    ++w.tick;
+    if (w.outcome == Outcome::Running && w.params.timeLimit > 0.0f && static_cast<int>(w.tick) >= secondsToTicks(w.params.timeLimit))
+        w.outcome = Outcome::TimeUp;
 }
 
-void World::flushPending() {
-    // Kills first (in request order, duplicates harmless), then spawns in request order.
-    for (const PendingKill& k : pendingKills_)
-        if (alive(k.id)) destroyEntity(k.id.index, k.cause, alive(k.by) ? actorAt(k.by.index) : Actor{});
-    pendingKills_.clear();
-    for (const Pending& p : pendingSpawns_) {
-        if (p.kind == EntityKind::Hero) continue;  // exactly one hero
-        const std::uint32_t i = createEntity(p.kind, p.monsterKind, p.position, p.cause);
-        parent_[i] = p.parent;
-        invalidateHash(i);
-    }
-    pendingSpawns_.clear();
-}
-
+const std::vector<WorldEvent>& World::events() const { return state_->events; }
+const Grid& World::grid() const { return state_->grid; }
+std::uint32_t World::tickCount() const { return state_->tick; }
+Outcome World::outcome() const { return state_->outcome; }
+const HeroTable& World::heroes() const { return state_->heroes; }
 
 // --- Control -------------------------------------------------------------------------------------------
 
+Rng& World::rng() {
+    assertUnlocked();
+    return state_->rng;
+}
+const Rng& World::rng() const { return state_->rng; }
+
 void World::setVelocity(EntityId id, Vec2 velocity) {
-    if (alive(id) && body_[id.index] && body_[id.index]->GetType() == b2_dynamicBody) body_[id.index]->SetLinearVelocity(toB2(velocity));
+    assertUnlocked();
+    if (alive(id)) state_->physics.setVelocity(id.index, velocity);
 }
 
 void World::applyForce(EntityId id, Vec2 force) {
-    if (alive(id) && body_[id.index] && body_[id.index]->GetType() == b2_dynamicBody) {
-        body_[id.index]->ApplyForceToCenter(toB2(force), true);
-        forcesApplied_ = true;
-    }
+    assertUnlocked();
+    if (alive(id)) state_->physics.applyForce(id.index, force);
 }
 
 void World::setFacing(EntityId id, Vec2 facing) {
-    if (!alive(id)) return;
-    facing_[id.index] = facing;
-    invalidateHash(id.index);
+    assertUnlocked();
+    if (alive(id)) entities_.setFacing(id.index, facing);
 }
 
 void World::setFlags(EntityId id, std::uint32_t set, std::uint32_t clear) {
+    assertUnlocked();
     if (!alive(id)) return;
-    flags_[id.index] = (flags_[id.index] & ~clear) | set;
-    if (set & kFlagHurt) hurt_.push_back(id.index);  // so that mechanics() clears it like its own
-    invalidateHash(id.index);
-}
-
-void World::markHurt(std::uint32_t i) {
-    flags_[i] |= kFlagHurt;
-    hurt_.push_back(i);
-    invalidateHash(i);
+    entities_.setFlags(id.index, set, clear);
+    if (set & kFlagHurt) state_->hurt.push_back(id.index);  // so that mechanics() clears it like its own
 }
 
 void World::requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position) {
-    pendingSpawns_.push_back({kind, monsterKind, position, {}, Cause::None});
+    assertUnlocked();
+    state_->pendingSpawns.push_back({kind, monsterKind, position, {}, Cause::None});
 }
 
 void World::requestKill(EntityId id) {
-    if (alive(id) && id.index != heroIndex_) pendingKills_.push_back({id, Cause::Removed, {}});
+    assertUnlocked();
+    if (alive(id) && entities_.kind(id.index) != EntityKind::Hero) state_->pendingKills.push_back({id, Cause::Removed, {}});
 }
 
 bool World::stealLoot(EntityId thief, EntityId item) {
-    if (!alive(thief) || kind_[thief.index] != EntityKind::Monster || (flags_[thief.index] & kFlagCarrying)) return false;
-    if (!alive(item) || !(kindBit(kind_[item.index]) & (kindBit(EntityKind::Treasure) | kindBit(EntityKind::Key))))
+    assertUnlocked();
+    WorldState& w = *state_;
+    if (!alive(thief) || entities_.kind(thief.index) != EntityKind::Monster || (entities_.flags(thief.index) & kFlagCarrying))
         return false;
-    for (const PendingKill& k : pendingKills_)
+    if (!alive(item) || !(kindBit(entities_.kind(item.index)) & (kindBit(EntityKind::Treasure) | kindBit(EntityKind::Key))))
+        return false;
+    for (const PendingKill& k : w.pendingKills)
         if (k.id == item) return false;  // two thieves never take one item
-    pendingKills_.push_back({item, Cause::Stolen, thief});
-    setFlags(thief, kFlagCarrying, 0);
-    report(EventKind::LootTaken, Cause::Stolen, item.index, actorAt(thief.index));
+    w.pendingKills.push_back({item, Cause::Stolen, thief});
+    entities_.setFlags(thief.index, kFlagCarrying, 0);
+    w.report(EventKind::LootTaken, Cause::Stolen, item.index, w.actorAt(thief.index));
     return true;
 }
 
 bool World::breakBlock(EntityId by, EntityId block) {
-    if (!alive(block) || kind_[block.index] != EntityKind::Block) return false;
-    pendingKills_.push_back({block, Cause::Broken, by});
+    assertUnlocked();
+    if (!alive(block) || entities_.kind(block.index) != EntityKind::Block) return false;
+    state_->pendingKills.push_back({block, Cause::Broken, by});
     return true;
 }
 
-// --- Events --------------------------------------------------------------------------------------------
+// --- Hashing -------------------------------------------------------------------------------------------
 
-World::Actor World::actorAt(std::uint32_t i) const { return {idAt(i), kind_[i], monsterKind_[i]}; }
+void World::hashInto(Hasher& h) const { hashWorld(h, true); }
+void World::hashIntoUncached(Hasher& h) const { hashWorld(h, false); }
 
-void World::report(EventKind kind, Cause cause, std::uint32_t subject, Actor by, std::int32_t amount) {
-    WorldEvent e;
-    e.kind = kind;
-    e.cause = cause;
-    e.subject = idAt(subject);
-    e.subjectKind = kind_[subject];
-    e.subjectMonster = monsterKind_[subject];
-    e.by = by.id;
-    e.byKind = by.kind;
-    e.byMonster = by.monster;
-    e.amount = amount;
-    e.position = positionAt(subject);
-    events_.push_back(e);
+void World::hashWorld(Hasher& h, bool useCache) const {
+    assertUnlocked();
+    const WorldState& w = *state_;
+    h.u32(w.tick);
+    h.u32(static_cast<std::uint32_t>(w.outcome));
+    h.u64(w.rng.state());
+    h.u64(w.rng.increment());
+    for (const HeroRow& hero : w.heroes) {
+        h.i32(hero.score);
+        h.i32(hero.keys);
+        h.i32(hero.poweredTicks);
+        h.i32(hero.fireCooldown);
+        h.i32(hero.drainTicks);
+        h.u32(hero.usePressed ? 1u : 0u);
+    }
+    h.i32(w.doorsOpened);
+    h.u32(entities_.capacity());
+    entities_.hashInto(h, useCache);
 }
 
-void World::beginTick() { events_.clear(); }
+std::vector<EntityState> World::entityStates() const {
+    std::vector<EntityState> out;
+    for (std::uint32_t i = 0; i < entities_.capacity(); ++i)
+        if (entities_.aliveAt(i)) out.push_back({entity(i), entities_.entityHash(i)});
+    return out;
+}
 
+int World::box2dBodyCount() const { return state_->physics.bodyCount(); }
 
 }  // namespace deixis::game

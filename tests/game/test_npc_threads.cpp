@@ -4,19 +4,27 @@
 #include <string>
 #include <vector>
 
-#include "input/autopilot.hpp"
-#include "scenarios/arena.hpp"
-#include "npc/npc_system.hpp"
 #include "core/task_pool.hpp"
+#include "files/files.hpp"
+#include "files/named_path.hpp"
+#include "input/autopilot.hpp"
+#include "npc/npc_system.hpp"
+#include "replay/replay.hpp"
+#include "replay/replay_run.hpp"
+#include "scenarios/arena.hpp"
+#include "sim/run_files.hpp"
 #include "sim_fixture.hpp"
 
 namespace deixis::game {
 namespace {
 
-// Hash after every tick of `ticks` ticks of autopilot play with the NPC phases on `threads` threads.
+// Hash after every tick of `ticks` ticks of autopilot play with the NPC phases on `threads` threads,
+// their parts on the pool's workers whatever the NPC count (minParallelNpcs 0), so a small level really
+// runs on several threads.
 std::vector<std::uint64_t> hashes(const Level& level, int threads, int ticks, std::string& stats) {
     NpcOptions options;
     options.threads = threads;
+    options.minParallelNpcs = 0;
     auto sim = testing::thinking(level, options);
     AutopilotState pilot;
     std::vector<std::uint64_t> out;
@@ -24,6 +32,7 @@ std::vector<std::uint64_t> hashes(const Level& level, int threads, int ticks, st
     for (const auto& [name, n] : sim->npcs().behaviorTicks()) stats += name + "=" + std::to_string(n) + " ";
     stats += "stolen=" + std::to_string(sim->stats().lootStolen);
     stats += " broken=" + std::to_string(sim->stats().blocksBroken);
+    if (threads > 1) CHECK(sim->npcs().workerParts() > 0);  // the workers really ran
     return out;
 }
 
@@ -42,6 +51,26 @@ void sameOnTwoThreads(const Level& level, int ticks) {
         REQUIRE(a[t] == b[t]);
     }
     CHECK(one == two);
+}
+
+/// Re-simulates a committed replay with the NPC phases on `threads` threads, the workers forced on.
+VerifyReport verifyOnThreads(const std::string& name, int threads, std::uint64_t& workerParts) {
+    const std::string file = std::string(DEIXIS_SOURCE_DIR) + "/tests/replays/" + name + ".replay";
+    const std::optional<std::string> bytes = readFile(file);
+    REQUIRE(bytes);
+    const ReplayParse parse = parseReplay(std::span(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()), file);
+    REQUIRE(parse.replay);
+    const NamedPath level = resolveNamedPath(parse.replay->header.levelPath, file, DEIXIS_SOURCE_DIR);  // as `replay` finds it
+    REQUIRE(level.ok());
+    const RunFilesLoad load = loadRunFiles(level.path);
+    REQUIRE(load.files);
+    NpcOptions options;
+    options.threads = threads;
+    options.minParallelNpcs = 0;
+    ReplayRunner run(*parse.replay, load.files->level, load.files->brains, options);
+    run.run();
+    workerParts = run.sim().npcs().workerParts();
+    return run.report();
 }
 
 }  // namespace
@@ -64,6 +93,22 @@ TEST_CASE("TaskPool ranges cover every item once, on aligned boundaries", "[npc]
     std::vector<int> hit(2, 0);
     for (int round = 0; round < 100; ++round) pool.run([&](int part) { ++hit[static_cast<std::size_t>(part)]; });
     CHECK(hit == std::vector<int>{100, 100});
+}
+
+TEST_CASE("every golden replay verifies with its NPCs on 1, 2 and 4 threads", "[npc][threads][replay]") {
+    // The committed hashes were recorded on one thread; the workers are forced on even where the
+    // level has few monsters, and must really have run.
+    for (const char* name : {"tutorial", "dungeon", "icefield", "icefield_patrol", "arena_fight", "crowd"}) {
+        for (int threads : {1, 2, 4}) {
+            INFO(name << " on " << threads << " threads");
+            std::uint64_t workerParts = 0;
+            const VerifyReport r = verifyOnThreads(name, threads, workerParts);
+            CHECK(r.ok);
+            CHECK(r.ticks > 0);
+            if (threads > 1) CHECK(workerParts > 0);
+            if (threads == 1) CHECK(workerParts == 0);
+        }
+    }
 }
 
 TEST_CASE("two NPC threads give the same hashes as one, tick for tick", "[npc][threads]") {

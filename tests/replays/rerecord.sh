@@ -17,6 +17,7 @@ golden=(
   "icefield_patrol     levels/icefield.lvl              --input=$out/icefield_patrol.input      3600"
   "arena_autopilot     tests/replays/replay_arena.lvl    --autopilot                             1800"
   "arena_fight         tests/replays/replay_arena.lvl    --input=$out/arena_fight.input          900"
+  "crowd               tests/replays/crowd.lvl           --autopilot                             600"
 )
 for line in "${golden[@]}"; do
   read -r name level input ticks <<<"$line"

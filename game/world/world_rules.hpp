@@ -1,0 +1,47 @@
+// The game's rules, one room each (private to game/world): the hero, damage, pickups, doors, generators, ice.
+#pragma once
+
+#include <cstdint>
+
+#include "core/tick_input.hpp"
+#include "world/world_state.hpp"
+
+namespace deixis::game::rules {
+
+// rules_hero.cpp: what a player's command does, and how a hero's run goes on or ends.
+/// Velocity (bounded acceleration toward the stick), facing, firing, pushing.
+void heroInput(WorldState& w, HeroRow& hero, TickInput input);
+/// Potion time, the slow drain, death and the exit; the run's outcome.
+void updateHeroes(WorldState& w);
+
+// rules_damage.cpp: who hurts whom.
+/// The bolts' begin-contacts of the last step, in id order: monsters, generators and eggs they hit.
+void boltHits(WorldState& w);
+/// A monster loses hit points; at zero it dies (score to the hero) and drops what it carried.
+void damageMonster(WorldState& w, std::uint32_t monster, std::int32_t damage, Cause cause, EventActor by);
+/// A hero loses hit points; the cause is remembered for a death this tick.
+void hurtHero(WorldState& w, HeroRow& hero, std::int32_t damage, Cause cause, EventActor by);
+
+// rules_pickups.cpp: everything touching a hero after the step (melee, items, doors), by id.
+void heroTouches(WorldState& w, HeroRow& hero);
+
+// rules_doors.cpp
+/// A key opens the whole connected door (4-neighbour run of door tiles), as in Gauntlet.
+void openDoor(WorldState& w, std::uint32_t door, EventActor by);
+
+// rules_generators.cpp: everything with a timer, in slot order.
+/// Bolts fizzle, generators spawn, eggs hatch, monsters rearm.
+void updateTimers(WorldState& w);
+
+// rules_ice.cpp: Pengo's ice.
+/// The hero shoves the block ahead of it: it slides, or shatters when wedged.
+void pushBlock(WorldState& w, HeroRow& hero);
+/// Sliding blocks crush monsters and eggs, stop at walls, other blocks or a hero.
+void updateBlocks(WorldState& w);
+
+/// The 4-way direction (E, N, W, S) nearest to a facing vector; horizontal wins ties.
+Direction cardinal(Vec2 facing);
+/// The cell step of a 4-way direction.
+CellPos cardinalStep(Direction d);
+
+}  // namespace deixis::game::rules
