@@ -298,11 +298,12 @@ std::optional<int> parseSoakOptions(int argc, char** argv, SoakOptions& o) {
                    "MiB of RSS growth after the warm-up that count as a violation (default: 5% of the baseline, at least 1)");
     app.add_option("--csv", o.csvDir, "write DIR/soak.csv: one row per RSS sample (tick, run, RSS, entities, monsters)");
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
-    app.add_flag("--quick", o.quick, "a short run for CI (seconds): half a minute, 200 NPCs");
+    app.add_flag("--quick", o.quick, "a short run for CI (seconds): half a minute, 200 NPCs, a hero of 250 hit points (so it dies and restarts)");
     if (const std::optional<int> rc = app::parseCommandLine(app, argc, argv, "bench soak")) return *rc;
     if (o.quick) {
         if (app.count("--minutes") == 0) o.minutes = 0.5;
         if (app.count("--npcs") == 0) o.npcs = 200;
+        if (app.count("--hero-health") == 0) o.heroHealth = 250;
     }
     if (!(o.minutes > 0 && o.minutes <= 100000)) {
         std::fprintf(stderr, "deixis bench soak: --minutes must be a number above 0 (up to 100000)\n");

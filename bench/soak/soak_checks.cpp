@@ -83,7 +83,7 @@ void EventCounts::add(std::span<const game::WorldEvent> events) {
     for (const game::WorldEvent& e : events) {
         const auto k = static_cast<std::size_t>(e.subjectKind);
         if (e.kind == game::EventKind::Spawned) ++expected_[k];
-        if (e.kind == game::EventKind::Died && e.subjectKind != EntityKind::Hero) --expected_[k];
+        if (e.kind == game::EventKind::Died) --expected_[k];
     }
 }
 

@@ -50,7 +50,7 @@ std::optional<std::string> findOutsideMap(const game::World& world);
 std::optional<std::string> findPopulationMismatch(const game::NpcSystem& npcs, const game::World& world);
 
 /// Live entities per kind as the world's events add them up: every Spawned adds one of its kind, every
-/// Died takes one away, except the hero's (its Died event ends the run; the hero keeps its slot).
+/// Died takes one away (a dead hero's too: it leaves the world).
 class EventCounts {
 public:
     /// Forgets everything: zero of every kind (then add the level's spawns, a new world's events()).

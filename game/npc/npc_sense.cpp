@@ -18,10 +18,11 @@ void NpcSystem::sense(const World& world) {
     heroPos_ = hero.position;
     heroPowered_ = hero.poweredTicks > 0;
     applyPopulation(world);
-    // A shoved ice block is loud (this tick's input phase reported it): NPCs that care about sliding
-    // blocks look around at once, so a block launched between two of their senses gets no head start.
-    int shoves = 0;
-    for (const WorldEvent& e : world.events()) shoves += e.kind == EventKind::BlockPushed ? 1 : 0;
+    // A shoved ice block is loud (track heard it at the end of the last tick): NPCs that care about
+    // sliding blocks look around at once, so a block launched between two of their senses gets no
+    // head start.
+    const int shoves = shovesNoted_;
+    shovesNoted_ = 0;
     shovesHeard_ += shoves;
     const bool shove = shoves > 0;
     // A block slides at block_speed until it hits something; watch for as long as it can take to cross the map.

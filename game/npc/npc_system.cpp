@@ -169,6 +169,7 @@ void NpcSystem::track(const World& world) {
     // Noted now, applied at the next sense: a monster's mind starts with its first sense and ends at the
     // sense after its death, so the state hashed at the end of a tick is the one the tick thought with.
     for (const WorldEvent& e : world.events()) {
+        if (e.kind == EventKind::BlockPushed) ++shovesNoted_;
         if (e.subjectKind != EntityKind::Monster) continue;
         if (e.kind == EventKind::Died) {
             const Ref* r = ref(e.subject.index);
@@ -282,6 +283,7 @@ void NpcSystem::hashInto(Hasher& h) const {
     }
     h.i32(shovesHeard_);
     h.i32(shoveWatch_);
+    h.i32(shovesNoted_);
 }
 
 }  // namespace deixis::game

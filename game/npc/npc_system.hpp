@@ -92,17 +92,17 @@ public:
     NpcSystem& operator=(const NpcSystem&) = delete;
 
     // --- The NPC phases of a tick ----------------------------------------------------------------------
-    /// Perception into working memory and sensor masks. Reads the world, and its events so far this
-    /// tick (a shoved ice block is heard at once).
+    /// Perception into working memory and sensor masks. Reads the world as the last tick left it (and
+    /// what track noted of its events: a shoved ice block is heard at the next sense).
     void sense(const World& world);
     /// Every kind's rules to closure, batched, then its goal network: each behavior's target slot. Reads
     /// nothing of the world (which it locks while the parts run).
     void think(const World& world);
     /// Arbitration of legs, gaze and hands, then the granted behaviors steer, take and break things.
     void act(World& world);
-    /// Notes the tick's Spawned and Died monster events; the population follows at the next sense (a
-    /// monster's mind starts with its first sense, and the hash at the end of a tick is of the minds
-    /// that tick thought with).
+    /// Reads the tick's events once it is over: Spawned and Died monsters (the population follows at
+    /// the next sense: a monster's mind starts with its first sense, and the hash at the end of a tick
+    /// is of the minds that tick thought with) and shoved ice (heard at the next sense).
     void track(const World& world);
     /// Mixes every NPC's persistent state (working memory, arbiter holders, timers) into the hash.
     void hashInto(Hasher& hasher) const;
@@ -214,6 +214,7 @@ private:
     std::unique_ptr<TaskPool> pool_;
     std::vector<PartScratch> parts_;
     std::int32_t shovesHeard_ = 0;  // ice blocks the hero has shoved so far (sno-bees hear each one)
+    std::int32_t shovesNoted_ = 0;  // shoves of the last tick, noted by track, heard at the next sense
     std::int32_t shoveWatch_ = 0;   // ticks left during which remembered blocks may be sliding
     struct Departure {
         int kind, npc;

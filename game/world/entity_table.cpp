@@ -98,7 +98,7 @@ std::uint32_t EntityTable::create(EntityKind kind, MonsterKind monsterKind, Vec2
     return i;
 }
 
-void EntityTable::destroy(std::uint32_t i) {
+void EntityTable::retire(std::uint32_t i) {
     if (!aliveAt(i)) return;
     if (kind_[i] == EntityKind::Monster) eraseSorted(rosters_.monsters, idAt(i));
     if (moving_[i]) eraseSorted(rosters_.movers, i);
@@ -108,10 +108,16 @@ void EntityTable::destroy(std::uint32_t i) {
     blockRows_.remove(i);
     cellRows_.remove(i);
     boltRows_.remove(i);
+    lootRows_.remove(i);
     alive_[i] = 0;
     moving_[i] = 0;
     invalidateHash(i);  // its slot group's word loses it
-    freeSlots_.push_back(i);
+    retired_.push_back(i);
+}
+
+void EntityTable::releaseRetired() {
+    freeSlots_.insert(freeSlots_.end(), retired_.begin(), retired_.end());
+    retired_.clear();
 }
 
 void EntityTable::setPosition(std::uint32_t i, Vec2 p) {
@@ -174,6 +180,11 @@ void EntityTable::setShooter(std::uint32_t i, EntityId hero) {
     boltRows_.edit(i).shooter = hero;
     invalidateHash(i);
 }
+void EntityTable::setLoot(std::uint32_t i, EntityKind item) {
+    if (lootRows_.has(i)) lootRows_.edit(i).item = item;
+    else lootRows_.add(i, {item});
+    invalidateHash(i);
+}
 
 std::uint64_t EntityTable::entityHash(std::uint32_t i) const {
     Hasher h;
@@ -203,6 +214,7 @@ std::uint64_t EntityTable::entityHash(std::uint32_t i) const {
     const CellPos c = cellRows_.get(i).cell;
     h.i32(c.x);
     h.i32(c.y);
+    h.u32(lootRows_.has(i) ? static_cast<std::uint32_t>(lootRows_[i].item) + 1 : 0);
     return h.value();
 }
 

@@ -35,6 +35,10 @@ struct CellRow {
 struct BoltRow {
     EntityId shooter;
 };
+/// What a thief carries (it drops the same kind where it dies).
+struct LootRow {
+    EntityKind item = EntityKind::Treasure;
+};
 
 /// Rows of one side table: dense rows plus the slot -> row map. Rows move when one is removed (swap
 /// with the last), so iterate by slot lists where order matters, never by row.
@@ -102,6 +106,7 @@ public:
     const KindRows<BlockRow>& blocks() const { return blockRows_; }
     const KindRows<CellRow>& cells() const { return cellRows_; }
     const KindRows<BoltRow>& bolts() const { return boltRows_; }
+    const KindRows<LootRow>& loot() const { return lootRows_; }
 
     // --- Rosters (sorted) -------------------------------------------------------------------------------
     /// Live monsters in id order.
@@ -115,8 +120,12 @@ public:
     /// A live entity in a free slot (the last one freed, else a new one) with default columns, the side
     /// rows its kind has, and its place in the rosters. `moving`: whether it starts with a body of its own.
     std::uint32_t create(EntityKind kind, MonsterKind monsterKind, Vec2 position, bool moving);
-    /// Frees slot `i`: its side rows and roster places go, its slot is reused by the next create.
-    void destroy(std::uint32_t i);
+    /// Ends entity `i` at once: it is no longer alive (every reader skips it), its side rows and roster
+    /// places go; its slot stays taken until releaseRetired, so no slot is reused within a tick.
+    void retire(std::uint32_t i);
+    /// Frees the slots retired since the last call, in the order they were retired: the next creates
+    /// reuse them last-freed first.
+    void releaseRetired();
 
     // --- Setters (each drops slot i's cached hash) --------------------------------------------------------
     void setPosition(std::uint32_t i, Vec2 p);
@@ -134,6 +143,8 @@ public:
     void setSlide(std::uint32_t i, Direction d);
     void setCell(std::uint32_t i, CellPos cell);
     void setShooter(std::uint32_t i, EntityId hero);
+    /// A monster picks up loot of kind `item` (it has none: kFlagCarrying is the caller's to set).
+    void setLoot(std::uint32_t i, EntityKind item);
     /// A mover's position and velocity as Box2D has them after a step (no cache to drop: see the class).
     void syncMover(std::uint32_t i, Vec2 p, Vec2 v) {
         position_[i] = p;
@@ -142,7 +153,8 @@ public:
 
     // --- Hashing ----------------------------------------------------------------------------------------
     /// Slot i's part of the state hash: id, generation, kinds, position, velocity, angle, facing,
-    /// health, flags, timer, cooldown, parent, slide, cell (zeros for the fields its kind lacks).
+    /// health, flags, timer, cooldown, parent, slide, cell, carried loot (zeros for the fields its kind
+    /// lacks).
     std::uint64_t entityHash(std::uint32_t i) const;
     /// Every live entity into `hasher`, in hashInto's layout: per group of kHashGroupSlots slots in slot
     /// order, one word combining the hashes of the group's resting entities; then each mover's hash in
@@ -182,11 +194,13 @@ private:
     std::vector<std::int32_t> timer_;
     std::vector<std::uint8_t> moving_;
     std::vector<std::uint32_t> freeSlots_;  // LIFO: deterministic reuse
+    std::vector<std::uint32_t> retired_;    // ended this tick, slots not yet free
     KindRows<MonsterRow> monsterRows_;
     KindRows<GeneratorRow> generatorRows_;
     KindRows<BlockRow> blockRows_;
     KindRows<CellRow> cellRows_;
     KindRows<BoltRow> boltRows_;
+    KindRows<LootRow> lootRows_;
     Rosters rosters_;
     mutable HashCache cache_;
 };

@@ -12,7 +12,9 @@ namespace deixis::game {
 /// One player's hero. The entity (position, health, flags) is in the entity table like any other;
 /// this row is what only heroes have.
 struct HeroRow {
-    EntityId entity;
+    EntityId entity;                // ended (not alive) once the hero has died
+    bool alive = true;
+    Vec2 diedAt;                    // where it died (its entity is gone by then)
     std::int32_t score = 0;
     std::int32_t keys = 0;
     std::int32_t poweredTicks = 0;  // ticks of potion left; > 0 means powered

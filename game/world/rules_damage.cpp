@@ -22,7 +22,7 @@ void boltHits(WorldState& w) {
         }
         if (other.valid() && !t.alive(other)) continue;  // hit something already gone this tick
         const EntityId shooterId = t.bolts()[bolt.index].shooter;
-        w.destroy(bolt.index, Cause::Fizzled, EventActor{});
+        w.kill(bolt.index, Cause::Fizzled, EventActor{});
         if (!other.valid()) continue;  // a wall
         const std::uint32_t o = other.index;
         HeroRow* hero = w.heroRowOf(shooterId.index);
@@ -35,12 +35,12 @@ void boltHits(WorldState& w) {
                 w.markHurt(o);
                 w.report(EventKind::DamageDealt, Cause::Bolt, o, shooter, P.boltDamage);
                 if (t.health(o) <= 0) {
-                    w.destroy(o, Cause::Bolt, shooter);
+                    w.kill(o, Cause::Bolt, shooter);
                     hero->score += P.generatorScore;
                 }
                 break;
             case EntityKind::Egg:
-                w.destroy(o, Cause::Bolt, shooter);
+                w.kill(o, Cause::Bolt, shooter);
                 hero->score += P.killScore;
                 break;
             default: break;  // blocks and doors just stop bolts
@@ -56,14 +56,15 @@ void damageMonster(WorldState& w, std::uint32_t i, std::int32_t damage, Cause ca
     w.report(EventKind::DamageDealt, cause, i, by, std::max(1, damage));
     if (t.health(i) > 0) return;
     const Vec2 p = t.position(i);
-    const bool carrying = (t.flags(i) & kFlagCarrying) != 0;
-    w.destroy(i, cause, by);
+    const bool carrying = t.loot().has(i);
+    const EntityKind loot = t.loot().get(i).item;
+    w.kill(i, cause, by);
     // Kills are scored to the hero who made them (a bolt's shooter, a trampling hero), else the first.
     HeroRow* hero = by.id.valid() ? w.heroRowOf(by.id.index) : nullptr;
     if (!hero || by.kind != EntityKind::Hero) hero = &w.heroes.front();
     hero->score += cause == Cause::Crushed ? P.killScore * 5 : P.killScore;
-    // A thief drops its loot where it dies (a treasure, whatever it took).
-    if (carrying) w.pendingSpawns.push_back({EntityKind::Treasure, MonsterKind::Grunt, p, {}, Cause::Dropped});
+    // A thief drops its loot where it dies: what it took, a treasure or a key.
+    if (carrying) w.pendingSpawns.push_back(spawnRequest(loot, MonsterKind::Grunt, p, {}, Cause::Dropped));
 }
 
 void hurtHero(WorldState& w, HeroRow& hero, std::int32_t damage, Cause cause, EventActor by) {

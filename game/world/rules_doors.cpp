@@ -12,7 +12,7 @@ void openDoor(WorldState& w, std::uint32_t door, EventActor by) {
         const std::uint32_t owner = w.cellOwner(c);
         w.grid.setTile(c.x, c.y, Tile::Floor);
         if (owner != EntityId::kNone && w.entities.aliveAt(owner) && w.entities.kind(owner) == EntityKind::Door)
-            w.destroy(owner, Cause::Opened, by);
+            w.kill(owner, Cause::Opened, by);
         ++w.doorsOpened;
         for (int k = 0; k < 4; ++k) todo.push_back({c.x + kNeighbourDx[k], c.y + kNeighbourDy[k]});
     }

@@ -33,7 +33,7 @@ void spawnFromGenerator(WorldState& w, std::uint32_t g) {
         const int d = static_cast<int>((start + k) % 8);
         const CellPos s{c.x + kNeighbourDx[d], c.y + kNeighbourDy[d]};
         if (!w.grid.walkable(s.x, s.y) || !cellFreeForSpawn(w, s, w.params.monsterRadius)) continue;
-        w.pendingSpawns.push_back({EntityKind::Monster, t.monsterKind(g), World::cellCenter(s), gid, Cause::Generator});
+        w.pendingSpawns.push_back(spawnRequest(EntityKind::Monster, t.monsterKind(g), World::cellCenter(s), gid, Cause::Generator));
         return;
     }
 }
@@ -52,7 +52,7 @@ void updateTimers(WorldState& w) {
         switch (t.kind(i)) {
             case EntityKind::Bolt:
                 t.setTimer(i, t.timer(i) - 1);
-                if (t.timer(i) <= 0) w.destroy(i, Cause::Fizzled, EventActor{});
+                if (t.timer(i) <= 0) w.kill(i, Cause::Fizzled, EventActor{});
                 break;
             case EntityKind::Monster:
                 if (t.monsters()[i].cooldown > 0) t.setCooldown(i, t.monsters()[i].cooldown - 1);
@@ -61,8 +61,8 @@ void updateTimers(WorldState& w) {
                 t.setTimer(i, t.timer(i) - 1);
                 if (t.timer(i) <= 0) {
                     const Vec2 p = t.position(i);
-                    w.destroy(i, Cause::Hatched, EventActor{});
-                    w.pendingSpawns.push_back({EntityKind::Monster, MonsterKind::SnoBee, p, {}, Cause::Hatched});
+                    w.kill(i, Cause::Hatched, EventActor{});
+                    w.pendingSpawns.push_back(spawnRequest(EntityKind::Monster, MonsterKind::SnoBee, p, {}, Cause::Hatched));
                 }
                 break;
             case EntityKind::Generator:

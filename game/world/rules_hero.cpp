@@ -17,11 +17,11 @@ void fireBolt(WorldState& w, HeroRow& hero) {
     const Vec2 hp = w.entities.position(h);
     const float off = w.entities.radius(h) + entityKindDef(EntityKind::Bolt).size + 0.02f;
     const Vec2 start{hp.x + f.x * off, hp.y + f.y * off};
-    const std::uint32_t b = w.create(EntityKind::Bolt, MonsterKind::Grunt, start, Cause::Fired);
-    w.physics.setVelocity(b, {f.x * P.boltSpeed, f.y * P.boltSpeed});
-    w.entities.setFacing(b, f);
-    w.entities.setTimer(b, std::max(1, static_cast<int>(std::lround(static_cast<double>(P.boltRange / P.boltSpeed) * kTickRate))));
-    w.entities.setShooter(b, hero.entity);
+    // Born at the end of the tick with the others (WorldState::applyBirths), so it first flies next tick.
+    PendingSpawn bolt = spawnRequest(EntityKind::Bolt, MonsterKind::Grunt, start, {}, Cause::Fired);
+    bolt.shooter = hero.entity;
+    bolt.direction = f;
+    w.pendingSpawns.push_back(bolt);
     hero.fireCooldown = std::max(1, secondsToTicks(P.fireInterval));
 }
 
@@ -55,6 +55,7 @@ void heroInput(WorldState& w, HeroRow& hero, TickInput input) {
 void updateHeroes(WorldState& w) {
     const GameParams& P = w.params;
     for (HeroRow& hero : w.heroes) {
+        if (!hero.alive) continue;
         const std::uint32_t h = hero.entity.index;
         if (hero.poweredTicks > 0) --hero.poweredTicks;
         w.entities.setFlags(h, hero.poweredTicks > 0 ? kFlagPowered : 0, hero.poweredTicks > 0 ? 0 : kFlagPowered);
@@ -67,13 +68,18 @@ void updateHeroes(WorldState& w) {
         }
         const CellPos hc = World::cellOf(w.entities.position(h));
         if (w.entities.health(h) <= 0) {
+            // A dead hero leaves the world like anything else (its row stays, with where it died).
             w.entities.setHealth(h, 0);
-            w.outcome = Outcome::Died;
-            w.report(EventKind::Died, hero.hurtBy, h, hero.hurtActor);
+            hero.alive = false;
+            hero.diedAt = w.entities.position(h);
+            w.kill(h, hero.hurtBy, hero.hurtActor);
         } else if (w.grid.tile(hc.x, hc.y) == Tile::Exit) {
             w.outcome = Outcome::Completed;
         }
     }
+    // The run is lost when no hero is left (and won as soon as one reaches the exit).
+    const bool anyAlive = std::any_of(w.heroes.begin(), w.heroes.end(), [](const HeroRow& r) { return r.alive; });
+    if (!anyAlive && w.outcome == Outcome::Running) w.outcome = Outcome::Died;
 }
 
 }  // namespace deixis::game::rules

@@ -71,7 +71,7 @@ void pushBlock(WorldState& w, HeroRow& hero) {
     const CellPos next{bc.x + step.x, bc.y + step.y};
     w.report(EventKind::BlockPushed, Cause::None, b, w.actorAt(h));
     if (!blockCanEnter(w, next)) {
-        w.destroy(b, Cause::Shattered, w.actorAt(h));
+        w.kill(b, Cause::Shattered, w.actorAt(h));
         return;
     }
     // Leave the cell: while sliding the block is a moving obstacle, not part of the grid.
@@ -128,7 +128,7 @@ void updateBlocks(WorldState& w) {
         // Eggs in the way are crushed as the block passes over them.
         const std::uint32_t owner = w.cellOwner(c);
         if (owner != EntityId::kNone && w.entities.aliveAt(owner) && w.entities.kind(owner) == EntityKind::Egg) {
-            w.destroy(owner, Cause::Crushed, w.actorAt(b));
+            w.kill(owner, Cause::Crushed, w.actorAt(b));
             w.heroes.front().score += P.killScore * 5;
         }
         if (!blockCanEnter(w, {c.x + step.x, c.y + step.y})) stopAt(w, b, c);

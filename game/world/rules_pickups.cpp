@@ -18,7 +18,7 @@ void monsterTouch(WorldState& w, HeroRow& hero, std::uint32_t o) {
     } else if (t.monsterKind(o) == MonsterKind::Ghost) {
         hurtHero(w, hero, P.ghostDamage, Cause::Ghost, w.actorAt(o));
         w.markHurt(hero.entity.index);
-        w.destroy(o, Cause::Ghost, heroActor);
+        w.kill(o, Cause::Ghost, heroActor);
     } else if (t.monsters()[o].cooldown == 0) {
         hurtHero(w, hero, P.monsterDamage, Cause::Melee, w.actorAt(o));
         w.markHurt(hero.entity.index);
@@ -54,19 +54,19 @@ void heroTouches(WorldState& w, HeroRow& hero) {
             case EntityKind::Monster: monsterTouch(w, hero, o); break;
             case EntityKind::Treasure:
                 hero.score += P.treasureScore;
-                w.destroy(o, Cause::PickedUp, heroActor);
+                w.kill(o, Cause::PickedUp, heroActor);
                 break;
             case EntityKind::Food:
                 t.setHealth(h, std::min(P.heroMaxHealth, t.health(h) + P.foodHealth));
-                w.destroy(o, Cause::PickedUp, heroActor);
+                w.kill(o, Cause::PickedUp, heroActor);
                 break;
             case EntityKind::Key:
                 ++hero.keys;
-                w.destroy(o, Cause::PickedUp, heroActor);
+                w.kill(o, Cause::PickedUp, heroActor);
                 break;
             case EntityKind::Potion:
                 hero.poweredTicks = std::max(hero.poweredTicks, secondsToTicks(P.potionTime));
-                w.destroy(o, Cause::PickedUp, heroActor);
+                w.kill(o, Cause::PickedUp, heroActor);
                 break;
             case EntityKind::Door:
                 if (hero.keys > 0) {

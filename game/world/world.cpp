@@ -85,7 +85,12 @@ void World::assertUnlocked() const { assert(!locked_ && "the world is locked: a 
 
 void World::beginTick() {
     assertUnlocked();
-    state_->events.clear();
+    WorldState& w = *state_;
+    w.events.clear();
+    // A tool's kills between ticks happen as the tick begins, so their Died events are this tick's.
+    for (const EntityId id : w.toolKills)
+        if (alive(id)) w.kill(id.index, Cause::Removed, {});
+    w.toolKills.clear();
 }
 
 void World::applyInput(TickInput input) {
@@ -96,7 +101,6 @@ void World::applyInput(TickInput input) {
 void World::physics() {
     assertUnlocked();
     WorldState& w = *state_;
-    w.flushPending();
     w.physics.step(w.tick, activationMargin(w.params), w.heroSlots());
     for (const std::uint32_t i : entities_.movers())  // sliding ice has its own list
         if (entities_.kind(i) != EntityKind::Block) w.index.moving.move(i, entities_.position(i).x, entities_.position(i).y);
@@ -118,7 +122,7 @@ void World::mechanics() {
     rules::updateBlocks(w);
     rules::updateTimers(w);
     rules::updateHeroes(w);
-    w.flushPending();
+    w.applyBirths();  // the one point where entities appear and slots are freed
     ++w.tick;
     if (w.outcome == Outcome::Running && w.params.timeLimit > 0.0f && static_cast<int>(w.tick) >= secondsToTicks(w.params.timeLimit))
         w.outcome = Outcome::TimeUp;
@@ -162,12 +166,12 @@ void World::setFlags(EntityId id, std::uint32_t set, std::uint32_t clear) {
 
 void World::requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position) {
     assertUnlocked();
-    state_->pendingSpawns.push_back({kind, monsterKind, position, {}, Cause::None});
+    state_->pendingSpawns.push_back(spawnRequest(kind, monsterKind, position, {}, Cause::None));
 }
 
 void World::requestKill(EntityId id) {
     assertUnlocked();
-    if (alive(id) && entities_.kind(id.index) != EntityKind::Hero) state_->pendingKills.push_back({id, Cause::Removed, {}});
+    if (alive(id) && entities_.kind(id.index) != EntityKind::Hero) state_->toolKills.push_back(id);
 }
 
 bool World::stealLoot(EntityId thief, EntityId item) {
@@ -177,18 +181,18 @@ bool World::stealLoot(EntityId thief, EntityId item) {
         return false;
     if (!alive(item) || !(kindBit(entities_.kind(item.index)) & (kindBit(EntityKind::Treasure) | kindBit(EntityKind::Key))))
         return false;
-    for (const PendingKill& k : w.pendingKills)
-        if (k.id == item) return false;  // two thieves never take one item
-    w.pendingKills.push_back({item, Cause::Stolen, thief});
-    entities_.setFlags(thief.index, kFlagCarrying, 0);
+    // The item is gone at once, so a second thief this tick finds it dead.
     w.report(EventKind::LootTaken, Cause::Stolen, item.index, w.actorAt(thief.index));
+    entities_.setFlags(thief.index, kFlagCarrying, 0);
+    entities_.setLoot(thief.index, entities_.kind(item.index));
+    w.kill(item.index, Cause::Stolen, w.actorAt(thief.index));
     return true;
 }
 
 bool World::breakBlock(EntityId by, EntityId block) {
     assertUnlocked();
     if (!alive(block) || entities_.kind(block.index) != EntityKind::Block) return false;
-    state_->pendingKills.push_back({block, Cause::Broken, by});
+    state_->kill(block.index, Cause::Broken, alive(by) ? state_->actorAt(by.index) : EventActor{});
     return true;
 }
 

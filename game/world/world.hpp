@@ -42,9 +42,9 @@ public:
     // --- The world's phases of a tick (Simulation::tick runs them in order, NPC phases in between) ----
     void beginTick();                  // forgets the last tick's events
     void applyInput(TickInput input);  // the hero's velocity, facing, firing, pushing
-    void physics();                    // pending kills and spawns, then b2World::Step(1/60, 8, 3)
+    void physics();                    // b2World::Step(1/60, 8, 3), the movers read back
     void mechanics();                  // contacts, damage, pickups, doors, sliding ice, timers, the
-                                       // outcome; then tickCount + 1
+                                       // outcome; then the tick's births; then tickCount + 1
     /// Everything that happened since beginTick (at tick 0: the level's own spawns), in order.
     const std::vector<WorldEvent>& events() const;
 
@@ -127,17 +127,18 @@ public:
     void setFacing(EntityId id, Vec2 facing);
     void setFlags(EntityId id, std::uint32_t set, std::uint32_t clear);
     /// A thief takes loot: the rule is the world's. Succeeds when `thief` is a live monster carrying
-    /// nothing and `item` a live treasure or key that nobody took this tick; then the thief carries it
-    /// (kFlagCarrying), the item is removed before the next step and a LootTaken event is reported. The
-    /// world drops the loot where a carrying monster dies. (The NPC system decides when to try.)
+    /// nothing and `item` a live treasure or key; then the item is gone (a LootTaken event, then its
+    /// Died), and the thief carries its kind (kFlagCarrying and a loot row): it drops the same where it
+    /// dies. (The NPC system decides when to try.)
     bool stealLoot(EntityId thief, EntityId item);
-    /// A monster breaks an ice block it has been pushing: removed before the next step (a Died event
-    /// with Cause::Broken). false when `block` is not a live block.
+    /// A monster breaks an ice block it has been pushing: it is gone at once (a Died event with
+    /// Cause::Broken). false when `block` is not a live block.
     bool breakBlock(EntityId by, EntityId block);
-    /// Requests a new entity (applied before the next step, in request order). For Monster, Generator
-    /// and Egg, `monsterKind` selects the kind. For tools and tests.
+    /// Asks for a new entity, created at the end of the next tick with the tick's other births, in
+    /// request order. For Monster, Generator and Egg, `monsterKind` selects the kind. For tools and tests.
     void requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position);
-    /// Requests an entity's removal (applied between steps; idempotent). For tools and tests.
+    /// Ends an entity as the next tick begins (its Died event is that tick's; its slot is freed at the
+    /// tick's end). For tools and tests, between ticks.
     void requestKill(EntityId id);
 
     /// While a Lock lives, the world is locked: the NPC system holds one around its parallel parts

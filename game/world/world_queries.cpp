@@ -39,11 +39,15 @@ HeroView World::hero() const {
     const std::uint32_t i = row.entity.index;
     HeroView h;
     h.id = row.entity;
-    h.alive = w.outcome != Outcome::Died;
-    h.position = entities_.position(i);
-    h.velocity = entities_.velocity(i);
-    h.facing = entities_.facing(i);
-    h.health = entities_.health(i);
+    h.alive = row.alive;
+    if (row.alive) {
+        h.position = entities_.position(i);
+        h.velocity = entities_.velocity(i);
+        h.facing = entities_.facing(i);
+        h.health = entities_.health(i);
+    } else {
+        h.position = row.diedAt;  // its slot may hold something else by now
+    }
     h.score = row.score;
     h.keys = row.keys;
     h.poweredTicks = row.poweredTicks;
@@ -135,7 +139,8 @@ const DistanceField& World::field(FieldTarget target) const {
     EntityKind kind = EntityKind::Treasure;
     switch (target) {
         case FieldTarget::Hero:
-            for (const HeroRow& h : state_->heroes) fieldSources_.push_back(cellOf(entities_.position(h.entity.index)));
+            for (const HeroRow& h : state_->heroes)
+                if (h.alive) fieldSources_.push_back(cellOf(entities_.position(h.entity.index)));
             break;
         case FieldTarget::Exit:
             for (int y = 0; y < grid.height(); ++y)

@@ -66,7 +66,7 @@ std::uint32_t WorldState::create(EntityKind kind, MonsterKind monsterKind, Vec2 
     return i;
 }
 
-void WorldState::destroy(std::uint32_t i, Cause cause, EventActor by) {
+void WorldState::kill(std::uint32_t i, Cause cause, EventActor by) {
     if (!entities.aliveAt(i)) return;
     report(EventKind::Died, cause, i, by);
     const EntityKind k = entities.kind(i);
@@ -81,20 +81,28 @@ void WorldState::destroy(std::uint32_t i, Cause cause, EventActor by) {
         index.sliding.erase(std::remove(index.sliding.begin(), index.sliding.end(), i), index.sliding.end());
     index.moving.remove(i);
     physics.detach(i);
-    entities.destroy(i);
+    entities.retire(i);
 }
 
-void WorldState::flushPending() {
-    // Kills first (in request order, duplicates harmless), then spawns in request order.
-    for (const PendingKill& k : pendingKills)
-        if (entities.alive(k.id)) destroy(k.id.index, k.cause, entities.alive(k.by) ? actorAt(k.by.index) : EventActor{});
-    pendingKills.clear();
-    for (const PendingSpawn& p : pendingSpawns) {
+void WorldState::applyBirths() {
+    entities.releaseRetired();
+    // Spawns may ask for more (none do today); those wait for the next tick.
+    std::vector<PendingSpawn> births;
+    births.swap(pendingSpawns);
+    for (const PendingSpawn& p : births) {
         if (p.kind == EntityKind::Hero) continue;  // heroes come from the level only
         const std::uint32_t i = create(p.kind, p.monsterKind, p.position, p.cause);
         if (p.kind == EntityKind::Monster) entities.setParent(i, p.parent);
+        if (p.kind == EntityKind::Bolt) {
+            physics.setVelocity(i, {p.direction.x * params.boltSpeed, p.direction.y * params.boltSpeed});
+            entities.setFacing(i, p.direction);
+            const double flight = static_cast<double>(params.boltRange / params.boltSpeed) * kTickRate;
+            entities.setTimer(i, std::max(1, static_cast<int>(std::lround(flight))));
+            entities.setShooter(i, p.shooter);
+        }
     }
-    pendingSpawns.clear();
+    births.clear();
+    if (pendingSpawns.empty()) pendingSpawns.swap(births);  // keep the capacity
 }
 
 void WorldState::report(EventKind kind, Cause cause, std::uint32_t subject, EventActor by, std::int32_t amount) {

@@ -24,19 +24,20 @@ struct SpatialIndexes {
     std::vector<std::uint32_t> sliding;
 };
 
-/// A birth or death asked for during a tick, applied at the next flush (see WorldState::flushPending).
+/// A birth asked for during a tick, applied at the end of it (WorldState::applyBirths).
 struct PendingSpawn {
     EntityKind kind;
     MonsterKind monsterKind;
     Vec2 position;
-    EntityId parent;  // the generator, for its cap
+    EntityId parent;   // a monster's generator, for its cap
     Cause cause = Cause::None;
+    EntityId shooter;  // a bolt's hero
+    Vec2 direction;    // a bolt's flight direction (unit)
 };
-struct PendingKill {
-    EntityId id;
-    Cause cause = Cause::Removed;
-    EntityId by;
-};
+inline PendingSpawn spawnRequest(EntityKind kind, MonsterKind monsterKind, Vec2 position, EntityId parent, Cause cause) {
+    PendingSpawn s{kind, monsterKind, position, parent, cause, {}, {}};
+    return s;
+}
 
 /// Reused buffers of the rules' passes (no allocation per tick in steady state).
 struct RuleScratch {
@@ -49,18 +50,25 @@ struct RuleScratch {
 
 /// The state of one world, shared by its rooms: the facade (world.cpp), the queries, the rules
 /// (rules_*.cpp) and hashing. Every rule changes entities through `entities` (whose setters keep the
-/// hash cache right) and creates or removes them only through create/destroy here, which keep the
+/// hash cache right), asks for new ones with `pendingSpawns` and ends them with kill, which keeps the
 /// Box2D bridge, the indexes, the cell table and the events in step.
+///
+/// Births and deaths (docs/architecture.md, "Births and deaths"): a kill takes the entity out of the
+/// game at once (rules, queries, Box2D and the grid no longer see it; its Died event is reported), but
+/// its slot stays taken; at the end of the tick applyBirths frees the slots ended during it, in kill
+/// order, then creates every entity asked for during it, in request order. So nothing is born during
+/// a tick, no slot is reused within one, and sense, think and act always see a settled world.
 struct WorldState {
     WorldState(const Level& level, EntityTable& entities);
 
     // --- Births and deaths --------------------------------------------------------------------------
-    /// A new entity now: table row, Box2D presence, index, cell, starting health and timers, a Spawned event.
+    /// A new entity now: table row, Box2D presence, index, cell, starting health and timers, a Spawned
+    /// event. Only the level's construction and applyBirths call it.
     std::uint32_t create(EntityKind kind, MonsterKind monsterKind, Vec2 position, Cause cause);
-    /// Removes an entity now and reports its death (cause, who did it).
-    void destroy(std::uint32_t i, Cause cause, EventActor by);
-    /// Applies the pending kills (in request order) and then the pending spawns (in request order).
-    void flushPending();
+    /// Ends an entity now and reports its death (cause, who did it); its slot is freed by applyBirths.
+    void kill(std::uint32_t i, Cause cause, EventActor by);
+    /// The end of a tick: frees the slots of this tick's kills, then creates this tick's spawns.
+    void applyBirths();
 
     // --- Small shared rules ---------------------------------------------------------------------------
     EventActor actorAt(std::uint32_t i) const { return {entities.idAt(i), entities.kind(i), entities.monsterKind(i)}; }
@@ -88,7 +96,7 @@ struct WorldState {
     HeroTable heroes;
     std::vector<WorldEvent> events;
     std::vector<PendingSpawn> pendingSpawns;
-    std::vector<PendingKill> pendingKills;
+    std::vector<EntityId> toolKills;  // World::requestKill between ticks, applied as the next tick begins
     std::vector<std::uint32_t> hurt;  // slots given kFlagHurt since the last mechanics
     RuleScratch scratch;
     std::uint32_t tick = 0;

@@ -104,7 +104,7 @@ TEST_CASE("soak: entity counts follow the events, and a lost event is one mismat
     CHECK(checker.violations()[Violation::CountMismatch] == 1);
 }
 
-TEST_CASE("soak: the hero's own Died event ends the run but keeps its slot", "[soak]") {
+TEST_CASE("soak: the hero's own Died event ends the run and its entity, and the counts follow", "[soak]") {
     auto sim = mindless(levelFrom("hero_health = 1\nhealth_drain = 60\nmap:\n#######\n#@....#\n#######\n"));
     SoakChecker checker;
     checker.beginRun(sim->world());
@@ -113,6 +113,7 @@ TEST_CASE("soak: the hero's own Died event ends the run but keeps its slot", "[s
         checker.afterTick(*sim);
     }
     REQUIRE(sim->outcome() == Outcome::Died);
+    CHECK_FALSE(sim->world().alive(sim->world().hero().id));
     CHECK(checker.violations().total() == 0);
 }
 
