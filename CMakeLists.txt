@@ -21,6 +21,7 @@ include(Warnings)      # deixis_warnings: -Wall -Wextra, -ffp-contract=off
 include(Sanitizers)    # deixis_sanitizers: ASan + UBSan when DEIXIS_SANITIZE
 include(BuildId)       # DEIXIS_BUILD_ID: version, compiler, fp-affecting flags
 include(Dependencies)  # imported targets of the Debian packages
+include(InstallDirs)   # the FHS/Debian games layout of an install (the binary finds its data by it)
 
 add_subdirectory(ai)
 add_subdirectory(game)

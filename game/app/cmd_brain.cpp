@@ -64,7 +64,7 @@ int check(int argc, char** argv) {
     bool watch = false;
     for (int i = 0; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--watch")) watch = true;
-        else files.emplace_back(argv[i]);
+        else files.emplace_back(game::locate(argv[i]));  // the working directory's, else the data's
     }
     if (files.empty()) {
         std::fprintf(stderr, "deixis brain check: no FILE given\n%s", kBrainHelp);
@@ -124,10 +124,11 @@ int dump(int argc, char** argv) {
         std::fprintf(stderr, "deixis brain dump: expected one FILE\n%s", kBrainHelp);
         return kExitUsage;
     }
+    const std::string file = game::locate(argv[0]);  // the working directory's, else the data's
     std::string text;
-    if (!readInput(argv[0], text)) return kExitUsage;
+    if (!readInput(file.c_str(), text)) return kExitUsage;
     ai::CompileOptions opt;
-    opt.fileName = argv[0];
+    opt.fileName = file;
     const ai::Brain b = ai::loadBrain(text, opt);  // what the game runs: rules and goal network
     print(b.diagnostics);
     if (!b.ok()) return kExitCheckFailed;

@@ -72,7 +72,7 @@ int runLevel(int argc, char** argv) {
     bool watch = false;
     for (int a = 2; a < argc; ++a) {
         if (!std::strcmp(argv[a], "--watch")) watch = true;
-        else files.emplace_back(argv[a]);
+        else files.emplace_back(game::locate(argv[a]));  // the working directory's, else the data's
     }
     if (files.empty()) {
         std::fprintf(stderr, "deixis level check: expected at least one FILE\n");

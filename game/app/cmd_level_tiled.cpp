@@ -54,6 +54,7 @@ int runLevelConvert(int argc, char** argv) {
     cli.add_option("IN", in, "level to read (.lvl, .tmx, .tmj, .json)")->required();
     cli.add_option("OUT", out, "file to write (.lvl, .tmx, .tmj, .json)")->required();
     if (std::optional<int> rc = parseCommandLine(cli, argc, argv, "level convert")) return *rc;
+    in = game::locate(in);  // the working directory's, else the data's (a shipped level)
 
     std::string why;
     const std::optional<std::string> bytes = game::readFile(in, &why);

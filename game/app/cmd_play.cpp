@@ -13,6 +13,7 @@
 #include "app/play_loops.hpp"
 #include "app/run_load.hpp"
 #include "app/signals.hpp"
+#include "files/dirs.hpp"
 #include "render/context.hpp"
 
 namespace deixis::app {
@@ -91,8 +92,8 @@ int runPlay(int argc, char** argv) {
     // The headless main job: with no display and nothing asked for, leave a picture and a replay behind.
     const bool defaultOutputs = autoHeadless && !opt.watch && opt.screenshotPath.empty() && opt.recordPath.empty();
     if (defaultOutputs) {
-        opt.screenshotPath = "out/last.png";
-        opt.recordPath = "out/last.replay";
+        opt.screenshotPath = game::ownOutputPath(game::OwnOutput::Picture, "last.png");
+        opt.recordPath = game::ownOutputPath(game::OwnOutput::Data, "last.replay");
     }
     const InputSource source = !opt.inputPath.empty() ? InputSource::Script
                                : (opt.autopilot || headless) ? InputSource::Autopilot
@@ -117,9 +118,10 @@ int runPlay(int argc, char** argv) {
         const std::uint32_t played = session.sim().tickCount();
         std::printf("no display: played %s headless with the autopilot for %u ticks (%.0f s of game time)\n"
                     "wrote %s and %s\n"
-                    "replay it: ./deixis replay %s --verify   (or in a window: ./deixis replay %s)\n",
+                    "replay it: %s replay %s --verify   (or in a window: %s replay %s)\n",
                     opt.levelPath.c_str(), played, static_cast<double>(played) / game::kTickRate,
-                    opt.screenshotPath.c_str(), opt.recordPath.c_str(), opt.recordPath.c_str(), opt.recordPath.c_str());
+                    opt.screenshotPath.c_str(), opt.recordPath.c_str(), std::string(game::commandName()).c_str(),
+                    opt.recordPath.c_str(), std::string(game::commandName()).c_str(), opt.recordPath.c_str());
     }
     return rc;
 }

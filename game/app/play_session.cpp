@@ -7,6 +7,7 @@
 #include "app/command.hpp"
 #include "app/play_loops.hpp"
 #include "app/run_report.hpp"
+#include "files/dirs.hpp"
 #include "files/files.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
@@ -176,7 +177,8 @@ bool saveFramebuffer(render::RenderContext& ctx, const std::string& path) {
 }
 
 std::string PlaySession::shotPath() const {
-    std::string base = options_.screenshotPath.empty() ? "out/shot.png" : options_.screenshotPath;
+    std::string base = options_.screenshotPath.empty() ? game::ownOutputPath(game::OwnOutput::Picture, "shot.png")
+                                                       : options_.screenshotPath;
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".png") == 0) base.resize(base.size() - 4);
     return base + "-tick" + std::to_string(sim_->tickCount()) + ".png";
 }

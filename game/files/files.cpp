@@ -13,6 +13,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "files/dirs.hpp"
+
 namespace deixis::game {
 
 namespace fs = std::filesystem;
@@ -88,12 +90,7 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string* err
 std::string locate(const std::string& path, const std::string& near) {
     std::error_code ec;
     if (path.empty() || fs::exists(path, ec) || fs::path(path).is_absolute()) return path;
-    // The binary lives in <source>/build*/deixis: its parent's parent is the source tree.
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const fs::path candidate = exe.parent_path().parent_path() / path;
-        if (fs::exists(candidate, ec)) return candidate.string();
-    }
+    if (const fs::path candidate = fs::path(dataDir()) / path; fs::exists(candidate, ec)) return candidate.string();
     if (!near.empty()) {
         fs::path dir = fs::absolute(near, ec).parent_path();
         for (int depth = 0; depth < 8 && !dir.empty(); ++depth) {

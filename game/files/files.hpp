@@ -22,8 +22,9 @@ inline bool writeFile(const std::string& path, const std::vector<std::uint8_t>& 
 }
 
 /// Finds a file named by a relative path: as given (relative to the working directory), then relative
-/// to the source tree this binary was built from, then relative to each ancestor directory of `near`
-/// (e.g. the replay file that names a level). Returns the first that exists, else `path` unchanged.
+/// to the data directory (dataDir(): $DEIXIS_DATA_DIR, the source tree, or the installed data), then
+/// relative to each ancestor directory of `near` (e.g. the replay file that names a level). Returns the
+/// first that exists, else `path` unchanged.
 std::string locate(const std::string& path, const std::string& near = {});
 
 }  // namespace deixis::game

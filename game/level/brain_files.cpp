@@ -3,9 +3,9 @@
 
 #include <filesystem>
 #include <optional>
-#include <system_error>
 
 #include "core/hash.hpp"
+#include "files/dirs.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 
@@ -13,30 +13,7 @@ namespace deixis::game {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-bool hasBrains(const fs::path& root) {
-    std::error_code ec;
-    return fs::is_directory(root / "assets" / "brains", ec);
-}
-
-}  // namespace
-
-std::string repoRoot() {
-    // This file sits at <root>/game/level/brain_files.cpp; CMake compiles it by absolute path, so the
-    // source tree is found even when the binary runs from elsewhere (tests, bench, the launcher).
-    fs::path self(__FILE__);
-    if (self.is_absolute()) {
-        const fs::path root = self.parent_path().parent_path().parent_path();
-        if (hasBrains(root)) return root.string();
-    }
-    std::error_code ec;
-    for (fs::path p = fs::current_path(ec); !ec && !p.empty(); p = p.parent_path()) {
-        if (hasBrains(p)) return p.string();
-        if (p == p.parent_path()) break;
-    }
-    return ".";
-}
+std::string repoRoot() { return dataDir(); }
 
 std::string defaultBrainPath(MonsterKind kind) {
     return (fs::path(repoRoot()) / "assets" / "brains" / (std::string(monsterKindName(kind)) + ".pl")).string();

@@ -27,9 +27,9 @@ struct BrainFiles {
     bool ok() const { return !ai::hasErrors(diagnostics); }
 };
 
-/// The repository root the default brains live under (`<root>/assets/brains/<kind>.pl`): the source tree
-/// this binary was built from when it still exists, else the nearest ancestor of the working directory
-/// that has `assets/brains`.
+/// The root the default brains live under (`<root>/assets/brains/<kind>.pl`), and the project whose
+/// assets/ and levels/ named paths may reach: the data directory (dataDir(): $DEIXIS_DATA_DIR, the source
+/// tree this binary runs from, or the installed share/games/deixis).
 std::string repoRoot();
 
 /// `<repoRoot>/assets/brains/<kind>.pl`.
