@@ -5,6 +5,13 @@
 #include <cstdio>
 #include <cstring>
 
+#include "files/dirs.hpp"
+
+namespace deixis {
+extern const char* const kVersion;    // generated/build_commit.cpp (cmake/BuildId.cmake)
+extern const char* const kGitCommit;  // 12 hex digits, "-dirty" with uncommitted changes, or "unknown"
+}  // namespace deixis
+
 namespace deixis::app {
 
 static std::vector<Command>& registry() {
@@ -28,11 +35,10 @@ static void printUsage(std::FILE* out) {
                  "commands:\n",
                  DEIXIS_BUILD_ID);
     for (const Command& c : commands()) std::fprintf(out, "  %-8s %s\n", c.name, c.summary);
-    std::fprintf(out,
-                 "  %-8s %s\n  %-8s %s\n\n"
-                 "exit codes: 0 success, 1 a check failed (invalid file, desync), 2 bad usage or unreadable input\n",
-                 "test", "build and run the test suite (launcher only: ./deixis test)", "bench",
-                 "kernel and frame benchmarks (launcher only: ./deixis bench ...)");
+    if (game::runningFromSourceTree())  // an installed game has no launcher
+        std::fprintf(out, "  %-8s %s\n  %-8s %s\n", "test", "build and run the test suite (launcher only: ./deixis test)",
+                     "bench", "kernel and frame benchmarks (launcher only: ./deixis bench ...)");
+    std::fprintf(out, "\nexit codes: 0 success, 1 a check failed (invalid file, desync), 2 bad usage or unreadable input\n");
 }
 
 }  // namespace deixis::app
@@ -49,7 +55,8 @@ int main(int argc, char** argv) {
         return kExitOk;
     }
     if (!std::strcmp(name, "--version")) {
-        std::printf("%s\n", DEIXIS_BUILD_ID);
+        // The commit is beside the build id, not in it: replays record the build id (cmake/BuildId.cmake).
+        std::printf("deixis %s (commit %s)\nbuild id: %s\n", deixis::kVersion, deixis::kGitCommit, DEIXIS_BUILD_ID);
         return kExitOk;
     }
     for (const Command& c : commands())
