@@ -3,9 +3,7 @@
 
 #include "level/level_file.hpp"
 #include "level/level_schema.hpp"
-#include "render/context.hpp"
-#include "render/renderer.hpp"
-#include "world/world.hpp"
+#include "render/level_picture.hpp"
 
 namespace deixis::render {
 
@@ -58,44 +56,18 @@ game::Level sheetLevel(int columns) {
 
 std::optional<Image> renderTilesetSheet(int tileSize, int columns, std::string* error) {
     const game::Level level = sheetLevel(columns);
-    const game::World world(level);
-    Scene scene;
-    buildScene(world, scene);
-    // Width fixes the zoom at tileSize pixels per tile; the height leaves room for the HUD bar the
-    // camera always reserves (FrameInfo::showHud only hides its contents).
-    const int width = level.width * tileSize;
-    int height = level.height * tileSize;
-    while (height - hudHeight(height) < level.height * tileSize) ++height;
-    std::unique_ptr<RenderContext> context = createOsmesaContext(width, height, error);
-    if (!context) return std::nullopt;
-    std::unique_ptr<Renderer> renderer = Renderer::create(context->gl(), error);
-    if (!renderer) return std::nullopt;
-    FrameInfo frame;
-    frame.showHud = false;
-    frame.animationSeconds = 0;
-    renderer->draw(scene, width, height, frame);
-    const Image shot = readFramebuffer(context->gl(), width, height);
-    context->present();
-
+    const std::optional<LevelPicture> shot = renderLevelPicture(level, tileSize, error);
+    if (!shot) return std::nullopt;
     Image sheet;
     sheet.width = columns * tileSize;
     sheet.height = level.height * tileSize;
     sheet.rgba.assign(static_cast<std::size_t>(sheet.width) * static_cast<std::size_t>(sheet.height) * 4, 0);
-    const Camera& cam = renderer->camera();
     for (std::size_t i = 0; i < game::legendNames().size(); ++i) {
         const int column = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
         const SheetCell c = sheetCell(column, row, level.height);
-        const Point corner = cam.worldToScreen({static_cast<float>(c.x), static_cast<float>(c.y + 1)});
-        for (int py = 0; py < tileSize; ++py)
-            for (int px = 0; px < tileSize; ++px) {
-                const Image::Rgba p = shot.at(static_cast<int>(corner.x) + px, static_cast<int>(corner.y) + py);
-                const std::size_t o = (static_cast<std::size_t>(row * tileSize + py) * static_cast<std::size_t>(sheet.width) +
-                                       static_cast<std::size_t>(column * tileSize + px)) * 4;
-                sheet.rgba[o] = p.r;
-                sheet.rgba[o + 1] = p.g;
-                sheet.rgba[o + 2] = p.b;
-                sheet.rgba[o + 3] = 255;  // every tile is opaque: things are drawn on their floor
-            }
+        const Point corner = shot->camera.worldToScreen({static_cast<float>(c.x), static_cast<float>(c.y + 1)});
+        copyOpaque(shot->image, static_cast<int>(corner.x), static_cast<int>(corner.y), sheet, column * tileSize,
+                   row * tileSize, tileSize, tileSize);
     }
     return sheet;
 }
