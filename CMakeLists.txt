@@ -31,3 +31,5 @@ if(DEIXIS_TESTS)
   add_subdirectory(tests)
 endif()
 include(Fuzz)          # fuzz_<target> executables when DEIXIS_FUZZ
+include(Install)       # cmake --install: the game, its data, desktop entry, icons, man page
+include(Package)       # ./deixis package: the .deb (CPack)
