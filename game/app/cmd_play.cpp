@@ -120,8 +120,8 @@ int runPlay(int argc, char** argv) {
                     "wrote %s and %s\n"
                     "replay it: %s replay %s --verify   (or in a window: %s replay %s)\n",
                     opt.levelPath.c_str(), played, static_cast<double>(played) / game::kTickRate,
-                    opt.screenshotPath.c_str(), opt.recordPath.c_str(), std::string(game::commandName()).c_str(),
-                    opt.recordPath.c_str(), std::string(game::commandName()).c_str(), opt.recordPath.c_str());
+                    opt.screenshotPath.c_str(), opt.recordPath.c_str(), game::commandName(), opt.recordPath.c_str(),
+                    game::commandName(), opt.recordPath.c_str());
     }
     return rc;
 }

@@ -133,6 +133,6 @@ std::string ownOutputPath(OwnOutput kind, std::string_view name) {
     return (fs::path(kind == OwnOutput::Picture ? picturesDir() : userDataDir()) / std::string(name)).string();
 }
 
-std::string_view commandName() { return runningFromSourceTree() ? "./deixis" : "deixis"; }
+const char* commandName() { return runningFromSourceTree() ? "./deixis" : "deixis"; }
 
 }  // namespace deixis::game

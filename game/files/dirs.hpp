@@ -41,6 +41,6 @@ std::string ownOutputPath(OwnOutput kind, std::string_view name);
 
 /// How a hint printed to the user calls this program: "./deixis" (the launcher) in a checkout, "deixis"
 /// when installed (on the PATH).
-std::string_view commandName();
+const char* commandName();
 
 }  // namespace deixis::game

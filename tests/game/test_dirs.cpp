@@ -65,7 +65,7 @@ TEST_CASE("run from the build tree, the data is the source tree's and own files 
     CHECK(sameFile(deixis::game::repoRoot(), DEIXIS_SOURCE_DIR));  // what brains and named paths resolve against
     CHECK(deixis::game::ownOutputPath(OwnOutput::Picture, "last.png") == "out/last.png");
     CHECK(deixis::game::ownOutputPath(OwnOutput::Data, "last.replay") == "out/last.replay");
-    CHECK(deixis::game::commandName() == "./deixis");
+    CHECK(std::string(deixis::game::commandName()) == "./deixis");
     // A shipped level named relative to the data directory is found from any working directory.
     const fs::path here = fs::current_path();
     Scratch scratch;
