@@ -12,6 +12,7 @@ endif()
 
 option(DEIXIS_WERROR   "Treat warnings in project code as errors (CI turns this on)" OFF)
 option(DEIXIS_SANITIZE "Build project code with AddressSanitizer and UBSan" OFF)
+option(DEIXIS_TSAN     "Build project code with ThreadSanitizer (DEIXIS_BUILD_TYPE=TSan ./deixis)" OFF)
 option(DEIXIS_TESTS    "Build the test suite" ON)
 option(DEIXIS_BENCH    "Build the benchmarks (deixis-bench)" ON)
 option(DEIXIS_FUZZ     "Build the libFuzzer targets (clang; ./deixis fuzz uses build-fuzz/)" OFF)

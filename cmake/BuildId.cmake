@@ -1,7 +1,7 @@
 # The build id stamped into replays: a replay records which build (and so which float behaviour) made it.
 string(TOLOWER "${CMAKE_BUILD_TYPE}" _bt)
 set(_fp "fp-contract=off")
-if(DEIXIS_SANITIZE)
+if(DEIXIS_SANITIZE OR DEIXIS_TSAN)  # sanitizers change no arithmetic: replays cross (comparableBuildId)
   set(_fp "${_fp}+san")
 endif()
 set(DEIXIS_BUILD_ID

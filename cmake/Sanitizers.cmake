@@ -1,7 +1,15 @@
-# ASan + UBSan for the Debug build (DEIXIS_BUILD_TYPE=Debug ./deixis ...).
+# Sanitizers: ASan + UBSan for the Debug build (DEIXIS_BUILD_TYPE=Debug ./deixis ...), ThreadSanitizer for
+# the TSan build (DEIXIS_BUILD_TYPE=TSan ./deixis ..., build-tsan/). One of them at a time.
 add_library(deixis_sanitizers INTERFACE)
+if(DEIXIS_SANITIZE AND DEIXIS_TSAN)
+  message(FATAL_ERROR "DEIXIS_SANITIZE (ASan) and DEIXIS_TSAN cannot be combined: use two build directories")
+endif()
 if(DEIXIS_SANITIZE)
   set(_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+elseif(DEIXIS_TSAN)
+  set(_san -fsanitize=thread -fno-omit-frame-pointer)
+endif()
+if(_san)
   target_compile_options(deixis_sanitizers INTERFACE ${_san})
   target_link_options(deixis_sanitizers INTERFACE ${_san})
 endif()

@@ -1,4 +1,4 @@
-# Compiler flags every project target gets: warnings, and the floating-point rules of DESIGN.md.
+# Compiler flags every project target gets: warnings, and the floating-point rules of docs/architecture.md (Determinism).
 add_library(deixis_warnings INTERFACE)
 target_compile_options(deixis_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused -Woverloaded-virtual

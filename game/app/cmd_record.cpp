@@ -43,7 +43,7 @@ int runRecord(int argc, char** argv) {
     cli.add_option("--every", every, "ticks between state-hash checkpoints (default 60)")
         ->check(CLI::Range(1u, 1'000'000u));
     cli.add_option("--digest-every", digestEvery,
-                   "ticks between per-entity digests, rounded up to a multiple of --every (default 300, 0 = only at the end)")
+                   "ticks between per-entity digests, rounded up to a multiple of --every (default " + std::to_string(game::kDefaultDigestInterval) + ", 0 = only at the end)")
         ->check(CLI::Range(0u, 100'000'000u));
     cli.add_option("--seed", seed, "world RNG seed and the autopilot's play style (default: the level's seed, the default style)");
     addThreadsOption(cli, threads);

@@ -43,9 +43,9 @@ bool PlaySession::openTrace() {
         return false;
     }
     traceEntity_ = static_cast<std::uint32_t>(entity);
-    trace_.reset(std::fopen(options_.trace[1].c_str(), "w"));
-    if (!trace_) {
-        std::fprintf(stderr, "%s: error: cannot write trace file\n", options_.trace[1].c_str());
+    std::string why;
+    if (!trace_.open(options_.trace[1], &why)) {
+        std::fprintf(stderr, "%s\n", why.c_str());
         return false;
     }
     return true;
@@ -93,9 +93,9 @@ void PlaySession::step(const HeldKeys& keys) {
         sim_->tick(raw);
     }
     // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
-    if (trace_) {
+    if (trace_.isOpen()) {
         const std::string line = sim_->npcs().traceJson(sim_->world(), traceEntity_);
-        if (!line.empty()) std::fprintf(trace_.get(), "{\"tick\":%u,\"npc\":%s}\n", sim_->tickCount(), line.c_str());
+        if (!line.empty()) trace_.writeLine("{\"tick\":" + std::to_string(sim_->tickCount()) + ",\"npc\":" + line + "}");
     }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "files/files.hpp"
 #include "files/watch.hpp"
 #include "input/autopilot.hpp"
 #include "input/input_script.hpp"
@@ -92,7 +93,7 @@ private:
     std::unique_ptr<game::FileWatcher> watcher_;
     std::unique_ptr<game::Simulation> sim_;
     std::unique_ptr<game::Recorder> recorder_;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_{nullptr, std::fclose};
+    game::LineFile trace_;
     std::uint32_t traceEntity_ = 0;
     game::AutopilotState pilot_;
     std::optional<game::InputCursor> cursor_;

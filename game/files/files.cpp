@@ -87,6 +87,26 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string* err
     return true;
 }
 
+bool LineFile::open(const std::string& path, std::string* error) {
+    if (file_) std::fclose(file_);
+    std::error_code ec;
+    const fs::path target(path);
+    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+    file_ = std::fopen(path.c_str(), "w");
+    if (!file_ && error) *error = path + ": error: cannot write the file (" + std::strerror(errno) + ")";
+    return file_ != nullptr;
+}
+
+void LineFile::writeLine(std::string_view line) {
+    if (!file_) return;
+    std::fwrite(line.data(), 1, line.size(), file_);
+    std::fputc('\n', file_);
+}
+
+LineFile::~LineFile() {
+    if (file_) std::fclose(file_);
+}
+
 std::string locate(const std::string& path, const std::string& near) {
     std::error_code ec;
     if (path.empty() || fs::exists(path, ec) || fs::path(path).is_absolute()) return path;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,24 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string* err
 inline bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error = nullptr) {
     return writeFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
 }
+
+/// A text file written line by line while a run goes on (a --trace), created (with missing folders)
+/// or truncated when opened. Not atomic: a reader may watch it grow.
+class LineFile {
+public:
+    /// Opens `path` for writing; false with a one-line reason.
+    bool open(const std::string& path, std::string* error = nullptr);
+    bool isOpen() const { return file_ != nullptr; }
+    /// Appends `line` and a newline.
+    void writeLine(std::string_view line);
+    LineFile() = default;
+    ~LineFile();
+    LineFile(const LineFile&) = delete;
+    LineFile& operator=(const LineFile&) = delete;
+
+private:
+    std::FILE* file_ = nullptr;
+};
 
 /// Finds a file named by a relative path: as given (relative to the working directory), then relative
 /// to the data directory (dataDir(): $DEIXIS_DATA_DIR, the source tree, or the installed data), then

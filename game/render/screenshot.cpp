@@ -2,8 +2,9 @@
 #include "render/screenshot.hpp"
 
 #include <cstring>
-#include <filesystem>
-#include <system_error>
+#include <string>
+
+#include "files/files.hpp"
 
 // Static linkage: Debian's libstb also exports stbi_write_*; ours must not interpose on it or clash.
 #define STB_IMAGE_WRITE_STATIC
@@ -56,17 +57,17 @@ bool writePng(const std::string& path, const Image& image, std::string* error) {
         if (error) *error = path + ": no picture to write (empty frame)";
         return false;
     }
-    const std::filesystem::path p(path);
-    if (p.has_parent_path()) {
-        std::error_code ec;
-        std::filesystem::create_directories(p.parent_path(), ec);
-        if (ec) {
-            if (error) *error = path + ": cannot create directory " + p.parent_path().string() + ": " + ec.message();
-            return false;
-        }
+    // Encoded in memory, then written like every other file the product writes (files/files.hpp: missing
+    // folders made, a temporary renamed over the target, so a crash never leaves half a PNG).
+    std::string png;
+    auto append = [](void* out, void* data, int size) { static_cast<std::string*>(out)->append(static_cast<const char*>(data), static_cast<std::size_t>(size)); };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
+        if (error) *error = path + ": cannot encode PNG";
+        return false;
     }
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-        if (error) *error = path + ": cannot write PNG";
+    std::string why;
+    if (!game::writeFile(path, png, &why)) {
+        if (error) *error = why;
         return false;
     }
     return true;

@@ -2,20 +2,21 @@
 #pragma once
 
 // ---------------------------------------------------------------------------------------------------
-// For `play --record FILE` and `out/last.replay` (render's cmd_play.cpp): use the World-aware recorder in
+// For `play --record FILE`, `out/last.replay` and `deixis record`: use the Simulation-aware Recorder in
 // "replay/replay_run.hpp", not the raw format below. The whole API is four calls:
 //
 //     #include "replay/replay_run.hpp"
-//     deixis::game::WorldRecorder rec(world, levelPath, levelBytes);   // after the World is built
+//     deixis::game::Recorder rec(sim, files, levelPath);    // sim: a fresh Simulation built from files
 //     ...every tick:
-//     deixis::game::TickInput in = rec.push(rawInput);  // quantized: play the world on THIS input
-//     world.tick(in);
-//     rec.afterTick(world);                              // checkpoint hashes every K ticks
+//     deixis::game::TickInput in = rec.push(rawInput);      // quantized: play the run on THIS input
+//     sim.tick(in);
+//     rec.afterTick(sim);                                   // checkpoint hashes every K ticks
 //     ...at the end:
-//     std::vector<std::uint8_t> bytes = rec.finish(world);   // write them to the file yourself
+//     std::vector<std::uint8_t> bytes = rec.finish(sim);    // write them to the file yourself
 //
-// levelPath is the path as the user typed it; levelBytes the exact bytes the level was parsed from
-// (their hash goes into the header, so a changed level is refused on replay). The sim does no file I/O.
+// files (sim/run_files.hpp) holds the exact level and brain bytes the run was built from (their hashes
+// go into the header, so a changed level or brain is refused on replay); levelPath is what the header
+// names the level by (replayLevelPath). The simulation does no file I/O.
 // ---------------------------------------------------------------------------------------------------
 //
 // Layout (all integers little-endian; no floats anywhere, not even as text):

@@ -1,4 +1,4 @@
-// Replays against a live World: record a run (WorldRecorder) and re-simulate one tick by tick (ReplayRunner).
+// Replays against a live Simulation: record a run (Recorder) and re-simulate one tick by tick (ReplayRunner).
 #pragma once
 
 // Recording (`play --record`, `out/last.replay`, and `deixis record`):

@@ -28,7 +28,8 @@ public:
 
 /// One run: a World built from a level, the NPC system running the level's brains on it, and the run's
 /// statistics. Identical level, brains and inputs give identical hashes, whatever `options.threads` is.
-/// Non-copyable and non-movable (the world is, and the NPC system refers to it).
+/// Non-copyable: Box2D 2.4 cannot copy or restore a world, so neither can a run (seeking re-simulates).
+/// Non-movable: recorders, observers and the app's session hold references to it.
 class Simulation {
 public:
     /// `brains` come from compileBrains (sim/run_files.hpp reads them with the level). Kinds without

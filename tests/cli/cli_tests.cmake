@@ -53,6 +53,12 @@ if(TARGET deixis-bench)
   string(APPEND _soak_keys ".*.restarts.:[1-9].*.targets.:")
   add_test(NAME bench.soak_quick COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};soak;--quick;--json" -DEXIT=0
     "-DSTDOUT_RE=${_soak_keys}" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  # The TSan build's scene (CI runs -R 'thread|sweep|soak' there): 1,200 monsters on two NPC threads.
+  add_test(NAME bench.soak_crowd_threads COMMAND ${CMAKE_COMMAND}
+    "-DCMD=${DEIXIS_BENCH_BIN};soak;--npcs;1200;--minutes;0.05;--threads;2" -DEXIT=0
+    "-DSTDOUT_RE=hash_mismatch +0\n.*target: violations of every kind +0  bar +0  met"
+    -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  set_tests_properties(bench.soak_crowd_threads PROPERTIES TIMEOUT 600)
   add_test(NAME bench.soak_threads COMMAND ${CMAKE_COMMAND}
     "-DCMD=${DEIXIS_BENCH_BIN};soak;--npcs;600;--minutes;0.2;--threads;2" -DEXIT=0
     "-DSTDOUT_RE=hash_mismatch +0\n.*target: violations of every kind +0  bar +0  met"

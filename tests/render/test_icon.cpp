@@ -40,7 +40,7 @@ TEST_CASE("the icon shows the hero and a treasure above a ghost and a grunt, opa
         for (std::size_t i = 3; i < icon->rgba.size(); i += 4) opaque = opaque && icon->rgba[i] == 255;
         CHECK(opaque);
         CHECK(near(quarterCentre(*icon, 0, 0), render::palette::kHero));
-        CHECK(near(quarterCentre(*icon, 1, 1), render::palette::kGrunt));
+        CHECK(near(quarterCentre(*icon, 1, 1), render::palette::kMonster[static_cast<std::size_t>(game::MonsterKind::Grunt)]));
         // The other two are neither floor nor each other's colour: the treasure is yellow, the ghost pale.
         const render::Image::Rgba treasure = quarterCentre(*icon, 1, 0), ghost = quarterCentre(*icon, 0, 1);
         CHECK(treasure.r > 150);
