@@ -70,7 +70,7 @@ int check(int argc, char** argv) {
         std::fprintf(stderr, "deixis brain check: no FILE given\n%s", kBrainHelp);
         return kExitUsage;
     }
-    if (watch) return recheckOnSave(files, checkBrain);
+    if (watch) return recheckOnSave(files, [](const std::string& f) { return CheckResult{checkBrain(f), {f}}; });
     bool unreadable = false, invalid = false;
     for (const std::string& f : files) {
         const int rc = checkBrain(f);

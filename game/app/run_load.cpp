@@ -8,6 +8,14 @@
 
 namespace deixis::app {
 
+namespace {
+
+/// An input script of 64 MiB holds millions of lines (hours of input); beyond that it is a mistake
+/// (`--input /dev/zero`), not a script.
+constexpr std::size_t kMaxInputScriptBytes = std::size_t{64} << 20;
+
+}  // namespace
+
 void printDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, bool warnings) {
     for (const ai::Diagnostic& d : diagnostics)
         if (warnings || d.severity == ai::Severity::Error) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
@@ -21,14 +29,17 @@ std::unique_ptr<game::RunFiles> loadRun(const std::string& path, const std::stri
 }
 
 std::optional<game::InputScript> loadInputScript(const std::string& path, int* exitCode) {
+    // The user names this stream on the command line, so `-`, /dev/null and pipes are ordinary use
+    // (readFile refuses them, for the files that other files name).
+    const std::string label = path == "-" ? "<stdin>" : path;
     std::string why;
-    const std::optional<std::string> text = game::readFile(path, &why);
+    const std::optional<std::string> text = game::readUserStream(path, kMaxInputScriptBytes, &why);
     if (!text) {
-        std::fprintf(stderr, "%s: error: cannot read input script: %s\n", path.c_str(), why.c_str());
+        std::fprintf(stderr, "%s: error: cannot read input script: %s\n", ai::printable(label).c_str(), why.c_str());
         *exitCode = kExitUsage;
         return std::nullopt;
     }
-    game::InputScript script = game::parseInputScript(*text, path);
+    game::InputScript script = game::parseInputScript(*text, label);
     printDiagnostics(script.errors, true);
     if (!script.errors.empty()) {
         *exitCode = kExitCheckFailed;

@@ -20,7 +20,8 @@ void printDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, bool warni
 /// brains. Problems are printed. Null with *exitCode 1 (invalid level or brain) or 2 (unreadable).
 std::unique_ptr<game::RunFiles> loadRun(const std::string& path, const std::string& near, bool warnings, int* exitCode);
 
-/// Reads and parses a `--input` script, printing its problems. nullopt with *exitCode 1 (invalid) or 2.
+/// Reads and parses a `--input` script (`-` is standard input; pipes and /dev/null are read too, up to
+/// 64 MiB), printing its problems. nullopt with *exitCode 1 (invalid) or 2 (unreadable).
 std::optional<game::InputScript> loadInputScript(const std::string& path, int* exitCode);
 
 }  // namespace deixis::app

@@ -2,6 +2,7 @@
 #include "files/files.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -17,6 +18,47 @@ namespace deixis::game {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string mebibytes(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+/// Reads `fd` to its end (and closes it), at most `maxBytes` (else "larger than ..."); `reserve` is the
+/// size expected. A descriptor someone else made non-blocking (a shared pipe on stdin) is waited on.
+std::optional<std::string> readToEnd(int fd, std::size_t maxBytes, std::size_t reserve, const std::string& tooLarge,
+                                     std::string* error) {
+    std::string bytes;
+    bytes.reserve(std::min(reserve, maxBytes));
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n > 0) {
+            bytes.append(buffer, static_cast<std::size_t>(n));
+            if (bytes.size() > maxBytes) {
+                ::close(fd);
+                if (error) *error = tooLarge;
+                return std::nullopt;
+            }
+        } else if (n == 0) {
+            break;
+        } else if (errno == EAGAIN) {
+            pollfd p{fd, POLLIN, 0};
+            ::poll(&p, 1, -1);
+        } else if (errno != EINTR) {
+            ::close(fd);
+            if (error) *error = "read error";
+            return std::nullopt;
+        }
+    }
+    ::close(fd);
+    return bytes;
+}
+
+const char* openError() {
+    return errno == ENOENT || errno == ENOTDIR ? "no such file" : errno == EACCES ? "permission denied" : "cannot open";
+}
+
+}  // namespace
+
 std::optional<std::string> readFile(const std::string& path, std::string* error) {
     auto fail = [&](const char* why) -> std::optional<std::string> {
         if (error) *error = why;
@@ -26,7 +68,7 @@ std::optional<std::string> readFile(const std::string& path, std::string* error)
     // between): only a regular file is read. A FIFO would block the open until a writer came, and a
     // device such as /dev/zero never ends; a level or brain named by another file could be either.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return fail(errno == ENOENT || errno == ENOTDIR ? "no such file" : errno == EACCES ? "permission denied" : "cannot open");
+    if (fd < 0) return fail(openError());
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         const bool directory = S_ISDIR(st.st_mode);
@@ -34,31 +76,34 @@ std::optional<std::string> readFile(const std::string& path, std::string* error)
         return fail(directory ? "is a directory" : "not a regular file (a device, FIFO or socket)");
     }
     // Every file the product reads is far below this; /proc/kcore, a regular file to stat, claims 128 TB.
-    constexpr off_t kMaxBytes = off_t{1} << 30;
-    if (st.st_size > kMaxBytes) {
+    constexpr std::size_t kMaxBytes = std::size_t{1} << 30;
+    if (static_cast<std::uint64_t>(st.st_size) > kMaxBytes) {
         ::close(fd);
         return fail("larger than 1 GiB");
     }
-    std::string bytes;
-    bytes.reserve(static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)));
-    char buffer[65536];
-    for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n > 0) {
-            bytes.append(buffer, static_cast<std::size_t>(n));
-            if (bytes.size() > static_cast<std::size_t>(kMaxBytes)) {
-                ::close(fd);
-                return fail("larger than 1 GiB");
-            }
-        } else if (n == 0) {
-            break;
-        } else if (errno != EINTR) {
-            ::close(fd);
-            return fail("read error");
-        }
+    return readToEnd(fd, kMaxBytes, static_cast<std::size_t>(std::max<off_t>(st.st_size, 0)), "larger than 1 GiB", error);
+}
+
+std::optional<std::string> readUserStream(const std::string& path, std::size_t maxBytes, std::string* error) {
+    auto fail = [&](const char* why) -> std::optional<std::string> {
+        if (error) *error = why;
+        return std::nullopt;
+    };
+    // Standard input is duplicated so that closing what was read leaves fd 0 to the process.
+    const int fd = path == "-" ? ::fcntl(STDIN_FILENO, F_DUPFD_CLOEXEC, 3) : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return fail(path == "-" ? "standard input is closed" : openError());
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode) || S_ISSOCK(st.st_mode)) {
+        const bool directory = S_ISDIR(st.st_mode);
+        ::close(fd);
+        return fail(directory ? "is a directory" : "a socket, not a file or a pipe");
     }
-    ::close(fd);
-    return bytes;
+    const std::string tooLarge = "larger than " + mebibytes(maxBytes);
+    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > maxBytes) {
+        ::close(fd);
+        return fail(tooLarge.c_str());
+    }
+    return readToEnd(fd, maxBytes, S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0, tooLarge, error);
 }
 
 bool writeFile(const std::string& path, std::string_view bytes, std::string* error) {

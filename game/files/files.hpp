@@ -13,6 +13,13 @@ namespace deixis::game {
 /// ...; the caller names the file). Reads at start-up and on reload only, never during a tick.
 std::optional<std::string> readFile(const std::string& path, std::string* error = nullptr);
 
+/// The bytes of a stream the user names on the command line (an `--input` script): `-` is standard
+/// input; a regular file, a FIFO or pipe (`<(...)`) or a character device (`/dev/null`) is read to its
+/// end, at most `maxBytes` (beyond that: nullopt, "larger than N MiB", so `/dev/zero` ends too). A
+/// directory or a socket is refused. Unlike readFile, whose files other files name, this waits for a
+/// FIFO's writer: the user asked for that stream. nullopt with a short reason in *error.
+std::optional<std::string> readUserStream(const std::string& path, std::size_t maxBytes, std::string* error = nullptr);
+
 /// Writes `bytes` to `path`, creating missing parent directories. The bytes go to a temporary file
 /// next to it first, renamed over the target when complete, so an interrupted write never leaves a
 /// half-written file (a replay or a converted level) behind. false with a one-line reason on failure.

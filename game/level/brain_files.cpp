@@ -1,6 +1,7 @@
 // Brain file resolution and loading (the only place the NPC system touches the filesystem, at level start).
 #include "level/brain_files.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <system_error>
@@ -18,6 +19,15 @@ namespace {
 bool hasBrains(const fs::path& root) {
     std::error_code ec;
     return fs::is_directory(root / "assets" / "brains", ec);
+}
+
+/// Whether `file` lies in `dir` or below it, symbolic links followed.
+bool insideDirectory(const std::string& file, const fs::path& dir) {
+    std::error_code ec;
+    const fs::path f = fs::weakly_canonical(fs::absolute(file, ec), ec);
+    const fs::path d = fs::weakly_canonical(fs::absolute(dir.empty() ? fs::path(".") : dir, ec), ec);
+    const fs::path rel = f.lexically_relative(d);
+    return !rel.empty() && *rel.begin() != "..";
 }
 
 }  // namespace
@@ -65,7 +75,9 @@ BrainFiles loadBrainFiles(const Level& level) {
                 continue;
             }
             src.path = std::move(where.path);
+            src.origin = insideDirectory(src.path, fs::path(level.file).parent_path()) ? BrainOrigin::BesideLevel : BrainOrigin::Project;
         }
+        if (std::find(out.tried.begin(), out.tried.end(), src.path) == out.tried.end()) out.tried.push_back(src.path);
         std::string why;
         std::optional<std::string> text = readFile(src.path, &why);
         if (!text) {

@@ -10,9 +10,17 @@
 
 namespace deixis::game {
 
+/// Where a kind's brain file was found: `level check` says so.
+enum class BrainOrigin : std::uint8_t {
+    Default,      // the level names none: the project's assets/brains/<kind>.pl
+    BesideLevel,  // brain.<kind> found in the level's own directory tree
+    Project,      // brain.<kind> found from the project root (assets/ or levels/)
+};
+
 /// One monster kind's brain, read from disk at level start (never during a tick).
 struct BrainSource {
     MonsterKind kind = MonsterKind::Grunt;
+    BrainOrigin origin = BrainOrigin::Default;
     std::string path;        // as resolved (diagnostics name the file by this)
     std::string text;        // the whole file
     std::uint64_t hash = 0;  // hashBytes(text): goes into replay headers
@@ -23,6 +31,7 @@ struct BrainSource {
 struct BrainFiles {
     std::vector<BrainSource> brains;
     std::vector<ai::Diagnostic> diagnostics;
+    std::vector<std::string> tried;  // every brain path resolved, read or not (a watch waits on these)
     bool refused = false;  // a brain path leads outside where it may (an invalid level, not a missing file)
     bool ok() const { return !ai::hasErrors(diagnostics); }
 };

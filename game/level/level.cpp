@@ -1,11 +1,11 @@
 // Level file parser: header `key = value` lines, `legend c = name` overrides, then `map:` and the ASCII map.
 #include "level/level.hpp"
 
+#include "level/level_checks.hpp"
 #include "level/level_schema.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <deque>
 #include <map>
 
 namespace deixis::game {
@@ -62,7 +62,8 @@ std::string describeChar(char c) {
 class Parser {
 public:
     // A byte-order mark is dropped before the lines are split: it is neither part of the first key nor a column.
-    Parser(std::string_view text, std::string_view file) : text_(ai::withoutByteOrderMark(text)), file_(file) {}
+    Parser(std::string_view text, std::string_view file, LevelChecks checks)
+        : text_(ai::withoutByteOrderMark(text)), file_(file), checks_(checks) {}
 
     LevelParse run() {
         splitLines();
@@ -103,12 +104,13 @@ public:
             }
             const std::string keyStr(key);
             if (auto it = seen.find(keyStr); it != seen.end()) {
-                error(lineNo, keyCol, "duplicate key '" + keyStr + "' (first set on line " + std::to_string(it->second) + ")");
+                error(lineNo, keyCol, "duplicate key " + quoteToken(keyStr) + " (first set on line " + std::to_string(it->second) + ")");
                 continue;
             }
             seen[keyStr] = lineNo;
+            keyPos_[keyStr] = {lineNo, valueCol};
             if (value.empty()) {
-                error(lineNo, valueCol, "expected a value after '" + keyStr + " ='");
+                error(lineNo, valueCol, "expected a value after " + quoteToken(keyStr + " ="));
                 continue;
             }
             setKey(level, keyStr, value, lineNo, keyCol, valueCol);
@@ -119,6 +121,7 @@ public:
         }
         parseMap(level, mapLine);
         if (ai::hasErrors(diags_)) return finish(std::nullopt);
+        if (checks_ == LevelChecks::Design) designWarnings(level, mapLine);
         return finish(std::move(level));
     }
 
@@ -178,7 +181,9 @@ private:
             legend_[c] = e->entry;
             return;
         }
-        error(lineNo, nameCol, "unknown legend name '" + std::string(name) + "' (expected one of: " + legendNameList() + ")");
+        const std::string near = nearestName(name, legendNameViews());
+        error(lineNo, nameCol, "unknown legend name " + quoteToken(name) +
+                                   (near.empty() ? " (expected one of: " + legendNameList() + ")" : " (did you mean " + near + "?)"));
     }
 
     void setKey(Level& level, const std::string& key, std::string_view value, int lineNo, int keyCol, int valueCol) {
@@ -238,22 +243,32 @@ private:
             error(mapLineNo, 1, "missing hero start: expected one '@' (or a 'legend c = hero' character) in the map");
             return;
         }
-        if (scan.exits.empty()) {
-            warning(mapLineNo, 1, "no exit 'X' in the map: the level can only end by death or time limit");
-            return;
-        }
-        warnUnreachableExits(level, scan.exits);
+        if (!scan.hasExit) warning(mapLineNo, 1, "no exit 'X' in the map: the level can only end by death or time limit");
     }
-
-    struct CellPosLite {
-        int x, y, line, col;
-    };
 
     // What the map rows have shown so far, for the checks after the last row.
     struct MapScan {
         bool hero = false;
-        std::vector<CellPosLite> exits;
+        bool hasExit = false;
     };
+
+    // The design warnings (LevelChecks::Design), at the map character of the cell each is about; the
+    // level-wide ones at the health_drain value (or hero_health, or the `map:` line).
+    void designWarnings(const Level& level, std::size_t mapLine) {
+        for (const LevelFinding& f : designFindings(level)) {
+            if (f.x >= 0) {
+                warning(static_cast<int>(mapLine) + 1 + (level.height - f.y), f.x + 1, f.message);
+                continue;
+            }
+            TextPos at{static_cast<int>(mapLine) + 1, 1};
+            for (const char* key : {"hero_health", "health_drain"})
+                if (auto it = keyPos_.find(key); it != keyPos_.end() && f.kind == LevelFinding::Kind::Starvation) at = it->second;
+            warning(at.line, at.col, f.message);
+        }
+        std::stable_sort(diags_.begin(), diags_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+            return a.line != b.line ? a.line < b.line : a.col < b.col;
+        });
+    }
 
     // One map character at cell (x, y), written on line lineNo at column x + 1.
     void placeCell(Level& level, MapScan& scan, char c, int x, int y, int lineNo) {
@@ -271,7 +286,7 @@ private:
             case Cell::Door: t = Tile::Door; break;
             case Cell::Exit:
                 t = Tile::Exit;
-                scan.exits.push_back({x, y, lineNo, x + 1});
+                scan.hasExit = true;
                 break;
             case Cell::HeroStart:
                 if (scan.hero) {
@@ -294,48 +309,18 @@ private:
         }
     }
 
-    void warnUnreachableExits(const Level& level, const std::vector<CellPosLite>& exits) {
-        if (anyExitReachable(level)) return;
-        for (const CellPosLite& e : exits) warning(e.line, e.col, "exit is unreachable from the hero start (walls all around it)");
-    }
-
     std::string_view text_;
     std::string_view file_;
     std::vector<std::string_view> lines_;
     std::vector<Diagnostic> diags_;
     std::map<char, LegendEntry> legend_ = defaultLegend();
+    LevelChecks checks_;
+    std::map<std::string, TextPos> keyPos_;  // where each header key's value starts
 };
 
 }  // namespace
 
-LevelParse parseLevel(std::string_view text, std::string_view file) { return Parser(text, file).run(); }
-
-bool anyExitReachable(const Level& level) {
-    // Flood fill from the hero over everything but walls; doors count as passable (keys may exist)
-    // and ice blocks as passable (they can be pushed away or broken).
-    const int w = level.width, h = level.height;
-    if (w <= 0 || h <= 0) return false;
-    std::vector<std::uint8_t> seen(static_cast<std::size_t>(w * h), 0);
-    std::deque<int> q;
-    q.push_back(level.heroY * w + level.heroX);
-    seen[static_cast<std::size_t>(q.front())] = 1;
-    while (!q.empty()) {
-        const int i = q.front();
-        q.pop_front();
-        const int x = i % w, y = i / w;
-        if (level.tile(x, y) == Tile::Exit) return true;
-        const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
-        for (int k = 0; k < 4; ++k) {
-            const int nx = x + dx[k], ny = y + dy[k];
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            const int j = ny * w + nx;
-            if (seen[static_cast<std::size_t>(j)] || level.tile(nx, ny) == Tile::Wall) continue;
-            seen[static_cast<std::size_t>(j)] = 1;
-            q.push_back(j);
-        }
-    }
-    return false;
-}
+LevelParse parseLevel(std::string_view text, std::string_view file, LevelChecks checks) { return Parser(text, file, checks).run(); }
 
 Level withoutOrigin(Level level) {
     level.file.clear();

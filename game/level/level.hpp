@@ -123,13 +123,15 @@ struct LevelParse {
     std::vector<ai::Diagnostic> diagnostics;
 };
 
+/// What a parse checks. `File`: the file's syntax and meaning (what every command needs). `Design` adds
+/// the warnings of designFindings (level_checks.hpp: exits and items out of reach with the keys on the
+/// map, generators walled in, a hero who starves), each at the position of what it is about, as
+/// `level check` prints them.
+enum class LevelChecks : std::uint8_t { File, Design };
+
 /// Parses a level file's text. `file` is only used to label diagnostics and is stored in Level::file.
 /// Never throws on bad input: every problem is a Diagnostic with line:col and what was expected.
-LevelParse parseLevel(std::string_view text, std::string_view file);
-
-/// True when some exit tile can be reached from the hero start over non-wall tiles (doors and ice
-/// blocks count as passable: keys open doors, blocks can be pushed or broken). False without exits.
-bool anyExitReachable(const Level& level);
+LevelParse parseLevel(std::string_view text, std::string_view file, LevelChecks checks = LevelChecks::File);
 
 /// The default legend as "char  meaning" lines (for --help and the README).
 const char* defaultLegendHelp();

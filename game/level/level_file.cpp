@@ -17,13 +17,13 @@ LevelFormat levelFormatOf(std::string_view path) {
     return LevelFormat::Lvl;
 }
 
-LevelParse parseLevelFile(std::string_view bytes, std::string_view path) {
+LevelParse parseLevelFile(std::string_view bytes, std::string_view path, LevelChecks checks) {
     switch (levelFormatOf(path)) {
-        case LevelFormat::Tmx: return tiled::readTiledLevel(bytes, path, false);
-        case LevelFormat::Tmj: return tiled::readTiledLevel(bytes, path, true);
+        case LevelFormat::Tmx: return tiled::readTiledLevel(bytes, path, false, checks);
+        case LevelFormat::Tmj: return tiled::readTiledLevel(bytes, path, true, checks);
         case LevelFormat::Lvl: break;
     }
-    return parseLevel(bytes, path);
+    return parseLevel(bytes, path, checks);
 }
 
 }  // namespace deixis::game

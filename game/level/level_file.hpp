@@ -23,7 +23,8 @@ LevelFormat levelFormatOf(std::string_view path);
 /// (`layers[1].objects[0].type: unknown class 'gruntt'`). Never throws on bad input.
 /// The level equals what the equivalent .lvl file gives: same tiles, same placements in the same
 /// (row-major, north to south) order, same parameters.
-LevelParse parseLevelFile(std::string_view bytes, std::string_view path);
+/// `checks` Design adds the design warnings of `level check` (LevelChecks).
+LevelParse parseLevelFile(std::string_view bytes, std::string_view path, LevelChecks checks = LevelChecks::File);
 
 /// .lvl text of a level (header keys that differ from the defaults, then the map in the default
 /// legend). Reads back to an equal level when levelTextLosses(level) is empty.

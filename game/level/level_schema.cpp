@@ -1,6 +1,8 @@
 // The one table of level header keys and legend names that the .lvl and Tiled readers and writers share.
 #include "level/level_schema.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstdio>
 
@@ -102,6 +104,15 @@ int brainKind(std::string_view kind) {
 
 std::optional<KeyProblem> valueProblem(std::string message) { return KeyProblem{false, std::move(message)}; }
 
+std::span<const std::string_view> kindNames() {
+    static const auto names = [] {
+        std::array<std::string_view, kMonsterKindCount> n{};
+        for (int k = 0; k < kMonsterKindCount; ++k) n[static_cast<std::size_t>(k)] = monsterKindName(static_cast<MonsterKind>(k));
+        return n;
+    }();
+    return names;
+}
+
 /// A bound as the messages and README show it: integers exactly, floats as %g.
 std::string showBound(const KeySpec& s, float v) {
     char buf[32];
@@ -119,10 +130,10 @@ std::optional<KeyProblem> parseFloat(const KeySpec& s, std::string_view key, std
     auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
     const bool whole = ptr == value.data() + value.size();
     if (!(ec == std::errc::result_out_of_range && whole) && (ec != std::errc() || !whole || !(v == v)))
-        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) +
+        return valueProblem("bad number " + quoteToken(value) + " for " + std::string(key) +
                             ": expected a decimal number in " + showRange(s));
     if (ec == std::errc::result_out_of_range || v < s.minValue || v > s.maxValue)
-        return valueProblem(std::string(key) + " = " + std::string(value) + " is out of range (expected " + showRange(s) + ")");
+        return valueProblem(std::string(key) + " = " + clipToken(value) + " is out of range (expected " + showRange(s) + ")");
     out = v;
     return std::nullopt;
 }
@@ -132,10 +143,10 @@ std::optional<KeyProblem> parseInt(const KeySpec& s, std::string_view key, std::
     auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
     const bool whole = ptr == value.data() + value.size();
     if (!(ec == std::errc::result_out_of_range && whole) && (ec != std::errc() || !whole))
-        return valueProblem("bad number '" + std::string(value) + "' for " + std::string(key) + ": expected an integer in " +
+        return valueProblem("bad number " + quoteToken(value) + " for " + std::string(key) + ": expected an integer in " +
                             showRange(s));
     if (ec == std::errc::result_out_of_range || static_cast<double>(v) < s.minValue || static_cast<double>(v) > s.maxValue)
-        return valueProblem(std::string(key) + " = " + std::string(value) + " is out of range (expected " + showRange(s) + ")");
+        return valueProblem(std::string(key) + " = " + clipToken(value) + " is out of range (expected " + showRange(s) + ")");
     out = static_cast<int>(v);
     return std::nullopt;
 }
@@ -175,9 +186,11 @@ std::optional<HeaderKeyType> headerKeyType(std::string_view key) {
 std::optional<KeyProblem> setHeaderKey(Level& level, std::string_view key, std::string_view value) {
     if (key.starts_with("brain.")) {
         const int k = brainKind(key.substr(6));
-        if (k < 0)
-            return KeyProblem{true, "unknown monster kind '" + std::string(key.substr(6)) +
-                                        "' (expected grunt, ghost, thief or snobee)"};
+        if (k < 0) {
+            const std::string near = nearestName(key.substr(6), kindNames());
+            return KeyProblem{true, "unknown monster kind " + quoteToken(key.substr(6)) +
+                                        (near.empty() ? " (expected grunt, ghost, thief or snobee)" : " (did you mean " + near + "?)")};
+        }
         // What the text alone rules out (an absolute path, ...) is an error of the level itself; where a
         // relative path leads is checked when the brain is loaded (brain_files.cpp).
         if (const std::string why = namedPathTextError(value); !why.empty()) return valueProblem(std::string(key) + ": " + why);
@@ -185,17 +198,20 @@ std::optional<KeyProblem> setHeaderKey(Level& level, std::string_view key, std::
         return std::nullopt;
     }
     const KeySpec* s = findSpec(key);
-    if (!s)
-        return KeyProblem{true, "unknown key '" + std::string(key) +
-                                    "' (expected name, seed, time_limit, hero_speed, monster_speed, "
-                                    "perception_radius, wm_slots, brain.<kind>, ... see README)"};
+    if (!s) {
+        const std::string near = nearestName(key, headerKeyNames());
+        return KeyProblem{true, "unknown key " + quoteToken(key) +
+                                    (near.empty() ? " (expected name, seed, time_limit, hero_speed, monster_speed, "
+                                                    "perception_radius, wm_slots, brain.<kind>, ... see README)"
+                                                  : " (did you mean " + near + "?)")};
+    }
     switch (s->type) {
         case HeaderKeyType::Name: level.name = std::string(value); return std::nullopt;
         case HeaderKeyType::Seed: {
             std::uint64_t v = 0;
             auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
             if (ec != std::errc() || ptr != value.data() + value.size())
-                return valueProblem("bad number '" + std::string(value) + "' for seed: expected an integer in " + showRange(*s));
+                return valueProblem("bad number " + quoteToken(value) + " for seed: expected an integer in " + showRange(*s));
             level.params.seed = v;
             return std::nullopt;
         }
@@ -241,11 +257,15 @@ std::optional<HeaderKeyType> objectPropertyType(Cell cell, std::string_view name
 }
 
 std::optional<KeyProblem> setObjectProperty(Placement& placement, std::string_view name, std::string_view value) {
-    if (!objectPropertyType(placement.cell, name))
-        return KeyProblem{true, "unknown property '" + std::string(name) + "' for a " +
+    if (!objectPropertyType(placement.cell, name)) {
+        constexpr std::string_view kGeneratorProperties[] = {"interval", "cap"};
+        const std::string near = placement.cell == Cell::Generator ? nearestName(name, kGeneratorProperties) : std::string();
+        return KeyProblem{true, "unknown property " + quoteToken(name) + " for a " +
                                     legendNameOf(placement.cell, placement.kind).name +
-                                    (placement.cell == Cell::Generator ? " (expected interval or cap)"
-                                                                       : " (it takes no properties)")};
+                                    (placement.cell != Cell::Generator ? " (it takes no properties)"
+                                     : near.empty()                    ? " (expected interval or cap)"
+                                                                       : " (did you mean " + near + "?)")};
+    }
     if (name == "interval") {
         float v = 0;
         if (auto p = parseFloat(*findSpec("generator_interval"), name, value, v)) return p;
@@ -270,6 +290,106 @@ std::string floatText(float v) {
     // Fixed notation, shortest digits that round-trip: "86400" and "0.05", never "1e+05" in a header.
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
     return ec == std::errc() ? std::string(buf, ptr) : std::string("0");
+}
+
+namespace {
+
+/// Bytes of the UTF-8 character starting at text[i] (1 for a byte that starts none).
+std::size_t characterBytes(std::string_view text, std::size_t i) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t n = lead < 0xC2 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : lead < 0xF5 ? 4 : 1;
+    if (i + n > text.size()) return 1;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 1;
+    return n;
+}
+
+char lowerAscii(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool equalIgnoringCase(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (lowerAscii(a[i]) != lowerAscii(b[i])) return false;
+    return true;
+}
+
+/// Edits from a to b, ignoring case: insertions, deletions, changes and swaps of two neighbours
+/// (optimal string alignment).
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    const std::size_t n = a.size(), m = b.size();
+    std::vector<std::size_t> d((n + 1) * (m + 1));
+    auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
+    for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
+    for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
+    for (std::size_t i = 1; i <= n; ++i)
+        for (std::size_t j = 1; j <= m; ++j) {
+            const std::size_t cost = lowerAscii(a[i - 1]) == lowerAscii(b[j - 1]) ? 0 : 1;
+            std::size_t best = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+            if (i > 1 && j > 1 && lowerAscii(a[i - 1]) == lowerAscii(b[j - 2]) && lowerAscii(a[i - 2]) == lowerAscii(b[j - 1]))
+                best = std::min(best, at(i - 2, j - 2) + 1);
+            at(i, j) = best;
+        }
+    return at(n, m);
+}
+
+}  // namespace
+
+std::string quoteToken(std::string_view token) { return "'" + clipToken(token) + "'"; }
+
+std::string clipToken(std::string_view token) {
+    std::string out;
+    std::size_t columns = 0;
+    for (std::size_t i = 0; i < token.size();) {
+        const std::size_t n = characterBytes(token, i);
+        const std::string shown = ai::printable(token.substr(i, n));
+        const std::size_t width = shown.find('\\') == std::string::npos ? 1 : shown.size();
+        if (columns + width > kEchoColumns) {
+            out += "...";
+            break;
+        }
+        out.append(token.substr(i, n));
+        columns += width;
+        i += n;
+    }
+    return out;
+}
+
+std::string nearestName(std::string_view word, std::span<const std::string_view> names) {
+    constexpr std::size_t kLongest = 64;  // beyond that a word is garbage, not a typo (and edits cost n*m)
+    if (word.empty() || word.size() > kLongest) return {};
+    for (const std::string_view name : names)
+        if (name == word) return {};
+    for (const std::string_view name : names)
+        if (equalIgnoringCase(name, word)) return std::string(name);
+    const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+    std::string_view best;
+    std::size_t bestDistance = allowed + 1;
+    for (const std::string_view name : names) {
+        const std::size_t d = editDistance(word, name);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = name;
+        }
+    }
+    return std::string(best);
+}
+
+std::vector<std::string_view> headerKeyNames() {
+    std::vector<std::string_view> out;
+    static const std::vector<std::string> brainKeys = [] {
+        std::vector<std::string> keys;
+        for (int k = 0; k < kMonsterKindCount; ++k) keys.push_back(std::string("brain.") + monsterKindName(static_cast<MonsterKind>(k)));
+        return keys;
+    }();
+    for (const KeySpec& s : keySpecs()) out.push_back(s.key);
+    for (const std::string& key : brainKeys) out.push_back(key);
+    return out;
+}
+
+std::vector<std::string_view> legendNameViews() {
+    std::vector<std::string_view> out;
+    for (const LegendName& e : kLegendNames) out.push_back(e.name);
+    return out;
 }
 
 std::string levelKeyTable() {

@@ -1,6 +1,7 @@
 // What a level may say, in one table for every file format: header keys (types, ranges) and legend names.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
@@ -60,5 +61,25 @@ std::vector<std::pair<std::string, std::string>> objectProperties(const Placemen
 
 /// Shortest decimal text that reads back as exactly `v` (std::to_chars).
 std::string floatText(float v);
+
+/// Columns a token a message echoes may take (keys, values, class and layer names): a binary file's
+/// 200-byte "key" would otherwise fill the terminal.
+inline constexpr std::size_t kEchoColumns = 40;
+
+/// `token` cut after kEchoColumns printed columns (as ai::printable shows it, escapes included), with
+/// "..." where it was cut. Cuts between UTF-8 characters.
+std::string clipToken(std::string_view token);
+/// clipToken(token) in single quotes, as messages echo a user's token: `unknown key 'speeed'`.
+std::string quoteToken(std::string_view token);
+
+/// The name among `names` a misspelt `word` most likely meant: one that differs only in case, else the
+/// nearest by edits (insert, delete, change or swap two letters) when at most a third of the word's
+/// letters are wrong. Empty when none is that close (or `word` is itself a name).
+std::string nearestName(std::string_view word, std::span<const std::string_view> names);
+
+/// The header keys a level may set (name, seed, time_limit, ..., then brain.grunt ... brain.snobee).
+std::vector<std::string_view> headerKeyNames();
+/// The legend names as views (legendNames() order).
+std::vector<std::string_view> legendNameViews();
 
 }  // namespace deixis::game

@@ -1,6 +1,7 @@
 // Tiled map -> Level: external tilesets, tile classes, layers and objects snapped to tiles, properties as header keys.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <tuple>
@@ -8,6 +9,7 @@
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 #include "level/brain_files.hpp"
+#include "level/level_checks.hpp"
 #include "level/level_schema.hpp"
 #include "level/tiled_map.hpp"
 
@@ -91,6 +93,13 @@ struct Thing {
 
 std::string tileText(int col, int row) { return "tile " + std::to_string(col) + "," + std::to_string(row); }
 
+/// An object coordinate in pixels as Tiled shows it: integers without a fraction, else to two places.
+std::string pixels(double v) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, v == std::floor(v) && std::fabs(v) < 1e15 ? "%.0f" : "%.2f", v);
+    return buf;
+}
+
 std::string typeName(const std::string& type) { return type.empty() ? "string" : type; }
 
 /// Property types a header key or object property accepts (Tiled's names; "" is a string).
@@ -118,7 +127,8 @@ const char* typeWanted(HeaderKeyType want) {
 
 class Builder {
 public:
-    Builder(Reading& reading, Map& map, std::string_view path) : r_(reading), m_(map), path_(path) {}
+    Builder(Reading& reading, Map& map, std::string_view path, LevelChecks checks)
+        : r_(reading), m_(map), path_(path), checks_(checks) {}
 
     LevelParse run() {
         if (checkMap() && loadTilesets()) {
@@ -137,8 +147,8 @@ public:
 private:
     bool checkMap() {
         if (m_.orientation != "orthogonal")
-            r_.error(m_.orientationAt, "orientation '" + m_.orientation +
-                                           "' is not supported: Deixis maps are orthogonal (Map > Map Properties > Orientation)");
+            r_.error(m_.orientationAt, "orientation " + quoteToken(m_.orientation) +
+                                           " is not supported: Deixis maps are orthogonal (Map > Map Properties > Orientation)");
         if (m_.infinite)
             r_.error(m_.infiniteAt, "infinite maps are not supported: a level has a fixed size "
                                     "(untick Map > Map Properties > Infinite)");
@@ -201,41 +211,58 @@ private:
         return json ? readJsonTileset(r_, doc, t) : readTsxTileset(r_, doc, t);
     }
 
-    /// The tile a gid stands for, or nullptr (with an error at `at`, once per bad tile).
-    const TileData* tileOf(std::uint32_t gid, const Where& at) {
+    /// The tile numbers the map's tilesets hold, for messages: "1..19" or "1..19, 20..35".
+    std::string gidRanges() const {
+        std::string out;
+        for (const Tileset& t : m_.tilesets) {
+            if (t.tileCount <= 0) continue;
+            out += (out.empty() ? "" : ", ") + std::to_string(t.firstGid) + ".." +
+                   std::to_string(static_cast<std::uint64_t>(t.firstGid) + static_cast<std::uint64_t>(t.tileCount) - 1);
+        }
+        return out.empty() ? "the map has no tiles in any tileset" : "its tilesets hold tile numbers " + out;
+    }
+
+    /// The tile a gid stands for, or nullptr (with an error at `at`, once per bad tile). `used` says
+    /// where the number stands ("in layer 'things' at tile 3,4", "of object 7").
+    const TileData* tileOf(std::uint32_t gid, const Where& at, const std::string& used) {
         const Tileset* set = nullptr;
         for (const Tileset& t : m_.tilesets)
             if (t.firstGid <= gid) set = &t;
         const int local = set ? static_cast<int>(gid - set->firstGid) : -1;
         if (!set || local >= set->tileCount) {
-            r_.error(at, "tile number " + std::to_string(gid) + " is in no tileset of the map");
+            r_.error(at, "tile number " + std::to_string(gid) + " " + used + " is in no tileset of the map (" + gidRanges() + ")");
             return nullptr;
         }
         for (const TileData& d : set->tiles)
             if (d.id == local) return &d;
         if (reported_.insert({set, local}).second)
-            r_.error(at, "tile " + std::to_string(local) + " of tileset '" + set->name + "' has no class (expected one of: " +
-                             legendNameList() + ")");
+            r_.error(at, "tile " + std::to_string(local) + " of tileset " + quoteToken(set->name) + " has no class (tile number " +
+                             std::to_string(gid) + ", first used " + used + "; expected one of: " + legendNameList() + ")");
         return nullptr;
     }
 
     /// The legend name of a class, or nullptr with an error at `at` (once per place).
     const LegendName* legendOf(const std::string& cls, const Where& at, const std::string& what) {
         if (const LegendName* n = findLegendName(cls)) return n;
-        if (reportedClass_.insert({at.doc, at.offset, at.path}).second)
-            r_.error(at, "unknown class '" + cls + "' " + what + " (expected one of: " + legendNameList() + ")");
+        if (reportedClass_.insert({at.doc, at.offset, at.path}).second) {
+            const std::string near = nearestName(cls, legendNameViews());
+            r_.error(at, "unknown class " + quoteToken(cls) + " " + what +
+                             (near.empty() ? " (expected one of: " + legendNameList() + ")"
+                              : near.size() == cls.size() && near != cls ? " (did you mean " + near + "? classes are lower case)"
+                                                                          : " (did you mean " + near + "?)"));
+        }
         return nullptr;
     }
 
     void tileLayer(const Layer& l) {
         const std::size_t cells = things_.size();
         if (l.width != m_.width || l.height != m_.height) {
-            r_.error(l.at, "tile layer '" + l.name + "' is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
+            r_.error(l.at, "tile layer " + quoteToken(l.name) + " is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
                                ", the map " + std::to_string(m_.width) + " x " + std::to_string(m_.height));
             return;
         }
         if (l.gids.size() != cells) {
-            r_.error(l.dataAt, "tile layer '" + l.name + "' holds " + std::to_string(l.gids.size()) + " tiles, expected " +
+            r_.error(l.dataAt, "tile layer " + quoteToken(l.name) + " holds " + std::to_string(l.gids.size()) + " tiles, expected " +
                                    std::to_string(cells) + " (width x height)");
             return;
         }
@@ -243,13 +270,14 @@ private:
             const std::uint32_t gid = l.gids[i] & kGidMask;
             if (gid == 0) continue;
             const Where at = cellWhere(l, i);
-            const TileData* tile = tileOf(gid, at);
+            const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
+            const TileData* tile = tileOf(gid, at, "in layer " + quoteToken(l.name) + " at " + tileText(col, row));
             if (!tile) continue;
             const LegendName* name = legendOf(tile->cls, tile->clsAt, "of tile " + std::to_string(tile->id));
             if (!name) continue;
             Thing t{name, at, {}};
             for (const Property& p : tile->properties) t.properties.push_back(&p);
-            place(static_cast<int>(i % static_cast<std::size_t>(m_.width)), static_cast<int>(i / static_cast<std::size_t>(m_.width)), std::move(t));
+            place(col, row, std::move(t));
         }
     }
 
@@ -263,7 +291,7 @@ private:
             Thing t{nullptr, o.at, {}};
             const TileData* tile = nullptr;
             const std::uint32_t gid = o.gid & kGidMask;
-            if (gid != 0 && !(tile = tileOf(gid, o.gidAt))) continue;
+            if (gid != 0 && !(tile = tileOf(gid, o.gidAt, "of " + what))) continue;
             if (tile)
                 for (const Property& p : tile->properties) t.properties.push_back(&p);
             for (const Property& p : o.properties) t.properties.push_back(&p);
@@ -278,7 +306,10 @@ private:
             const double cy = o.point ? o.y : gid ? o.y - h / 2 : o.y + h / 2;
             const double col = std::floor(cx / m_.tileWidth), row = std::floor(cy / m_.tileHeight);
             if (!(col >= 0 && row >= 0 && col < m_.width && row < m_.height)) {
-                r_.error(o.at, what + " (" + t.name->name + ") lies outside the map");
+                r_.error(o.at, what + " (" + t.name->name + ") at x " + pixels(o.x) + ", y " + pixels(o.y) + " lies outside the map (" +
+                                   std::to_string(m_.width) + " x " + std::to_string(m_.height) + " tiles: x 0.." +
+                                   std::to_string(static_cast<long long>(m_.width) * m_.tileWidth) + ", y 0.." +
+                                   std::to_string(static_cast<long long>(m_.height) * m_.tileHeight) + " pixels)");
                 continue;
             }
             place(static_cast<int>(col), static_cast<int>(row), std::move(t));
@@ -339,7 +370,7 @@ private:
         for (const Property* prop : t.properties) {
             const std::optional<HeaderKeyType> want = objectPropertyType(p.cell, prop->name);
             if (want && !typeFits(*want, prop->type)) {
-                r_.error(prop->valueAt, "property '" + prop->name + "' of a " + t.name->name + " has type " + typeName(prop->type) +
+                r_.error(prop->valueAt, "property " + quoteToken(prop->name) + " of a " + t.name->name + " has type " + clipToken(typeName(prop->type)) +
                                             "; expected " + typeWanted(*want));
                 continue;
             }
@@ -353,7 +384,7 @@ private:
         for (const Property& prop : m_.properties) {
             const std::optional<HeaderKeyType> want = headerKeyType(prop.name);
             if (want && !typeFits(*want, prop.type)) {
-                r_.error(prop.valueAt, "map property '" + prop.name + "' has type " + typeName(prop.type) + "; expected " +
+                r_.error(prop.valueAt, "map property " + quoteToken(prop.name) + " has type " + clipToken(typeName(prop.type)) + "; expected " +
                                            typeWanted(*want) + " (change its type in Map > Map Properties)");
                 continue;
             }
@@ -397,13 +428,28 @@ private:
     void exitWarnings(const Level& level) {
         bool any = false;
         for (const auto& [cell, at] : exits_) any = any || terrain_[cell]->entry.cell == Cell::Exit;
-        if (!any) {
-            r_.warning(m_.at, "no exit tile in the map: the level can only end by death or time limit");
-            return;
+        if (!any) r_.warning(m_.at, "no exit tile in the map: the level can only end by death or time limit");
+        if (checks_ == LevelChecks::Design) designWarnings(level);
+    }
+
+    // The design warnings (LevelChecks::Design) at what each is about: the thing's tile or object, the
+    // exit's tile (its topmost layer), or for the level as a whole the health_drain property (else the map).
+    void designWarnings(const Level& level) {
+        for (const LevelFinding& f : designFindings(level)) {
+            Where at = m_.at;
+            if (f.x >= 0) {
+                const std::size_t i = static_cast<std::size_t>(level.height - 1 - f.y) * static_cast<std::size_t>(m_.width) +
+                                      static_cast<std::size_t>(f.x);
+                if (things_[i].name) at = things_[i].at;
+                for (const auto& [cell, where] : exits_)
+                    if (cell == i && f.kind == LevelFinding::Kind::UnreachableExit) at = where;
+            } else if (f.kind == LevelFinding::Kind::Starvation) {
+                for (const char* key : {"hero_health", "health_drain"})  // the later one wins
+                    for (const Property& p : m_.properties)
+                        if (p.name == key) at = p.valueAt;
+            }
+            r_.warning(at, f.message);
         }
-        if (anyExitReachable(level)) return;
-        for (const auto& [cell, at] : exits_)
-            if (terrain_[cell]->entry.cell == Cell::Exit) r_.warning(at, "exit is unreachable from the hero start (walls all around it)");
     }
 
     Reading& r_;
@@ -418,11 +464,12 @@ private:
     std::set<std::pair<const Tileset*, int>> reported_;
     std::set<std::tuple<int, std::size_t, std::string>> reportedClass_;
     int heroes_ = 0, heroCol_ = 0, heroRow_ = 0;
+    LevelChecks checks_;
 };
 
 }  // namespace
 
-LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool json) {
+LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool json, LevelChecks checks) {
     Reading reading;
     reading.addDocument(std::string(path), std::string(bytes), json);
     Map map;
@@ -432,7 +479,7 @@ LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool js
         out.diagnostics = reading.takeDiagnostics();
         return out;
     }
-    return Builder(reading, map, path).run();
+    return Builder(reading, map, path, checks).run();
 }
 
 }  // namespace deixis::game::tiled

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "level/level_schema.hpp"
 #include "level/tiled_map.hpp"
 
 namespace deixis::game::tiled {
@@ -103,7 +104,7 @@ public:
     bool map(Map& m) {
         m.at = where("");
         if (const Json* t = member(json_, "", "type", Json::value_t::string); t && t->get<std::string>() != "map") {
-            r_.error(where("type"), "expected \"type\": \"map\" (a Tiled map), found \"" + t->get<std::string>() + "\"");
+            r_.error(where("type"), "expected \"type\": \"map\" (a Tiled map), found " + quoteToken(t->get<std::string>()));
             return false;
         }
         if (const Json* o = member(json_, "", "orientation", Json::value_t::string)) m.orientation = o->get<std::string>();
@@ -280,25 +281,28 @@ private:
         if (const Json* n = member(l, path, "name", Json::value_t::string)) layer.name = n->get<std::string>();
         if (!integer(l, path, "width", layer.width, true) || !integer(l, path, "height", layer.height, true)) return layer;
         if (!sideOk(layer.width, layer.height)) {
-            r_.error(layer.at, "tile layer '" + layer.name + "' is " + std::to_string(layer.width) + " x " +
+            r_.error(layer.at, "tile layer " + quoteToken(layer.name) + " is " + std::to_string(layer.width) + " x " +
                                    std::to_string(layer.height) + " tiles; expected 1.." + std::to_string(kMaxMapSide) + " on each side");
             return layer;
         }
         if (l.contains("chunks")) {
-            r_.error(where(join(path, "chunks")), "tile layer '" + layer.name + "' is stored in chunks (an infinite map); "
+            r_.error(where(join(path, "chunks")), "tile layer " + quoteToken(layer.name) + " is stored in chunks (an infinite map); "
                                                   "untick Map > Map Properties > Infinite in Tiled");
             return layer;
         }
         layer.dataAt = where(join(path, "data"));
         const auto data = l.find("data");
         if (data == l.end()) {
-            r_.error(layer.at, "tile layer '" + layer.name + "' has no \"data\"");
+            r_.error(layer.at, "tile layer " + quoteToken(layer.name) + " has no \"data\"");
         } else if (data->is_array()) {
             layer.jsonArray = true;
             for (std::size_t i = 0; i < data->size(); ++i) {
                 const Json& g = (*data)[i];
                 if (!g.is_number_unsigned() || g.get<std::uint64_t>() > 0xFFFFFFFFull) {
-                    r_.error(where(index(layer.dataAt.path, i)), "expected a tile number (a non-negative integer)");
+                    const std::size_t w = static_cast<std::size_t>(layer.width);
+                    r_.error(where(index(layer.dataAt.path, i)), "expected a tile number (a non-negative integer) at tile " +
+                                                                     std::to_string(i % w) + "," + std::to_string(i / w) +
+                                                                     " of layer " + quoteToken(layer.name));
                     layer.gids.clear();
                     return layer;
                 }
@@ -315,7 +319,7 @@ private:
                                                 static_cast<std::size_t>(std::max(0, layer.width)) * static_cast<std::size_t>(std::max(0, layer.height)), &why))
                 layer.gids = std::move(*gids);
             else
-                r_.error(layer.dataAt, "tile layer '" + layer.name + "': " + why);
+                r_.error(layer.dataAt, "tile layer " + quoteToken(layer.name) + ": " + why);
         } else {
             r_.error(layer.dataAt, "expected an array of tile numbers or a base64 string");
         }

@@ -131,7 +131,7 @@ Where cellWhere(const Layer& layer, std::size_t i);
 
 /// Reads a Tiled map (JSON when `json`, else TMX) and its external tilesets into a Level
 /// (tiled_build.cpp): what parseLevelFile does for .tmx, .tmj and .json files.
-LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool json);
+LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool json, LevelChecks checks = LevelChecks::File);
 
 // --- readers (tiled_tmx.cpp, tiled_json.cpp): fill the shared form; false after a fatal error -----
 bool readTmxMap(Reading& reading, int doc, Map& map);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstring>
 
+#include "level/level_schema.hpp"
 #include "level/tiled_map.hpp"
 
 namespace deixis::game::tiled {
@@ -30,7 +31,7 @@ public:
     bool map(Map& m) {
         const pugi::xml_node root = xml_.document_element();
         if (std::strcmp(root.name(), "map") != 0) {
-            r_.error(at(root), "expected a <map> element (a Tiled .tmx map), found <" + std::string(root.name()) + ">");
+            r_.error(at(root), "expected a <map> element (a Tiled .tmx map), found <" + clipToken(root.name()) + ">");
             return false;
         }
         m.at = at(root);
@@ -66,7 +67,7 @@ public:
     bool tilesetDocument(Tileset& t) {
         const pugi::xml_node root = xml_.document_element();
         if (std::strcmp(root.name(), "tileset") != 0) {
-            r_.error(at(root), "expected a <tileset> element (a Tiled .tsx tileset), found <" + std::string(root.name()) + ">");
+            r_.error(at(root), "expected a <tileset> element (a Tiled .tsx tileset), found <" + clipToken(root.name()) + ">");
             return false;
         }
         t.doc = doc_;
@@ -112,7 +113,7 @@ private:
         const std::string_view v = a.value();
         auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
         if (ec != std::errc() || ptr != v.data() + v.size()) {
-            r_.error(attrAt(n, name), std::string("bad ") + name + " '" + std::string(v) + "': expected an integer");
+            r_.error(attrAt(n, name), std::string("bad ") + name + " " + quoteToken(v) + ": expected an integer");
             return false;
         }
         return true;
@@ -186,18 +187,18 @@ private:
         l.at = at(n);
         if (!intAttr(n, "width", l.width) || !intAttr(n, "height", l.height)) return l;
         if (!sideOk(l.width, l.height)) {
-            r_.error(l.at, "tile layer '" + l.name + "' is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
+            r_.error(l.at, "tile layer " + quoteToken(l.name) + " is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
                                " tiles; expected 1.." + std::to_string(kMaxMapSide) + " on each side");
             return l;
         }
         const pugi::xml_node data = n.child("data");
         l.dataAt = at(data ? data : n);
         if (!data) {
-            r_.error(l.at, "tile layer '" + l.name + "' has no <data>");
+            r_.error(l.at, "tile layer " + quoteToken(l.name) + " has no <data>");
             return l;
         }
         if (data.child("chunk")) {
-            r_.error(at(data.child("chunk")), "tile layer '" + l.name + "' is stored in chunks (an infinite map); "
+            r_.error(at(data.child("chunk")), "tile layer " + quoteToken(l.name) + " is stored in chunks (an infinite map); "
                                               "untick Map > Map Properties > Infinite in Tiled");
             return l;
         }
@@ -211,14 +212,14 @@ private:
                                            static_cast<std::size_t>(std::max(0, l.width)) * static_cast<std::size_t>(std::max(0, l.height)), &why))
                 l.gids = std::move(*gids);
             else
-                r_.error(l.dataAt, "tile layer '" + l.name + "': " + why);
+                r_.error(l.dataAt, "tile layer " + quoteToken(l.name) + ": " + why);
         } else if (encoding.empty()) {
             for (pugi::xml_node tile : data.children("tile")) {
                 l.gids.push_back(static_cast<std::uint32_t>(tile.attribute("gid").as_ullong(0)));
                 l.gidOffsets.push_back(at(tile).offset);
             }
         } else {
-            r_.error(attrAt(data, "encoding"), "unknown tile data encoding '" + std::string(encoding) + "' (expected csv or base64)");
+            r_.error(attrAt(data, "encoding"), "unknown tile data encoding " + quoteToken(encoding) + " (expected csv or base64)");
         }
         return l;
     }
@@ -262,7 +263,11 @@ private:
             auto [ptr, ec] = std::from_chars(s.data() + p, s.data() + s.size(), v);
             const std::size_t end = static_cast<std::size_t>(ptr - s.data());
             if (ec != std::errc() || v > 0xFFFFFFFFull || (end < s.size() && !isSpace(s[end]) && s[end] != ',')) {
-                r_.error(Where{doc_, where.at(p), {}}, "tile layer '" + l.name + "': bad CSV tile data (expected comma-separated tile numbers)");
+                const std::size_t cell = l.gids.size();
+                r_.error(Where{doc_, where.at(p), {}}, "tile layer " + quoteToken(l.name) + ": bad CSV tile data at tile " +
+                                                           std::to_string(cell % static_cast<std::size_t>(l.width)) + "," +
+                                                           std::to_string(cell / static_cast<std::size_t>(l.width)) +
+                                                           " (expected comma-separated tile numbers)");
                 l.gids.clear();
                 l.gidOffsets.clear();
                 return;

@@ -8,8 +8,35 @@
 
 namespace deixis::game {
 
-LiveFiles::LiveFiles(std::unique_ptr<RunFiles> files, std::optional<std::uint64_t> seed)
-    : files_(std::move(files)), seed_(seed) {
+namespace {
+
+template <class P>
+void dropFile(P& problems, const std::string& path) {
+    problems.erase(std::remove_if(problems.begin(), problems.end(), [&](const auto& p) { return p.first == path; }), problems.end());
+}
+
+std::vector<ai::Diagnostic> warningsOf(const std::vector<ai::Diagnostic>& diagnostics) {
+    std::vector<ai::Diagnostic> out;
+    for (const ai::Diagnostic& d : diagnostics)
+        if (d.severity == ai::Severity::Warning) out.push_back(d);
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::vector<ai::Diagnostic>>> byFile(const std::vector<ai::Diagnostic>& diagnostics) {
+    std::vector<std::pair<std::string, std::vector<ai::Diagnostic>>> out;
+    for (const ai::Diagnostic& d : diagnostics) {
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == d.file; });
+        if (it == out.end()) it = out.insert(out.end(), {d.file, {}});
+        it->second.push_back(d);
+    }
+    return out;
+}
+
+LiveFiles::LiveFiles(std::unique_ptr<RunFiles> files, std::optional<std::uint64_t> seed,
+                     const std::vector<ai::Diagnostic>& warnings)
+    : files_(std::move(files)), seed_(seed), warnings_(byFile(warningsOf(warnings))) {
     if (seed_) files_->level.params.seed = *seed_;
 }
 
@@ -23,22 +50,43 @@ std::vector<std::string> LiveFiles::watched() const {
 
 std::vector<ai::Diagnostic> LiveFiles::problems() const {
     std::vector<ai::Diagnostic> out;
-    for (const auto& [file, diags] : problems_) out.insert(out.end(), diags.begin(), diags.end());
+    for (const auto& [file, diags] : broken_) out.insert(out.end(), diags.begin(), diags.end());
+    for (const auto& [file, diags] : warnings_)
+        if (!broken(file)) out.insert(out.end(), diags.begin(), diags.end());
     return out;
+}
+
+bool LiveFiles::broken(const std::string& path) const {
+    return std::any_of(broken_.begin(), broken_.end(), [&](const auto& p) { return p.first == path; });
 }
 
 Edit LiveFiles::invalid(const std::string& path, std::vector<ai::Diagnostic> diagnostics) {
     std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const ai::Diagnostic& a, const ai::Diagnostic& b) {
         return a.severity == ai::Severity::Error && b.severity != ai::Severity::Error;
     });
-    auto it = std::find_if(problems_.begin(), problems_.end(), [&](const auto& p) { return p.first == path; });
-    if (it != problems_.end()) problems_.erase(it);
-    problems_.emplace_back(path, diagnostics);
     Edit e;
     e.kind = EditKind::Invalid;
     e.file = path;
+    e.wasBroken = broken(path);
+    dropFile(broken_, path);
+    broken_.emplace_back(path, diagnostics);
     e.diagnostics = std::move(diagnostics);
     return e;
+}
+
+Edit LiveFiles::good(Edit edit) {
+    edit.wasBroken = broken(edit.file);
+    dropFile(broken_, edit.file);
+    if (edit.kind == EditKind::Unchanged) return edit;  // the running version's warnings stand
+    // A new version runs: its warnings replace the old ones (a new level brings all its brains anew).
+    const std::vector<ai::Diagnostic> warnings = warningsOf(edit.diagnostics);
+    if (edit.kind == EditKind::LevelReloaded) {
+        warnings_ = byFile(warnings);
+        return edit;
+    }
+    dropFile(warnings_, edit.file);
+    if (!warnings.empty()) warnings_.emplace_back(edit.file, warnings);
+    return edit;
 }
 
 Edit LiveFiles::reload(const std::string& path) {
@@ -51,31 +99,19 @@ Edit LiveFiles::reload(const std::string& path) {
 }
 
 Edit LiveFiles::reloadLevel(const std::string& path) {
-    auto clear = [&] {
-        problems_.erase(std::remove_if(problems_.begin(), problems_.end(), [&](const auto& p) { return p.first == path; }),
-                        problems_.end());
-    };
     if (path == files_->levelFound) {
         std::optional<std::string> bytes = readFile(path);
-        if (bytes && *bytes == files_->levelBytes) {
-            clear();
-            return {EditKind::Unchanged, path, nullptr, {}};
-        }
+        if (bytes && *bytes == files_->levelBytes) return good({EditKind::Unchanged, path, nullptr, {}});
     }
     RunFilesLoad load = loadRunFiles(files_->levelFound);
     if (!load.files) return invalid(path, std::move(load.diagnostics));
     load.files->levelPath = files_->levelPath;
     if (seed_) load.files->level.params.seed = *seed_;
     files_ = std::move(load.files);
-    clear();
-    return {EditKind::LevelReloaded, path, nullptr, std::move(load.diagnostics)};
+    return good({EditKind::LevelReloaded, path, nullptr, std::move(load.diagnostics)});
 }
 
 Edit LiveFiles::reloadBrain(const std::string& path, const std::string& bytes) {
-    auto clear = [&] {
-        problems_.erase(std::remove_if(problems_.begin(), problems_.end(), [&](const auto& p) { return p.first == path; }),
-                        problems_.end());
-    };
     auto set = std::make_shared<BrainSet>(*files_->brains);
     std::vector<ai::Diagnostic> diagnostics;
     bool changed = false;
@@ -90,15 +126,14 @@ Edit LiveFiles::reloadBrain(const std::string& path, const std::string& bytes) {
         set->kinds[static_cast<std::size_t>(src.kind)] = std::move(built.def);
         changed = true;
     }
-    clear();
-    if (!changed) return {EditKind::Unchanged, path, nullptr, {}};
+    if (!changed) return good({EditKind::Unchanged, path, nullptr, {}});
     for (BrainSource& src : files_->brainSources)
         if (src.path == path) {
             src.text = bytes;
             src.hash = hashBytes(bytes);
         }
     files_->brains = set;
-    return {EditKind::BrainReloaded, path, std::move(set), std::move(diagnostics)};
+    return good({EditKind::BrainReloaded, path, std::move(set), std::move(diagnostics)});
 }
 
 }  // namespace deixis::game

@@ -1,6 +1,8 @@
 // Loading a run's files: the level by path, its brain files, the brains compiled once.
 #include "sim/run_files.hpp"
 
+#include <algorithm>
+
 #include "files/files.hpp"
 #include "level/level_file.hpp"
 
@@ -16,9 +18,14 @@ void append(std::vector<ai::Diagnostic>& to, const std::vector<ai::Diagnostic>& 
 void addBrains(RunFiles& files, RunFilesLoad& out) {
     BrainFiles read = loadBrainFiles(files.level);
     append(out.diagnostics, read.diagnostics);
+    for (const std::string& d : files.level.dependencies) out.watch.push_back(d);
+    for (const std::string& b : read.tried)
+        if (std::find(out.watch.begin(), out.watch.end(), b) == out.watch.end()) out.watch.push_back(b);
     files.brainSources = std::move(read.brains);
     if (!read.ok()) {
-        out.exitCode = read.refused ? 1 : 2;  // a path the level may not name is the level's fault
+        // A brain the level names that is refused, missing or unreadable makes the level unplayable:
+        // an invalid level (1), like a missing tileset. Only the file given on the command line is 2.
+        out.exitCode = 1;
         return;
     }
     BrainSetBuild built = compileBrains(files.brainSources, files.level.params.wmSlots);
@@ -37,6 +44,7 @@ RunFilesLoad loadRunFiles(const std::string& levelPath, const std::string& near)
     auto files = std::make_unique<RunFiles>();
     files->levelPath = levelPath;
     files->levelFound = locate(levelPath, near);
+    out.watch.push_back(files->levelFound);
     std::string why;
     std::optional<std::string> bytes = readFile(files->levelFound, &why);
     if (!bytes) {
@@ -64,6 +72,7 @@ RunFilesLoad loadLevelBrains(const Level& level) {
     files->level = level;
     files->levelPath = level.file;
     files->levelFound = level.file;
+    out.watch.push_back(level.file);
     addBrains(*files, out);
     if (out.exitCode == 0) out.files = std::move(files);
     return out;

@@ -25,11 +25,15 @@ struct RunFiles {
     std::shared_ptr<const BrainSet> brains;
 };
 
-/// What loading produced: the files, or the exit code of why not (1 an invalid level or brain, 2 an
-/// unreadable file), and every diagnostic (warnings too) in the order found.
+/// What loading produced: the files, or the exit code of why not (1 an invalid level, including a brain
+/// or tileset it names that is missing, unreadable or invalid; 2 the level file itself unreadable), and
+/// every diagnostic (warnings too) in the order found.
 struct RunFilesLoad {
     std::unique_ptr<RunFiles> files;
     std::vector<ai::Diagnostic> diagnostics;
+    /// Every file the load read or tried to read (the level, its tilesets, each brain): what a watch
+    /// waits on for a fix when the load failed.
+    std::vector<std::string> watch;
     int exitCode = 0;
     bool levelUnreadable = false;  // the level file itself could not be read (exit code 2)
 };

@@ -109,17 +109,18 @@ TEST_CASE("a second hero start is an error at the second '@'", "[level]") {
     CHECK(d.col == 4);
 }
 
-TEST_CASE("an unreachable exit is a warning and the level still loads", "[level]") {
-    LevelParse p = parseLevel("map:\n#######\n#@.#X.#\n#######\n", "walled.lvl");
+TEST_CASE("an unreachable exit is a warning of level check and the level still loads", "[level]") {
+    const std::string walled = "health_drain = 0\nmap:\n#######\n#@.#X.#\n#######\n";
+    CHECK(parseLevel(walled, "walled.lvl").diagnostics.empty());  // play does not nag: a design check
+    LevelParse p = parseLevel(walled, "walled.lvl", LevelChecks::Design);
     REQUIRE(p.level.has_value());
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].severity == Severity::Warning);
-    CHECK(p.diagnostics[0].line == 3);
+    CHECK(p.diagnostics[0].line == 4);
     CHECK(p.diagnostics[0].col == 5);
-    CHECK_THAT(p.diagnostics[0].message, Catch::Contains("exit is unreachable"));
-    // A door on the way does not make it unreachable: keys may open it.
-    LevelParse q = parseLevel("map:\n#######\n#@.DX.#\n#######\n", "door.lvl");
-    CHECK(q.diagnostics.empty());
+    CHECK(p.diagnostics[0].message == "exit at tile 4,1 cannot be reached: it is walled in (no path leads there, even through every door)");
+    // A door with a key on this side: reachable.
+    CHECK(parseLevel("health_drain = 0\nmap:\n#######\n#@kDX.#\n#######\n", "door.lvl", LevelChecks::Design).diagnostics.empty());
 }
 
 TEST_CASE("unknown keys, bad numbers, duplicates and out-of-range values are errors at the token", "[level]") {

@@ -179,7 +179,7 @@ TEST_CASE("CR LF line ends move no diagnostic: CSV cells, XML errors at a line e
     const std::string bad = replaceFirst(tmxMap({room}), ",4,", ",4x,");  // the exit's gid
     CHECK(positionOf(onlyErrorOf(bad, "csv.tmx")) == positionOf(bad, "4x"));
     CHECK(positionOf(onlyErrorOf(crlf(bad), "csv.tmx")) == positionOf(bad, "4x"));
-    CHECK(onlyErrorOf(bad, "csv.tmx").message == "tile layer 'layer1': bad CSV tile data (expected comma-separated tile numbers)");
+    CHECK(onlyErrorOf(bad, "csv.tmx").message == "tile layer 'layer1': bad CSV tile data at tile 4,4 (expected comma-separated tile numbers)");
 
     // XML that breaks at the end of a line: the same column whichever line end follows.
     const std::string xml = "<map width=\"3\">\n <layer\n</map>\n";

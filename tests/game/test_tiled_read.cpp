@@ -228,7 +228,14 @@ TEST_CASE("TMX errors: unknown classes, tiles without a class, gids in no tilese
     std::string t = tmxMap({kRoom}, "", objectLayer("  <object id=\"7\" type=\"gruntt\" x=\"70\" y=\"40\"><point/></object>\n"));
     Diagnostic d = onlyErrorOf(t, "class.tmx");
     CHECK(positionOf(d) == positionOf(t, "gruntt"));
-    CHECK(d.message.starts_with("unknown class 'gruntt' of object 7 (expected one of: floor, wall, door, exit, hero,"));
+    CHECK(d.message == "unknown class 'gruntt' of object 7 (did you mean grunt?)");
+    // The right case is suggested; a class nothing like a name lists them all.
+    t = tmxMap({kRoom}, "", objectLayer("  <object id=\"8\" type=\"Ghost\" x=\"70\" y=\"40\"><point/></object>\n"
+                                        "  <object id=\"9\" type=\"dragon\" x=\"40\" y=\"40\"><point/></object>\n"));
+    std::vector<Diagnostic> classes = errorsOf(t, "case.tmx");
+    REQUIRE(classes.size() == 2);
+    CHECK(classes[0].message == "unknown class 'Ghost' of object 8 (did you mean ghost? classes are lower case)");
+    CHECK(classes[1].message.starts_with("unknown class 'dragon' of object 9 (expected one of: floor, wall, door, exit, hero,"));
 
     const std::string tileset =
         "<tileset firstgid=\"1\" name=\"own\" tilewidth=\"32\" tileheight=\"32\" tilecount=\"19\" columns=\"8\">\n"
@@ -238,15 +245,16 @@ TEST_CASE("TMX errors: unknown classes, tiles without a class, gids in no tilese
     const std::vector<Diagnostic> errors = errorsOf(t, "tileclass.tmx");
     REQUIRE(errors.size() == 2);
     CHECK(positionOf(errors[0]) == positionOf(t, "walll"));  // once, at the tileset, not at each wall cell
-    CHECK(errors[0].message.starts_with("unknown class 'walll' of tile 1 (expected one of:"));
+    CHECK(errors[0].message == "unknown class 'walll' of tile 1 (did you mean wall?)");
     CHECK(positionOf(errors[1]) == positionOf(t, "1,1,1,2"));  // the first floor cell (tile 0 has no class)
-    CHECK(errors[1].message.starts_with("tile 0 of tileset 'own' has no class"));
+    CHECK(errors[1].message.starts_with("tile 0 of tileset 'own' has no class (tile number 1, first used in layer 'layer1' at "
+                                        "tile 2,1; expected one of: floor, wall,"));
 
     t = tmxMap({kRoom});
     t = replaceFirst(t, ",12,", ",99,");
     d = onlyErrorOf(t, "gid.tmx");
     CHECK(positionOf(d) == positionOf(t, "99"));
-    CHECK(d.message == "tile number 99 is in no tileset of the map");
+    CHECK(d.message == "tile number 99 in layer 'layer1' at tile 4,1 is in no tileset of the map (its tilesets hold tile numbers 1..19)");
 }
 
 TEST_CASE("TMX errors: property types, unknown keys and properties, ranges", "[tiled][errors]") {
@@ -288,7 +296,7 @@ TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects tha
     t = replaceFirst(t, ",12,", ",1x2,");
     d = onlyErrorOf(t, "csv.tmx");
     CHECK(positionOf(d) == positionOf(t, "1x2"));
-    CHECK(d.message == "tile layer 'layer1': bad CSV tile data (expected comma-separated tile numbers)");
+    CHECK(d.message == "tile layer 'layer1': bad CSV tile data at tile 4,1 (expected comma-separated tile numbers)");
 
     t = roomWithData("<data encoding=\"base64\" compression=\"zlib\">AAAAAAAAAAAA</data>");
     d = onlyErrorOf(t, "zlib.tmx");
@@ -306,16 +314,23 @@ TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects tha
     REQUIRE(errors.size() == 3);
     CHECK(errors[0].message == "object 3 is a polygon object, which places nothing (use tile objects, points or rectangles)");
     CHECK(positionOf(errors[1]) == positionOf(t, "object id=\"4\""));
-    CHECK(errors[1].message == "object 4 (grunt) lies outside the map");
+    CHECK(errors[1].message == "object 4 (grunt) at x 999, y 40 lies outside the map (6 x 4 tiles: x 0..192, y 0..128 pixels)");
     CHECK(errors[2].message.starts_with("object 5 has no class"));
 }
 
 TEST_CASE("warnings: no exit, or exits walled off", "[tiled][errors]") {
-    const LevelParse p = parseLevelFile(tmxMap({{"######", "#@.#X#", "######"}}), fixturePath("walled.tmx"));
+    const std::string walled = tmxMap({{"######", "#@.#X#", "######"}}, "  <property name=\"health_drain\" type=\"float\" value=\"0\"/>\n");
+    CHECK(parseLevelFile(walled, fixturePath("walled.tmx")).diagnostics.empty());  // a design check, for `level check`
+    const LevelParse p = parseLevelFile(walled, fixturePath("walled.tmx"), LevelChecks::Design);
     REQUIRE(p.level.has_value());
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].severity == deixis::ai::Severity::Warning);
-    CHECK(p.diagnostics[0].message == "exit is unreachable from the hero start (walls all around it)");
+    CHECK(positionOf(p.diagnostics[0]) == positionOf(walled, "4,2,\n"));  // the exit's cell in the CSV
+    CHECK(p.diagnostics[0].message == "exit at tile 4,1 cannot be reached: it is walled in (no path leads there, even through every door)");
+
+    const LevelParse none = parseLevelFile(tmxMap({{"#####", "#@..#", "#####"}}), fixturePath("noexit.tmx"));
+    REQUIRE(none.diagnostics.size() == 1);
+    CHECK(none.diagnostics[0].message == "no exit tile in the map: the level can only end by death or time limit");
 }
 
 // --- JSON ------------------------------------------------------------------------------------------
