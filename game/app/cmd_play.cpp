@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,7 +23,7 @@ constexpr std::uint32_t kDefaultHeadlessTicks = 3600;  // 60 s of game time
 constexpr std::uint32_t kMaxTicks = 100'000'000;
 
 void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
-    cli.add_option("level", opt.levelPath, "level file (*.lvl)");
+    cli.add_option("level", opt.levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json)");
     cli.add_flag("--headless", opt.headless, "no window: simulate with OSMesa rendering (automatic without a display)");
     auto* autoOpt = cli.add_flag("--autopilot", opt.autopilot, "the autopilot plays the hero (also in a window)");
     auto* inputOpt = cli.add_option("--input", opt.inputPath, "script of per-tick inputs (text, see the README)");
@@ -44,13 +45,18 @@ void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
     addThreadsOption(cli, opt.threads);
 }
 
+/// Whether a window will be tried: not --headless, and a display to open it on.
+bool displayAsked(const PlayOptions& opt) {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return !opt.headless && ((x11 && *x11) || (wayland && *wayland));
+}
+
 /// A window unless asked not to, or there is no display, or SDL cannot open one (then: headless).
 std::unique_ptr<render::RenderContext> openWindow(const PlayOptions& opt, const std::string& title, bool& autoHeadless) {
     autoHeadless = false;
     if (opt.headless) return nullptr;
-    const char* x11 = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((!x11 || !*x11) && (!wayland || !*wayland)) {
+    if (!displayAsked(opt)) {
         autoHeadless = true;
         return nullptr;
     }
@@ -67,7 +73,8 @@ int runPlay(int argc, char** argv) {
     CLI::App cli{"Plays LEVEL (default levels/tutorial.lvl) in a window, or headless when there is no display.\n"
                  "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P pauses, R restarts, Esc quits,\n"
                  "F1 shows what the monsters perceive, F12 saves a screenshot. In a window, saving the level or a\n"
-                 "brain file reloads it (live editing; --watch does the same headless).\n"
+                 "brain file reloads it (live editing; --watch does the same headless). Started on files that\n"
+                 "do not load, a window or --watch shows their problems and waits for a save that fixes them.\n"
                  "Headless runs use the autopilot unless --input is given, for --ticks (default 3600 = 60 s).",
                  "deixis play"};
     PlayOptions opt;
@@ -81,13 +88,27 @@ int runPlay(int argc, char** argv) {
         script = std::move(*loaded);
     }
     // The level and its brains, read and compiled once: every restart (R) builds on the same files.
-    std::unique_ptr<game::RunFiles> files = loadRun(opt.levelPath, {}, true, &rc);
-    if (!files) return rc;
+    game::RunFilesLoad load = game::loadRunFiles(opt.levelPath);
+    printDiagnostics(load.diagnostics, true);
+    if (!load.files && (load.levelUnreadable || (!opt.watch && !displayAsked(opt)))) return load.exitCode;
 
     bool autoHeadless = false;
-    std::unique_ptr<render::RenderContext> window = openWindow(opt, files->level.name, autoHeadless);
+    const std::string title = load.files ? load.files->level.name : std::filesystem::path(opt.levelPath).filename().string();
+    std::unique_ptr<render::RenderContext> window = openWindow(opt, title, autoHeadless);
     const bool headless = !window;
     if (!headless) opt.watch = true;  // a window always edits live
+    installStopSignals();
+    std::vector<ai::Diagnostic> warnings = load.diagnostics;
+    std::unique_ptr<game::RunFiles> files = std::move(load.files);
+    if (!files) {
+        // Broken from the start: watched, it shows the problems and waits for the fix instead of quitting.
+        if (!opt.watch) return load.exitCode;
+        files = waitForValidFiles(opt, std::move(load), window.get(), warnings);
+        if (!files) {
+            window.reset();
+            return kExitCheckFailed;  // stopped while the files were still invalid
+        }
+    }
     // The headless main job: with no display and nothing asked for, leave a picture and a replay behind.
     const bool defaultOutputs = autoHeadless && !opt.watch && opt.screenshotPath.empty() && opt.recordPath.empty();
     if (defaultOutputs) {
@@ -98,9 +119,8 @@ int runPlay(int argc, char** argv) {
                                : (opt.autopilot || headless) ? InputSource::Autopilot
                                                              : InputSource::Keyboard;
     const std::uint64_t scriptTicks = script.ticks();
-    installStopSignals();
     if (opt.watch) std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each live-editing event as it happens
-    PlaySession session(std::move(files), opt, source, std::move(script));
+    PlaySession session(std::move(files), opt, source, std::move(script), warnings);
     if (!session.openTrace()) return kExitUsage;
     if (!headless) {
         rc = playWindow(session, *window);

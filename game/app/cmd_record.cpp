@@ -33,7 +33,7 @@ int runRecord(int argc, char** argv) {
     std::uint32_t digestEvery = game::kDefaultDigestInterval;
     std::optional<std::uint64_t> seed;
     int threads = 1;
-    cli.add_option("level", levelPath, "level file (*.lvl)")->required();
+    cli.add_option("level", levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json)")->required();
     auto* autoOpt = cli.add_flag("--autopilot", useAutopilot, "the autopilot plays the hero");
     auto* inputOpt = cli.add_option("--input", inputPath, "script of per-tick inputs (text)");
     autoOpt->excludes(inputOpt);

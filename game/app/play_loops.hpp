@@ -1,7 +1,9 @@
 // The two ways `deixis play` runs a session: in a window, or headless.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "app/play_session.hpp"
 
@@ -17,6 +19,13 @@ int playWindow(PlaySession& session, render::RenderContext& ctx);
 /// Headless: as fast as possible to the tick count (then the screenshot); with --watch, paced at 60
 /// ticks per second of real time with live editing, until --ticks of real time or SIGINT/SIGTERM.
 int playHeadless(PlaySession& session, std::uint32_t ticks);
+
+/// A watched start (a window, or --watch) whose files do not load: shows their problems (the terminal,
+/// and a panel over the level standing still: in the window, or a PNG on SIGUSR1 headless), watches
+/// every file the load tried, and loads again on each save. The files once they load (`warnings` set to
+/// that load's), or null when stopped first (Esc, the window closed, SIGINT/SIGTERM).
+std::unique_ptr<game::RunFiles> waitForValidFiles(const PlayOptions& options, game::RunFilesLoad failed,
+                                                  render::RenderContext* window, std::vector<ai::Diagnostic>& warnings);
 
 /// Writes what the context shows now as a PNG; false with the reason printed.
 bool saveFramebuffer(render::RenderContext& ctx, const std::string& path);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/check_watch.hpp"
 #include "app/command.hpp"
 #include "app/play_loops.hpp"
 #include "app/run_report.hpp"
@@ -23,10 +24,14 @@ constexpr std::size_t kPanelProblems = 6;     // the error panel shows the first
 }  // namespace
 
 PlaySession::PlaySession(std::unique_ptr<game::RunFiles> files, PlayOptions options, InputSource source,
-                         game::InputScript script)
+                         game::InputScript script, const std::vector<ai::Diagnostic>& warnings)
     : options_(std::move(options)), source_(source), script_(std::move(script)),
-      live_(std::make_unique<game::LiveFiles>(std::move(files), options_.seed)) {
-    if (options_.watch) watcher_ = std::make_unique<game::FileWatcher>(live_->watched());
+      live_(std::make_unique<game::LiveFiles>(std::move(files), options_.seed, warnings)) {
+    if (options_.watch) {
+        watcher_ = std::make_unique<game::FileWatcher>(live_->watched());
+        std::printf("%s: a save reloads it\n", watchingLine(*watcher_).c_str());
+        std::fflush(stdout);
+    }
     restart();
 }
 
@@ -118,41 +123,65 @@ void PlaySession::endRecording(const std::string& why) {
 void PlaySession::apply(const game::Edit& edit) {
     for (const ai::Diagnostic& d : edit.diagnostics) std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     const std::uint32_t tick = sim_->tickCount();
+    const std::string name = std::filesystem::path(edit.file).filename().string();
+    std::size_t warnings = 0;
+    for (const ai::Diagnostic& d : edit.diagnostics) warnings += d.severity == ai::Severity::Warning;
+    const std::string warned = warnings == 0 ? "" : " (" + std::to_string(warnings) + " warning" + (warnings == 1 ? "" : "s") + ")";
     switch (edit.kind) {
-        case game::EditKind::Unchanged: return;
+        case game::EditKind::Unchanged:
+            // One line per save even when nothing changes: after a broken save, the terminal must not
+            // keep saying "not reloaded" once the file is back to what runs.
+            if (edit.wasBroken) {
+                std::printf("%s: back to the running version at tick %u (nothing to reload)\n", edit.file.c_str(), tick);
+                notice_ = name + " is back to the running version";
+            } else {
+                std::printf("%s: unchanged at tick %u (the same bytes as the running version)\n", edit.file.c_str(), tick);
+                notice_ = name + " unchanged";
+            }
+            noticeTone_ = render::Tone::Good;
+            break;
         case game::EditKind::Invalid:
             std::fprintf(stderr, "%s: not reloaded: keeping the last good version (tick %u)\n", edit.file.c_str(), tick);
-            notice_ = "error in " + std::filesystem::path(edit.file).filename().string();
-            noticeIsError_ = true;
+            notice_ = "error in " + name;
+            noticeTone_ = render::Tone::Error;
             break;
         case game::EditKind::BrainReloaded:
             endRecording(edit.file + " reloaded");
             sim_->replaceBrains(edit.brains);
-            std::printf("reloaded %s at tick %u\n", edit.file.c_str(), tick);
-            notice_ = "reloaded " + std::filesystem::path(edit.file).filename().string();
-            noticeIsError_ = false;
+            std::printf("reloaded %s at tick %u%s\n", edit.file.c_str(), tick, warned.c_str());
+            notice_ = "reloaded " + name + warned;
+            noticeTone_ = warnings ? render::Tone::Warning : render::Tone::Good;
             break;
-        case game::EditKind::LevelReloaded:
+        case game::EditKind::LevelReloaded: {
             restart();
+            const std::size_t before = watcher_->paths().size();
             watcher_->watch(live_->watched());  // the level may name other brains now
-            std::printf("reloaded %s at tick %u (level restarted)\n", edit.file.c_str(), tick);
-            notice_ = "reloaded " + std::filesystem::path(edit.file).filename().string();
-            noticeIsError_ = false;
+            std::printf("reloaded %s at tick %u (level restarted)%s\n", edit.file.c_str(), tick, warned.c_str());
+            if (watcher_->paths().size() != before) std::printf("%s\n", watchingLine(*watcher_).c_str());
+            notice_ = "reloaded " + name + warned;
+            noticeTone_ = warnings ? render::Tone::Warning : render::Tone::Good;
             break;
+        }
     }
     std::fflush(stdout);
     noticeUntil_ = static_cast<std::uint32_t>(sessionTicks_) + kNoticeTicks;
 }
 
+void addProblems(const std::vector<ai::Diagnostic>& problems, render::Hud& hud) {
+    for (std::size_t i = 0; i < problems.size() && i < kPanelProblems; ++i)
+        hud.problems.push_back({ai::format(problems[i]),
+                                problems[i].severity == ai::Severity::Error ? render::Tone::Error : render::Tone::Warning});
+    if (problems.size() > kPanelProblems)
+        hud.problems.push_back({"... and " + std::to_string(problems.size() - kPanelProblems) + " more (see the terminal)",
+                                render::Tone::Warning});
+}
+
 void PlaySession::buildScene(render::Scene& scene) const {
     render::buildScene(sim_->world(), scene);
-    const std::vector<ai::Diagnostic> problems = live_->problems();
-    for (std::size_t i = 0; i < problems.size() && i < kPanelProblems; ++i) scene.hud.problems.push_back(ai::format(problems[i]));
-    if (problems.size() > kPanelProblems)
-        scene.hud.problems.push_back("... and " + std::to_string(problems.size() - kPanelProblems) + " more");
+    addProblems(live_->problems(), scene.hud);
     if (sessionTicks_ < noticeUntil_) {
         scene.hud.notice = notice_;
-        scene.hud.noticeIsError = noticeIsError_;
+        scene.hud.noticeTone = noticeTone_;
     }
 }
 

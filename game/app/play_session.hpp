@@ -39,6 +39,9 @@ struct PlayOptions {
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
 enum class InputSource { Keyboard, Autopilot, Script };
 
+/// The live-editing panel's lines for `problems` (errors red, warnings amber), the first few of them.
+void addProblems(const std::vector<ai::Diagnostic>& problems, render::Hud& hud);
+
 /// The keys a player holds this tick (the window samples them; headless runs hold none).
 struct HeldKeys {
     bool left = false, right = false, up = false, down = false, fire = false, use = false;
@@ -49,7 +52,9 @@ struct HeldKeys {
 /// inside a tick.
 class PlaySession {
 public:
-    PlaySession(std::unique_ptr<game::RunFiles> files, PlayOptions options, InputSource source, game::InputScript script);
+    /// `warnings` are the start-up load's: shown in the live-editing panel until their file is saved again.
+    PlaySession(std::unique_ptr<game::RunFiles> files, PlayOptions options, InputSource source, game::InputScript script,
+                const std::vector<ai::Diagnostic>& warnings = {});
     ~PlaySession();
 
     /// --trace NPC_ID FILE; false with the reason printed when it cannot be set up.
@@ -58,8 +63,9 @@ public:
     void restart();
     /// One tick on the session's input source (`keys` for the keyboard).
     void step(const HeldKeys& keys);
-    /// Live editing: checks the watched files and applies what changed (between two ticks). Prints one
-    /// line per event on stdout (`reloaded FILE at tick N`), problems on stderr. No-op unless watching.
+    /// Live editing: checks the watched files and applies what changed (between two ticks). Every save
+    /// prints one line: `reloaded FILE at tick N` or `FILE: unchanged ...` on stdout, or its diagnostics
+    /// and `FILE: not reloaded ...` on stderr. No-op unless watching.
     void pollEdits();
     /// Writes the replay and stats (once, at the end). Returns an exit code.
     int finish();
@@ -97,7 +103,7 @@ private:
     game::AutopilotState pilot_;
     std::optional<game::InputCursor> cursor_;
     std::string notice_;           // last live-editing event, shown for a few seconds
-    bool noticeIsError_ = false;
+    render::Tone noticeTone_ = render::Tone::Good;
     std::uint32_t noticeUntil_ = 0;  // session ticks
     std::uint64_t sessionTicks_ = 0;
 };

@@ -111,6 +111,16 @@ Instance panel(float x, float y, float w, float h, Colour colour) {
     return inst;
 }
 
+/// Text colour of a tone: green, amber, red.
+Colour toneColour(Tone tone) {
+    switch (tone) {
+        case Tone::Good: return {0.6f, 1.0f, 0.6f, 1};
+        case Tone::Warning: return {1.0f, 0.72f, 0.2f, 1};
+        case Tone::Error: return {1.0f, 0.45f, 0.4f, 1};
+    }
+    return {1, 1, 1, 1};
+}
+
 float textWidth(std::string_view text, int scale) {
     return text.empty() ? 0.0f : static_cast<float>((static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale);
 }
@@ -343,8 +353,7 @@ void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
     if (!hud.notice.empty()) {
         const float ny = barH + 2.0f * fs;
         overlay_.push_back(panel(0, ny, textWidth(hud.notice, s) + 8.0f * fs, (kGlyphHeight + 4) * fs, Colour{0, 0, 0, 0.6f}));
-        pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice,
-                 hud.noticeIsError ? Colour{1.0f, 0.45f, 0.4f, 1} : Colour{0.6f, 1.0f, 0.6f, 1});
+        pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice, toneColour(hud.noticeTone));
     }
 }
 
@@ -361,20 +370,53 @@ void Renderer::hudStatus(const Hud& hud, float w, float h, int s) {
 }
 
 void Renderer::hudProblems(const Hud& hud, float w, float h, int s) {
-    // The live-editing error panel: a red band along the bottom, one problem per line, cut to fit.
+    // The live-editing panel along the bottom: red with an error among the problems, amber with warnings
+    // only; each problem wrapped to the window's width, in its tone. At most 40% of the window high.
     if (hud.problems.empty()) return;
     const float fs = static_cast<float>(s);
     const float lineH = (kGlyphHeight + 3) * fs;
-    const std::size_t lines = hud.problems.size() + 1;
-    const float top = h - lineH * static_cast<float>(lines) - 6.0f * fs;
-    overlay_.push_back(panel(0, top, w, h - top, Colour{0.45f, 0.05f, 0.05f, 0.92f}));
-    const std::size_t fit = static_cast<std::size_t>(std::max(8.0f, (w - 8.0f * fs) / textWidth("M", s)));
-    float y = top + 3.0f * fs;
-    pushText(overlay_, 4.0f * fs, y, s, "LIVE EDIT: KEEPING THE LAST GOOD VERSION", Colour{1.0f, 0.85f, 0.4f, 1});
-    for (const std::string& line : hud.problems) {
-        y += lineH;
-        pushText(overlay_, 4.0f * fs, y, s, line.size() > fit ? line.substr(0, fit - 3) + "..." : line, Colour{1, 1, 1, 1});
+    const std::size_t columns = static_cast<std::size_t>(std::max(8.0f, (w - 8.0f * fs) / (kGlyphAdvance * fs)));
+    const bool errors = std::any_of(hud.problems.begin(), hud.problems.end(), [](const HudProblem& p) { return p.tone == Tone::Error; });
+    std::vector<std::pair<std::string, Tone>> lines;
+    for (const HudProblem& p : hud.problems)
+        for (std::string& l : wrapLines(p.text, columns)) lines.emplace_back(std::move(l), p.tone);
+    const std::size_t room = static_cast<std::size_t>(std::max(2.0f, std::floor(h * 0.4f / lineH) - 1));
+    if (lines.size() > room) {
+        const std::size_t cut = lines.size() - (room - 1);
+        lines.resize(room - 1);
+        lines.emplace_back("... " + std::to_string(cut) + " more line" + (cut == 1 ? "" : "s") + " (all of them are on the terminal)",
+                           Tone::Good);
     }
+    const float top = h - lineH * static_cast<float>(lines.size() + 1) - 6.0f * fs;
+    overlay_.push_back(panel(0, top, w, h - top, errors ? Colour{0.45f, 0.05f, 0.05f, 0.92f} : Colour{0.36f, 0.22f, 0.02f, 0.92f}));
+    float y = top + 3.0f * fs;
+    const std::string title = !hud.problemsTitle.empty() ? hud.problemsTitle
+                              : errors                   ? "LIVE EDIT: KEEPING THE LAST GOOD VERSION"
+                                                         : "LIVE EDIT: RUNNING, WITH WARNINGS";
+    pushText(overlay_, 4.0f * fs, y, s, title, Colour{1.0f, 0.85f, 0.4f, 1});
+    for (const auto& [line, tone] : lines) {
+        y += lineH;
+        pushText(overlay_, 4.0f * fs, y, s, line, tone == Tone::Warning ? toneColour(Tone::Warning) : Colour{1, 1, 1, 1});
+    }
+}
+
+std::vector<std::string> wrapLines(std::string_view text, std::size_t columns) {
+    std::vector<std::string> out;
+    columns = std::max<std::size_t>(columns, 8);
+    std::string_view rest = text;
+    while (!rest.empty()) {
+        const std::size_t width = out.empty() ? columns : columns - 2;
+        std::size_t take = rest.size();
+        if (take > width) {
+            const std::size_t space = rest.rfind(' ', width);
+            take = space != std::string_view::npos && space > width / 3 ? space : width;
+        }
+        out.push_back((out.empty() ? "" : "  ") + std::string(rest.substr(0, take)));
+        rest.remove_prefix(take);
+        while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+    }
+    if (out.empty()) out.emplace_back();
+    return out;
 }
 
 void Renderer::draw(const game::World& world, int width, int height, const FrameInfo& frame) {

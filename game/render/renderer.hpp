@@ -49,6 +49,10 @@ int hudFontScale(int viewportHeight);
 /// The camera a frame of `scene` uses in a viewport of width x height pixels.
 Camera cameraFor(const Scene& scene, int width, int height);
 
+/// `text` broken into lines of at most `columns` characters, at spaces where it can (a word longer than
+/// a line is cut); every line after the first starts with two spaces, so a wrapped message reads as one.
+std::vector<std::string> wrapLines(std::string_view text, std::size_t columns);
+
 /// Per-frame input the sim cannot give.
 struct FrameInfo {
     float framesPerSecond = 0;  // measured by the caller (the sim has no clock); <= 0 hides it

@@ -54,6 +54,15 @@ static_assert(sizeof(Instance) == 48, "Instance is uploaded to GL as 12 floats")
 /// Part of an entity quad its body fills: quad half size = body radius / kBodyFraction.
 inline constexpr float kBodyFraction = 0.7f;
 
+/// How a HUD message reads: green (done), amber (a warning: it runs, but look), red (an error).
+enum class Tone : std::uint8_t { Good, Warning, Error };
+
+/// One problem line of the live-editing panel (`file:line:col: error: ...`), coloured by its tone.
+struct HudProblem {
+    std::string text;
+    Tone tone = Tone::Error;
+};
+
 /// The numbers the HUD shows. The sim has no clock: fps comes from the caller (FrameInfo).
 struct Hud {
     std::string levelName;
@@ -64,11 +73,13 @@ struct Hud {
     std::uint32_t tick = 0;
     std::int32_t poweredTicks = 0;
     std::string status;  // "", "PAUSED", "LEVEL COMPLETE", "YOU DIED", "TIME UP"
-    /// Live editing: problems of the files saved broken (`file:line:col: error: ...`), shown in a red
-    /// panel at the bottom until they are fixed; the game keeps running the last good version.
-    std::vector<std::string> problems;
-    std::string notice;  // one line at the top left under the bar, e.g. "reloaded grunt.pl"
-    bool noticeIsError = false;  // drawn in red ("error in grunt.pl") rather than green
+    /// Live editing: the errors of the files saved broken and the warnings of what runs, in a panel at
+    /// the bottom (red with any error, amber with warnings only), wrapped to the window's width, until
+    /// they are fixed; the game keeps running the last good version.
+    std::vector<HudProblem> problems;
+    std::string problemsTitle;  // the panel's first line; empty: chosen by the tones of the problems
+    std::string notice;         // one line at the top left under the bar, e.g. "reloaded grunt.pl"
+    Tone noticeTone = Tone::Good;
 };
 
 /// Everything one frame draws, in world metres. Tile instances are in row order; entities in draw order

@@ -334,3 +334,24 @@ TEST_CASE("drawing a run, its overlay included, never changes its state hash", "
         REQUIRE(drawn.stateHash() == undrawn.stateHash());
     }
 }
+
+TEST_CASE("long live-editing messages wrap at spaces to the panel's width, nothing lost", "[render][hud]") {
+    const std::string message = "levels/crypt/grunt.pl:35:21: warning: visibel/1 is neither a sensor nor defined by a "
+                                "rule: it is always false";
+    const std::vector<std::string> lines = render::wrapLines(message, 40);
+    REQUIRE(lines.size() >= 3);
+    std::string joined;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        INFO(lines[i]);
+        CHECK(lines[i].size() <= 40);
+        if (i > 0) CHECK(lines[i].starts_with("  "));  // continuation lines are indented
+        joined += (i > 0 ? " " : "") + lines[i].substr(i > 0 ? 2 : 0);
+    }
+    CHECK(joined == message);  // every word, in order
+    CHECK(lines[0] == "levels/crypt/grunt.pl:35:21: warning:");
+    CHECK(lines[1] == "  visibel/1 is neither a sensor nor");
+    CHECK(render::wrapLines("short", 40) == std::vector<std::string>{"short"});
+    // A word longer than a line is cut where the line ends.
+    CHECK(render::wrapLines(std::string(50, 'x'), 20) ==
+          std::vector<std::string>{std::string(20, 'x'), "  " + std::string(18, 'x'), "  " + std::string(12, 'x')});
+}
