@@ -58,6 +58,22 @@ void handleClick(PlaySession& session, WindowState& ws, const SDL_MouseButtonEve
         std::printf("tick %u: %s", session.sim().tickCount(), render::inspectorText(session.sim(), ws.inspected).c_str());
 }
 
+/// Whose F1 labels get the room first: the inspected monster, then those nearest the mouse cursor while
+/// it is over the window (else nearest the hero), through the last frame's camera.
+render::OverlayFocus overlayFocus(const WindowState& ws, render::RenderContext& ctx, const render::Renderer& renderer) {
+    render::OverlayFocus focus;
+    if (ws.inspected != game::EntityId::kNone) focus.selected = ws.inspected;
+    if (SDL_Window* window = SDL_GetMouseFocus()) {
+        int x = 0, y = 0, winW = 1, winH = 1;
+        SDL_GetMouseState(&x, &y);
+        SDL_GetWindowSize(window, &winW, &winH);
+        const render::Point px{static_cast<float>(x) * static_cast<float>(ctx.width()) / static_cast<float>(std::max(winW, 1)),
+                               static_cast<float>(y) * static_cast<float>(ctx.height()) / static_cast<float>(std::max(winH, 1))};
+        focus.point = renderer.camera().screenToWorld(px);
+    }
+    return focus;
+}
+
 HeldKeys heldKeys() {
     const Uint8* k = SDL_GetKeyboardState(nullptr);
     HeldKeys h;
@@ -129,7 +145,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         // Draw
         session.buildScene(scene);
         if (ws.paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
-        if (ws.overlay) render::drawNpcOverlay(session.sim(), *renderer);
+        if (ws.overlay) render::drawNpcOverlay(session.sim(), *renderer, overlayFocus(ws, ctx, *renderer));
         if (ws.inspected != game::EntityId::kNone) {
             const float spacing = static_cast<float>(render::hudFontScale(ctx.height()) * 9) /
                                   std::max(renderer->camera().pixelsPerMetre, 1.0f);

@@ -1,7 +1,9 @@
 // The F1 overlay (working memory as lines, active behavior as a label) and click-to-inspect.
 #include "render/npc_overlay.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 #include <string>
 
 #include "render/renderer.hpp"
@@ -23,30 +25,48 @@ Colour slotColour(game::EntityKind kind) {
 
 }  // namespace
 
-void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer) {
+void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const OverlayFocus& focus) {
     const game::World& world = sim.world();
     const game::NpcSystem& npcs = sim.npcs();
     constexpr Colour kHeading{1.0f, 1.0f, 1.0f, 0.7f};
+    // Labels in the order they get the room: the selected one, then nearest the focus first.
+    const game::HeroView hero = world.hero();
+    const Point at = focus.point ? *focus.point : Point{hero.position.x, hero.position.y};
+    struct Ranked {
+        bool selected;
+        float d2;
+        std::uint32_t index;
+        game::EntityId id;
+    };
+    std::vector<Ranked> order;
     for (const game::EntityId id : world.monsters()) {
         if (!world.alive(id)) continue;
         const game::EntityView m = world.entity(id);
-        const Point at{m.position.x, m.position.y};
+        const float dx = m.position.x - at.x, dy = m.position.y - at.y;
+        order.push_back({focus.selected && *focus.selected == id.index, dx * dx + dy * dy, id.index, id});
+    }
+    std::sort(order.begin(), order.end(), [](const Ranked& a, const Ranked& b) {
+        if (a.selected != b.selected) return a.selected;
+        return a.d2 != b.d2 ? a.d2 < b.d2 : a.index < b.index;
+    });
+    for (const Ranked& r : order) {
+        const game::EntityView m = world.entity(r.id);
+        const Point centre{m.position.x, m.position.y};
         std::string label;
         if (npcs.population(m.monsterKind)) {
-            for (const game::EntityId held : npcs.memoryOf(world, id.index)) {
+            for (const game::EntityId held : npcs.memoryOf(world, r.index)) {
                 const game::EntityView o = world.entity(held);
-                renderer.addLine(at, {o.position.x, o.position.y}, slotColour(o.kind));
+                renderer.addLine(centre, {o.position.x, o.position.y}, slotColour(o.kind));
             }
-            label = npcs.activeBehavior(id.index);
+            label = npcs.activeBehavior(r.index);
             if (label.empty()) label = "idle";
         } else {
             // No mind: what the world knows, half a second of travel at the current velocity.
-            renderer.addLine(at, {m.position.x + m.velocity.x * 0.5f, m.position.y + m.velocity.y * 0.5f}, kHeading);
+            renderer.addLine(centre, {m.position.x + m.velocity.x * 0.5f, m.position.y + m.velocity.y * 0.5f}, kHeading);
             label = game::monsterKindName(m.monsterKind);
         }
-        label += " #" + std::to_string(id.index);  // the id --trace takes
-        renderer.addLabel({at.x, at.y + m.radius + 0.1f}, label,
-                          (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText);
+        label += " #" + std::to_string(r.index);  // the id --trace takes
+        renderer.addCallout(centre, m.radius, label, (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText);
     }
 }
 

@@ -15,11 +15,20 @@ namespace deixis::render {
 
 class Renderer;
 
+/// Whose labels get the room first when a crowd leaves too little for all of them.
+struct OverlayFocus {
+    std::optional<Point> point;            // world metres: the mouse cursor in a window; unset: the hero
+    std::optional<std::uint32_t> selected;  // the monster being inspected: always labelled first
+};
+
 /// The F1 overlay: for every monster, a line to each object in its working memory (coloured by kind) and
 /// its active behavior plus `#id` (the id --trace takes) as a label. A monster without a mind (its kind
-/// has no brain) shows its kind and heading instead. Fills the renderer's debug layer; call once per
+/// has no brain) shows its kind and heading instead. The labels are laid out so that none overlaps
+/// another (Renderer::addCallout): the selected monster's first, then by distance from the focus point,
+/// moved aside with a leader line where it is crowded, left out where nothing is free (the nearest ones
+/// are always readable; move the cursor to read others). Fills the renderer's debug layer; call once per
 /// frame before Renderer::draw.
-void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer);
+void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const OverlayFocus& focus = {});
 
 /// The live monster whose body is nearest to `at` (world metres) within one metre, if any.
 std::optional<std::uint32_t> pickMonster(const game::World& world, Point at);

@@ -265,6 +265,10 @@ void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
 
 void Renderer::addRect(Point min, Point max, Colour colour) { rects_.push_back({min, max, colour}); }
 
+void Renderer::addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour) {
+    callouts_.push_back({centre, bodyRadius, std::string(text), colour});
+}
+
 void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text,
                         Colour colour) const {
     const float s = static_cast<float>(scale);
@@ -303,12 +307,50 @@ void Renderer::hudLabels() {
     // Labels at the HUD's scale when tiles are large enough to leave room for them.
     const int ls = camera_.pixelsPerMetre >= 32.0f ? hudFontScale(camera_.viewportHeight) : std::max(1, hudFontScale(camera_.viewportHeight) - 1);
     const float lfs = static_cast<float>(ls);
+    std::vector<LabelBox> fixed;
     for (const Label& label : labels_) {
         const Point at = camera_.worldToScreen(label.pos);
         const float tw = textWidth(label.text, ls);
         const float x = std::floor(at.x - tw * 0.5f), y = std::floor(at.y - (kGlyphHeight + 2) * lfs);
         overlay_.push_back(panel(x - lfs, y - lfs, tw + 2 * lfs, (kGlyphHeight + 2) * lfs, Colour{0, 0, 0, 0.6f}));
         pushText(overlay_, x, y, ls, label.text, label.colour);
+        fixed.push_back({x - lfs, y - lfs, x + tw + lfs, y + (kGlyphHeight + 1) * lfs});
+    }
+    hudCallouts(ls, std::move(fixed));
+}
+
+void Renderer::hudCallouts(int ls, std::vector<LabelBox> taken) {
+    // Laid out together, so a crowd's labels never overlap: the ones added first get the room.
+    calloutBoxes_.clear();
+    if (callouts_.empty()) return;
+    const float lfs = static_cast<float>(ls);
+    std::vector<CalloutRequest> requests;
+    requests.reserve(callouts_.size());
+    for (const Callout& c : callouts_)
+        requests.push_back({camera_.worldToScreen(c.centre), c.bodyRadius * camera_.pixelsPerMetre, textWidth(c.text, ls) + 2 * lfs,
+                            (kGlyphHeight + 2) * lfs});
+    const LabelBox area{0, static_cast<float>(hudHeight(camera_.viewportHeight)), static_cast<float>(camera_.viewportWidth),
+                        static_cast<float>(camera_.viewportHeight)};
+    const std::vector<CalloutPlacement> placed = layoutCallouts(requests, taken, area);
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        const CalloutPlacement& p = placed[i];
+        if (!p.placed) {
+            ++stats_.calloutsDropped;
+            continue;
+        }
+        const Callout& c = callouts_[i];
+        overlay_.push_back(panel(p.box.x0, p.box.y0, p.box.x1 - p.box.x0, p.box.y1 - p.box.y0, Colour{0, 0, 0, 0.6f}));
+        pushText(overlay_, p.box.x0 + lfs, p.box.y0 + lfs, ls, c.text, c.colour);
+        calloutBoxes_.push_back(p.box);
+        ++stats_.calloutsPlaced;
+        if (!p.moved) continue;
+        // A leader line from the body's edge to the nearest point of its label, drawn with the debug lines.
+        const Point from = requests[i].centre;
+        const Point to{std::clamp(from.x, p.box.x0, p.box.x1), std::clamp(from.y, p.box.y0, p.box.y1)};
+        const Colour dim{c.colour.r, c.colour.g, c.colour.b, 0.55f};
+        lines_.push_back({camera_.screenToWorld(from).x, camera_.screenToWorld(from).y, dim});
+        lines_.push_back({camera_.screenToWorld(to).x, camera_.screenToWorld(to).y, dim});
+        ++stats_.leaderLines;
     }
 }
 
@@ -428,6 +470,7 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     stats_ = {};
     camera_ = cameraFor(scene, width, height);
     overlay_.clear();
+    stats_.lineVertices = lines_.size();  // before the callouts' leader lines join them
     buildHud(scene, frame, camera_.viewportWidth, camera_.viewportHeight);
     clearFrame();
     Batch batches[kBatchCount];
@@ -456,10 +499,10 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     stats_.tileInstances = scene.tiles.size();
     stats_.entityInstances = scene.entities.size();
     stats_.overlayInstances = overlay_.size();
-    stats_.lineVertices = lines_.size();
     stats_.glError = gl.GetError();
     lines_.clear();
     labels_.clear();
+    callouts_.clear();
     rects_.clear();
 }
 

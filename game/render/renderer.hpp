@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render/gl_api.hpp"
+#include "render/label_layout.hpp"
 #include "render/scene.hpp"
 
 #include <memory>
@@ -67,7 +68,10 @@ struct RenderStats {
     std::size_t tileInstances = 0;
     std::size_t entityInstances = 0;
     std::size_t overlayInstances = 0;  // HUD panels, glyphs, labels
-    std::size_t lineVertices = 0;
+    std::size_t lineVertices = 0;      // of the debug lines added (addLine), leader lines not counted
+    std::size_t calloutsPlaced = 0;    // callouts drawn (calloutBoxes), of them with a leader line:
+    std::size_t leaderLines = 0;
+    std::size_t calloutsDropped = 0;   // callouts left out for want of room
     unsigned glError = 0;          // glGetError after the frame (GL_NO_ERROR = 0)
 };
 
@@ -83,8 +87,13 @@ public:
     // --- Debug layer (the F1 overlay): in world metres, drawn on top of the next frame only. ---------
     /// A one-pixel line from a to b.
     void addLine(Point a, Point b, Colour colour);
-    /// A short text label centred above `pos` (in the HUD font).
+    /// A short text label centred above `pos` (in the HUD font), always drawn where asked.
     void addLabel(Point pos, std::string_view text, Colour colour = palette::kHudText);
+    /// A label about a body at `centre` (world metres, `bodyRadius` its half size) laid out with the other
+    /// callouts of the frame (layoutCallouts): right above the body when there is room, else at the
+    /// nearest free spot with a leader line to the body, else left out. Never two overlapping, never
+    /// over a fixed label. Earlier calls get the room first: add the most important first.
+    void addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour = palette::kHudText);
     /// A filled rectangle over the world (heat maps), from `min` to `max` in world metres; alpha blends.
     void addRect(Point min, Point max, Colour colour);
 
@@ -97,6 +106,9 @@ public:
     /// Camera and statistics of the last draw.
     const Camera& camera() const { return camera_; }
     const RenderStats& stats() const { return stats_; }
+    /// Where the last draw put its callouts, in screen pixels, in the order they were added (dropped
+    /// ones left out).
+    const std::vector<LabelBox>& calloutBoxes() const { return calloutBoxes_; }
     /// The scene of the last draw(World, ...) call.
     const Scene& scene() const { return scene_; }
 
@@ -106,6 +118,7 @@ private:
     void pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text, Colour colour) const;
     void buildHud(const Scene& scene, const FrameInfo& frame, int width, int height);
     void hudLabels();
+    void hudCallouts(int scale, std::vector<LabelBox> taken);
     void hudBar(const Hud& hud, const FrameInfo& frame, float width, int scale);
     void hudStatus(const Hud& hud, float width, float height, int scale);
     void hudProblems(const Hud& hud, float width, float height, int scale);
@@ -149,6 +162,14 @@ private:
     };
     std::vector<LineVertex> lines_;
     std::vector<Label> labels_;
+    struct Callout {
+        Point centre;
+        float bodyRadius;
+        std::string text;
+        Colour colour;
+    };
+    std::vector<Callout> callouts_;
+    std::vector<LabelBox> calloutBoxes_;
     struct Rect {
         Point min, max;
         Colour colour;
