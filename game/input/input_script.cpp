@@ -1,6 +1,8 @@
 // Parser of the `--input` script format (see input_script.hpp).
 #include "input/input_script.hpp"
 
+#include "level/level_schema.hpp"
+
 #include <array>
 #include <cctype>
 #include <limits>
@@ -76,7 +78,7 @@ std::optional<InputRun> parseLine(const std::vector<Word>& words, int lineWidth,
     std::size_t d = 0;
     while (d < kDirections.size() && kDirections[d] != dir) ++d;
     if (d == kDirections.size()) {
-        error(words[w].col, "unknown direction '" + std::string(words[w].text) + "', expected one of - E NE N NW W SW S SE");
+        error(words[w].col, "unknown direction " + quoteToken(words[w].text) + ", expected one of - E NE N NW W SW S SE");
         ok = false;
     }
     input.move = static_cast<std::uint8_t>(d);
@@ -87,7 +89,7 @@ std::optional<InputRun> parseLine(const std::vector<Word>& words, int lineWidth,
         } else if (b == "use") {
             input.buttons |= TickInput::kUse;
         } else {
-            error(words[w].col, "unknown button '" + std::string(words[w].text) + "', expected fire or use");
+            error(words[w].col, "unknown button " + quoteToken(words[w].text) + ", expected fire or use");
             ok = false;
         }
     }

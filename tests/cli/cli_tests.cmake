@@ -297,3 +297,37 @@ set_tests_properties(launcher.stamps PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESS
 add_test(NAME sweep.shards_jobs_parallel COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_test.sh ${DEIXIS_BIN}
                                                  ${PROJECT_BINARY_DIR}/test-out/sweep ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl)
 set_tests_properties(sweep.shards_jobs_parallel PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep test: ok")
+
+# --- level check: design warnings, brains resolved, the exit-code rule, help texts (designer's loop) ---
+# Warnings only (exit 0), each at the thing it is about; then the brain each monster kind uses.
+deixis_cli_test(cli.level_check_design EXIT 0
+  STDERR_RE "design_flaws.lvl:6:16: warning: no food on the map and health_drain = 1 per second: the hero lives at most 60 s \\(hero_health 60 / health_drain 1\\), less than the time_limit of 120 s.*design_flaws.lvl:10:7: warning: treasure at tile 6,1 cannot be reached: it is walled in.*design_flaws.lvl:10:13: warning: generator.grunt at tile 12,1 is walled in.*design_flaws.lvl:12:13: warning: exit at tile 12,3 cannot be reached with the keys on the map: the way there crosses 1 door \\(the first at tile 8,3\\) and the hero can collect no key"
+  STDOUT_RE "design_flaws.lvl: ok \\(14 x 5, 2 objects\\)\n  grunt: [^\n]*assets/brains/grunt.pl \\(the default brain: the level names no brain.grunt\\)"
+  COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/design_flaws.lvl)
+deixis_cli_test(cli.level_check_brains_resolved EXIT 0
+  STDOUT_RE "dungeon.lvl: ok [^\n]*\n  brain.grunt = assets/brains/grunt.pl \\(the project's copy\\)\n  brain.ghost = assets/brains/ghost.pl \\(the project's copy\\)\n  brain.thief = assets/brains/thief.pl \\(the project's copy\\)\n"
+  WORKDIR ${PROJECT_SOURCE_DIR}
+  COMMAND ${DEIXIS_BIN} level check levels/dungeon.lvl)
+# A brain the level names that is missing is an invalid level: exit 1 from check, play and record alike.
+deixis_cli_test(cli.level_check_missing_brain EXIT 1
+  STDERR_RE "bad_brain_missing.lvl:3:15: error: cannot read brain.grunt file '[^']*no_such_brain.pl' for grunt monsters: no such file"
+  COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_missing.lvl)
+deixis_cli_test(cli.play_missing_brain EXIT 1 STDERR_RE "bad_brain_missing.lvl:3:15: error: cannot read brain.grunt file"
+  COMMAND ${DEIXIS_BIN} play ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_missing.lvl --headless --ticks 1)
+deixis_cli_test(cli.record_missing_brain EXIT 1 STDERR_RE "bad_brain_missing.lvl:3:15: error: cannot read brain.grunt file"
+  COMMAND ${DEIXIS_BIN} record ${PROJECT_SOURCE_DIR}/tests/levels/bad_brain_missing.lvl --autopilot --ticks 1
+          --out ${PROJECT_BINARY_DIR}/test-out/missing_brain.replay)
+# Every command that takes a level says it may be a Tiled map.
+deixis_cli_test(cli.play_help_tiled EXIT 0 STDOUT_RE "level file: .lvl, or a Tiled map \\(.tmx, .tmj, .json\\)"
+  COMMAND ${DEIXIS_BIN} play --help)
+deixis_cli_test(cli.record_help_tiled EXIT 0 STDOUT_RE "level file: .lvl, or a Tiled map \\(.tmx, .tmj, .json\\)"
+  COMMAND ${DEIXIS_BIN} record --help)
+# level convert names a tileset beside the map when there is one (--copy-tileset puts it there), so the
+# map keeps working when its folder moves; otherwise the project's, and it says which.
+set(_conv ${PROJECT_BINARY_DIR}/test-out/convert_tileset)
+deixis_cli_test(cli.level_convert_copy_tileset EXIT 0
+  STDOUT_RE "tileset: \\.\\./[^\n]*assets/tiled/deixis.tsx \\(the project's, by a relative path: moving the map breaks it; --copy-tileset puts a copy beside the map\\)\n.*tileset: deixis.tsx beside the map \\(copied there: --copy-tileset\\)\n.*tileset: deixis.tsx beside the map \\(a copy of the shipped one\\)\n.*moved/b.tmx: ok \\(26 x 14, 13 objects\\)"
+  COMMAND sh -c "rm -rf '${_conv}' && mkdir -p '${_conv}/a' '${_conv}/b' && '${DEIXIS_BIN}' level convert '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}/a/a.tmx' && '${DEIXIS_BIN}' level convert --copy-tileset '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}/b/b.tmx' && '${DEIXIS_BIN}' level convert '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}/b/c.tmj' && mv '${_conv}/b' '${_conv}/moved' && exec '${DEIXIS_BIN}' level check '${_conv}/moved/b.tmx'")
+deixis_cli_test(cli.level_convert_foreign_tileset EXIT 2
+  STDERR_RE "deixis.tsx: error: a deixis.tsx or deixis.png that differs from the shipped tileset is in the way \\(not overwritten\\)"
+  COMMAND sh -c "rm -rf '${_conv}-own' && mkdir -p '${_conv}-own' && echo mine > '${_conv}-own/deixis.tsx' && exec '${DEIXIS_BIN}' level convert --copy-tileset '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}-own/t.tmx'")

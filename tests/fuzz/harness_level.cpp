@@ -53,7 +53,8 @@ void checkLevel(const game::Level& l) {
 
 void fuzzLevel(std::span<const std::uint8_t> bytes) {
     const std::string_view text = asText(bytes);
-    const game::LevelParse p = game::parseLevel(text, kFile);
+    // With level check's design warnings: their positions must lie in the file like every other's.
+    const game::LevelParse p = game::parseLevel(text, kFile, game::LevelChecks::Design);
     checkDiagnostics(p.diagnostics, text, kFile);
     expect(p.level.has_value() == !ai::hasErrors(p.diagnostics), "a level exactly when there is no error");
     if (p.level) {
@@ -62,7 +63,7 @@ void fuzzLevel(std::span<const std::uint8_t> bytes) {
     }
     // The same text saved by a Windows editor is the same level, with the same diagnostics at the same places.
     if (const std::string windows = asWindowsText(text); !windows.empty()) {
-        const game::LevelParse w = game::parseLevel(windows, kFile);
+        const game::LevelParse w = game::parseLevel(windows, kFile, game::LevelChecks::Design);
         expectSameDiagnostics(p.diagnostics, w.diagnostics, "level with a BOM and CRLF");
         expect(p.level.has_value() == w.level.has_value(), "a BOM and CRLF change whether the level is valid");
         if (p.level) expect(describeLevel(*p.level) == describeLevel(*w.level), "a BOM and CRLF change the level");

@@ -34,7 +34,7 @@ void checkTiledDiagnostics(const std::vector<ai::Diagnostic>& diagnostics, std::
 
 void fuzzTiled(std::span<const std::uint8_t> bytes, const std::string& file, bool json) {
     const std::string_view text = asText(bytes);
-    const game::LevelParse p = game::tiled::readTiledLevel(text, file, json);
+    const game::LevelParse p = game::tiled::readTiledLevel(text, file, json, game::LevelChecks::Design);
     checkTiledDiagnostics(p.diagnostics, text, file);
     expect(p.level.has_value() == !ai::hasErrors(p.diagnostics), "a level exactly when there is no error");
     if (p.level) {
@@ -52,7 +52,7 @@ void fuzzTiled(std::span<const std::uint8_t> bytes, const std::string& file, boo
     }
     // The same bytes saved by a Windows editor: the same level, the same diagnostics at the same places.
     if (const std::string windows = asWindowsText(text); !windows.empty()) {
-        const game::LevelParse w = game::tiled::readTiledLevel(windows, file, json);
+        const game::LevelParse w = game::tiled::readTiledLevel(windows, file, json, game::LevelChecks::Design);
         expectSameDiagnostics(p.diagnostics, w.diagnostics, "Tiled map with a BOM and CRLF");
         expect(p.level.has_value() == w.level.has_value(), "a BOM and CRLF change whether the map is valid");
         if (p.level) expect(describeLevel(*p.level) == describeLevel(*w.level), "a BOM and CRLF change the level");

@@ -39,9 +39,10 @@ void write(const fs::path& p, const std::string& bytes) {
     std::ofstream(p, std::ios::binary) << bytes;
 }
 
-Run deixis(const std::string& args) {
+/// `before` (a shell pipe or a background writer), then deixis with `args`, its output captured.
+Run deixis(const std::string& args, const std::string& before = "") {
     const fs::path dir = scratch();
-    const std::string cmd = std::string(DEIXIS_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
+    const std::string cmd = before + std::string(DEIXIS_EXE) + " " + args + " > " + (dir / "out").string() + " 2> " +
                             (dir / "err").string();
     Run r;
     const int status = std::system(cmd.c_str());
@@ -141,5 +142,38 @@ TEST_CASE("cli: converting a level whose name is not UTF-8 to a Tiled map is ref
         CHECK(r.err == out.string() + ": error: a Tiled map cannot say this: name 'caf\\xe9' is not UTF-8 text (a Tiled map is UTF-8)\n");
         CHECK_FALSE(fs::exists(out));
     }
+    fs::remove_all(scratch());
+}
+
+TEST_CASE("cli: an --input script may be standard input, /dev/null or a pipe; a directory or an endless device is refused", "[cli][files]") {
+    const fs::path dir = scratch();
+    const std::string level = std::string(DEIXIS_SOURCE_DIR) + "/levels/tutorial.lvl";
+    // `-` is standard input, piped in: the hero walks east for 30 ticks, and the run is the script's length.
+    const Run piped = deixis("play " + level + " --headless --input -", "printf '30 E\\n' | ");
+    CHECK(piped.code == 0);
+    CHECK_THAT(piped.out, Catch::Contains("(headless, scripted input): 30 ticks"));
+    // /dev/null: an empty script, the hero stands still.
+    const Run empty = deixis("play " + level + " --headless --input /dev/null --ticks 5");
+    CHECK(empty.code == 0);
+    CHECK_THAT(empty.out, Catch::Contains("(headless, scripted input): 5 ticks"));
+    // A FIFO with a writer on the other side: read to its end.
+    const fs::path fifo = dir / "moves.fifo";
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    const Run fromFifo = deixis("record " + level + " --input " + fifo.string() + " --ticks 20 --out " + (dir / "f.replay").string(),
+                                "(printf '20 N fire\\n' > " + fifo.string() + " &); ");
+    CHECK(fromFifo.code == 0);
+    CHECK(fs::exists(dir / "f.replay"));
+    // Bad scripts through a pipe say where, as from a file, under the name <stdin>.
+    const Run bad = deixis("play " + level + " --headless --input -", "printf '10 NNE\\n' | ");
+    CHECK(bad.code == 1);
+    CHECK_THAT(bad.err, Catch::Contains("<stdin>:1:4: error: unknown direction 'NNE'"));
+    // A directory is no script; an endless device stops at the size cap.
+    const Run directory = deixis("play " + level + " --headless --input " + dir.string());
+    CHECK(directory.code == 2);
+    CHECK_THAT(directory.err, Catch::Contains(": error: cannot read input script: is a directory"));
+    const Run zero = deixis("play " + level + " --headless --input /dev/zero");
+    CHECK(zero.code == 2);
+    CHECK_THAT(zero.err, Catch::Contains("/dev/zero: error: cannot read input script: larger than 64 MiB"));
+    // The levels, brains and tilesets that other files name stay regular files only (readFile).
     fs::remove_all(scratch());
 }

@@ -1,6 +1,14 @@
-// Input scripts (`record --input`): runs, positioned errors, and the text as Windows editors save it.
+// Input scripts (`--input`): runs, positioned errors, the text as Windows editors save it, and the streams they come from.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "files/files.hpp"
 #include "input/input_script.hpp"
 
 using namespace deixis::game;
@@ -38,4 +46,28 @@ TEST_CASE("equal lines merge only up to what one run holds", "[input][script]") 
     REQUIRE(s.runs.size() == 2);
     CHECK(s.ticks() == 4'300'000'000ull);
     CHECK(s.runs[0].count == 4'290'000'000u);
+}
+
+TEST_CASE("readUserStream reads what a user names: files, /dev/null, FIFOs; a cap ends endless ones", "[input][files]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-tmp" / ("stream-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "moves.txt") << "60 E\n";
+    std::string why;
+    CHECK(readUserStream((dir / "moves.txt").string(), 1 << 20, &why) == std::optional<std::string>("60 E\n"));
+    CHECK(readUserStream("/dev/null", 1 << 20, &why) == std::optional<std::string>(""));
+    const fs::path fifo = dir / "moves.fifo";
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    std::thread writer([&] { std::ofstream(fifo) << "30 N fire\n"; });
+    CHECK(readUserStream(fifo.string(), 1 << 20, &why) == std::optional<std::string>("30 N fire\n"));
+    writer.join();
+    CHECK_FALSE(readUserStream("/dev/zero", 1 << 20, &why));
+    CHECK(why == "larger than 1 MiB");
+    CHECK_FALSE(readUserStream(dir.string(), 1 << 20, &why));
+    CHECK(why == "is a directory");
+    CHECK_FALSE(readUserStream((dir / "gone.txt").string(), 1 << 20, &why));
+    CHECK(why == "no such file");
+    // What other files name stays regular files only.
+    CHECK_FALSE(readFile("/dev/null", &why));
+    fs::remove_all(dir);
 }

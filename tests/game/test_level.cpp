@@ -1,6 +1,7 @@
 // Level parser tests: valid files, legend overrides, every error kind at its exact line:col, shipped levels.
 #include <catch2/catch.hpp>
 
+#include "level/level_schema.hpp"
 #include "sim/run_files.hpp"
 #include "sim_fixture.hpp"
 
@@ -121,6 +122,34 @@ TEST_CASE("an unreachable exit is a warning of level check and the level still l
     CHECK(p.diagnostics[0].message == "exit at tile 4,1 cannot be reached: it is walled in (no path leads there, even through every door)");
     // A door with a key on this side: reachable.
     CHECK(parseLevel("health_drain = 0\nmap:\n#######\n#@kDX.#\n#######\n", "door.lvl", LevelChecks::Design).diagnostics.empty());
+}
+
+TEST_CASE("misspelt keys, kinds and legend names suggest the nearest name", "[level]") {
+    CHECK(onlyError("time_limt = 90\nmap:\n###\n#@#\n###\n").message == "unknown key 'time_limt' (did you mean time_limit?)");
+    CHECK(onlyError("Hero_Speed = 4\nmap:\n###\n#@#\n###\n").message == "unknown key 'Hero_Speed' (did you mean hero_speed?)");
+    CHECK(onlyError("brain.grunts = g.pl\nmap:\n###\n#@#\n###\n").message == "unknown monster kind 'grunts' (did you mean grunt?)");
+    CHECK(onlyError("legend z = Wall\nmap:\n###\n#@#\n###\n").message == "unknown legend name 'Wall' (did you mean wall?)");
+    // Nothing near: the list, as before.
+    CHECK_THAT(onlyError("frobnicate = 1\nmap:\n###\n#@#\n###\n").message,
+               Catch::StartsWith("unknown key 'frobnicate' (expected name, seed, time_limit,"));
+}
+
+TEST_CASE("a token a message echoes is cut at 40 columns: a binary file's keys do not fill the terminal", "[level][text]") {
+    const std::string longKey(200, 'x');
+    CHECK(onlyError(longKey + " = 1\nmap:\n###\n#@#\n###\n").message ==
+          "unknown key '" + std::string(40, 'x') + "...' (expected name, seed, time_limit, hero_speed, monster_speed, "
+                                                   "perception_radius, wm_slots, brain.<kind>, ... see README)");
+    CHECK_THAT(onlyError("hero_speed = " + std::string(200, '9') + "x\nmap:\n###\n#@#\n###\n").message,
+               Catch::StartsWith("bad number '" + std::string(40, '9') + "...' for hero_speed"));
+    CHECK(onlyError("legend z = " + std::string(100, 'w') + "\nmap:\n###\n#@#\n###\n").message.size() < 300);
+    // Control bytes print as \xNN, four columns each: ten of them fill the 40.
+    const std::string shown = deixis::ai::format(onlyError(std::string(100, '\x01') + " = 1\nmap:\n###\n#@#\n###\n"));
+    std::string tenEscapes;
+    for (int i = 0; i < 10; ++i) tenEscapes += "\\x01";
+    CHECK_THAT(shown, Catch::Contains("unknown key '" + tenEscapes + "...'"));
+    CHECK(shown.size() < 200);
+    // A multi-byte character is never split.
+    CHECK(quoteToken(std::string(39, 'a') + "\xc3\xa9\xc3\xa9") == "'" + std::string(39, 'a') + "\xc3\xa9...'");
 }
 
 TEST_CASE("unknown keys, bad numbers, duplicates and out-of-range values are errors at the token", "[level]") {

@@ -285,6 +285,18 @@ TEST_CASE("TMX errors: property types, unknown keys and properties, ranges", "[t
     CHECK(errors[2].message == "interval = 0.01 is out of range (expected 0.05..3600)");
 }
 
+TEST_CASE("TMX errors: a misspelt key or property suggests the nearest name; long tokens are cut", "[tiled][errors]") {
+    std::string t = tmxMap({kRoom}, "  <property name=\"time_limt\" type=\"float\" value=\"90\"/>\n",
+                           objectLayer("  <object id=\"1\" type=\"generator.ghost\" x=\"40\" y=\"72\"><point/><properties>\n"
+                                       "   <property name=\"intervall\" type=\"float\" value=\"2\"/>\n  </properties></object>\n"
+                                       "  <object id=\"2\" type=\"" + std::string(200, 'q') + "\" x=\"70\" y=\"40\"><point/></object>\n"));
+    const std::vector<Diagnostic> errors = errorsOf(t, "typos.tmx");
+    REQUIRE(errors.size() == 3);
+    CHECK(errors[0].message == "map property: unknown key 'time_limt' (did you mean time_limit?)");
+    CHECK(errors[1].message == "unknown property 'intervall' for a generator.ghost (did you mean interval?)");
+    CHECK(errors[2].message.starts_with("unknown class '" + std::string(40, 'q') + "...' of object 2 (expected one of:"));
+}
+
 TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects that place nothing", "[tiled][errors]") {
     std::string t = tmxMap({kRoom});
     t = replaceFirst(t, "</layer>", "</layr>");
@@ -388,6 +400,14 @@ TEST_CASE("JSON errors name the JSON path of the bad value, at its line:col", "[
     d = onlyErrorOf(t, "heroes.json");
     CHECK(d.message == "layers[1].data[9]: second hero at tile 3,1 (the first is at tile 1,1; expected exactly one)");
     CHECK(d.line > 0);
+
+    // Bad cells of a data array name the tile (Tiled's column, row) and the layer, not only data[9].
+    t = roomJson([](Json& j) { j["layers"][1]["data"][9] = -1; });
+    CHECK(onlyErrorOf(t, "negative.json").message ==
+          "layers[1].data[9]: expected a tile number (a non-negative integer) at tile 3,1 of layer 'things'");
+    t = roomJson([](Json& j) { j["layers"][1]["data"][9] = 99; });
+    CHECK(onlyErrorOf(t, "gid.json").message == "layers[1].data[9]: tile number 99 in layer 'things' at tile 3,1 is in no tileset "
+                                                "of the map (its tilesets hold tile numbers 1..19)");
 
     t = roomJson([](Json& j) { j["tilesets"][0]["source"] = "gone.tsj"; });
     d = onlyErrorOf(t, "gone.json");
