@@ -190,3 +190,58 @@ TEST_CASE("a swapped brain keeps every monster's body and memory, and leaves oth
 }
 
 }  // namespace deixis::game
+
+namespace deixis::game {
+
+TEST_CASE("LiveFiles: back to the running version is Unchanged and says it was broken; warnings stay while they run", "[live]") {
+    const fs::path dir = scratch("live_files_warnings");
+    fs::copy_file(std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/live_arena.lvl", dir / "live.lvl");
+    const std::string grunt = testing::readSource("assets/brains/grunt.pl");
+    write(dir / "grunt.pl", grunt);
+    RunFilesLoad load = loadRunFiles((dir / "live.lvl").string());
+    REQUIRE(load.files);
+    LiveFiles live(std::move(load.files));
+    const std::string brain = live.files().brainSources[static_cast<int>(MonsterKind::Grunt)].path;
+
+    write(brain, grunt + "\nbroken(X :- hero(X).\n");
+    CHECK(live.reload(brain).kind == EditKind::Invalid);
+    write(brain, grunt);  // undone: the bytes that run
+    const Edit undone = live.reload(brain);
+    CHECK(undone.kind == EditKind::Unchanged);
+    CHECK(undone.wasBroken);
+    CHECK(live.problems().empty());
+    const Edit touched = live.reload(brain);
+    CHECK(touched.kind == EditKind::Unchanged);
+    CHECK_FALSE(touched.wasBroken);
+
+    // A version with a warning runs, and its warning stands until a save replaces that version.
+    write(brain, grunt + "\nwary(X) :- hero(X), visibel(X).\n");
+    const Edit warned = live.reload(brain);
+    REQUIRE(warned.kind == EditKind::BrainReloaded);
+    REQUIRE(live.problems().size() == 1);
+    CHECK(live.problems()[0].severity == ai::Severity::Warning);
+    CHECK_THAT(live.problems()[0].message, Catch::Contains("visibel/1"));
+    // Broken on top of it: the error shows (not the warning of a version that does not run now) ...
+    write(brain, grunt + "\nbroken(X :- hero(X).\n");
+    REQUIRE(live.reload(brain).kind == EditKind::Invalid);
+    REQUIRE_FALSE(live.problems().empty());
+    CHECK(live.problems()[0].severity == ai::Severity::Error);
+    // ... and back to the version with the warning: the warning again.
+    write(brain, grunt + "\nwary(X) :- hero(X), visibel(X).\n");
+    CHECK(live.reload(brain).kind == EditKind::Unchanged);
+    REQUIRE(live.problems().size() == 1);
+    CHECK(live.problems()[0].severity == ai::Severity::Warning);
+    // Fixed: nothing left.
+    write(brain, grunt);
+    CHECK(live.reload(brain).kind == EditKind::BrainReloaded);
+    CHECK(live.problems().empty());
+
+    // Warnings of the start-up load stand too, until their file is saved.
+    RunFilesLoad again = loadRunFiles((dir / "live.lvl").string());
+    LiveFiles started(std::move(again.files), std::nullopt, {{brain, 3, 1, ai::Severity::Warning, "a start-up warning"}});
+    REQUIRE(started.problems().size() == 1);
+    CHECK(started.reload(brain).kind == EditKind::Unchanged);
+    CHECK(started.problems().size() == 1);
+}
+
+}  // namespace deixis::game
