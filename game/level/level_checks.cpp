@@ -67,8 +67,8 @@ struct Board {
 /// back (undo) when the search returns, so one state's memory is a list of the tiles it added.
 class DoorSearch {
 public:
-    /// `reachable`: the tiles reachable with every door open (an upper bound): once all of them are
-    /// reached no other order of opening doors can add anything, and the search stops.
+    /// `reachable`: the tiles besides doors reachable with every door open (an upper bound): once all of
+    /// them are reached no other order of opening doors can add anything, and the search stops.
     DoorSearch(const Board& b, std::size_t reachable) : b_(b), reachable_(reachable) {
         const std::size_t n = b.run.size();
         in_.assign(n, 0);
@@ -101,7 +101,7 @@ private:
     void enter(int i, std::vector<int>& added, std::vector<int>& todo) {
         if (in_[static_cast<std::size_t>(i)]) return;
         in_[static_cast<std::size_t>(i)] = 1;
-        if (!out_.reached[static_cast<std::size_t>(i)]) ++reachedCount_;
+        if (!out_.reached[static_cast<std::size_t>(i)] && b_.run[static_cast<std::size_t>(i)] < 0) ++reachedCount_;
         out_.reached[static_cast<std::size_t>(i)] = 1;
         keys_ += b_.key[static_cast<std::size_t>(i)];
         added.push_back(i);
@@ -120,6 +120,17 @@ private:
         }
     }
 
+    // Whether opening door run `r` lets the hero onto a tile it cannot reach now. A door between two
+    // places already reached only costs a key (nothing stands on a door), so the search never opens it.
+    bool leadsSomewhere(std::size_t r) const {
+        for (const int i : b_.runTiles[r]) {
+            bool beyond = false;
+            b_.forNeighbours(i, [&](int j) { beyond = beyond || (!in_[static_cast<std::size_t>(j)] && b_.walkable(j)); });
+            if (beyond) return true;
+        }
+        return false;
+    }
+
     void explore() {
         out_.keys = std::max(out_.keys, keys_);
         if (reachedCount_ >= reachable_) return;  // everything there is to reach is reached
@@ -130,7 +141,7 @@ private:
         }
         if (keys_ - opened_ <= 0) return;
         for (std::size_t r = 0; r < open_.size(); ++r) {
-            if (open_[r] || adjacent_[r] == 0) continue;
+            if (open_[r] || adjacent_[r] == 0 || !leadsSomewhere(r)) continue;
             if (!out_.complete || reachedCount_ >= reachable_) return;
             std::vector<int> added;
             open_[r] = 1;
@@ -279,7 +290,7 @@ LevelReach reachOf(const Board& b, const DoorWays& ways) {
     std::size_t reachable = 0;
     for (std::size_t i = 0; i < ways.doors.size(); ++i) {
         throughAll[i] = ways.doors[i] >= 0;
-        reachable += throughAll[i];
+        reachable += throughAll[i] && b.run[i] < 0;  // door tiles hold nothing: not worth reaching
     }
     LevelReach reach = DoorSearch(b, reachable).run();
     reach.throughAll = std::move(throughAll);

@@ -154,3 +154,44 @@ TEST_CASE("design: Tiled maps get the same warnings at the thing's tile or objec
 }
 
 }  // namespace deixis::game
+
+namespace deixis::game {
+
+TEST_CASE("design: a 400 x 300 map of 300 rooms and 565 doors, a key in each room, is searched to the end", "[level][design]") {
+    // Rooms of 19 x 19 tiles in a grid, a door to the right and one below each, a key in each room: any
+    // order of doors that each lead somewhere new reaches every room. Opening a door between two rooms
+    // already reached only wastes a key, so the search does not try those orders.
+    const int w = 401, h = 301, room = 20;
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '#'));
+    for (int ry = 0; ry < h / room; ++ry)
+        for (int rx = 0; rx < w / room; ++rx) {
+            for (int y = ry * room + 1; y < ry * room + room; ++y)
+                for (int x = rx * room + 1; x < rx * room + room; ++x) rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '.';
+            if (rx * room + room < w - 1) rows[static_cast<std::size_t>(ry * room + 10)][static_cast<std::size_t>(rx * room + room)] = 'D';
+            if (ry * room + room < h - 1) rows[static_cast<std::size_t>(ry * room + room)][static_cast<std::size_t>(rx * room + 10)] = 'D';
+            rows[static_cast<std::size_t>(ry * room + 5)][static_cast<std::size_t>(rx * room + 5)] = 'k';
+        }
+    rows[3][3] = '@';
+    rows[static_cast<std::size_t>(h - 5)][static_cast<std::size_t>(w - 5)] = 'X';
+    std::string text = "health_drain = 0\nmap:\n";
+    for (const std::string& r : rows) text += r + "\n";
+    const LevelParse p = parseLevel(text, "rooms.lvl", LevelChecks::Design);
+    REQUIRE(p.level.has_value());
+    CHECK(p.diagnostics.empty());
+    const LevelReach reach = searchReach(*p.level);
+    CHECK(reach.complete);
+    CHECK(reach.doorRuns == 565);
+    // With the keys gone but the start room's, only the room behind one door is reached.
+    for (std::string& r : rows)
+        for (char& c : r)
+            if (c == 'k') c = '.';
+    rows[5][5] = 'k';
+    text = "health_drain = 0\nmap:\n";
+    for (const std::string& r : rows) text += r + "\n";
+    const LevelParse few = parseLevel(text, "rooms.lvl", LevelChecks::Design);
+    REQUIRE(few.diagnostics.size() == 1);
+    CHECK(few.diagnostics[0].message == "exit at tile 396,296 cannot be reached with the keys on the map: the way there crosses 33 "
+                                        "doors (the first at tile 10,20) and the hero can collect only 1 key");
+}
+
+}  // namespace deixis::game
