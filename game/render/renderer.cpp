@@ -111,6 +111,16 @@ Instance panel(float x, float y, float w, float h, Colour colour) {
     return inst;
 }
 
+/// Text colour of a tone: green, amber, red.
+Colour toneColour(Tone tone) {
+    switch (tone) {
+        case Tone::Good: return {0.6f, 1.0f, 0.6f, 1};
+        case Tone::Warning: return {1.0f, 0.72f, 0.2f, 1};
+        case Tone::Error: return {1.0f, 0.45f, 0.4f, 1};
+    }
+    return {1, 1, 1, 1};
+}
+
 float textWidth(std::string_view text, int scale) {
     return text.empty() ? 0.0f : static_cast<float>((static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale);
 }
@@ -255,6 +265,10 @@ void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
 
 void Renderer::addRect(Point min, Point max, Colour colour) { rects_.push_back({min, max, colour}); }
 
+void Renderer::addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour) {
+    callouts_.push_back({centre, bodyRadius, std::string(text), colour});
+}
+
 void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale, std::string_view text,
                         Colour colour) const {
     const float s = static_cast<float>(scale);
@@ -293,12 +307,50 @@ void Renderer::hudLabels() {
     // Labels at the HUD's scale when tiles are large enough to leave room for them.
     const int ls = camera_.pixelsPerMetre >= 32.0f ? hudFontScale(camera_.viewportHeight) : std::max(1, hudFontScale(camera_.viewportHeight) - 1);
     const float lfs = static_cast<float>(ls);
+    std::vector<LabelBox> fixed;
     for (const Label& label : labels_) {
         const Point at = camera_.worldToScreen(label.pos);
         const float tw = textWidth(label.text, ls);
         const float x = std::floor(at.x - tw * 0.5f), y = std::floor(at.y - (kGlyphHeight + 2) * lfs);
         overlay_.push_back(panel(x - lfs, y - lfs, tw + 2 * lfs, (kGlyphHeight + 2) * lfs, Colour{0, 0, 0, 0.6f}));
         pushText(overlay_, x, y, ls, label.text, label.colour);
+        fixed.push_back({x - lfs, y - lfs, x + tw + lfs, y + (kGlyphHeight + 1) * lfs});
+    }
+    hudCallouts(ls, std::move(fixed));
+}
+
+void Renderer::hudCallouts(int ls, std::vector<LabelBox> taken) {
+    // Laid out together, so a crowd's labels never overlap: the ones added first get the room.
+    calloutBoxes_.clear();
+    if (callouts_.empty()) return;
+    const float lfs = static_cast<float>(ls);
+    std::vector<CalloutRequest> requests;
+    requests.reserve(callouts_.size());
+    for (const Callout& c : callouts_)
+        requests.push_back({camera_.worldToScreen(c.centre), c.bodyRadius * camera_.pixelsPerMetre, textWidth(c.text, ls) + 2 * lfs,
+                            (kGlyphHeight + 2) * lfs});
+    const LabelBox area{0, static_cast<float>(hudHeight(camera_.viewportHeight)), static_cast<float>(camera_.viewportWidth),
+                        static_cast<float>(camera_.viewportHeight)};
+    const std::vector<CalloutPlacement> placed = layoutCallouts(requests, taken, area);
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+        const CalloutPlacement& p = placed[i];
+        if (!p.placed) {
+            ++stats_.calloutsDropped;
+            continue;
+        }
+        const Callout& c = callouts_[i];
+        overlay_.push_back(panel(p.box.x0, p.box.y0, p.box.x1 - p.box.x0, p.box.y1 - p.box.y0, Colour{0, 0, 0, 0.6f}));
+        pushText(overlay_, p.box.x0 + lfs, p.box.y0 + lfs, ls, c.text, c.colour);
+        calloutBoxes_.push_back(p.box);
+        ++stats_.calloutsPlaced;
+        if (!p.moved) continue;
+        // A leader line from the body's edge to the nearest point of its label, drawn with the debug lines.
+        const Point from = requests[i].centre;
+        const Point to{std::clamp(from.x, p.box.x0, p.box.x1), std::clamp(from.y, p.box.y0, p.box.y1)};
+        const Colour dim{c.colour.r, c.colour.g, c.colour.b, 0.55f};
+        lines_.push_back({camera_.screenToWorld(from).x, camera_.screenToWorld(from).y, dim});
+        lines_.push_back({camera_.screenToWorld(to).x, camera_.screenToWorld(to).y, dim});
+        ++stats_.leaderLines;
     }
 }
 
@@ -343,8 +395,7 @@ void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
     if (!hud.notice.empty()) {
         const float ny = barH + 2.0f * fs;
         overlay_.push_back(panel(0, ny, textWidth(hud.notice, s) + 8.0f * fs, (kGlyphHeight + 4) * fs, Colour{0, 0, 0, 0.6f}));
-        pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice,
-                 hud.noticeIsError ? Colour{1.0f, 0.45f, 0.4f, 1} : Colour{0.6f, 1.0f, 0.6f, 1});
+        pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice, toneColour(hud.noticeTone));
     }
 }
 
@@ -361,20 +412,53 @@ void Renderer::hudStatus(const Hud& hud, float w, float h, int s) {
 }
 
 void Renderer::hudProblems(const Hud& hud, float w, float h, int s) {
-    // The live-editing error panel: a red band along the bottom, one problem per line, cut to fit.
+    // The live-editing panel along the bottom: red with an error among the problems, amber with warnings
+    // only; each problem wrapped to the window's width, in its tone. At most 40% of the window high.
     if (hud.problems.empty()) return;
     const float fs = static_cast<float>(s);
     const float lineH = (kGlyphHeight + 3) * fs;
-    const std::size_t lines = hud.problems.size() + 1;
-    const float top = h - lineH * static_cast<float>(lines) - 6.0f * fs;
-    overlay_.push_back(panel(0, top, w, h - top, Colour{0.45f, 0.05f, 0.05f, 0.92f}));
-    const std::size_t fit = static_cast<std::size_t>(std::max(8.0f, (w - 8.0f * fs) / textWidth("M", s)));
-    float y = top + 3.0f * fs;
-    pushText(overlay_, 4.0f * fs, y, s, "LIVE EDIT: KEEPING THE LAST GOOD VERSION", Colour{1.0f, 0.85f, 0.4f, 1});
-    for (const std::string& line : hud.problems) {
-        y += lineH;
-        pushText(overlay_, 4.0f * fs, y, s, line.size() > fit ? line.substr(0, fit - 3) + "..." : line, Colour{1, 1, 1, 1});
+    const std::size_t columns = static_cast<std::size_t>(std::max(8.0f, (w - 8.0f * fs) / (kGlyphAdvance * fs)));
+    const bool errors = std::any_of(hud.problems.begin(), hud.problems.end(), [](const HudProblem& p) { return p.tone == Tone::Error; });
+    std::vector<std::pair<std::string, Tone>> lines;
+    for (const HudProblem& p : hud.problems)
+        for (std::string& l : wrapLines(p.text, columns)) lines.emplace_back(std::move(l), p.tone);
+    const std::size_t room = static_cast<std::size_t>(std::max(2.0f, std::floor(h * 0.4f / lineH) - 1));
+    if (lines.size() > room) {
+        const std::size_t cut = lines.size() - (room - 1);
+        lines.resize(room - 1);
+        lines.emplace_back("... " + std::to_string(cut) + " more line" + (cut == 1 ? "" : "s") + " (all of them are on the terminal)",
+                           Tone::Good);
     }
+    const float top = h - lineH * static_cast<float>(lines.size() + 1) - 6.0f * fs;
+    overlay_.push_back(panel(0, top, w, h - top, errors ? Colour{0.45f, 0.05f, 0.05f, 0.92f} : Colour{0.36f, 0.22f, 0.02f, 0.92f}));
+    float y = top + 3.0f * fs;
+    const std::string title = !hud.problemsTitle.empty() ? hud.problemsTitle
+                              : errors                   ? "LIVE EDIT: KEEPING THE LAST GOOD VERSION"
+                                                         : "LIVE EDIT: RUNNING, WITH WARNINGS";
+    pushText(overlay_, 4.0f * fs, y, s, title, Colour{1.0f, 0.85f, 0.4f, 1});
+    for (const auto& [line, tone] : lines) {
+        y += lineH;
+        pushText(overlay_, 4.0f * fs, y, s, line, tone == Tone::Warning ? toneColour(Tone::Warning) : Colour{1, 1, 1, 1});
+    }
+}
+
+std::vector<std::string> wrapLines(std::string_view text, std::size_t columns) {
+    std::vector<std::string> out;
+    columns = std::max<std::size_t>(columns, 8);
+    std::string_view rest = text;
+    while (!rest.empty()) {
+        const std::size_t width = out.empty() ? columns : columns - 2;
+        std::size_t take = rest.size();
+        if (take > width) {
+            const std::size_t space = rest.rfind(' ', width);
+            take = space != std::string_view::npos && space > width / 3 ? space : width;
+        }
+        out.push_back((out.empty() ? "" : "  ") + std::string(rest.substr(0, take)));
+        rest.remove_prefix(take);
+        while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+    }
+    if (out.empty()) out.emplace_back();
+    return out;
 }
 
 void Renderer::draw(const game::World& world, int width, int height, const FrameInfo& frame) {
@@ -386,6 +470,7 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     stats_ = {};
     camera_ = cameraFor(scene, width, height);
     overlay_.clear();
+    stats_.lineVertices = lines_.size();  // before the callouts' leader lines join them
     buildHud(scene, frame, camera_.viewportWidth, camera_.viewportHeight);
     clearFrame();
     Batch batches[kBatchCount];
@@ -414,10 +499,10 @@ void Renderer::draw(const Scene& scene, int width, int height, const FrameInfo& 
     stats_.tileInstances = scene.tiles.size();
     stats_.entityInstances = scene.entities.size();
     stats_.overlayInstances = overlay_.size();
-    stats_.lineVertices = lines_.size();
     stats_.glError = gl.GetError();
     lines_.clear();
     labels_.clear();
+    callouts_.clear();
     rects_.clear();
 }
 

@@ -228,7 +228,14 @@ TEST_CASE("TMX errors: unknown classes, tiles without a class, gids in no tilese
     std::string t = tmxMap({kRoom}, "", objectLayer("  <object id=\"7\" type=\"gruntt\" x=\"70\" y=\"40\"><point/></object>\n"));
     Diagnostic d = onlyErrorOf(t, "class.tmx");
     CHECK(positionOf(d) == positionOf(t, "gruntt"));
-    CHECK(d.message.starts_with("unknown class 'gruntt' of object 7 (expected one of: floor, wall, door, exit, hero,"));
+    CHECK(d.message == "unknown class 'gruntt' of object 7 (did you mean grunt?)");
+    // The right case is suggested; a class nothing like a name lists them all.
+    t = tmxMap({kRoom}, "", objectLayer("  <object id=\"8\" type=\"Ghost\" x=\"70\" y=\"40\"><point/></object>\n"
+                                        "  <object id=\"9\" type=\"dragon\" x=\"40\" y=\"40\"><point/></object>\n"));
+    std::vector<Diagnostic> classes = errorsOf(t, "case.tmx");
+    REQUIRE(classes.size() == 2);
+    CHECK(classes[0].message == "unknown class 'Ghost' of object 8 (did you mean ghost? classes are lower case)");
+    CHECK(classes[1].message.starts_with("unknown class 'dragon' of object 9 (expected one of: floor, wall, door, exit, hero,"));
 
     const std::string tileset =
         "<tileset firstgid=\"1\" name=\"own\" tilewidth=\"32\" tileheight=\"32\" tilecount=\"19\" columns=\"8\">\n"
@@ -238,15 +245,16 @@ TEST_CASE("TMX errors: unknown classes, tiles without a class, gids in no tilese
     const std::vector<Diagnostic> errors = errorsOf(t, "tileclass.tmx");
     REQUIRE(errors.size() == 2);
     CHECK(positionOf(errors[0]) == positionOf(t, "walll"));  // once, at the tileset, not at each wall cell
-    CHECK(errors[0].message.starts_with("unknown class 'walll' of tile 1 (expected one of:"));
+    CHECK(errors[0].message == "unknown class 'walll' of tile 1 (did you mean wall?)");
     CHECK(positionOf(errors[1]) == positionOf(t, "1,1,1,2"));  // the first floor cell (tile 0 has no class)
-    CHECK(errors[1].message.starts_with("tile 0 of tileset 'own' has no class"));
+    CHECK(errors[1].message.starts_with("tile 0 of tileset 'own' has no class (tile number 1, first used in layer 'layer1' at "
+                                        "tile 2,1; expected one of: floor, wall,"));
 
     t = tmxMap({kRoom});
     t = replaceFirst(t, ",12,", ",99,");
     d = onlyErrorOf(t, "gid.tmx");
     CHECK(positionOf(d) == positionOf(t, "99"));
-    CHECK(d.message == "tile number 99 is in no tileset of the map");
+    CHECK(d.message == "tile number 99 in layer 'layer1' at tile 4,1 is in no tileset of the map (its tilesets hold tile numbers 1..19)");
 }
 
 TEST_CASE("TMX errors: property types, unknown keys and properties, ranges", "[tiled][errors]") {
@@ -277,6 +285,18 @@ TEST_CASE("TMX errors: property types, unknown keys and properties, ranges", "[t
     CHECK(errors[2].message == "interval = 0.01 is out of range (expected 0.05..3600)");
 }
 
+TEST_CASE("TMX errors: a misspelt key or property suggests the nearest name; long tokens are cut", "[tiled][errors]") {
+    std::string t = tmxMap({kRoom}, "  <property name=\"time_limt\" type=\"float\" value=\"90\"/>\n",
+                           objectLayer("  <object id=\"1\" type=\"generator.ghost\" x=\"40\" y=\"72\"><point/><properties>\n"
+                                       "   <property name=\"intervall\" type=\"float\" value=\"2\"/>\n  </properties></object>\n"
+                                       "  <object id=\"2\" type=\"" + std::string(200, 'q') + "\" x=\"70\" y=\"40\"><point/></object>\n"));
+    const std::vector<Diagnostic> errors = errorsOf(t, "typos.tmx");
+    REQUIRE(errors.size() == 3);
+    CHECK(errors[0].message == "map property: unknown key 'time_limt' (did you mean time_limit?)");
+    CHECK(errors[1].message == "unknown property 'intervall' for a generator.ghost (did you mean interval?)");
+    CHECK(errors[2].message.starts_with("unknown class '" + std::string(40, 'q') + "...' of object 2 (expected one of:"));
+}
+
 TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects that place nothing", "[tiled][errors]") {
     std::string t = tmxMap({kRoom});
     t = replaceFirst(t, "</layer>", "</layr>");
@@ -288,7 +308,7 @@ TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects tha
     t = replaceFirst(t, ",12,", ",1x2,");
     d = onlyErrorOf(t, "csv.tmx");
     CHECK(positionOf(d) == positionOf(t, "1x2"));
-    CHECK(d.message == "tile layer 'layer1': bad CSV tile data (expected comma-separated tile numbers)");
+    CHECK(d.message == "tile layer 'layer1': bad CSV tile data at tile 4,1 (expected comma-separated tile numbers)");
 
     t = roomWithData("<data encoding=\"base64\" compression=\"zlib\">AAAAAAAAAAAA</data>");
     d = onlyErrorOf(t, "zlib.tmx");
@@ -306,16 +326,23 @@ TEST_CASE("TMX errors: XML syntax, bad CSV, corrupt compressed data, objects tha
     REQUIRE(errors.size() == 3);
     CHECK(errors[0].message == "object 3 is a polygon object, which places nothing (use tile objects, points or rectangles)");
     CHECK(positionOf(errors[1]) == positionOf(t, "object id=\"4\""));
-    CHECK(errors[1].message == "object 4 (grunt) lies outside the map");
+    CHECK(errors[1].message == "object 4 (grunt) at x 999, y 40 lies outside the map (6 x 4 tiles: x 0..192, y 0..128 pixels)");
     CHECK(errors[2].message.starts_with("object 5 has no class"));
 }
 
 TEST_CASE("warnings: no exit, or exits walled off", "[tiled][errors]") {
-    const LevelParse p = parseLevelFile(tmxMap({{"######", "#@.#X#", "######"}}), fixturePath("walled.tmx"));
+    const std::string walled = tmxMap({{"######", "#@.#X#", "######"}}, "  <property name=\"health_drain\" type=\"float\" value=\"0\"/>\n");
+    CHECK(parseLevelFile(walled, fixturePath("walled.tmx")).diagnostics.empty());  // a design check, for `level check`
+    const LevelParse p = parseLevelFile(walled, fixturePath("walled.tmx"), LevelChecks::Design);
     REQUIRE(p.level.has_value());
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].severity == deixis::ai::Severity::Warning);
-    CHECK(p.diagnostics[0].message == "exit is unreachable from the hero start (walls all around it)");
+    CHECK(positionOf(p.diagnostics[0]) == positionOf(walled, "4,2,\n"));  // the exit's cell in the CSV
+    CHECK(p.diagnostics[0].message == "exit at tile 4,1 cannot be reached: it is walled in (no path leads there, even through every door)");
+
+    const LevelParse none = parseLevelFile(tmxMap({{"#####", "#@..#", "#####"}}), fixturePath("noexit.tmx"));
+    REQUIRE(none.diagnostics.size() == 1);
+    CHECK(none.diagnostics[0].message == "no exit tile in the map: the level can only end by death or time limit");
 }
 
 // --- JSON ------------------------------------------------------------------------------------------
@@ -373,6 +400,14 @@ TEST_CASE("JSON errors name the JSON path of the bad value, at its line:col", "[
     d = onlyErrorOf(t, "heroes.json");
     CHECK(d.message == "layers[1].data[9]: second hero at tile 3,1 (the first is at tile 1,1; expected exactly one)");
     CHECK(d.line > 0);
+
+    // Bad cells of a data array name the tile (Tiled's column, row) and the layer, not only data[9].
+    t = roomJson([](Json& j) { j["layers"][1]["data"][9] = -1; });
+    CHECK(onlyErrorOf(t, "negative.json").message ==
+          "layers[1].data[9]: expected a tile number (a non-negative integer) at tile 3,1 of layer 'things'");
+    t = roomJson([](Json& j) { j["layers"][1]["data"][9] = 99; });
+    CHECK(onlyErrorOf(t, "gid.json").message == "layers[1].data[9]: tile number 99 in layer 'things' at tile 3,1 is in no tileset "
+                                                "of the map (its tilesets hold tile numbers 1..19)");
 
     t = roomJson([](Json& j) { j["tilesets"][0]["source"] = "gone.tsj"; });
     d = onlyErrorOf(t, "gone.json");
