@@ -192,6 +192,25 @@ private:
 
 constexpr double kMib = 1024.0 * 1024.0;
 
+// A sanitizer's allocator keeps freed memory in quarantine (ASan holds up to 256 MiB) and TSan keeps
+// shadow and history pages, so resident memory grows with allocation churn, not with leaks: in those
+// builds the growth is reported but not judged, unless --rss-limit asks for it. LeakSanitizer, on in the
+// ASan build, catches the leaks themselves.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitizerBuild = true;
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+
+/// Whether RSS growth can be a violation in this run (see kSanitizerBuild).
+bool rssJudged(const SoakOptions& o) { return !kSanitizerBuild || o.rssLimitMib > 0; }
+
 /// The RSS growth that counts as a violation, in bytes (SoakOptions::rssLimitMib).
 double rssLimitBytes(const SoakOptions& o, const RssTrack& rss) {
     return o.rssLimitMib > 0 ? o.rssLimitMib * kMib : std::max(kMib, 0.05 * static_cast<double>(rss.baseline()));
@@ -242,10 +261,12 @@ void printJson(const SoakOptions& o, const SoakReport& r, const RssTrack& rss, c
     j["generator_spawns"] = r.generatorSpawns;
     j["monster_deaths"] = r.monsterDeaths;
     j["rss"] = {{"warmup_ticks", r.warmupTicks},     {"samples", rss.samples().size()}, {"judged_samples", rss.judged()},
-                {"baseline_bytes", rss.baseline()}, {"end_bytes", rss.end()},           {"limit_bytes", rssLimitBytes(o, rss)}};
+                {"baseline_bytes", rss.baseline()}, {"end_bytes", rss.end()},           {"limit_bytes", rssLimitBytes(o, rss)},
+                {"judged", rssJudged(o)}};
     const double growthMib = static_cast<double>(rss.growth()) / kMib, limitMib = rssLimitBytes(o, rss) / kMib;
     j["targets"] = {{"violations", {{"value", v.total()}, {"bar", 0}, {"met", v.total() == 0}}},
-                    {"rss_growth_mib", {{"value", growthMib}, {"bar", limitMib}, {"met", growthMib <= limitMib}}}};
+                    {"rss_growth_mib",
+                     {{"value", growthMib}, {"bar", limitMib}, {"met", !rssJudged(o) || growthMib <= limitMib}, {"judged", rssJudged(o)}}}};
     std::printf("%s\n", j.dump().c_str());
 }
 
@@ -277,7 +298,9 @@ void printTable(const SoakOptions& o, const SoakReport& r, const RssTrack& rss, 
     std::printf("target: %-62s %9llu  bar %6d  %s\n", "violations of every kind", static_cast<unsigned long long>(v.total()), 0,
                 v.total() == 0 ? "met" : "MISSED");
     std::printf("target: %-62s %9.3f  bar %6.3f  %s\n", "RSS growth after the warm-up, MiB", growthMib, limitMib,
-                growthMib <= limitMib ? "met" : "MISSED");
+                !rssJudged(o)          ? "not judged (sanitizer build: its allocator holds freed memory)"
+                : growthMib <= limitMib ? "met"
+                                        : "MISSED");
 }
 
 // Parses the options; returns an exit code when the bench should stop (help, bad usage).
@@ -295,7 +318,7 @@ std::optional<int> parseSoakOptions(int argc, char** argv, SoakOptions& o) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     app.add_option("--rss-limit", o.rssLimitMib,
-                   "MiB of RSS growth after the warm-up that count as a violation (default: 5% of the baseline, at least 1)");
+                   "MiB of RSS growth after the warm-up that count as a violation (default: 5% of the baseline, at least 1; judged in sanitizer builds only when given)");
     app.add_option("--csv", o.csvDir, "write DIR/soak.csv: one row per RSS sample (tick, run, RSS, entities, monsters)");
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "a short run for CI (seconds): half a minute, 200 NPCs, a hero of 250 hit points (so it dies and restarts)");
@@ -349,7 +372,7 @@ int runSoakBench(int argc, char** argv) {
 
     SoakChecker& checker = soak.checker();
     const std::int64_t growth = rss.growth();
-    if (static_cast<double>(growth) > rssLimitBytes(o, rss))
+    if (rssJudged(o) && static_cast<double>(growth) > rssLimitBytes(o, rss))
         checker.add(Violation::RssGrowth, "RSS grew " + std::to_string(growth) + " bytes after tick " +
                                               std::to_string(report.warmupTicks) + " (limit " +
                                               std::to_string(static_cast<std::uint64_t>(rssLimitBytes(o, rss))) + ")");

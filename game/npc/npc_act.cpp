@@ -94,7 +94,7 @@ void NpcSystem::actNpc(World& world, NpcPopulation& p, int npc, int part, PartSc
     NpcBody& body = p.body[static_cast<std::size_t>(npc)];
     const ai::ResourceGrant* grants = p.grants.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.arbiter.resources());
     bool pushing = false;
-    const bool reroll = moveLegs(world, p, npc, pushing);
+    const bool reroll = moveLegs(world, p, npc, pushing, ps);
     // Hands (they take and break things) and new wander headings (the RNG) run later, in NPC order.
     const bool hands = d.hands >= 0 && grants[d.hands].behavior >= 0;
     if (hands || reroll) ps.deferred.push_back({static_cast<int>(p.kind()), npc, reroll, pushing});
@@ -110,7 +110,7 @@ void NpcSystem::actNpc(World& world, NpcPopulation& p, int npc, int part, PartSc
     }
 }
 
-bool NpcSystem::moveLegs(const World& world, NpcPopulation& p, int npc, bool& pushing) {
+bool NpcSystem::moveLegs(const World& world, NpcPopulation& p, int npc, bool& pushing, PartScratch& ps) {
     // The behavior holding the legs steers; returns whether a wandering NPC needs a new heading.
     const NpcBrainDef& d = p.brain();
     if (d.legs < 0) return false;
@@ -122,14 +122,15 @@ bool NpcSystem::moveLegs(const World& world, NpcPopulation& p, int npc, bool& pu
         return false;
     }
     const SlotObject* t = slotTarget(world, p, npc, g.slot);
+    // The hero field leads to where the hero is now: only for a hero sensed this tick (a remembered
+    // place is searched by a path of its own).
+    const bool heroNow = t && t->kind == EntityKind::Hero && t->seenTick == tick_;
     switch (d.leaf[static_cast<std::size_t>(g.behavior)]) {
         case LeafBehavior::Chase:
-            if (t) steer(world, p, npc, routeTo(world, body.position, t->position, t->kind == EntityKind::Hero && t->seenTick == tick_));
-            break;
         case LeafBehavior::Attack:
         case LeafBehavior::Pickup:
         case LeafBehavior::LookAt:
-            if (t) steer(world, p, npc, routeTo(world, body.position, t->position, false));
+            if (t) steer(world, p, npc, routeTo(world, body.position, t->position, heroNow, ps));
             break;
         case LeafBehavior::Push:
             if (t) {
@@ -259,15 +260,31 @@ void NpcSystem::steer(const World& world, NpcPopulation& p, int npc, Vec2 dir) {
     body.steering = 1;  // written to the body at the end of act (nothing reads it before the step)
 }
 
-Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero) const {
-    // Along the shared hero field around walls; straight when close or when the field has no answer.
+Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero, PartScratch& ps) const {
+    // Straight only when nothing stands between (a wall between two close bodies is still a wall);
+    // otherwise around the walls: the hero along the shared hero field (as always beyond arm's reach,
+    // where cell-to-cell steps round corners cleanly), anything else along a short search of its own.
     const Vec2 d = sub(to, from);
-    if (!targetIsHero || len(d) < 1.2f) return normalized(d);
+    const bool open = gridLineOfSight(world.grid(), from, to);
+    if (open && (!targetIsHero || len(d) < 1.2f)) return normalized(d);
     const CellPos c = World::cellOf(from);
-    if (heroField_.at(c.x, c.y) == HeroField::kUnreachable) return normalized(d);
-    const CellPos n = heroField_.downhill(world.grid(), c.x, c.y);
-    if (n == c) return normalized(d);
+    const CellPos n = targetIsHero ? heroField_.downhill(world.grid(), c.x, c.y) : localStep(world, c, World::cellOf(to), ps);
+    if (n == c) return normalized(d);  // at the target's cell, or no way known: straight is all there is
     return normalized(sub(World::cellCenter(n), from));
+}
+
+CellPos NpcSystem::localStep(const World& world, CellPos from, CellPos to, PartScratch& ps) const {
+    // A BFS from the target over the box around both cells (a margin to go round a wall), only when the
+    // straight way is blocked; too far apart for a short search: no answer (straight on).
+    const int margin = 4, limit = 2 * static_cast<int>(std::ceil(perception_)) + 2 * margin + 1;
+    const int x0 = std::min(from.x, to.x) - margin, y0 = std::min(from.y, to.y) - margin;
+    const int w = std::abs(from.x - to.x) + 2 * margin + 1, h = std::abs(from.y - to.y) + 2 * margin + 1;
+    if (w > limit || h > limit) return from;
+    FieldSpec spec;
+    spec.window = {x0, y0, w, h};
+    ps.routeSources.assign(1, to);
+    ps.route.build(world.grid(), ps.routeSources, spec);
+    return ps.route.downhill(world.grid(), from.x, from.y);
 }
 
 }  // namespace deixis::game

@@ -23,6 +23,7 @@ enum Sensor : int {
     kSenseBlocking,  // a resting block between this NPC and the hero it is after
     kSenseWatched,   // inside the NPC's gaze cone right now
     kSenseLost,      // the hero, out of sight and hearing, and its last seen place reached or stale
+    kSenseStruck,    // this monster's melee blow landed on it in the last tick
     kFirstNullary,
     kSenseHeroPowered = kFirstNullary,  // the hero drank a potion and is powered up
     kSenseCarrying,                     // this NPC holds loot (thieves)
@@ -62,6 +63,7 @@ struct NpcBody {
     std::uint8_t steering = 0;      // act chose a velocity (steer) to write to the body this tick
     std::uint8_t turned = 0;        // act changed the facing: write it to the entity this tick
     std::uint8_t scared = 0;        // act changed `afraid`: write kFlagAfraid to the entity this tick
+    EntityId struck;                // whom this monster's blow hit in the last tick (track), for struck/1
     Vec2 steer;
 };
 

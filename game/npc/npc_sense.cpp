@@ -280,7 +280,9 @@ void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
         so.distance = len(dv);
         mb.kindOf(so, SlotMask{1} << s);
         mb.geometry(so, body, dv, far, s);
+        if (body.struck.valid() && so.id == body.struck) mb.m[kSenseStruck] |= SlotMask{1} << s;
     }
+    body.struck = EntityId{};  // a blow is felt for one sense
     SlotMask* m = mb.m;
     for (int k = 0; k < kEntityKindCount; ++k)
         if (mb.nearestSlot[k] >= 0) m[kSenseNearest] |= SlotMask{1} << mb.nearestSlot[k];

@@ -170,6 +170,7 @@ void NpcSystem::track(const World& world) {
     // sense after its death, so the state hashed at the end of a tick is the one the tick thought with.
     for (const WorldEvent& e : world.events()) {
         if (e.kind == EventKind::BlockPushed) ++shovesNoted_;
+        if (e.kind == EventKind::DamageDealt && e.cause == Cause::Melee && e.by.valid()) noteBlow(e.by, e.subject);
         if (e.subjectKind != EntityKind::Monster) continue;
         if (e.kind == EventKind::Died) {
             const Ref* r = ref(e.subject.index);
@@ -178,6 +179,12 @@ void NpcSystem::track(const World& world) {
             arrivals_.push_back(e.subject);
         }
     }
+}
+
+void NpcSystem::noteBlow(EntityId monster, EntityId target) {
+    const Ref* r = ref(monster.index);
+    if (!r || r->generation != monster.generation) return;
+    kinds_[static_cast<std::size_t>(r->kind)]->body[static_cast<std::size_t>(r->npc)].struck = target;
 }
 
 void NpcSystem::applyPopulation(const World& world) {
@@ -272,6 +279,7 @@ void NpcSystem::hashInto(Hasher& h) const {
             h.u32(static_cast<std::uint32_t>(body.carrying) | static_cast<std::uint32_t>(body.wanderDir) << 8);
             h.i32(body.wanderTicks);
             h.i32(body.pushTicks);
+            h.u32(body.struck.index);
             const ai::Handle* hr = p.memory.handleRow(n);
             const ai::Tick* lu = p.memory.lastUsedRow(n);
             for (int s = 0; s < p.slots; ++s) {

@@ -152,6 +152,8 @@ private:
         std::vector<Candidate> kept;
         std::vector<ai::ResourceRequest> requests;
         std::vector<Deferred> deferred;  // NPC order within the part
+        DistanceField route;                // localStep's search (a target other than the hero)
+        std::vector<CellPos> routeSources;
     };
     struct Ref {
         std::int8_t kind = -1;
@@ -163,6 +165,8 @@ private:
     int allocate(NpcPopulation& p, EntityId id, const World& world);
     void release(NpcPopulation& p, int npc);
     void applyPopulation(const World& world);
+    /// A melee blow of the last tick (track): struck/1 at the next sense.
+    void noteBlow(EntityId monster, EntityId target);
     void grow(NpcPopulation& p, int capacity);
     /// Runs job(part) for every part: on the pool's threads with options_.minParallelNpcs live NPCs or
     /// more, else one after another on this thread. The world is locked meanwhile (World::Lock): the
@@ -187,7 +191,7 @@ private:
     void actRange(World& world, int part);
     void actNpc(World& world, NpcPopulation& p, int npc, int part, PartScratch& ps);
     void arbitrate(NpcPopulation& p, int npc, int part, PartScratch& ps);
-    bool moveLegs(const World& world, NpcPopulation& p, int npc, bool& pushing);
+    bool moveLegs(const World& world, NpcPopulation& p, int npc, bool& pushing, PartScratch& ps);
     void turnGaze(const World& world, NpcPopulation& p, int npc);
     void finishNpc(World& world, NpcPopulation& p, const Deferred& d);
     void useHands(World& world, NpcPopulation& p, int npc, bool& pushing);
@@ -195,7 +199,9 @@ private:
     void wander(const World& world, NpcPopulation& p, int npc);
     static const SlotObject* slotTarget(const World& world, const NpcPopulation& p, int npc, int slot);
     void steer(const World& world, NpcPopulation& p, int npc, Vec2 desired);
-    Vec2 routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero) const;
+    Vec2 routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHero, PartScratch& ps) const;
+    /// The first cell of a way from `from` to `to` round walls (a short windowed BFS), or `from`.
+    CellPos localStep(const World& world, CellPos from, CellPos to, PartScratch& ps) const;
     Vec2 fleeFrom(const World& world, const NpcBody& body, const SlotObject& threat) const;
     Vec2 sidestep(const World& world, const NpcBody& body, const SlotObject& block) const;
 

@@ -117,8 +117,8 @@ TEST_CASE("describe of a shipped brain's network lists each of its goals", "[goa
     const std::string dump = rebuilt.network->describe(names, behaviors);
     CHECK(dump == b.goals->describe(names, behaviors));
     INFO(dump);
-    // goal(touching, 2.0, prey). goal(near, 1.0, last_seen). ... each one, in order.
-    const char* goals[] = {"goal 0 touching#", "goal 1 near#", "goal 2 far#", "goal 3 watched#", "goal 4 sees_hero#"};
+    // goal(struck, 2.0, prey). goal(near, 1.0, last_seen). ... each one, in order.
+    const char* goals[] = {"goal 0 struck#", "goal 1 near#", "goal 2 far#", "goal 3 watched#", "goal 4 sees_hero#"};
     std::size_t at = 0;
     for (const char* g : goals) {
         const std::size_t found = dump.find(g, at);

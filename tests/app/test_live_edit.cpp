@@ -114,7 +114,7 @@ void liveEditWalkthrough(Child& game, const Scratch& s, const std::function<void
 
     // 2. A rewrite (saved the vim way) makes it run instead: the trace says so after the reload.
     std::string fleeing = original;
-    const std::string from = "goal(touching, 2.0, prey).";
+    const std::string from = "goal(struck, 2.0, prey).";
     REQUIRE(fleeing.find(from) != std::string::npos);
     fleeing.replace(fleeing.find(from), from.size(), "goal(far, 3.0, prey).");
     deixis::testing::saveByRename(s.dir / "grunt.pl", fleeing);

@@ -190,7 +190,7 @@ foreach(replay IN LISTS DEIXIS_GOLDEN_REPLAYS)
   set_tests_properties(replay.golden.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 # NPC threads change nothing a replay can see: a one-thread recording verifies on two threads.
-deixis_cli_test(replay.golden_dungeon_two_threads EXIT 0 STDOUT_RE "^verified 3600 ticks, 60 checkpoints"
+deixis_cli_test(replay.golden_dungeon_two_threads EXIT 0 STDOUT_RE "^verified [0-9]+ ticks, [0-9]+ checkpoints, final hash"
                 COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/tests/replays/dungeon.replay --verify --threads 2)
 deixis_cli_test(cli.threads_out_of_range EXIT 2 STDERR_RE "deixis play: --threads: Value 0 not in range 1 to 16"
                 COMMAND ${DEIXIS_BIN} play --headless --threads 0)

@@ -122,5 +122,5 @@ TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[det
     std::uint64_t h = 0;
     for (const TickInput& in : scriptedInputs(600, 99)) h = sim->tick(in);
     INFO("final hash 0x" << std::hex << h);
-    CHECK(h == 0x06f127213a914250ull);  // births at the end of the tick, dead heroes leave the world
+    CHECK(h == 0x21f71dcf95ab5fecull);  // struck/1: grunts and sno-bees attack through the melee; routes round walls
 }
