@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "bench.hpp"
 #include "scenarios/arena.hpp"
 #include "sim/run_files.hpp"

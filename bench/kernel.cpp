@@ -1,5 +1,5 @@
 // `deixis-bench kernel`: every engine on one workload in one run, checked, in ns per NPC tick (steps: kernel_*.cpp).
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "bench.hpp"
 #include "kernel_bench.hpp"
 

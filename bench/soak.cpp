@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "bench.hpp"
 #include "input/autopilot.hpp"
 #include "scenarios/arena.hpp"

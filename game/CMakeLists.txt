@@ -1,5 +1,6 @@
 # The game, one library per folder. Each link line below states what a folder may use; nothing links
 # upward (core <- level <- world <- npc <- sim <- replay, input <- render <- sweep <- app).
+add_subdirectory(cli)     # deixis_cli:    CLI11 parsing with one usage rule, --threads, exit codes (app and benches)
 add_subdirectory(files)   # deixis_files:  reading, writing and watching files (the only place the product does)
 add_subdirectory(core)    # deixis_core:   tick input, hash, RNG, task pool
 add_subdirectory(level)   # deixis_level:  level parser, game parameters, brain files

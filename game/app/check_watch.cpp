@@ -1,12 +1,12 @@
 // The re-check loop of the check commands: a FileWatcher polled twenty times a second.
-#include "app/check_watch.hpp"
+#include "check_watch.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
 
-#include "app/signals.hpp"
+#include "signals.hpp"
 #include "deixis/ai/diagnostic.hpp"
 #include "files/watch.hpp"
 

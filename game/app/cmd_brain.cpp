@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/check_watch.hpp"
-#include "app/command.hpp"
+#include "check_watch.hpp"
+#include "command.hpp"
 #include "deixis/ai/brain.hpp"
 #include "files/files.hpp"
 

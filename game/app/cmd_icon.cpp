@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
 #include "render/icon.hpp"
 
 namespace deixis::app {

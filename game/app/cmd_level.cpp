@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "app/check_watch.hpp"
-#include "app/cmd_level_tiled.hpp"
-#include "app/command.hpp"
+#include "check_watch.hpp"
+#include "cmd_level_tiled.hpp"
+#include "command.hpp"
 #include "files/files.hpp"
 #include "level/level_file.hpp"
 #include "sim/run_files.hpp"

@@ -1,5 +1,5 @@
 // `deixis level convert IN OUT` (.lvl <-> .tmx/.tmj) and `deixis level tileset OUT_DIR` (the Tiled tileset and its PNG).
-#include "app/cmd_level_tiled.hpp"
+#include "cmd_level_tiled.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
 #include "files/files.hpp"
 #include "level/level_file.hpp"
 #include "render/tileset_sheet.hpp"

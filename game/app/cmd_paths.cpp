@@ -7,14 +7,14 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
 #include "files/dirs.hpp"
 
 namespace deixis::app {
 namespace {
 
-/// Why dataDir() chose what it did, in the words of its documentation (game/files/dirs.hpp).
+/// Why dataDir() chose what it did, in the words of its documentation (game/files/include/files/dirs.hpp).
 const char* dataOrigin() {
     if (const char* set = std::getenv("DEIXIS_DATA_DIR"); set && *set) return "DEIXIS_DATA_DIR";
     return game::runningFromSourceTree() ? "the source tree this binary was built in" : "installed beside the binary";

@@ -9,11 +9,11 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
-#include "app/play_loops.hpp"
-#include "app/run_load.hpp"
-#include "app/signals.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
+#include "play_loops.hpp"
+#include "run_load.hpp"
+#include "signals.hpp"
 #include "files/dirs.hpp"
 #include "render/context.hpp"
 

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
-#include "app/run_load.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
+#include "run_load.hpp"
 #include "files/files.hpp"
 #include "input/autopilot.hpp"
 #include "replay/replay_run.hpp"

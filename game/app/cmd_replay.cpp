@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 #include "level/brain_files.hpp"

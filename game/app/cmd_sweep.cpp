@@ -10,9 +10,9 @@
 #include <string>
 #include <thread>
 
-#include "app/cli_parse.hpp"
-#include "app/command.hpp"
-#include "app/run_load.hpp"
+#include "cli/cli_parse.hpp"
+#include "command.hpp"
+#include "run_load.hpp"
 #include "sweep/sweep_pictures.hpp"
 #include "sweep/sweep_run.hpp"
 #include "sweep/sweep_summary.hpp"

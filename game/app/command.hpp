@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.hpp"
+
 namespace deixis::app {
 
-/// Exit codes of every subcommand (docs/architecture.md, "Command line"): 0 success, 1 a check failed, 2 bad usage/unreadable input.
-enum ExitCode : int { kExitOk = 0, kExitCheckFailed = 1, kExitUsage = 2 };
 
 /// One subcommand. run() gets the arguments after the subcommand name (argv[0] is the subcommand).
 struct Command {

@@ -1,5 +1,5 @@
 // Entry point of the `deixis` binary: `deixis <command> [args]`, commands registered by cmd_*.cpp.
-#include "app/command.hpp"
+#include "command.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -5,9 +5,9 @@
 #include <string>
 #include <thread>
 
-#include "app/command.hpp"
-#include "app/play_loops.hpp"
-#include "app/signals.hpp"
+#include "command.hpp"
+#include "play_loops.hpp"
+#include "signals.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/play_session.hpp"
+#include "play_session.hpp"
 
 namespace deixis::render {
 class RenderContext;

@@ -1,13 +1,13 @@
 // The play session: restarting, stepping, recording, live edits, the frame and what it writes at the end.
-#include "app/play_session.hpp"
+#include "play_session.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/check_watch.hpp"
-#include "app/command.hpp"
-#include "app/play_loops.hpp"
-#include "app/run_report.hpp"
+#include "check_watch.hpp"
+#include "command.hpp"
+#include "play_loops.hpp"
+#include "run_report.hpp"
 #include "files/dirs.hpp"
 #include "files/files.hpp"
 #include "render/context.hpp"

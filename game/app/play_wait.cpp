@@ -8,10 +8,10 @@
 #include <string>
 #include <thread>
 
-#include "app/check_watch.hpp"
-#include "app/play_loops.hpp"
-#include "app/run_load.hpp"
-#include "app/signals.hpp"
+#include "check_watch.hpp"
+#include "play_loops.hpp"
+#include "run_load.hpp"
+#include "signals.hpp"
 #include "files/files.hpp"
 #include "files/watch.hpp"
 #include "level/level_file.hpp"

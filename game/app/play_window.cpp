@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "app/command.hpp"
-#include "app/play_loops.hpp"
-#include "app/signals.hpp"
+#include "command.hpp"
+#include "play_loops.hpp"
+#include "signals.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"

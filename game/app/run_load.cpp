@@ -1,9 +1,9 @@
 // Loading a run's files and input scripts for the subcommands, with their problems on stderr.
-#include "app/run_load.hpp"
+#include "run_load.hpp"
 
 #include <cstdio>
 
-#include "app/command.hpp"
+#include "command.hpp"
 #include "files/files.hpp"
 
 namespace deixis::app {

@@ -1,5 +1,5 @@
 // The JSON summary of a run, from the world's state and the run's statistics.
-#include "app/run_report.hpp"
+#include "run_report.hpp"
 
 namespace deixis::app {
 

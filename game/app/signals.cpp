@@ -1,5 +1,5 @@
 // Signal flags for the watch loops and the play session (async-signal-safe: each handler sets one flag).
-#include "app/signals.hpp"
+#include "signals.hpp"
 
 #include <csignal>
 

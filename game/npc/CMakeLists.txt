@@ -2,4 +2,6 @@
 # batched thinking, arbitrated behaviors.
 add_library(deixis_npc STATIC npc_brain.cpp npc_system.cpp npc_sense.cpp npc_act.cpp npc_trace.cpp
                               npc_perception.cpp npc_navigation.cpp)
+# Published headers in include/npc/ (what other folders may use); the rest of this folder is private.
+target_include_directories(deixis_npc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deixis_npc PUBLIC deixis_world deixis_ai PRIVATE deixis_warnings)

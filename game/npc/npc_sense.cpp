@@ -3,7 +3,7 @@
 #include <bit>
 #include <cmath>
 
-#include "npc/npc_handles.hpp"
+#include "npc_handles.hpp"
 #include "npc/npc_system.hpp"
 
 namespace deixis::game {

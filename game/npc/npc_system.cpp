@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "npc/npc_handles.hpp"
+#include "npc_handles.hpp"
 
 namespace deixis::game {
 

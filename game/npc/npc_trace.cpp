@@ -5,7 +5,7 @@
 #include <span>
 
 #include "deixis/ai/introspect.hpp"
-#include "npc/npc_handles.hpp"
+#include "npc_handles.hpp"
 #include "npc/npc_system.hpp"
 
 namespace deixis::game {

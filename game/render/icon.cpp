@@ -1,7 +1,7 @@
 // Draws the icon: a 2 x 2 tile level drawn the way the game draws every frame, cropped to the tiles.
 #include "render/icon.hpp"
 
-#include "render/level_picture.hpp"
+#include "level_picture.hpp"
 
 namespace deixis::render {
 

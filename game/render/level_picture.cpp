@@ -1,5 +1,5 @@
 // Draws a level offscreen with the game's renderer and copies blocks of the picture out.
-#include "render/level_picture.hpp"
+#include "level_picture.hpp"
 
 #include "render/context.hpp"
 #include "world/world.hpp"

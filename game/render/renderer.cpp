@@ -2,7 +2,7 @@
 // draws the debug layer. Shapes are signed-distance functions in the fragment shader, so 10,000 monsters
 // cost one draw call and one 48-byte instance each.
 #include "render/renderer.hpp"
-#include "render/shaders.hpp"
+#include "shaders.hpp"
 
 #include "render/font.hpp"
 

@@ -3,7 +3,7 @@
 
 #include "level/level_file.hpp"
 #include "level/level_schema.hpp"
-#include "render/level_picture.hpp"
+#include "level_picture.hpp"
 
 namespace deixis::render {
 

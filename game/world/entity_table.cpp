@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "world/entity_kinds.hpp"
+#include "entity_kinds.hpp"
 
 namespace deixis::game {
 

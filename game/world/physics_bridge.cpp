@@ -1,10 +1,10 @@
 // The Box2D bridge: bodies for moving things, fixtures on chunk bodies for resting solids and walls, the step, contacts, ray casts.
-#include "world/physics_bridge.hpp"
+#include "physics_bridge.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "world/entity_kinds.hpp"
+#include "entity_kinds.hpp"
 
 namespace deixis::game {
 

@@ -1,7 +1,7 @@
 // Rules of damage: what bolts hit, how monsters and heroes lose hit points, and what a dying thief drops.
 #include <algorithm>
 
-#include "world/world_rules.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

@@ -1,5 +1,5 @@
 // Rules of doors: a key opens the whole connected run of door tiles at once, as in Gauntlet.
-#include "world/world_rules.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

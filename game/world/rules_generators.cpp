@@ -2,7 +2,7 @@
 #include <algorithm>
 
 #include "world/world.hpp"
-#include "world/world_rules.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

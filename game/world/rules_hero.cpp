@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "world/entity_kinds.hpp"
+#include "entity_kinds.hpp"
 #include "world/world.hpp"
-#include "world/world_rules.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "world/world.hpp"
-#include "world/world_rules.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

@@ -1,8 +1,8 @@
 // Rules of touch: what a hero touches after the step, in id order: monsters (melee, ghosts, trampling), items, doors.
 #include <algorithm>
 
-#include "world/entity_kinds.hpp"
-#include "world/world_rules.hpp"
+#include "entity_kinds.hpp"
+#include "world_rules.hpp"
 
 namespace deixis::game::rules {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "level/monster_kinds.hpp"
-#include "world/entity_kinds.hpp"
-#include "world/world_rules.hpp"
-#include "world/world_state.hpp"
+#include "entity_kinds.hpp"
+#include "world_rules.hpp"
+#include "world_state.hpp"
 
 namespace deixis::game {
 

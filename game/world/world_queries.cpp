@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "level/monster_kinds.hpp"
-#include "world/entity_kinds.hpp"
+#include "entity_kinds.hpp"
 #include "world/world.hpp"
-#include "world/world_state.hpp"
+#include "world_state.hpp"
 
 namespace deixis::game {
 

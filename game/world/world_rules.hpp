@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "core/tick_input.hpp"
-#include "world/world_state.hpp"
+#include "world_state.hpp"
 
 namespace deixis::game::rules {
 

@@ -1,11 +1,11 @@
 // Births and deaths of entities: the table row, the Box2D presence, the indexes, the cell table and the event, kept in step.
-#include "world/world_state.hpp"
+#include "world_state.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "level/monster_kinds.hpp"
-#include "world/entity_kinds.hpp"
+#include "entity_kinds.hpp"
 #include "world/world.hpp"
 
 namespace deixis::game {

@@ -11,7 +11,7 @@
 #include "world/events.hpp"
 #include "world/grid.hpp"
 #include "world/heroes.hpp"
-#include "world/physics_bridge.hpp"
+#include "physics_bridge.hpp"
 #include "world/static_index.hpp"
 
 namespace deixis::game {

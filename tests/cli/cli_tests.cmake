@@ -337,3 +337,13 @@ deixis_cli_test(cli.level_convert_copy_tileset EXIT 0
 deixis_cli_test(cli.level_convert_foreign_tileset EXIT 2
   STDERR_RE "deixis.tsx: error: a deixis.tsx or deixis.png that differs from the shipped tileset is in the way \\(not overwritten\\)"
   COMMAND sh -c "rm -rf '${_conv}-own' && mkdir -p '${_conv}-own' && echo mine > '${_conv}-own/deixis.tsx' && exec '${DEIXIS_BIN}' level convert --copy-tileset '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}-own/t.tmx'")
+
+# Private headers per folder: what bench/ and tests/ see is only what each folder publishes.
+set(_published "")
+foreach(_lib deixis_cli deixis_core deixis_files deixis_level deixis_world deixis_npc deixis_sim deixis_replay
+             deixis_input deixis_render deixis_sweep deixis_ai)
+  string(APPEND _published "$<JOIN:$<TARGET_PROPERTY:${_lib},INTERFACE_INCLUDE_DIRECTORIES>,|>|")
+endforeach()
+add_test(NAME layout.private_headers_are_private
+         COMMAND ${CMAKE_COMMAND} "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDES=${_published}"
+                 "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/private_headers" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/private_headers.cmake)

@@ -1,4 +1,4 @@
-// Where the game finds its data and writes its own files (game/files/dirs.hpp), seen from the build tree.
+// Where the game finds its data and writes its own files (game/files/include/files/dirs.hpp), seen from the build tree.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>

@@ -5,7 +5,7 @@
 #
 # Usage: staged_install.sh BUILD_DIR SOURCE_DIR
 #
-# A binary inside its build tree takes its data from the source tree (game/files/dirs.hpp), so the
+# A binary inside its build tree takes its data from the source tree (game/files/include/files/dirs.hpp), so the
 # staging must be outside both. To prove the installed data is what the game uses, the test adds a level
 # and a brain to the staged data only and plays them by their relative names; the build tree's binary,
 # run the same way, must not find them.

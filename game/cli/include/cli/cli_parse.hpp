@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "app/command.hpp"
+#include "cli/exit_codes.hpp"
 
 namespace deixis::app {
 
