@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli_parse.hpp"
 #include "bench.hpp"
+#include "files/gnuplot.hpp"
 #include "scenarios/arena.hpp"
 #include "sim/run_files.hpp"
 #include "sim/simulation.hpp"
@@ -244,20 +246,20 @@ void writeCsvAndPlot(const FrameOptions& o, const std::vector<Result>& rs) {
             out << r->npcs << ' ' << r->ms[kSense] << ' ' << r->ms[kThink] << ' ' << r->ms[kAct] << ' '
                 << r->ms[kPhysics] << ' ' << r->ms[kMechanics] << ' ' << r->total << '\n';
     }
-    const std::string gp = o.outDir + "/frame.gp";
-    {
-        std::ofstream out(gp);
-        out << "set terminal pngcairo size 900,600\n"
-            << "set output '" << o.outDir << "/frame.png'\n"
-            << "set title 'deixis frame benchmark: ms per tick (" << o.fixedObjects << " world objects)'\n"
-            << "set xlabel 'NPCs'\nset ylabel 'ms per tick'\nset logscale x\nset key left top\nset grid\n"
-            << "set arrow from graph 0, first 16.6 to graph 1, first 16.6 nohead dt 2\n"
-            << "plot '" << dat << "' u 1:7 w lp t 'total', '' u 1:2 w lp t 'sense', '' u 1:3 w lp t 'think', "
-            << "'' u 1:4 w lp t 'act', '' u 1:5 w lp t 'physics', '' u 1:6 w lp t 'mechanics'\n";
-    }
-    const std::string cmd = "gnuplot '" + gp + "' 2>/dev/null";
-    const int rc = std::system(cmd.c_str());
-    std::printf("wrote %s%s\n", csv.c_str(), rc == 0 ? (" and " + o.outDir + "/frame.png").c_str() : " (gnuplot failed: no PNG)");
+    // The script goes to gnuplot's stdin, every path quoted for gnuplot: no shell sees a directory name.
+    std::ostringstream gp;
+    gp << "set terminal pngcairo size 900,600 noenhanced\n"
+       << "set output " << game::gnuplotString(o.outDir + "/frame.png") << "\n"
+       << "set title 'deixis frame benchmark: ms per tick (" << o.fixedObjects << " world objects)'\n"
+       << "set xlabel 'NPCs'\nset ylabel 'ms per tick'\nset logscale x\nset key left top\nset grid\n"
+       << "set arrow from graph 0, first 16.6 to graph 1, first 16.6 nohead dt 2\n"
+       << "plot " << game::gnuplotString(dat) << " u 1:7 w lp t 'total', '' u 1:2 w lp t 'sense', '' u 1:3 w lp t 'think', "
+       << "'' u 1:4 w lp t 'act', '' u 1:5 w lp t 'physics', '' u 1:6 w lp t 'mechanics'\n";
+    std::string error;
+    if (game::runGnuplot(gp.str(), o.outDir + "/frame.png", &error))
+        std::printf("wrote %s and %s/frame.png\n", csv.c_str(), o.outDir.c_str());
+    else
+        std::printf("wrote %s (no PNG: %s)\n", csv.c_str(), error.c_str());
 }
 
 // Parses the options; returns an exit code when the bench should stop (help, bad usage).

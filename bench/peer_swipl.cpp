@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
+#include "files/process.hpp"
 #include <unistd.h>
 
 namespace deixis::bench {
@@ -118,12 +118,12 @@ struct TempDir {
     ~TempDir() {
         if (path.empty()) return;
         std::remove((path + "/kernel.pl").c_str());
-        std::remove((path + "/stderr.txt").c_str());
         rmdir(path.c_str());
     }
 };
 
-// Writes the program to dir and runs swipl on it: its standard output, or an error (one line).
+// Writes the program to dir and runs swipl on it (an argument vector, no shell): its standard output
+// through a pipe, or an error (one line, with the first line swipl wrote to stderr).
 std::string runProgram(const TempDir& dir, const std::string& text, std::string& output) {
     const std::string file = dir.path + "/kernel.pl";
     {
@@ -131,18 +131,14 @@ std::string runProgram(const TempDir& dir, const std::string& text, std::string&
         out << text;
         if (!out) return "cannot write " + file;
     }
-    const std::string cmd = "swipl -q -g main -t halt '" + file + "' 2>'" + dir.path + "/stderr.txt'";
-    std::FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return "cannot start swipl";
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-    const int status = pclose(pipe);
-    if (status == 0) return {};
-    std::ifstream errFile(dir.path + "/stderr.txt");
-    std::string first;
-    std::getline(errFile, first);
-    return "swipl failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
-           (first.empty() ? "" : ": " + first);
+    game::ProgramOptions options;
+    options.captureOutput = true;
+    game::ProgramResult r = game::runProgram({"swipl", "-q", "-g", "main", "-t", "halt", file}, options);
+    output = std::move(r.output);
+    if (r.ok()) return {};
+    if (!r.started) return "cannot start swipl (" + r.failure + ")";
+    const std::string first = r.errors.substr(0, r.errors.find('\n'));
+    return "swipl failed (exit status " + std::to_string(r.exitCode) + ")" + (first.empty() ? "" : ": " + first);
 }
 
 }  // namespace
