@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
@@ -16,7 +17,9 @@
 #include "sweep/sweep_pictures.hpp"
 #include "sweep/sweep_run.hpp"
 #include "sweep/sweep_summary.hpp"
+#include "core/hash.hpp"
 #include "files/files.hpp"
+#include "sim/run_files.hpp"
 
 namespace deixis::app {
 namespace {
@@ -31,7 +34,43 @@ nlohmann::ordered_json planJson(const SweepPlan& p) {
     j["ticks"] = p.ticks;
     j["shard"] = p.shard;
     j["shards"] = p.shards;
+    j["level_files"] = p.levelFiles;
+    j["level_hashes"] = p.levelHashes;
+    j["brain_hashes"] = p.brainHashes;
     return j;
+}
+
+std::string hex(std::uint64_t v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+/// The content hash of a level's brains, together (in MonsterKind order).
+std::string brainsHash(const game::RunFiles& files) {
+    std::string all;
+    for (const game::BrainSource& b : files.brainSources) all += hex(b.hash);
+    return hex(game::hashBytes(all));
+}
+
+/// `file` relative to the directory `dir` (both made absolute, links followed), as the plan stores it.
+std::string relativeTo(const std::string& file, const fs::path& dir) {
+    std::error_code ec;
+    const fs::path rel = fs::weakly_canonical(fs::absolute(file, ec), ec).lexically_relative(fs::weakly_canonical(fs::absolute(dir, ec), ec));
+    return rel.empty() ? file : rel.generic_string();
+}
+
+/// The plan's per-level files and hashes, for the levels as read (null: not found, kept as planned).
+void stampLevels(SweepPlan& plan, const fs::path& out, const std::vector<std::unique_ptr<game::RunFiles>>& levels) {
+    plan.levelFiles.resize(plan.levels.size());
+    plan.levelHashes.resize(plan.levels.size());
+    plan.brainHashes.resize(plan.levels.size());
+    for (std::size_t l = 0; l < plan.levels.size(); ++l) {
+        if (!levels[l]) continue;
+        plan.levelFiles[l] = relativeTo(levels[l]->levelFound, out);
+        plan.levelHashes[l] = hex(game::hashBytes(levels[l]->levelBytes));
+        plan.brainHashes[l] = brainsHash(*levels[l]);
+    }
 }
 
 bool write(const fs::path& path, const std::string& text) {
@@ -41,27 +80,42 @@ bool write(const fs::path& path, const std::string& text) {
     return false;
 }
 
-/// Writes runs.jsonl, summary.json/.csv, the pictures of every level, and prints the table.
+/// Writes runs.jsonl, summary.json/.csv, the pictures of every level found (a null level: no pictures),
+/// and prints the table and the pictures' names.
 int writeResults(const fs::path& out, const SweepPlan& plan, const std::vector<nlohmann::ordered_json>& runs,
-                 const std::vector<std::unique_ptr<game::RunFiles>>& levels) {
+                 const std::vector<std::unique_ptr<game::RunFiles>>& levels, double scale) {
     std::string lines;
     for (const nlohmann::ordered_json& r : runs) lines += r.dump() + "\n";
-    const nlohmann::ordered_json summary = summarize(plan.levels, runs);
+    const std::vector<std::string> names = pictureNames(plan.levels);
+    const nlohmann::ordered_json summary = summarize(plan.levels, runs, names);
     if (!write(out / "sweep.json", planJson(plan).dump(2) + "\n") || !write(out / "runs.jsonl", lines) ||
         !write(out / "summary.json", summary.dump(2) + "\n") || !write(out / "summary.csv", summaryCsv(summary)))
         return kExitUsage;
     bool pictures = true;
+    std::vector<std::string> written;
     for (std::size_t l = 0; l < plan.levels.size(); ++l) {
+        if (!levels[l]) {
+            pictures = false;
+            continue;
+        }
         std::vector<const nlohmann::ordered_json*> mine;
         for (const nlohmann::ordered_json& r : runs)
             if (r["level"] == plan.levels[l]) mine.push_back(&r);
-        const std::string stem = fs::path(plan.levels[l]).stem().string();
-        pictures = writeDamageMap((out / (stem + "-damage.png")).string(), levels[l]->level, mine) && pictures;
-        pictures = writeOutcomePlot((out / (stem + "-outcomes.png")).string(), stem, mine) && pictures;
+        const game::Level& level = levels[l]->level;
+        const fs::path damage = out / (names[l] + "-damage.png"), outcomes = out / (names[l] + "-outcomes.png");
+        DamageMapOptions options;
+        options.file = plan.levels[l];
+        options.scale = scale;
+        if (writeDamageMap(damage.string(), level, mine, options)) written.push_back(damage.string());
+        else pictures = false;
+        if (writeOutcomePlot(outcomes.string(), plan.levels[l] + " (" + level.name + ")", mine, level.params.timeLimit))
+            written.push_back(outcomes.string());
+        else pictures = false;
     }
     std::printf("%s", summaryTable(summary).c_str());
-    std::printf("wrote %s/{runs.jsonl,summary.json,summary.csv} and %zu pictures\n", out.string().c_str(),
-                pictures ? 2 * plan.levels.size() : 0);
+    std::printf("\nwrote %s/{runs.jsonl,summary.json,summary.csv} and %zu picture%s%s\n", out.string().c_str(),
+                written.size(), written.size() == 1 ? "" : "s", written.empty() ? "" : ":");
+    for (const std::string& w : written) std::printf("  %s\n", w.c_str());
     return pictures ? kExitOk : kExitUsage;
 }
 
@@ -84,15 +138,26 @@ std::optional<std::pair<int, int>> parseShard(const std::string& text) {
     return std::make_pair(i, n);
 }
 
+void addScaleOption(CLI::App& cli, double& scale) {
+    cli.add_option("--scale", scale,
+                   "HP: the heat map's colour scale runs from 0 to HP hit points per cell (default: the worst cell's), "
+                   "so two sweeps compare by colour")
+        ->check(CLI::PositiveNumber);
+}
+
 int runSweepCommand(int argc, char** argv) {
     CLI::App cli{"Plays each LEVEL --runs times headless with the autopilot, each run with its own seed (the world's\n"
                  "and the autopilot's style), and writes DIR/runs.jsonl (one line per run, in level and run order),\n"
-                 "DIR/summary.json and .csv (win rate with a 95% Wilson interval, time to finish, deaths and damage\n"
-                 "by monster kind), a damage heat map and an outcome plot per level.\n"
+                 "DIR/summary.json and .csv (win rate with a 95% Wilson interval, time to finish in seconds, time-ups,\n"
+                 "deaths, medians of score, end health, treasure, thefts and kills, damage per run with a 95%\n"
+                 "interval, damage by monster kind, the 5 earliest deaths with the command that replays each),\n"
+                 "a damage heat map (with its colour scale) and an outcome plot per level, each named after the\n"
+                 "level's file (its extension or folder added where two levels share a name).\n"
                  "  deixis sweep merge DIR... --out DIR   combines the shards of one sweep.",
                  "deixis sweep"};
     SweepPlan plan;
     std::string out, shard;
+    double scale = 0;
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     cli.add_option("levels", plan.levels, "level files")->required();
     cli.add_option("--runs", plan.runs, "runs per level")->required()->check(CLI::Range(1, 1000000));
@@ -102,6 +167,7 @@ int runSweepCommand(int argc, char** argv) {
     cli.add_option("--seed", plan.seed, "sweep seed S: run i plays the seed derived from S and i (default 1)");
     cli.add_option("--shard", shard, "I/N: play every N-th run starting at run I (merge the shards after)");
     cli.add_option("--out", out, "output directory")->required();
+    addScaleOption(cli, scale);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "sweep")) return *rc;
     if (!shard.empty()) {
         const auto s = parseShard(shard);
@@ -114,10 +180,11 @@ int runSweepCommand(int argc, char** argv) {
     int rc = kExitOk;
     const std::vector<std::unique_ptr<game::RunFiles>> levels = loadLevels(plan.levels, &rc);
     if (levels.empty()) return rc;
+    stampLevels(plan, out, levels);
     const std::vector<RunRecord> records = playSweep(plan, levels, jobs);
     std::vector<nlohmann::ordered_json> runs;
     for (const RunRecord& r : records) runs.push_back(r.line);
-    return writeResults(out, plan, runs, levels);
+    return writeResults(out, plan, runs, levels, scale);
 }
 
 /// Reads one shard directory: its plan and its run lines.
@@ -136,6 +203,9 @@ bool readShard(const fs::path& dir, SweepPlan& plan, std::vector<nlohmann::order
         plan.ticks = j["ticks"];
         plan.shard = j["shard"];
         plan.shards = j["shards"];
+        plan.levelFiles = j.value("level_files", std::vector<std::string>{});
+        plan.levelHashes = j.value("level_hashes", std::vector<std::string>{});
+        plan.brainHashes = j.value("brain_hashes", std::vector<std::string>{});
         std::istringstream in(*lines);
         for (std::string line; std::getline(in, line);)
             if (!line.empty()) runs.push_back(nlohmann::ordered_json::parse(line));
@@ -146,12 +216,64 @@ bool readShard(const fs::path& dir, SweepPlan& plan, std::vector<nlohmann::order
     return true;
 }
 
+/// Why shard `p` (in `dir`) cannot join shards planned as `plan`: empty when it can.
+std::string shardMismatch(const SweepPlan& plan, const SweepPlan& p, const std::string& first) {
+    if (p.levels != plan.levels || p.runs != plan.runs || p.seed != plan.seed || p.ticks != plan.ticks ||
+        p.shards != plan.shards)
+        return "a shard of another sweep (levels, runs, seed, ticks or shard count differ)";
+    for (std::size_t l = 0; l < plan.levels.size(); ++l) {
+        const auto at = [&](const std::vector<std::string>& v) { return l < v.size() ? v[l] : std::string(); };
+        for (const auto& [mine, theirs, what] : {std::tuple{at(p.levelHashes), at(plan.levelHashes), "level"},
+                                                 std::tuple{at(p.brainHashes), at(plan.brainHashes), "brains of level"}})
+            if (mine != theirs)
+                return std::string(what) + " " + plan.levels[l] + " differs from shard " + first + "'s (content hash " +
+                       (mine.empty() ? "none" : mine) + " here, " + (theirs.empty() ? "none" : theirs) +
+                       " there): the shards were made from different versions of it";
+    }
+    return {};
+}
+
+/// The level `l` of a merged plan for its pictures: beside the first shard's plan (where it was when the
+/// shard was made), else as named, from the working directory; only the very version the shards played
+/// (by content hash). Null, with one line saying so, when neither is there.
+std::unique_ptr<game::RunFiles> findMergedLevel(const SweepPlan& plan, std::size_t l, const fs::path& shardDir) {
+    std::vector<std::string> tried;
+    if (l < plan.levelFiles.size() && !plan.levelFiles[l].empty()) tried.push_back((shardDir / plan.levelFiles[l]).lexically_normal().string());
+    tried.push_back(plan.levels[l]);
+    std::string changed;
+    for (const std::string& path : tried) {
+        if (!fs::exists(path)) continue;
+        game::RunFilesLoad load = game::loadRunFiles(path);
+        if (!load.files) continue;
+        const bool same = l >= plan.levelHashes.size() || plan.levelHashes[l].empty() ||
+                          (hex(game::hashBytes(load.files->levelBytes)) == plan.levelHashes[l] &&
+                           (l >= plan.brainHashes.size() || brainsHash(*load.files) == plan.brainHashes[l]));
+        if (same) return std::move(load.files);
+        changed = path;
+    }
+    std::string where;
+    for (const std::string& t : tried) where += (where.empty() ? "" : ", ") + t;
+    std::fprintf(stderr,
+                 "deixis sweep merge: %s: %s; the level is needed only for its pictures: the numbers are merged "
+                 "without them (run the merge where the level is)\n",
+                 plan.levels[l].c_str(),
+                 changed.empty() ? ("not found (looked for " + where + ")").c_str()
+                                 : (changed + " has changed since the sweep (content hash differs)").c_str());
+    return nullptr;
+}
+
 int runMerge(int argc, char** argv) {
-    CLI::App cli{"Combines the shard directories of one sweep into DIR, as if it had run unsharded.", "deixis sweep merge"};
+    CLI::App cli{"Combines the shard directories of one sweep into DIR, as if it had run unsharded. Shards must come\n"
+                 "from the same plan and the same version of every level and brain (content hashes in sweep.json).\n"
+                 "The level files are read only for the pictures: first relative to the first shard's sweep.json,\n"
+                 "then as named from the working directory.",
+                 "deixis sweep merge"};
     std::vector<std::string> dirs;
     std::string out;
+    double scale = 0;
     cli.add_option("dirs", dirs, "shard directories")->required();
     cli.add_option("--out", out, "output directory")->required();
+    addScaleOption(cli, scale);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "sweep merge")) return *rc;
     SweepPlan plan;
     std::vector<nlohmann::ordered_json> runs;
@@ -159,12 +281,12 @@ int runMerge(int argc, char** argv) {
     for (const std::string& d : dirs) {
         SweepPlan p;
         if (!readShard(d, p, runs)) return kExitUsage;
-        if (!seen.empty() && (p.levels != plan.levels || p.runs != plan.runs || p.seed != plan.seed ||
-                              p.ticks != plan.ticks || p.shards != plan.shards)) {
-            std::fprintf(stderr, "%s: error: a shard of another sweep (levels, runs, seed, ticks or shard count differ)\n", d.c_str());
-            return kExitCheckFailed;
-        }
-        plan = p;
+        if (!seen.empty())
+            if (const std::string why = shardMismatch(plan, p, dirs.front()); !why.empty()) {
+                std::fprintf(stderr, "%s: error: %s\n", d.c_str(), why.c_str());
+                return kExitCheckFailed;
+            }
+        if (seen.empty()) plan = p;
         seen.push_back(p.shard);
     }
     std::sort(seen.begin(), seen.end());
@@ -182,10 +304,13 @@ int runMerge(int argc, char** argv) {
     });
     plan.shard = 0;
     plan.shards = 1;
-    int rc = kExitOk;
-    const std::vector<std::unique_ptr<game::RunFiles>> levels = loadLevels(plan.levels, &rc);
-    if (levels.empty()) return rc;
-    return writeResults(out, plan, runs, levels);
+    std::vector<std::unique_ptr<game::RunFiles>> levels;
+    for (std::size_t l = 0; l < plan.levels.size(); ++l) levels.push_back(findMergedLevel(plan, l, dirs.front()));
+    for (std::size_t l = 0; l < plan.levels.size(); ++l)  // a level not found: where the shard had it
+        if (!levels[l] && l < plan.levelFiles.size() && !plan.levelFiles[l].empty())
+            plan.levelFiles[l] = relativeTo((fs::path(dirs.front()) / plan.levelFiles[l]).string(), out);
+    stampLevels(plan, out, levels);  // the found levels relative to the merged plan
+    return writeResults(out, plan, runs, levels, scale);
 }
 
 int runSweep(int argc, char** argv) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include "input/autopilot.hpp"
@@ -64,6 +65,8 @@ nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& l
     j["health"] = hero.health;
     j["damage_by_kind"] = damage;
     j["behavior_ticks"] = behaviors;
+    j["treasure"] = stats.treasureCollected;
+    j["kills"] = stats.monstersKilled;
     j["loot_stolen"] = stats.lootStolen;
     j["blocks_broken"] = stats.blocksBroken;
     j["hash"] = hex(sim.lastHash());
@@ -104,6 +107,37 @@ std::uint64_t runSeed(std::uint64_t sweepSeed, int run) {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
     z ^= z >> 31;
     return z ? z : 1;
+}
+
+std::vector<std::string> pictureNames(const std::vector<std::string>& levels) {
+    namespace fs = std::filesystem;
+    const std::size_t n = levels.size();
+    std::vector<std::string> names(n);
+    auto clean = [](std::string s) {
+        for (char& c : s)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '_';
+        return s.empty() ? std::string("level") : s;
+    };
+    // Each rule applies only to the levels whose name the rules before left shared.
+    const std::vector<std::function<std::string(std::size_t)>> rules = {
+        [&](std::size_t i) { return clean(fs::path(levels[i]).stem().string()); },
+        [&](std::size_t i) { return clean(fs::path(levels[i]).filename().string()); },
+        [&](std::size_t i) {
+            const std::string folder = fs::path(levels[i]).parent_path().filename().string();
+            return clean((folder.empty() || folder == "." ? std::string() : folder + "-") + fs::path(levels[i]).filename().string());
+        },
+        [&](std::size_t i) { return names[i] + "-" + std::to_string(i + 1); },
+    };
+    std::vector<bool> shared(n, true);
+    for (const auto& rule : rules) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (shared[i]) names[i] = rule(i);
+        for (std::size_t i = 0; i < n; ++i) {
+            shared[i] = false;
+            for (std::size_t j = 0; j < n; ++j) shared[i] = shared[i] || (j != i && names[j] == names[i]);
+        }
+    }
+    return names;
 }
 
 std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::unique_ptr<game::RunFiles>>& levels, int jobs) {

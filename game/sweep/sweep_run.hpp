@@ -19,7 +19,17 @@ struct SweepPlan {
     std::uint64_t seed = 1;           // S: run i plays seed runSeed(S, i)
     std::uint32_t ticks = 0;          // per run at most; 0 = until the run is decided (time limit, death, exit)
     int shard = 0, shards = 1;        // this process plays runs shard, shard + shards, ...
+    // Per level, in `levels` order (empty in plans of older versions, and until the levels are read):
+    std::vector<std::string> levelFiles;   // the level file relative to the plan's own directory
+    std::vector<std::string> levelHashes;  // content hash of the level file's bytes ("0x..." hex)
+    std::vector<std::string> brainHashes;  // content hash of the brains it uses, together
 };
+
+/// A distinct picture name per level (DIR/<name>-damage.png): the file stem; where two levels share it,
+/// the file name with its extension (`arena.tmx`, `arena.json`); where those are the same too, with its
+/// folder in front (`a-crypt.lvl`), then a number. Control characters become '_' (a file name should
+/// print on one line); anything else is kept as it is.
+std::vector<std::string> pictureNames(const std::vector<std::string>& levels);
 
 /// The seed of run `run` of a sweep with seed `sweepSeed`: the world's RNG and the autopilot's style
 /// both take it, so every run can be reproduced alone (`play LEVEL --headless --seed X` plays the

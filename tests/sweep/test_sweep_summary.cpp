@@ -3,6 +3,8 @@
 
 #include <set>
 
+#include "files/gnuplot.hpp"
+
 #include "sweep/sweep_run.hpp"
 #include "sweep/sweep_summary.hpp"
 
@@ -66,8 +68,8 @@ TEST_CASE("a summary counts wins, deaths by what killed, damage by kind, and tim
     CHECK(a["runs"] == 4);
     CHECK(a["wins"] == 2);
     CHECK(a["win_rate"] == 0.5);
-    CHECK(a["ticks_median"] == 600.0);
-    CHECK(a["ticks_p90"] == 1200.0);
+    CHECK(a["finish_s_median"] == 10.0);  // seconds of game time: 600 ticks at 60 Hz
+    CHECK(a["finish_s_p90"] == 20.0);
     CHECK(a["deaths"] == 2);
     CHECK(a["deaths_by_kind"]["grunt"] == 1);
     CHECK(a["deaths_by_kind"]["drain"] == 1);
@@ -75,7 +77,8 @@ TEST_CASE("a summary counts wins, deaths by what killed, damage by kind, and tim
     CHECK(a["damage_by_kind"]["ghost"] == 25);
     const auto& b = s["levels"][1];
     CHECK(b["wins"] == 0);
-    CHECK(b["ticks_median"].is_null());  // no win: no time to finish
+    CHECK(b["finish_s_median"].is_null());  // no win: no time to finish
+    CHECK(b["time_up"] == 1);
     CHECK(summaryCsv(s).find("a.lvl,4,2,0.5,") != std::string::npos);
     CHECK(summaryTable(s).find("a.lvl") != std::string::npos);
 }
@@ -101,6 +104,78 @@ TEST_CASE("the CSV quotes a level path with a comma and the table lines up under
         const std::string line = table.substr(start, end - start);
         if (line.find(".lvl") != std::string::npos) runsColumn.push_back(line.find(" 1 "));
     }
-    REQUIRE(runsColumn.size() == 2);
+    REQUIRE(runsColumn.size() == 4);  // the main table, then deaths and damage by kind
     CHECK(runsColumn[0] == runsColumn[1]);
+    CHECK(runsColumn[0] != std::string::npos);
+}
+
+TEST_CASE("a summary gives medians, damage per run with an interval and the earliest deaths with their commands",
+          "[sweep]") {
+    auto run = [](int index, const char* outcome, int ticks, int score, int damage) {
+        nlohmann::ordered_json r;
+        r["level"] = "lv/bob's crypt.lvl";
+        r["run"] = index;
+        r["seed"] = 1000 + index;
+        r["outcome"] = outcome;
+        r["ticks"] = ticks;
+        r["score"] = score;
+        r["health"] = 50;
+        r["damage_by_kind"] = {{"grunt", damage}, {"ghost", 0}, {"thief", 0}, {"snobee", 0}};
+        r["treasure"] = 2;
+        r["kills"] = index;
+        r["loot_stolen"] = 1;
+        r["death"] = std::string(outcome) == "died" ? nlohmann::ordered_json{{"cause", "melee"}, {"by", "grunt"}, {"at", {1.5, 2.5}}}
+                                                    : nlohmann::ordered_json(nullptr);
+        return r;
+    };
+    std::vector<nlohmann::ordered_json> runs;
+    for (int i = 0; i < 8; ++i) runs.push_back(run(i, i < 7 ? "died" : "time_up", 6000 - 600 * i, 100 * i, 10 * i));
+    const nlohmann::ordered_json s = summarize({"lv/bob's crypt.lvl"}, runs, {"bob's crypt"})["levels"][0];
+    CHECK(s["time_up"] == 1);
+    CHECK(s["deaths"] == 7);
+    CHECK(s["score_median"] == 300.0);  // nearest rank of 0..700
+    CHECK(s["health_end_median"] == 50.0);
+    CHECK(s["treasure_median"] == 2.0);
+    CHECK(s["thefts_median"] == 1.0);
+    CHECK(s["kills_median"] == 3.0);
+    CHECK(s["damage_per_run"]["mean"] == 35.0);
+    CHECK(s["damage_per_run"]["mean_ci95"][0].get<double>() < 35.0);
+    CHECK(s["damage_per_run"]["mean_ci95"][1].get<double>() > 35.0);
+    // The five earliest deaths, earliest first: runs 6, 5, 4, 3, 2 (run 7 ran out of time).
+    REQUIRE(s["worst_runs"].size() == static_cast<std::size_t>(kWorstRuns));
+    CHECK(s["worst_runs"][0]["run"] == 6);
+    CHECK(s["worst_runs"][0]["died_s"] == 40.0);
+    CHECK(s["worst_runs"][4]["run"] == 2);
+    const std::string command = s["worst_runs"][0]["command"];
+    CHECK(command.find(" play 'lv/bob'\\''s crypt.lvl' --headless --autopilot --seed 1006 --ticks 2400 "
+                       "--record 'bob'\\''s crypt-run6.replay'") != std::string::npos);
+    const std::string table = summaryTable(summarize({"lv/bob's crypt.lvl"}, runs, {"bob's crypt"}));
+    CHECK(table.find(command) != std::string::npos);
+    CHECK(table.find("to finish, s") != std::string::npos);
+}
+
+TEST_CASE("shell words are quoted only when they must be", "[sweep]") {
+    CHECK(shellWord("levels/dungeon.lvl") == "levels/dungeon.lvl");
+    CHECK(shellWord("two words") == "'two words'");
+    CHECK(shellWord("$(touch x)") == "'$(touch x)'");
+    CHECK(shellWord("bob's") == "'bob'\\''s'");
+    CHECK(shellWord("") == "''");
+}
+
+TEST_CASE("levels that share a stem get distinct picture names", "[sweep]") {
+    CHECK(pictureNames({"levels/dungeon.lvl", "tutorial.lvl"}) == std::vector<std::string>{"dungeon", "tutorial"});
+    CHECK(pictureNames({"maps/arena.tmx", "maps/arena.json", "x.lvl"}) ==
+          std::vector<std::string>{"arena.tmx", "arena.json", "x"});
+    CHECK(pictureNames({"a/crypt.lvl", "b/crypt.lvl"}) == std::vector<std::string>{"a-crypt.lvl", "b-crypt.lvl"});
+    CHECK(pictureNames({"a/crypt.lvl", "a/crypt.lvl"}) == std::vector<std::string>{"a-crypt.lvl-1", "a-crypt.lvl-2"});
+    CHECK(pictureNames({"new\nline.lvl"}) == std::vector<std::string>{"new_line"});
+}
+
+TEST_CASE("gnuplot strings hold any text: quotes doubled, control bytes spliced in, backticks inert", "[sweep]") {
+    using deixis::game::gnuplotString;
+    CHECK(gnuplotString("crypt_gen05") == "'crypt_gen05'");
+    CHECK(gnuplotString("bob's") == "'bob''s'");
+    CHECK(gnuplotString("a`touch x`\"b\";c") == "'a`touch x`\"b\";c'");
+    CHECK(gnuplotString("new\nline") == "'new'.\"\\012\".'line'");
+    CHECK(gnuplotString("cr\xc3\xa9\xc3\xa9") == "'cr\xc3\xa9\xc3\xa9'");
 }
