@@ -77,6 +77,7 @@ int runRecord(int argc, char** argv) {
     const std::string storedLevel = game::replayLevelPath(files->levelFound, outPath);
     if (const std::string w = game::replayLevelWarning(storedLevel, outPath); !w.empty()) std::fprintf(stderr, "%s\n", w.c_str());
     game::Recorder recorder(sim, *files, storedLevel, every, digestEvery);
+    recorder.nameBrainsFrom(outPath);
     game::AutopilotState pilot = seed ? game::AutopilotState(*seed) : game::AutopilotState{};  // --seed: its style too
     game::InputCursor cursor(script.runs);
 

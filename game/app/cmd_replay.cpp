@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -98,8 +99,10 @@ int runHeadless(const Options& o, game::ReplayRunner& run) {
         renderer->draw(run.world(), context->width(), context->height(), render::FrameInfo{});
         const render::Image image = render::readFramebuffer(context->gl(), context->width(), context->height());
         context->present();
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%05d.png", frameIndex++);
+        // Named by the tick it shows (tick_000120.png), so a frame says where in the replay it is.
+        char name[40];
+        std::snprintf(name, sizeof name, "/tick_%06u.png", static_cast<unsigned>(run.sim().tickCount()));
+        ++frameIndex;
         std::string error;
         if (!render::writePng(o.renderDir + name, image, &error)) {
             std::fprintf(stderr, "%s\n", error.c_str());
@@ -187,13 +190,33 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
     return report(o, run);
 }
 
+/// `named` (a replay's level path that leads out of the replay's folder and the project's) resolved
+/// relative to the replay's folder, when the file there holds exactly the recorded bytes; else `refused`.
+game::NamedPath recordedLevelOutside(const game::ReplayHeader& header, const std::string& replayFile,
+                                     const game::NamedPath& refused) {
+    if (!game::namedPathTextError(header.levelPath).empty()) return refused;
+    std::error_code ec;
+    const std::filesystem::path candidate =
+        (std::filesystem::absolute(replayFile, ec).parent_path() / header.levelPath).lexically_normal();
+    const std::optional<std::string> bytes = game::readFile(candidate.string());
+    if (!bytes || game::contentHash(*bytes) != header.levelHash) {
+        game::NamedPath out = refused;
+        if (bytes) out.error += " (a level outside them is opened only when it is the recorded file, and it has changed)";
+        return out;
+    }
+    return {candidate.string(), {}};
+}
+
 /// The level and brains a replay names, checked against what it recorded (each refusal one line).
 /// Null with *exitCode set when the replay cannot run.
 std::unique_ptr<game::RunFiles> loadReplayRun(const Options& o, const game::Replay& replay, int* exitCode) {
     std::string levelPath = o.levelOverride;
     if (levelPath.empty()) {
-        // A shared replay may name a level only in its own folder tree or the project's assets/ and levels/.
-        const game::NamedPath where = game::resolveNamedPath(replay.header.levelPath, o.file, game::repoRoot());
+        // A shared replay may name a level in its own folder tree or the project's assets/ and levels/;
+        // elsewhere (`../crypt.lvl`, as `record` stores a level beside the replay's folder) only the very
+        // file it recorded: one whose bytes match the content hash in its header.
+        game::NamedPath where = game::resolveNamedPath(replay.header.levelPath, o.file, game::repoRoot());
+        if (!where.ok()) where = recordedLevelOutside(replay.header, o.file, where);
         if (!where.ok()) {
             std::fprintf(stderr, "%s: error: level path %s\n", o.file.c_str(), ai::printable(where.error).c_str());
             *exitCode = kExitCheckFailed;

@@ -66,6 +66,7 @@ void PlaySession::restart() {
     recorder_ = options_.recordPath.empty()
                     ? nullptr
                     : std::make_unique<game::Recorder>(*sim_, files, game::replayLevelPath(files.levelFound, options_.recordPath));
+    if (recorder_) recorder_->nameBrainsFrom(options_.recordPath);
     // --seed seeds the autopilot's play style too: `play --seed X` replays run X of a sweep.
     pilot_ = options_.seed ? game::AutopilotState(*options_.seed) : game::AutopilotState{};
     cursor_.emplace(script_.runs);

@@ -144,24 +144,35 @@ std::string replayLevelPath(const std::string& levelFound, const std::string& re
         if (e || rel.empty() || *rel.begin() == "..") return std::nullopt;
         return rel.generic_string();
     };
-    fs::path dir = fs::absolute(replayPath, ec).parent_path();
+    const fs::path dir = fs::weakly_canonical(fs::absolute(replayPath, ec).parent_path(), ec);
     if (const auto rel = inside(dir)) return *rel;
-    if (const auto rel = inside(repoRoot())) return *rel;
-    return levelFound;
+    // The project's levels/ and assets/ by their project path, which names the same file in any checkout.
+    for (const std::string_view d : kNamedPathProjectDirs)
+        if (inside(fs::path(repoRoot()) / d)) return *inside(repoRoot());
+    // Anywhere else: relative to the replay's folder, as `replay` reads it (`../crypt.lvl`).
+    const fs::path rel = level.lexically_relative(dir);
+    return rel.empty() ? levelFound : rel.generic_string();
 }
 
 std::string replayLevelWarning(const std::string& levelPath, const std::string& replayPath) {
-    const NamedPath where = resolveNamedPath(levelPath, replayPath, repoRoot());
-    if (where.ok()) return {};
-    return replayPath + ": warning: the level " + ai::printable(levelPath) +
-           " is outside the replay's folder and the project's assets/ and levels/: `deixis replay` will refuse it "
-           "unless given --level (keep a level and its replays together)";
+    // Relative to the replay, any path replays (outside the replay's folder, the recorded content hash
+    // vouches for the file); only a name no path can hold fails.
+    const std::string why = namedPathTextError(levelPath);
+    if (why.empty()) return {};
+    return replayPath + ": warning: the level's path cannot be stored in a replay (" + why +
+           "): `deixis replay` will need --level";
+}
+
+void Recorder::nameBrainsFrom(const std::string& replayPath) {
+    for (std::size_t i = 0; i < replay_.header.brains.size() && i < brainFiles_.size(); ++i)
+        replay_.header.brains[i].path = replayLevelPath(brainFiles_[i], replayPath);
 }
 
 Recorder::Recorder(const Simulation& sim, const RunFiles& files, std::string levelPath, std::uint32_t checkpointInterval,
                    std::uint32_t digestInterval) {
     const World& world = sim.world();
     replay_.header = makeHeader(sim, std::move(levelPath), files.levelBytes, brainStamps(files.brainSources));
+    for (const BrainSource& b : files.brainSources) brainFiles_.push_back(b.path);
     replay_.header.checkpointInterval = checkpointInterval ? checkpointInterval : kDefaultCheckpointInterval;
     // The digest interval must be a multiple of K (the format says so): round up.
     const std::uint32_t k = replay_.header.checkpointInterval;

@@ -50,13 +50,14 @@ std::vector<FileStamp> brainStamps(const std::vector<BrainSource>& brains);
 ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::string_view levelBytes,
                         std::vector<FileStamp> brains);
 
-/// The level path a replay written to `replayPath` should name for the level file at `levelFound`: relative
-/// to the replay's folder when the level lies in it (or below), else relative to the project root when it
-/// lies in the project, else as found. Replay refuses a level path that leads elsewhere
-/// (resolveNamedPath), so a replay and its level travel together.
+/// The level path a replay written to `replayPath` should name for the level file at `levelFound`, as
+/// `replay` reads it: relative to the replay's folder when the level lies in it (or below), else its
+/// project path when it lies in the project's levels/ or assets/, else relative to the replay's folder
+/// with `..` (`record crypt.lvl --out sub/c.replay` stores `../crypt.lvl`; an absolute level path too).
+/// Replay opens a level outside those places only when its bytes match the recorded content hash.
 std::string replayLevelPath(const std::string& levelFound, const std::string& replayPath);
 /// Empty when a replay at `replayPath` naming its level as `levelPath` will replay; else why not, as a
-/// warning to print when recording (the level is elsewhere: replay will need --level).
+/// warning to print when recording (a path holding a control character: replay will need --level).
 std::string replayLevelWarning(const std::string& levelPath, const std::string& replayPath);
 
 /// Records a live run. The simulation must be fresh (tick 0) when the recorder is made.
@@ -67,6 +68,9 @@ public:
     Recorder(const Simulation& sim, const RunFiles& files, std::string levelPath,
              std::uint32_t checkpointInterval = kDefaultCheckpointInterval,
              std::uint32_t digestInterval = kDefaultDigestInterval);
+    /// Names the stamped brain files as replayLevelPath names the level of a replay at `replayPath` (for
+    /// the message of a changed brain; replay finds brains through the level, which names them).
+    void nameBrainsFrom(const std::string& replayPath);
     /// Stores the input of the next tick and returns its quantized form: play the simulation on that.
     TickInput push(TickInput raw);
     /// After sim.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
@@ -81,6 +85,7 @@ public:
 
 private:
     Replay replay_;
+    std::vector<std::string> brainFiles_;  // where the stamped brains were read, for nameBrainsFrom
     std::size_t digestBytes_ = 0;  // file bytes of the digests after tick 0
 };
 

@@ -207,6 +207,14 @@ deixis_cli_test(replay.verify_script EXIT 0 STDOUT_RE "^verified 300 ticks, 5 ch
 # Drawing frames during playback reads a const world: every hash still matches.
 deixis_cli_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify --render ${DEIXIS_REPLAY_OUT}/frames --every 100)
+# Frames are named by the tick they show.
+deixis_cli_test(replay.render_tick_names EXIT 0 STDOUT_RE "wrote 7 frames"
+                COMMAND sh -c "rm -rf '${DEIXIS_REPLAY_OUT}/ticks' && '${DEIXIS_BIN}' replay '${DEIXIS_REPLAY_OUT}/arena.replay' --render '${DEIXIS_REPLAY_OUT}/ticks' --every 100 && test -f '${DEIXIS_REPLAY_OUT}/ticks/tick_000000.png' && test -f '${DEIXIS_REPLAY_OUT}/ticks/tick_000100.png' && test -f '${DEIXIS_REPLAY_OUT}/ticks/tick_000600.png' && ! ls '${DEIXIS_REPLAY_OUT}/ticks' | grep -v '^tick_[0-9]*[.]png$'")
+set_tests_properties(replay.render_tick_names PROPERTIES DEPENDS replay.record)
+# Levels outside the project: record and play --record store paths relative to the replay's folder.
+add_test(NAME replay.paths_outside_project COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/replay_paths_test.sh ${DEIXIS_BIN}
+                                                   ${PROJECT_BINARY_DIR}/test-out/replay_paths ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay.paths_outside_project PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "replay paths test: ok")
 deixis_cli_test(replay.timedemo EXIT 0 STDOUT_RE "^[0-9]+ ticks in [0-9.]+ s \\([0-9]+ ticks/s\\)"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --timedemo)
 # Damaged files: a byte flipped without re-sealing (checksum), and a truncated copy.
@@ -303,6 +311,16 @@ set_tests_properties(launcher.stamps PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESS
 add_test(NAME sweep.shards_jobs_parallel COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_test.sh ${DEIXIS_BIN}
                                                  ${PROJECT_BINARY_DIR}/test-out/sweep ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl)
 set_tests_properties(sweep.shards_jobs_parallel PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep test: ok")
+# Hostile and clashing level names: no shell runs, every picture has its own name in the output directory,
+# nothing is created elsewhere; a missing gnuplot gets the right hint, a failing one is quoted.
+add_test(NAME sweep.hostile_names COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_names_test.sh ${DEIXIS_BIN}
+                                          ${PROJECT_BINARY_DIR}/test-out/sweep_names ${PROJECT_SOURCE_DIR}/levels/tutorial.lvl)
+set_tests_properties(sweep.hostile_names PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep names test: ok")
+# Merges refuse two versions of a level, work from another directory; summary fields; a worst run's
+# command reproduces it; --scale; the heat map of a 400x300 map has a sane size.
+add_test(NAME sweep.merge_summary COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_merge_test.sh ${DEIXIS_BIN}
+                                          ${PROJECT_BINARY_DIR}/test-out/sweep_merge ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.merge_summary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep merge test: ok")
 
 # --- level check: design warnings, brains resolved, the exit-code rule, help texts (designer's loop) ---
 # Warnings only (exit 0), each at the thing it is about; then the brain each monster kind uses.
