@@ -277,6 +277,14 @@ if(TARGET deixis-bench)
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--out;${PROJECT_BINARY_DIR}/test-out/bench"
     -DEXIT=0 "-DSTDOUT_RE=npcs +thr +objects.*sense +think +act +physics +mech +total.*target: AI per NPC.*target: 500 NPCs on 2 threads.*wrote .*frame.csv"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  # The plot of a benchmark written into a directory a shell would misread: gnuplot gets no shell.
+  add_test(NAME bench.frame_plot_hostile_dir COMMAND bash -c [=[
+    set -eu; root=$1; dir="$root/it's \$(touch PWNED) \`touch BT\`"; rm -rf "$root"; mkdir -p "$root"; cd "$root"
+    "$2" frame --quick --out "$dir" > log 2>&1 || { cat log; exit 1; }
+    test -s "$dir/frame.png" || { echo "no frame.png: $(cat log)"; exit 1; }
+    if ls | grep -qE '^(PWNED|BT)$'; then echo "a shell ran"; exit 1; fi
+    echo "bench plot: ok"]=] bash ${PROJECT_BINARY_DIR}/test-out/bench_hostile ${PROJECT_BINARY_DIR}/deixis-bench)
+  set_tests_properties(bench.frame_plot_hostile_dir PROPERTIES PASS_REGULAR_EXPRESSION "bench plot: ok")
   add_test(NAME bench.frame_bad_interval COMMAND ${CMAKE_COMMAND}
     "-DCMD=${PROJECT_BINARY_DIR}/deixis-bench;frame;--quick;--sense-interval;0" -DEXIT=2
     "-DSTDERR_RE=--sense-interval 1..64" -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
