@@ -265,8 +265,8 @@ Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHer
     // otherwise around the walls: the hero along the shared hero field (as always beyond arm's reach,
     // where cell-to-cell steps round corners cleanly), anything else along a short search of its own.
     const Vec2 d = sub(to, from);
-    const bool open = gridLineOfSight(world.grid(), from, to);
-    if (open && (!targetIsHero || len(d) < 1.2f)) return normalized(d);
+    // (A hero beyond arm's reach takes the field whatever the line: no grid walk needed for it.)
+    if ((!targetIsHero || len(d) < 1.2f) && gridLineOfSight(world.grid(), from, to)) return normalized(d);
     const CellPos c = World::cellOf(from);
     const CellPos n = targetIsHero ? heroField_.downhill(world.grid(), c.x, c.y) : localStep(world, c, World::cellOf(to), ps);
     if (n == c) return normalized(d);  // at the target's cell, or no way known: straight is all there is
