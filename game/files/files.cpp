@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -109,26 +110,39 @@ std::optional<std::string> readUserStream(const std::string& path, std::size_t m
 }
 
 bool writeFile(const std::string& path, std::string_view bytes, std::string* error) {
+    // A temporary of this process and call alone (two games saving high scores at once must not write
+    // into one temporary), flushed to the disk before the rename, so a crash leaves the old file or
+    // the new one, never a mix.
+    static std::atomic<unsigned> calls{0};
     std::error_code ec;
     const fs::path target(path);
     if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-    const fs::path temp = target.string() + ".part";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (out) out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (out) out.flush();
-        if (!out) {
-            fs::remove(temp, ec);
-            if (error) *error = path + ": error: cannot write the file";
-            return false;
-        }
-    }
-    fs::rename(temp, target, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        if (error) *error = path + ": error: cannot write the file";
+    const std::string temp = target.string() + ".part." + std::to_string(::getpid()) + "." + std::to_string(calls++);
+    const auto fail = [&](const char* what) {
+        if (error) *error = path + ": error: cannot write the file (" + what + ": " + std::strerror(errno) + ")";
+        ::unlink(temp.c_str());
+        return false;
+    };
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        if (error) *error = path + ": error: cannot write the file (" + std::strerror(errno) + ")";
         return false;
     }
+    for (std::size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            ::close(fd);
+            return fail("write");
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system that cannot sync (tmpfs on some kernels)
+        ::close(fd);
+        return fail("fsync");
+    }
+    if (::close(fd) != 0) return fail("close");
+    if (::rename(temp.c_str(), path.c_str()) != 0) return fail("rename");
     return true;
 }
 

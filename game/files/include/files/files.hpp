@@ -22,8 +22,10 @@ std::optional<std::string> readFile(const std::string& path, std::string* error 
 std::optional<std::string> readUserStream(const std::string& path, std::size_t maxBytes, std::string* error = nullptr);
 
 /// Writes `bytes` to `path`, creating missing parent directories. The bytes go to a temporary file
-/// next to it first, renamed over the target when complete, so an interrupted write never leaves a
-/// half-written file (a replay or a converted level) behind. false with a one-line reason on failure.
+/// next to it first (its own per process and call: `path.part.<pid>.<n>`), synced and renamed over the
+/// target when complete, so an interrupted write never leaves a half-written file (a replay, a level,
+/// a high-score table) behind, and two writers at once leave one whole version. false with a one-line
+/// reason on failure.
 bool writeFile(const std::string& path, std::string_view bytes, std::string* error = nullptr);
 inline bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes, std::string* error = nullptr) {
     return writeFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error);
