@@ -11,4 +11,5 @@ add_subdirectory(replay)  # deixis_replay: the replay format, recording and re-s
 add_subdirectory(input)   # deixis_input:  the autopilot and input scripts
 add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or an OSMesa buffer
 add_subdirectory(sweep)   # deixis_sweep:  balance sweeps: many seeded runs, summaries, pictures
+add_subdirectory(scores)  # deixis_scores: high-score tables, saved under a lock through a temporary and a rename
 add_subdirectory(app)     # deixis:        the command line
