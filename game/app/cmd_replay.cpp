@@ -13,6 +13,7 @@
 
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
+#include "replay_load.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 #include "level/brain_files.hpp"
@@ -190,69 +191,6 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
     return report(o, run);
 }
 
-/// `named` (a replay's level path that leads out of the replay's folder and the project's) resolved
-/// relative to the replay's folder, when the file there holds exactly the recorded bytes; else `refused`.
-game::NamedPath recordedLevelOutside(const game::ReplayHeader& header, const std::string& replayFile,
-                                     const game::NamedPath& refused) {
-    if (!game::namedPathTextError(header.levelPath).empty()) return refused;
-    std::error_code ec;
-    const std::filesystem::path candidate =
-        (std::filesystem::absolute(replayFile, ec).parent_path() / header.levelPath).lexically_normal();
-    const std::optional<std::string> bytes = game::readFile(candidate.string());
-    if (!bytes || game::contentHash(*bytes) != header.levelHash) {
-        game::NamedPath out = refused;
-        if (bytes) out.error += " (a level outside them is opened only when it is the recorded file, and it has changed)";
-        return out;
-    }
-    return {candidate.string(), {}};
-}
-
-/// The level and brains a replay names, checked against what it recorded (each refusal one line).
-/// Null with *exitCode set when the replay cannot run.
-std::unique_ptr<game::RunFiles> loadReplayRun(const Options& o, const game::Replay& replay, int* exitCode) {
-    std::string levelPath = o.levelOverride;
-    if (levelPath.empty()) {
-        // A shared replay may name a level in its own folder tree or the project's assets/ and levels/;
-        // elsewhere (`../crypt.lvl`, as `record` stores a level beside the replay's folder) only the very
-        // file it recorded: one whose bytes match the content hash in its header.
-        game::NamedPath where = game::resolveNamedPath(replay.header.levelPath, o.file, game::repoRoot());
-        if (!where.ok()) where = recordedLevelOutside(replay.header, o.file, where);
-        if (!where.ok()) {
-            std::fprintf(stderr, "%s: error: level path %s\n", o.file.c_str(), ai::printable(where.error).c_str());
-            *exitCode = kExitCheckFailed;
-            return nullptr;
-        }
-        levelPath = where.path;
-    }
-    game::RunFilesLoad load = game::loadRunFiles(levelPath);
-    *exitCode = load.exitCode;
-    if (load.levelUnreadable) {
-        std::fprintf(stderr, "%s: error: level %s is missing (cannot read it)\n", o.file.c_str(),
-                     ai::printable(o.levelOverride.empty() ? replay.header.levelPath : levelPath).c_str());
-        return nullptr;
-    }
-    for (const ai::Diagnostic& d : load.diagnostics) {
-        if (d.severity != ai::Severity::Error) continue;
-        if (load.exitCode == kExitUsage)  // a brain file the level names cannot be read
-            std::fprintf(stderr, "%s: error: brain file missing: %s\n", o.file.c_str(), ai::format(d).c_str());
-        else
-            std::fprintf(stderr, "%s\n", ai::format(d).c_str());
-    }
-    if (!load.files) return nullptr;
-    for (const game::Compatibility& c : {game::checkCompatibility(replay.header, load.files->levelBytes),
-                                         game::checkBrains(replay.header, load.files->brainSources)}) {
-        if (c.ok) continue;
-        if (!o.force || !c.forcible) {
-            std::fprintf(stderr, "%s: error: %s%s\n", o.file.c_str(), c.message.c_str(),
-                         c.forcible ? " (--force tries anyway)" : "");
-            *exitCode = kExitCheckFailed;
-            return nullptr;
-        }
-        std::fprintf(stderr, "%s: warning: %s; trying anyway (--force)\n", o.file.c_str(), c.message.c_str());
-    }
-    return std::move(load.files);
-}
-
 int runReplay(int argc, char** argv) {
     CLI::App cli{"Plays a replay in the window, or re-simulates it headless to verify, render frames or time it.",
                  "deixis replay"};
@@ -271,21 +209,11 @@ int runReplay(int argc, char** argv) {
     addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
     // Initialization: the file, then everything it depends on, each refusal one line.
-    std::string why;
-    const std::optional<std::string> bytes = game::readFile(o.file, &why);
-    if (!bytes) {
-        std::fprintf(stderr, "%s: error: cannot read replay file: %s\n", o.file.c_str(), why.c_str());
-        return kExitUsage;
-    }
-    const game::ReplayParse parsed = game::parseReplay(
-        std::span(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()), o.file);
-    if (!parsed.replay) {
-        std::fprintf(stderr, "%s\n", ai::format(parsed.error).c_str());
-        return kExitCheckFailed;
-    }
-    const game::Replay& replay = *parsed.replay;
     int rc = kExitOk;
-    const std::unique_ptr<game::RunFiles> files = loadReplayRun(o, replay, &rc);
+    const std::optional<game::Replay> loaded = readReplayFile(o.file, &rc);
+    if (!loaded) return rc;
+    const game::Replay& replay = *loaded;
+    const std::unique_ptr<game::RunFiles> files = loadReplayRun(o.file, o.levelOverride, o.force, replay, &rc);
     if (!files) return rc;
     const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
     game::NpcOptions options;

@@ -53,6 +53,22 @@ void NpcSystem::actRange(World& world, int part) {
     }
 }
 
+int resourceRequests(const NpcBrainDef& d, std::span<const ai::BehaviorChoice> choice, std::span<ai::ResourceRequest> out) {
+    int n = 0;
+    for (std::size_t i = 0; i < choice.size(); ++i) {
+        if (!choice[i].active()) continue;
+        const LeafBehavior lb = d.leaf[i];
+        for (const ai::ResourceRequestDecl& r : d.brain.spec.behaviors[i].resources) {
+            if (static_cast<std::size_t>(n) == out.size()) return n;
+            const bool lookAhead = r.resource == d.gaze && (lb == LeafBehavior::Flee || lb == LeafBehavior::Wander);
+            out[static_cast<std::size_t>(n++)] = {static_cast<int>(i), r.resource,
+                                                  std::fabs(choice[i].strength) * static_cast<float>(r.priority),
+                                                  lookAhead ? -1 : choice[i].slot};
+        }
+    }
+    return n;
+}
+
 void NpcSystem::arbitrate(NpcPopulation& p, int npc, int part, PartScratch& ps) {
     // Requests: each active behavior asks for its declared resources at |strength| x declared priority.
     // Fleeing and wandering point the gaze where they run (slot -1); the others at their target.
@@ -60,18 +76,8 @@ void NpcSystem::arbitrate(NpcPopulation& p, int npc, int part, PartScratch& ps) 
     const int nb = d.behaviorCount();
     const ai::BehaviorChoice* choice = p.choices.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(nb);
     std::vector<ai::ResourceRequest>& req = ps.requests;  // sized kMaxRequests once: no per-NPC initialization
-    int nreq = 0;
-    for (int i = 0; i < nb; ++i) {
-        if (!choice[i].active()) continue;
-        const LeafBehavior lb = d.leaf[static_cast<std::size_t>(i)];
-        for (const ai::ResourceRequestDecl& r : d.brain.spec.behaviors[static_cast<std::size_t>(i)].resources) {
-            if (nreq == kMaxRequests) break;
-            const bool lookAhead = r.resource == d.gaze && (lb == LeafBehavior::Flee || lb == LeafBehavior::Wander);
-            req[static_cast<std::size_t>(nreq++)] = {i, r.resource,
-                                                     std::fabs(choice[i].strength) * static_cast<float>(r.priority),
-                                                     lookAhead ? -1 : choice[i].slot};
-        }
-    }
+    const int nreq = resourceRequests(d, std::span<const ai::BehaviorChoice>(choice, static_cast<std::size_t>(nb)),
+                                      std::span<ai::ResourceRequest>(req.data(), static_cast<std::size_t>(kMaxRequests)));
     const int nr = p.arbiter.resources();
     std::span<ai::ResourceGrant> grants(p.grants.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(nr),
                                         static_cast<std::size_t>(nr));

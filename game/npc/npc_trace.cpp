@@ -88,6 +88,12 @@ std::string NpcSystem::traceText(const World& world, std::uint32_t entityIndex) 
     return std::string(monsterKindName(p.kind())) + " #" + std::to_string(entityIndex) + "\n" + ai::dumpText(d.view, d.names);
 }
 
+std::pair<const NpcPopulation*, int> NpcSystem::mindOf(const World& world, std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r || !world.aliveAt(entityIndex) || world.idAt(entityIndex).generation != r->generation) return {nullptr, -1};
+    return {kinds_[static_cast<std::size_t>(r->kind)].get(), r->npc};
+}
+
 std::string NpcSystem::activeBehavior(std::uint32_t entityIndex) const {
     const Ref* r = ref(entityIndex);
     if (!r) return {};

@@ -4,10 +4,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "deixis/ai/arbiter.hpp"
 #include "deixis/ai/brain.hpp"
 #include "level/brain_files.hpp"
 #include "npc/npc_perception.hpp"
@@ -50,6 +52,13 @@ struct NpcBrainDef {
     int behaviorCount() const { return static_cast<int>(leaf.size()); }
     int functionCount() const { return static_cast<int>(functions.size()); }
 };
+
+/// The resource requests of one NPC's active behaviours this tick, as act makes them: each active behaviour
+/// asks for each resource it declares at |strength| x the declared priority, pointing the gaze at its target
+/// slot (fleeing and wandering look where they run: slot -1). `choices` has one entry per behaviour; returns
+/// how many requests were written into `out` (at most out.size()).
+int resourceRequests(const NpcBrainDef& def, std::span<const ai::BehaviorChoice> choices,
+                     std::span<ai::ResourceRequest> out);
 
 /// A compiled brain, or why there is none. Warnings come back with a brain too.
 struct NpcBrainBuild {

@@ -130,6 +130,9 @@ public:
     std::vector<EntityId> memoryOf(const World& world, std::uint32_t entityIndex) const;
     /// Working-memory slot count and occupancy of a monster (tests): {slots, occupied}; {0,0} if none.
     std::pair<int, int> memoryUse(std::uint32_t entityIndex) const;
+    /// The population and NPC index of the monster in entity slot `entityIndex` when it is alive and has a
+    /// mind (`deixis why`, tools); {nullptr, -1} otherwise.
+    std::pair<const NpcPopulation*, int> mindOf(const World& world, std::uint32_t entityIndex) const;
     /// The population of one kind, or null when the kind has no brain.
     const NpcPopulation* population(MonsterKind kind) const { return kinds_[static_cast<std::size_t>(kind)].get(); }
     /// Parts of the NPC phases that ran on worker threads so far (0 with one thread or few NPCs).
