@@ -64,13 +64,15 @@ game::WhyAnswer explain(const Options& o, const game::Simulation& sim) {
 }
 
 int whyReplay(const Options& o) {
+    for (const char* ext : {".lvl", ".tmx", ".tmj", ".json"})
+        if (o.source.ends_with(ext)) {
+            std::fprintf(stderr, "deixis why: %s is a level: say who plays the hero (--autopilot or --input FILE), or give a replay\n",
+                         o.source.c_str());
+            return kExitUsage;
+        }
     int rc = kExitOk;
     const std::optional<game::Replay> replay = readReplayFile(o.source, &rc);
-    if (!replay) {
-        if (rc == kExitCheckFailed && !o.source.ends_with(".replay"))
-            std::fprintf(stderr, "%s: a level needs --autopilot or --input FILE\n", o.source.c_str());
-        return rc;
-    }
+    if (!replay) return rc;
     if (o.tick > replay->finalTick) {
         std::fprintf(stderr, "%s: error: tick %u is past the end of the replay (%u ticks)\n", o.source.c_str(), o.tick,
                      replay->finalTick);

@@ -72,6 +72,7 @@ std::string slotText(const Mind& m, int slot) {
     const SlotObject& so = m.object(slot);
     std::string s = "slot " + std::to_string(slot) + " = " + objectLabel(m, so) + " at " + metres(so.distance);
     if ((m.visible >> slot) & 1u) s += ", visible";
+    else if (so.seenTick + 1 < m.tick) s += " (as last seen, at tick " + std::to_string(so.seenTick) + ")";
     return s;
 }
 
@@ -95,14 +96,14 @@ std::string sensorNote(const Mind& m, ai::Atom a) {
     const SlotObject& so = m.object(a.slot);
     switch (sensor) {
         case kSenseVisible:
-            s += (m.visible >> a.slot) & 1u ? " (in sight at the last full sense)" : " (not in sight; seen at tick " + std::to_string(so.seenTick) + ")";
+            s += (m.visible >> a.slot) & 1u ? " (in sight at the last full sense)" : " (not in sight at the last full sense)";
             break;
-        case kSenseHeard: s += " (heard: within the " + metres(r) + " perception radius)"; break;
-        case kSenseNear: s += " (near: within " + metres(kNearDistance) + ")"; break;
-        case kSenseTouching: s += " (touching: within " + metres(body.radius + so.radius + kTouchSlack) + ")"; break;
-        case kSenseFar: s += " (far: at least " + metres(kFarFraction * r) + ")"; break;
-        case kSenseLost: s += " (last seen at tick " + std::to_string(so.seenTick) + ")"; break;
-        case kSenseWatched: s += " (watched: inside its gaze cone)"; break;
+        case kSenseHeard: s += " (heard means within the " + metres(r) + " perception radius)"; break;
+        case kSenseNear: s += " (near means within " + metres(kNearDistance) + ")"; break;
+        case kSenseTouching: s += " (touching means within " + metres(body.radius + so.radius + kTouchSlack) + ")"; break;
+        case kSenseFar: s += " (far means at least " + metres(kFarFraction * r) + " away)"; break;
+        case kSenseLost: s += " (lost means unseen for " + std::to_string(kLostTicks) + " ticks, or its last place reached)"; break;
+        case kSenseWatched: s += " (watched means inside its gaze cone)"; break;
         default: break;
     }
     return s;
@@ -129,18 +130,18 @@ json ruleJson(const Mind& m, int rule) {
     return {{"at", m.at(r.line)}, {"text", ai::ruleText(m.spec(), r)}};
 }
 
-json proofJson(const Mind& m, const ai::ProofNode& n) {
+json proofJson(const Mind& m, const ai::ProofNode& n, bool failedParent = false) {
     json j = {{"atom", ai::atomLabel(m.spec(), n.atom)}, {"negated", n.negated}, {"truth", n.truth},
               {"holds", n.holds()}, {"kind", kindName(n.kind)}, {"slot", n.atom.slot}};
     if (n.kind == ai::ProofKind::Sensor) j["world"] = sensorNote(m, n.atom);
     if (n.rule >= 0) j["rule"] = ruleJson(m, n.rule);
-    if (n.fromRule >= 0 && n.kind != ai::ProofKind::Rule) j["in_rule"] = ruleJson(m, n.fromRule);
+    if (failedParent) j["fails_rule"] = ruleJson(m, n.fromRule);  // the rule this literal made fail
     json also = json::array();
     for (int r : n.alsoBy) also.push_back(ruleJson(m, r));
     if (!also.empty()) j["also_by"] = also;
     if (n.repeated) j["repeated"] = true;
     json kids = json::array();
-    for (const ai::ProofNode& c : n.children) kids.push_back(proofJson(m, c));
+    for (const ai::ProofNode& c : n.children) kids.push_back(proofJson(m, c, n.kind == ai::ProofKind::Failed));
     j["children"] = kids;
     return j;
 }
