@@ -330,6 +330,14 @@ add_test(NAME sweep.merge_summary COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_m
                                           ${PROJECT_BINARY_DIR}/test-out/sweep_merge ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.merge_summary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep merge test: ok")
 
+# --- why: a monster's reasons at one tick (issue 22) ------------------------------------------------
+# On the golden dungeon replay: grunt #31's chase at tick 818 (goal path, proof down to the sensors,
+# grants), --json parsed by jq and compared with the text, --not one tick later when it stopped, bad
+# input as one stderr line with exit 1 or 2, and the level with the autopilot giving the same answer.
+add_test(NAME cli.why_dungeon COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/why_test.sh ${DEIXIS_BIN}
+                                      ${PROJECT_BINARY_DIR}/test-out/why ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.why_dungeon PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "why test: ok")
+
 # --- level check: design warnings, brains resolved, the exit-code rule, help texts (designer's loop) ---
 # Warnings only (exit 0), each at the thing it is about; then the brain each monster kind uses.
 deixis_cli_test(cli.level_check_design EXIT 0
