@@ -220,6 +220,8 @@ std::string pathText(const Mind& m, const ai::BehaviorExplanation& be, const ai:
         if (spec.predicates[static_cast<std::size_t>(g.predicate)].arity == 0 && be.slot != 0)
             return s + ": a self goal (slot 0 only)";
         if (!m.held(be.slot)) return s + ": not asserted, slot " + std::to_string(be.slot) + " is empty";
+        if (path.condition.predicate >= 0)
+            return s + ": " + ai::atomLabel(spec, path.condition, path.conditionNegated) + " holds, but its scale function is 0 there";
         return s + ": not asserted, its condition " +
                ai::atomLabel(spec, {g.when, spec.predicates[static_cast<std::size_t>(g.when)].arity == 0 ? -1 : be.slot}, g.whenNegated) +
                " does not hold";
@@ -279,15 +281,19 @@ void behaviorPart(const Mind& m, int b, int slot, bool all, std::string& text, j
     in.lastUsed = m.p->memory.lastUsedRow(m.npc);
     const ai::BehaviorExplanation be = ai::explainBehavior(in, b, slot);
     const std::string& name = spec.behaviors[static_cast<std::size_t>(b)].name;
-    const bool chosen = be.choice.active() && be.choice.slot == slot;
+    // The choice the tick made (act has since marked the granted slots used, so a recomputed tie-break
+    // could differ).
+    const ai::BehaviorChoice& made = m.p->choices[static_cast<std::size_t>(m.npc) * static_cast<std::size_t>(m.def->behaviorCount()) +
+                                                  static_cast<std::size_t>(b)];
+    const bool chosen = made.active() && made.slot == slot;
     const int achieves = spec.behaviors[static_cast<std::size_t>(b)].achieves;
     const bool self = spec.predicates[static_cast<std::size_t>(achieves)].arity == 0;  // its slot means nothing
     text += "behaviour " + name + (self ? " (about the monster itself)" : " on " + slotText(m, slot)) + ": strength " + number(be.strength);
     text += chosen ? " (its target this tick)\n"
-                   : be.choice.active() ? " (its target this tick is slot " + std::to_string(be.choice.slot) + ")\n"
+                   : made.active() ? " (its target this tick is slot " + std::to_string(made.slot) + ")\n"
                                         : " (inactive this tick)\n";
     json j = {{"behavior", name}, {"slot", slot}, {"self", self}, {"strength", be.strength}, {"chosen", chosen},
-              {"target_slot", be.choice.active() ? json(be.choice.slot) : json(nullptr)}};
+              {"target_slot", made.active() ? json(made.slot) : json(nullptr)}};
     json paths = json::array();
     json conditions = json::array();
     std::vector<int> explained;
@@ -389,20 +395,13 @@ std::vector<int> slotsFor(const Mind& m, const ai::BehaviorChoice& c) {
     return out;
 }
 
-}  // namespace
-
-WhyAnswer explainMonster(const NpcSystem& npcs, const World& world, std::uint32_t entityIndex, const WhyQuery& query) {
-    WhyAnswer a;
-    const auto [pop, npc] = npcs.mindOf(world, entityIndex);
-    if (!pop) {
-        a.error = world.aliveAt(entityIndex) ? "entity " + std::to_string(entityIndex) + " is a " + entityKindName(world.kindAt(entityIndex)) + ", not a monster with a brain"
-                                             : "no live monster with id " + std::to_string(entityIndex);
-        return a;
-    }
-    Mind m;
+/// Reads one NPC's mind as the last tick left it; goal strengths are recomputed for it alone (evaluateBatch
+/// keeps only the choices), as traces do.
+void readMind(const NpcPopulation& pop, int npc, const World& world, std::uint32_t entityIndex, const WhyQuery& query,
+              Mind& m) {
     m.world = &world;
-    m.p = pop;
-    m.def = &pop->brain();
+    m.p = &pop;
+    m.def = &pop.brain();
     m.npc = npc;
     m.entity = entityIndex;
     m.tick = world.tickCount();
@@ -412,20 +411,21 @@ WhyAnswer explainMonster(const NpcSystem& npcs, const World& world, std::uint32_
         const std::filesystem::path rel = std::filesystem::path(m.file).lexically_relative(query.relativeTo);
         if (!rel.empty() && *rel.begin() != "..") m.file = rel.generic_string();
     }
-    for (int pr = 0; pr < pop->stride; ++pr) m.masks.push_back(pop->executor->mask(npc, pr));
-    m.occupied = pop->memory.occupied(npc);
-    m.visible = pop->visible[static_cast<std::size_t>(npc)] & m.occupied;
-    // evaluateBatch keeps only the choices: the strengths of this one NPC are recomputed, as traces do.
+    for (int pr = 0; pr < pop.stride; ++pr) m.masks.push_back(pop.executor->mask(npc, pr));
+    m.occupied = pop.memory.occupied(npc);
+    m.visible = pop.visible[static_cast<std::size_t>(npc)] & m.occupied;
     const ai::GoalNetwork& goals = *m.def->brain.goals;
     m.scratch = goals.makeScratch();
-    goals.evaluate(m.masks.data(), nullptr, m.def->functionCount() > 0 ? pop->functions.row(npc) : nullptr, m.scratch, m.occupied);
-    const ai::BrainSpec& spec = m.spec();
+    goals.evaluate(m.masks.data(), nullptr, m.def->functionCount() > 0 ? pop.functions.row(npc) : nullptr, m.scratch, m.occupied);
+}
 
-    std::string text = std::string(monsterKindName(pop->kind())) + " #" + std::to_string(entityIndex) + " after tick " +
-                       std::to_string(m.tick) + " (brain " + m.file + ")\n";
+/// The heading and the working memory.
+json memoryPart(const Mind& m, const WhyQuery& query, std::string& text) {
+    text = std::string(monsterKindName(m.p->kind())) + " #" + std::to_string(m.entity) + " after tick " +
+           std::to_string(m.tick) + " (brain " + m.file + ")\n";
     text += "memory:";
     json slots = json::array();
-    for (int s = 0; s < pop->slots; ++s) {
+    for (int s = 0; s < m.p->slots; ++s) {
         if (!m.held(s)) continue;
         const SlotObject& so = m.object(s);
         text += " " + slotText(m, s) + ";";
@@ -436,50 +436,74 @@ WhyAnswer explainMonster(const NpcSystem& npcs, const World& world, std::uint32_
     else text.pop_back();
     text += "\n";
     const NpcBody& body = m.body();
-    json j = {{"tick", m.tick}, {"entity", entityIndex}, {"kind", monsterKindName(pop->kind())}, {"brain", m.file},
-              {"position", {body.position.x, body.position.y}}, {"memory", slots},
-              {"query", {{"atom", query.atom.empty() ? json(nullptr) : json(query.atom)}, {"not", query.whyNot}}}};
-    json behaviors = json::array();
-    const std::size_t nb = static_cast<std::size_t>(m.def->behaviorCount());
-    const ai::BehaviorChoice* choice = pop->choices.data() + static_cast<std::size_t>(npc) * nb;
+    return {{"tick", m.tick}, {"entity", m.entity}, {"kind", monsterKindName(m.p->kind())}, {"brain", m.file},
+            {"position", {body.position.x, body.position.y}}, {"memory", slots},
+            {"query", {{"atom", query.atom.empty() ? json(nullptr) : json(query.atom)}, {"not", query.whyNot}}}};
+}
 
-    if (!query.atom.empty()) {
-        // A behaviour by name (`chase`, `chase(0)`), else a predicate atom of the brain.
-        const std::string& t = query.atom;
-        const std::string name = t.substr(0, t.find('('));
-        const int b = ai::findBehavior(spec, name.substr(0, name.find_last_not_of(' ') + 1));
-        if (b >= 0 && spec.findPredicate(name) < 0) {
-            std::vector<int> on = slotsFor(m, choice[b]);
-            if (t.find('(') != std::string::npos) {
-                std::string arg = t.substr(t.find('(') + 1);
-                if (!arg.empty() && arg.back() == ')') arg.pop_back();
-                const bool digits = !arg.empty() && arg.size() <= 2 && std::all_of(arg.begin(), arg.end(), [](char c) { return c >= '0' && c <= '9'; });
-                if (!digits || std::stoi(arg) >= pop->slots) {
-                    a.error = "atom '" + t + "': the argument must be a slot number 0.." + std::to_string(pop->slots - 1);
-                    return a;
-                }
-                on = {std::stoi(arg)};
-            }
-            const bool active = choice[b].active() && (t.find('(') == std::string::npos || choice[b].slot == on.front());
-            if (query.whyNot && active) text += name + " is active, not inactive: why it is\n";
-            if (!query.whyNot && !active) text += name + " is not active there: why not\n";
-            for (int s : on) behaviorPart(m, b, s, !active || query.whyNot, text, behaviors);
-        } else {
-            const ai::AtomParse parsed = ai::parseAtom(spec, t, pop->slots);
-            if (!parsed.ok) {
-                a.error = parsed.error;
-                return a;
-            }
-            const ai::ProofNode proof = explain(m, parsed.atom);
-            if (query.whyNot && proof.truth) text += ai::atomLabel(spec, parsed.atom) + " is true, not false: its proof\n";
-            if (!query.whyNot && !proof.truth) text += ai::atomLabel(spec, parsed.atom) + " is false: what failed\n";
-            std::string tree;
-            proofText(m, proof, 0, tree, true);
-            text += tree;
-            j["atoms"] = json::array({proofJson(m, proof)});
+/// ATOM: a behaviour by name (`chase`, `chase(0)`), else a predicate atom of the brain. False with `error`
+/// set when it names nothing the brain has.
+bool atomPart(const Mind& m, const WhyQuery& query, std::string& text, json& j, json& behaviors, std::string& error) {
+    const ai::BrainSpec& spec = m.spec();
+    const ai::BehaviorChoice* choice = m.p->choices.data() + static_cast<std::size_t>(m.npc) * static_cast<std::size_t>(m.def->behaviorCount());
+    const std::string& t = query.atom;
+    const std::size_t open = t.find('(');
+    std::string name = t.substr(0, open);
+    name = name.substr(0, name.find_last_not_of(' ') + 1);
+    const int b = ai::findBehavior(spec, name);
+    if (b < 0 || spec.findPredicate(name) >= 0) {
+        const ai::AtomParse parsed = ai::parseAtom(spec, t, m.p->slots);
+        if (!parsed.ok) {
+            error = parsed.error;
+            return false;
         }
+        const ai::ProofNode proof = explain(m, parsed.atom);
+        if (query.whyNot && proof.truth) text += ai::atomLabel(spec, parsed.atom) + " is true, not false: its proof\n";
+        if (!query.whyNot && !proof.truth) text += ai::atomLabel(spec, parsed.atom) + " is false: what failed\n";
+        proofText(m, proof, 0, text, true);
+        j["atoms"] = json::array({proofJson(m, proof)});
+        return true;
+    }
+    std::vector<int> on = slotsFor(m, choice[b]);
+    if (open != std::string::npos) {
+        std::string arg = t.substr(open + 1);
+        if (!arg.empty() && arg.back() == ')') arg.pop_back();
+        const bool digits = !arg.empty() && arg.size() <= 2 && std::all_of(arg.begin(), arg.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits || std::stoi(arg) >= m.p->slots) {
+            error = "atom '" + t + "': the argument must be a slot number 0.." + std::to_string(m.p->slots - 1);
+            return false;
+        }
+        on = {std::stoi(arg)};
+    }
+    const bool active = choice[b].active() && (open == std::string::npos || choice[b].slot == on.front());
+    if (query.whyNot && active) text += name + " is active, not inactive: why it is\n";
+    if (!query.whyNot && !active) text += name + " is not active there: why not\n";
+    for (int s : on) behaviorPart(m, b, s, !active || query.whyNot, text, behaviors);
+    return true;
+}
+
+}  // namespace
+
+WhyAnswer explainMonster(const NpcSystem& npcs, const World& world, std::uint32_t entityIndex, const WhyQuery& query) {
+    WhyAnswer a;
+    const auto [pop, npc] = npcs.mindOf(world, entityIndex);
+    if (!pop) {
+        a.error = world.aliveAt(entityIndex) ? "entity " + std::to_string(entityIndex) + " is a " +
+                                                   entityKindName(world.kindAt(entityIndex)) + ", not a monster with a brain"
+                                             : "no live monster with id " + std::to_string(entityIndex);
+        return a;
+    }
+    Mind m;
+    readMind(*pop, npc, world, entityIndex, query, m);
+    std::string text;
+    json j = memoryPart(m, query, text);
+    json behaviors = json::array();
+    if (!query.atom.empty()) {
+        if (!atomPart(m, query, text, j, behaviors, a.error)) return a;
     } else {
         // The active behaviours, strongest first (as the arbiter sees them), or with --not the inactive ones.
+        const std::size_t nb = static_cast<std::size_t>(m.def->behaviorCount());
+        const ai::BehaviorChoice* choice = pop->choices.data() + static_cast<std::size_t>(npc) * nb;
         std::vector<int> order;
         for (std::size_t b = 0; b < nb; ++b)
             if (choice[b].active() != query.whyNot) order.push_back(static_cast<int>(b));
