@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
@@ -26,7 +27,8 @@ constexpr std::uint32_t kMaxTicks = 100'000'000;
 void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
     cli.add_option("level", opt.levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json)");
     cli.add_flag("--headless", opt.headless, "no window: simulate with OSMesa rendering (automatic without a display)");
-    auto* autoOpt = cli.add_flag("--autopilot", opt.autopilot, "the autopilot plays the hero (also in a window)");
+    auto* autoOpt = cli.add_flag("--autopilot", opt.autopilot,
+                                 "[PLAYERS] the autopilot plays every hero, or only PLAYERS (2, 2-4, 1,3); also in a window");
     auto* inputOpt = cli.add_option("--input", opt.inputPath, "script of per-tick inputs (text, see the README)");
     autoOpt->excludes(inputOpt);
     cli.add_flag("--watch", opt.watch,
@@ -43,6 +45,7 @@ void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
         ->expected(2);
     cli.add_flag("--overlay", opt.overlay,
                  "draw what the monsters think (F1: memory lines, behaviour labels), also into --screenshot");
+    addPlayersOption(cli, opt.players);
     addThreadsOption(cli, opt.threads);
 }
 
@@ -73,6 +76,7 @@ std::unique_ptr<render::RenderContext> openWindow(const PlayOptions& opt, const 
 int runPlay(int argc, char** argv) {
     CLI::App cli{"Plays LEVEL (default levels/tutorial.lvl) in a window, or headless when there is no display.\n"
                  "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P pauses, R restarts, Esc quits,\n"
+                 "With --players 2: player 1 WASD + space/E, player 2 arrows + right Ctrl (fire) / right Shift (use).\n"
                  "F1 shows what the monsters perceive, F12 saves a screenshot. In a window, saving the level or a\n"
                  "brain file reloads it (live editing; --watch does the same headless). Started on files that\n"
                  "do not load, a window or --watch shows their problems and waits for a save that fixes them.\n"
@@ -80,13 +84,26 @@ int runPlay(int argc, char** argv) {
                  "deixis play"};
     PlayOptions opt;
     addPlayOptions(cli, opt);
-    if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "play")) return *rc;
+    std::vector<std::string> args;
+    std::string pilotSet;
+    std::vector<char*> argvNow = takeAutopilotPlayers(argc, argv, args, &pilotSet);
+    if (const std::optional<int> rc = parseCommandLine(cli, static_cast<int>(argvNow.size()), argvNow.data(), "play")) return *rc;
+    if (!pilotSet.empty()) {
+        std::string why;
+        const std::optional<std::uint32_t> set = parsePlayerSet(pilotSet, opt.players, &why);
+        if (!set) {
+            std::fprintf(stderr, "deixis play: %s (try deixis play --help)\n", why.c_str());
+            return kExitUsage;
+        }
+        opt.piloted = *set;
+    }
     int rc = kExitOk;
     game::InputScript script;
     if (!opt.inputPath.empty()) {
         std::optional<game::InputScript> loaded = loadInputScript(opt.inputPath, &rc);
         if (!loaded) return rc;
         script = std::move(*loaded);
+        if (!checkScriptPlayers(script, opt.inputPath, opt.players)) return kExitUsage;
     }
     // The level and its brains, read and compiled once: every restart (R) builds on the same files.
     game::RunFilesLoad load = game::loadRunFiles(opt.levelPath);
@@ -116,9 +133,10 @@ int runPlay(int argc, char** argv) {
         opt.screenshotPath = game::ownOutputPath(game::OwnOutput::Picture, "last.png");
         opt.recordPath = game::ownOutputPath(game::OwnOutput::Data, "last.replay");
     }
-    const InputSource source = !opt.inputPath.empty() ? InputSource::Script
-                               : (opt.autopilot || headless) ? InputSource::Autopilot
-                                                             : InputSource::Keyboard;
+    // `--autopilot 2-4` in a window: the autopilot drives those, the keyboard the rest.
+    const InputSource source = !opt.inputPath.empty()                          ? InputSource::Script
+                               : ((opt.autopilot && opt.piloted == 0) || headless) ? InputSource::Autopilot
+                                                                               : InputSource::Keyboard;
     const std::uint64_t scriptTicks = script.ticks();
     if (opt.watch) std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each live-editing event as it happens
     PlaySession session(std::move(files), opt, source, std::move(script), warnings);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli_parse.hpp"
 #include "app/command.hpp"
@@ -34,7 +35,8 @@ int runRecord(int argc, char** argv) {
     std::optional<std::uint64_t> seed;
     int threads = 1;
     cli.add_option("level", levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json)")->required();
-    auto* autoOpt = cli.add_flag("--autopilot", useAutopilot, "the autopilot plays the hero");
+    int players = 1;
+    auto* autoOpt = cli.add_flag("--autopilot", useAutopilot, "[PLAYERS] the autopilot plays every hero, or only PLAYERS (2, 2-4, 1,3)");
     auto* inputOpt = cli.add_option("--input", inputPath, "script of per-tick inputs (text)");
     autoOpt->excludes(inputOpt);
     cli.add_option("--ticks", ticks, "ticks to record (60 a second; default 3600, or the script's length)")
@@ -46,9 +48,20 @@ int runRecord(int argc, char** argv) {
                    "ticks between per-entity digests, rounded up to a multiple of --every (default " + std::to_string(game::kDefaultDigestInterval) + ", 0 = only at the end)")
         ->check(CLI::Range(0u, 100'000'000u));
     cli.add_option("--seed", seed, "world RNG seed and the autopilot's play style (default: the level's seed, the default style)");
+    addPlayersOption(cli, players);
     addThreadsOption(cli, threads);
+    std::vector<std::string> args;
+    std::string pilotSet;
+    std::vector<char*> argvNow = takeAutopilotPlayers(argc, argv, args, &pilotSet);
+    std::uint32_t piloted = 0;
     try {
-        cli.parse(argc, argv);
+        cli.parse(static_cast<int>(argvNow.size()), argvNow.data());
+        if (!pilotSet.empty()) {
+            std::string why;
+            const std::optional<std::uint32_t> set = parsePlayerSet(pilotSet, players, &why);
+            if (!set) throw CLI::ValidationError(why);
+            piloted = *set;
+        }
         if (!useAutopilot && inputPath.empty()) throw CLI::ValidationError("one of --autopilot or --input FILE is required");
     } catch (const CLI::CallForHelp&) {
         std::printf("%s", cli.help().c_str());
@@ -63,6 +76,7 @@ int runRecord(int argc, char** argv) {
         std::optional<game::InputScript> loaded = loadInputScript(inputPath, &rc);
         if (!loaded) return rc;
         script = std::move(*loaded);
+        if (!checkScriptPlayers(script, inputPath, players)) return kExitUsage;
     }
     const std::unique_ptr<game::RunFiles> files = loadRun(levelPath, {}, true, &rc);
     if (!files) return rc;
@@ -73,17 +87,28 @@ int runRecord(int argc, char** argv) {
     // Initialization
     game::NpcOptions options;
     options.threads = threads;  // any count gives the same hashes: recordings do not store it
-    game::Simulation sim(files->level, files->brains, options);
+    game::Simulation sim(files->level, files->brains, options, players);
     const std::string storedLevel = game::replayLevelPath(files->levelFound, outPath);
     if (const std::string w = game::replayLevelWarning(storedLevel, outPath); !w.empty()) std::fprintf(stderr, "%s\n", w.c_str());
     game::Recorder recorder(sim, *files, storedLevel, every, digestEvery);
-    game::AutopilotState pilot = seed ? game::AutopilotState(*seed) : game::AutopilotState{};  // --seed: its style too
-    game::InputCursor cursor(script.runs);
+    // One autopilot (--seed: its style too) and one script cursor per player.
+    std::vector<game::AutopilotState> pilots;
+    std::vector<game::InputCursor> cursors;
+    for (int p = 0; p < players; ++p) {
+        pilots.push_back(game::AutopilotState::forPlayer(seed, p));
+        cursors.emplace_back(script.runsOf(p));
+    }
 
-    // Update: the simulation plays on exactly the quantized input the recorder stores.
+    // Update: the simulation plays on exactly the quantized input the recorder stores. Players the
+    // autopilot does not drive (--autopilot 2-4) stand still.
     while (recorder.ticks() < total && sim.outcome() == game::Outcome::Running) {
-        const game::TickInput raw = useAutopilot ? game::autopilot(sim.world(), pilot) : cursor.next();
-        sim.tick(recorder.push(raw));
+        game::PlayerInputs raw{};
+        for (int p = 0; p < players; ++p) {
+            const auto i = static_cast<std::size_t>(p);
+            if (!useAutopilot) raw[i] = cursors[i].next();
+            else if (piloted == 0 || ((piloted >> p) & 1u)) raw[i] = game::autopilot(sim.world(), pilots[i], p);
+        }
+        sim.tickPlayers(recorder.pushPlayers(raw));
         recorder.afterTick(sim);
     }
     const std::vector<std::uint8_t> bytes = recorder.finish(sim);

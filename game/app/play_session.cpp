@@ -60,23 +60,31 @@ void PlaySession::restart() {
     const game::RunFiles& files = live_->files();
     game::NpcOptions npcOptions;
     npcOptions.threads = options_.threads;  // any count gives the same hashes: recordings do not store it
-    sim_ = std::make_unique<game::Simulation>(files.level, files.brains, npcOptions);
+    sim_ = std::make_unique<game::Simulation>(files.level, files.brains, npcOptions, options_.players);
     // A restart while recording starts the recording over: the file holds the last attempt, the one a
     // replay can reproduce from tick 0.
     recorder_ = options_.recordPath.empty()
                     ? nullptr
                     : std::make_unique<game::Recorder>(*sim_, files, game::replayLevelPath(files.levelFound, options_.recordPath));
     // --seed seeds the autopilot's play style too: `play --seed X` replays run X of a sweep.
-    pilot_ = options_.seed ? game::AutopilotState(*options_.seed) : game::AutopilotState{};
-    cursor_.emplace(script_.runs);
+    pilots_.clear();
+    cursors_.clear();
+    for (int player = 0; player < sim_->players(); ++player) {
+        pilots_.push_back(game::AutopilotState::forPlayer(options_.seed, player));
+        cursors_.emplace_back(script_.runsOf(player));
+    }
 }
 
-game::TickInput PlaySession::nextInput(const HeldKeys& k) {
-    switch (source_) {
-        case InputSource::Autopilot: return game::autopilot(sim_->world(), pilot_);
-        case InputSource::Script: return cursor_->next();
-        case InputSource::Keyboard: break;
-    }
+bool PlaySession::piloted(int player) const {
+    if (options_.piloted != 0) return (options_.piloted >> player) & 1u;
+    return source_ == InputSource::Autopilot;
+}
+
+game::TickInput PlaySession::nextInput(int player, const HeldKeys& k) {
+    const auto p = static_cast<std::size_t>(player);
+    if (piloted(player)) return game::autopilot(sim_->world(), pilots_[p], player);
+    if (source_ == InputSource::Script) return cursors_[p].next();
+    if (source_ != InputSource::Keyboard) return {};  // a player the autopilot leaves alone headless stands
     game::TickInput in;
     const int dx = static_cast<int>(k.right) - static_cast<int>(k.left);
     const int dy = static_cast<int>(k.up) - static_cast<int>(k.down);
@@ -88,14 +96,16 @@ game::TickInput PlaySession::nextInput(const HeldKeys& k) {
     return in;
 }
 
-void PlaySession::step(const HeldKeys& keys) {
+void PlaySession::step(const PlayerKeys& keys) {
     ++sessionTicks_;
-    const game::TickInput raw = nextInput(keys);
+    game::PlayerInputs raw{};
+    for (int player = 0; player < sim_->players(); ++player)
+        raw[static_cast<std::size_t>(player)] = nextInput(player, keys[static_cast<std::size_t>(player)]);
     if (recorder_) {
-        sim_->tick(recorder_->push(raw));  // the simulation plays the quantized input that is stored
+        sim_->tickPlayers(recorder_->pushPlayers(raw));  // the simulation plays the quantized input that is stored
         recorder_->afterTick(*sim_);
     } else {
-        sim_->tick(raw);
+        sim_->tickPlayers(raw);
     }
     // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
     if (trace_.isOpen()) {
@@ -235,6 +245,10 @@ void PlaySession::printSummary(const char* mode) const {
     std::printf("play %s (%s): %u ticks, outcome %s, score %d, health %d, final hash 0x%016llx\n",
                 options_.levelPath.c_str(), mode, w.tickCount(), game::outcomeName(w.outcome()), hero.score,
                 hero.health, static_cast<unsigned long long>(sim_->lastHash()));
+    for (int player = 1; player < w.players(); ++player) {
+        const game::HeroView h = w.hero(player);
+        std::printf("  player %d: score %d, health %d%s\n", player + 1, h.score, h.health, h.alive ? "" : " (dead)");
+    }
 }
 
 }  // namespace deixis::app

@@ -1,6 +1,7 @@
 // A `deixis play` session: the run, its inputs, recording, live editing, and what it writes at the end.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -35,6 +36,8 @@ struct PlayOptions {
     bool overlay = false;  // F1 overlay on from the start (window) / drawn into the screenshot (headless)
     std::optional<std::uint64_t> seed;
     std::vector<std::string> trace;  // --trace NPC_ID FILE
+    int players = 1;                 // --players N: heroes in play (1..4)
+    std::uint32_t piloted = 0;       // with autopilot: which players it drives (bit p-1); 0 = every one
 };
 
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
@@ -47,6 +50,8 @@ void addProblems(const std::vector<ai::Diagnostic>& problems, render::Hud& hud);
 struct HeldKeys {
     bool left = false, right = false, up = false, down = false, fire = false, use = false;
 };
+/// What every player holds this tick, player 1 first.
+using PlayerKeys = std::array<HeldKeys, game::kMaxPlayers>;
 
 /// One play session. The simulation is rebuilt on restart (R) and when a saved level reloads; brains
 /// saved while it runs are swapped in between two ticks. Everything here runs in the app's loop, never
@@ -62,8 +67,10 @@ public:
     bool openTrace();
     /// A fresh simulation at tick 0 (R). A recording starts over with it.
     void restart();
-    /// One tick on the session's input source (`keys` for the keyboard).
-    void step(const HeldKeys& keys);
+    /// One tick on the session's input sources (`keys` for the players on the keyboard).
+    void step(const PlayerKeys& keys);
+    /// Whether the autopilot drives player `player` (0-based).
+    bool piloted(int player) const;
     /// Live editing: checks the watched files and applies what changed (between two ticks). Every save
     /// prints one line: `reloaded FILE at tick N` or `FILE: unchanged ...` on stdout, or its diagnostics
     /// and `FILE: not reloaded ...` on stderr. No-op unless watching.
@@ -88,7 +95,7 @@ public:
     bool ended() const { return sim_->outcome() != game::Outcome::Running; }
 
 private:
-    game::TickInput nextInput(const HeldKeys& keys);
+    game::TickInput nextInput(int player, const HeldKeys& keys);
     void apply(const game::Edit& edit);
     void endRecording(const std::string& why);
 
@@ -101,8 +108,8 @@ private:
     std::unique_ptr<game::Recorder> recorder_;
     game::LineFile trace_;
     std::uint32_t traceEntity_ = 0;
-    game::AutopilotState pilot_;
-    std::optional<game::InputCursor> cursor_;
+    std::vector<game::AutopilotState> pilots_;  // one per player (used for the piloted ones)
+    std::vector<game::InputCursor> cursors_;    // one per player (scripts)
     std::string notice_;           // last live-editing event, shown for a few seconds
     render::Tone noticeTone_ = render::Tone::Good;
     std::uint32_t noticeUntil_ = 0;  // session ticks

@@ -74,16 +74,29 @@ render::OverlayFocus overlayFocus(const WindowState& ws, render::RenderContext& 
     return focus;
 }
 
-HeldKeys heldKeys() {
+/// The keys each player holds. One player: arrows or WASD, space fires, E uses. Two or more share the
+/// keyboard: player 1 WASD + space (fire) / E (use), player 2 arrows + right Ctrl (fire) / right Shift
+/// (use); players 3 and 4 have no keys (the autopilot can drive them: --autopilot 3-4).
+PlayerKeys heldKeys(int players) {
     const Uint8* k = SDL_GetKeyboardState(nullptr);
-    HeldKeys h;
-    h.right = k[SDL_SCANCODE_RIGHT] || k[SDL_SCANCODE_D];
-    h.left = k[SDL_SCANCODE_LEFT] || k[SDL_SCANCODE_A];
-    h.up = k[SDL_SCANCODE_UP] || k[SDL_SCANCODE_W];
-    h.down = k[SDL_SCANCODE_DOWN] || k[SDL_SCANCODE_S];
-    h.fire = k[SDL_SCANCODE_SPACE];
-    h.use = k[SDL_SCANCODE_E];
-    return h;
+    PlayerKeys keys{};
+    HeldKeys& one = keys[0];
+    const bool shared = players == 1;
+    one.right = k[SDL_SCANCODE_D] || (shared && k[SDL_SCANCODE_RIGHT]);
+    one.left = k[SDL_SCANCODE_A] || (shared && k[SDL_SCANCODE_LEFT]);
+    one.up = k[SDL_SCANCODE_W] || (shared && k[SDL_SCANCODE_UP]);
+    one.down = k[SDL_SCANCODE_S] || (shared && k[SDL_SCANCODE_DOWN]);
+    one.fire = k[SDL_SCANCODE_SPACE];
+    one.use = k[SDL_SCANCODE_E];
+    if (shared) return keys;
+    HeldKeys& two = keys[1];
+    two.right = k[SDL_SCANCODE_RIGHT];
+    two.left = k[SDL_SCANCODE_LEFT];
+    two.up = k[SDL_SCANCODE_UP];
+    two.down = k[SDL_SCANCODE_DOWN];
+    two.fire = k[SDL_SCANCODE_RCTRL];
+    two.use = k[SDL_SCANCODE_RSHIFT];
+    return keys;
 }
 
 /// Frames per second, averaged over half a second.
@@ -132,7 +145,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         const Uint64 now = SDL_GetPerformanceCounter();
         accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
         last = now;
-        const HeldKeys keys = heldKeys();
+        const PlayerKeys keys = heldKeys(session.sim().players());
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);
             if (ws.paused || session.ended()) continue;

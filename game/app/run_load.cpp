@@ -49,4 +49,14 @@ std::optional<game::InputScript> loadInputScript(const std::string& path, int* e
     return script;
 }
 
+bool checkScriptPlayers(const game::InputScript& script, const std::string& path, int players) {
+    if (script.players() <= players) return true;
+    const int player = script.players();
+    ai::Diagnostic d{path == "-" ? "<stdin>" : path, script.firstLine[static_cast<std::size_t>(player - 1)], 1, ai::Severity::Error,
+                     "input for player " + std::to_string(player) + ", but the run has " + std::to_string(players) +
+                         (players == 1 ? " player" : " players") + " (--players " + std::to_string(player) + " plays it)"};
+    std::fprintf(stderr, "%s\n", ai::format(d).c_str());
+    return false;
+}
+
 }  // namespace deixis::app

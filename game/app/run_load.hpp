@@ -23,5 +23,7 @@ std::unique_ptr<game::RunFiles> loadRun(const std::string& path, const std::stri
 /// Reads and parses a `--input` script (`-` is standard input; pipes and /dev/null are read too, up to
 /// 64 MiB), printing its problems. nullopt with *exitCode 1 (invalid) or 2 (unreadable).
 std::optional<game::InputScript> loadInputScript(const std::string& path, int* exitCode);
+/// false (with `path:line:1: error: ...` printed) when the script has input for a player beyond `players`.
+bool checkScriptPlayers(const game::InputScript& script, const std::string& path, int players);
 
 }  // namespace deixis::app

@@ -27,6 +27,23 @@ nlohmann::ordered_json runReport(const game::Simulation& sim) {
                  {"bolts_fired", stats.boltsFired},
                  {"blocks_pushed", stats.blocksPushed},
                  {"damage_taken", stats.damageTaken}};
+    // Every player's hero (the fields above are player 1's, as before co-op).
+    nlohmann::ordered_json heroes = nlohmann::ordered_json::array();
+    for (int player = 0; player < world.players(); ++player) {
+        const game::HeroView h = world.hero(player);
+        const game::HeroTally& t = stats.heroes[static_cast<std::size_t>(player)];
+        heroes.push_back({{"player", player + 1},
+                          {"alive", h.alive},
+                          {"score", h.score},
+                          {"health", h.health},
+                          {"keys", h.keys},
+                          {"position", {h.position.x, h.position.y}},
+                          {"monsters_killed", t.monstersKilled},
+                          {"damage_taken", t.damageTaken},
+                          {"death", t.died ? game::causeName(t.deathCause) : ""}});
+    }
+    j["players"] = world.players();
+    j["heroes"] = heroes;
     j["monsters"] = monsters;
     j["behavior_ticks"] = ticks;
     j["damage_by_kind"] = damage;

@@ -1,6 +1,7 @@
 // TickInput: the one small record per tick that is all the simulation ever hears from the player.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,12 @@ struct TickInput {
 
     friend bool operator==(const TickInput&, const TickInput&) = default;
 };
+
+/// Players in one run at most (heroes 1..4).
+inline constexpr int kMaxPlayers = 4;
+
+/// One tick's input for every player, player 1 first; entries past the run's player count are ignored.
+using PlayerInputs = std::array<TickInput, kMaxPlayers>;
 
 /// Unit vector of a TickInput::move direction (0 gives {0,0}). Exact values, shared by sim and autopilot.
 struct MoveVector {

@@ -402,12 +402,19 @@ AutopilotState::AutopilotState(std::uint64_t seed) : style(AutopilotStyle::fromS
     rng.reseed(seed, kAutopilotStream);
 }
 
-TickInput autopilot(const World& world, AutopilotState& st) {
+AutopilotState AutopilotState::forPlayer(std::optional<std::uint64_t> seed, int player) {
+    AutopilotState st = seed ? AutopilotState(*seed) : AutopilotState{};
+    if (player > 0) st.rng.reseed(seed.value_or(0), kAutopilotStream + 2 * static_cast<std::uint64_t>(player));
+    return st;
+}
+
+TickInput autopilot(const World& world, AutopilotState& st, int player) {
     TickInput out;
     ++st.decisions;
     if (world.outcome() != Outcome::Running) return out;
+    if (player < 0 || player >= world.players() || !world.hero(player).alive) return out;
     if (!st.exitsKnown) findExits(world, st);
-    const HeroView hero = world.hero();
+    const HeroView hero = world.hero(player);
     const CellPos hc = World::cellOf(hero.position);
 
     if (shoot(world, st, hero, out)) return out;

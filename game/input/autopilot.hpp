@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -61,6 +62,10 @@ struct AutopilotState {
     AutopilotState() = default;
     /// Plays in the style of `seed` (0 = the default style), drawing its random choices from its own stream.
     explicit AutopilotState(std::uint64_t seed);
+    /// The autopilot of player `player` (0-based) in a run with `seed` (none: the default style).
+    /// Player 1's is exactly AutopilotState(seed) (or the default); the others play the same style
+    /// from streams of their own, so heroes side by side do not move as one.
+    static AutopilotState forPlayer(std::optional<std::uint64_t> seed, int player);
 
     AutopilotStyle style;
     Rng rng{0, kAutopilotStream};     // the autopilot's own stream (sidesteps, goal-cost jitter)
@@ -108,7 +113,8 @@ struct AutopilotState {
 /// low, through doors when it holds a key) or to the exit when nothing is left or time runs short.
 /// Plans search a window around the hero, wider only when nothing is near; a plan is kept
 /// until its goal goes, the path is blocked, the hero strays, or `style.replanTicks` pass. Reads the
-/// world only (World::field's cache aside); deterministic for a given state seed.
-TickInput autopilot(const World& world, AutopilotState& state);
+/// world only (World::field's cache aside); deterministic for a given state seed. `player` (0-based)
+/// is the hero it drives (one AutopilotState per driven hero); a dead hero's autopilot stands still.
+TickInput autopilot(const World& world, AutopilotState& state, int player = 0);
 
 }  // namespace deixis::game

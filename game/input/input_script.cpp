@@ -3,6 +3,7 @@
 
 #include "level/level_schema.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <limits>
@@ -29,6 +30,9 @@ bool isDigits(std::string_view s) {
         if (c < '0' || c > '9') return false;
     return true;
 }
+
+/// `p` or `P` and digits: a player prefix (p1..p4; other numbers are reported as unknown players).
+bool isPlayerWord(std::string_view s) { return s.size() >= 2 && (s[0] == 'p' || s[0] == 'P') && isDigits(s.substr(1)); }
 
 /// One word of a line with its 1-based column.
 struct Word {
@@ -100,9 +104,20 @@ std::optional<InputRun> parseLine(const std::vector<Word>& words, int lineWidth,
 }  // namespace
 
 std::uint64_t InputScript::ticks() const {
-    std::uint64_t n = 0;
-    for (const InputRun& r : runs) n += r.count;
-    return n;
+    std::uint64_t most = 0;
+    for (int player = 0; player < kMaxPlayers; ++player) {
+        std::uint64_t n = 0;
+        for (const InputRun& r : runsOf(player)) n += r.count;
+        most = std::max(most, n);
+    }
+    return most;
+}
+
+int InputScript::players() const {
+    int highest = 1;
+    for (int player = 0; player < kMaxPlayers; ++player)
+        if (firstLine[static_cast<std::size_t>(player)] > 0) highest = player + 1;
+    return highest;
 }
 
 InputScript parseInputScript(std::string_view text, std::string_view file) {
@@ -120,20 +135,40 @@ InputScript parseInputScript(std::string_view text, std::string_view file) {
         auto error = [&](int col, std::string message) {
             script.errors.push_back({std::string(file), lineNo, col, ai::Severity::Error, std::move(message)});
         };
-        if (!words.empty()) {
-            if (const std::optional<InputRun> run = parseLine(words, static_cast<int>(line.size()), error)) {
+        std::vector<Word> rest = words;
+        int player = 0;
+        if (!rest.empty() && isPlayerWord(rest[0].text)) {
+            const std::string_view digits = rest[0].text.substr(1);
+            player = digits.size() == 1 ? digits[0] - '1' : -1;
+            if (player < 0 || player >= kMaxPlayers) {
+                error(rest[0].col, "unknown player " + quoteToken(rest[0].text) + ", expected p1 to p" + std::to_string(kMaxPlayers));
+                rest.clear();
+            } else {
+                rest.erase(rest.begin());
+                if (rest.empty()) error(static_cast<int>(line.size()) + 1, "expected a tick count or a direction after the player");
+            }
+        }
+        if (!rest.empty()) {
+            if (const std::optional<InputRun> run = parseLine(rest, static_cast<int>(line.size()), error)) {
+                int& first = script.firstLine[static_cast<std::size_t>(player)];
+                if (first == 0) first = lineNo;
                 // Consecutive identical lines merge, so the run list is canonical, up to what one run holds.
-                InputRun* last = script.runs.empty() ? nullptr : &script.runs.back();
+                std::vector<InputRun>& runs = player == 0 ? script.runs : script.more[static_cast<std::size_t>(player - 1)];
+                InputRun* last = runs.empty() ? nullptr : &runs.back();
                 if (last && last->input == run->input && last->count <= kMaxRunTicks - run->count)
                     last->count += run->count;
                 else
-                    script.runs.push_back(*run);
+                    runs.push_back(*run);
             }
         }
         if (eol == text.size()) break;
         pos = eol + 1;
     }
-    if (!script.errors.empty()) script.runs.clear();
+    if (!script.errors.empty()) {
+        script.runs.clear();
+        for (std::vector<InputRun>& r : script.more) r.clear();
+        script.firstLine = {};
+    }
     return script;
 }
 

@@ -235,8 +235,8 @@ private:
             for (int x = 0; x < width; ++x) placeCell(level, scan, row[static_cast<std::size_t>(x)], x, height - 1 - r, lineNo);
         }
         if (ai::hasErrors(diags_)) return;
-        if (!scan.hero) {
-            error(mapLineNo, 1, "missing hero start: expected one '@' (or a 'legend c = hero' character) in the map");
+        if (scan.heroes == 0) {
+            error(mapLineNo, 1, "missing hero start: expected an '@' (or a 'legend c = hero' character) in the map");
             return;
         }
         if (!scan.hasExit) warning(mapLineNo, 1, "no exit 'X' in the map: the level can only end by death or time limit");
@@ -244,7 +244,7 @@ private:
 
     // What the map rows have shown so far, for the checks after the last row.
     struct MapScan {
-        bool hero = false;
+        int heroes = 0;
         bool hasExit = false;
     };
 
@@ -285,13 +285,17 @@ private:
                 scan.hasExit = true;
                 break;
             case Cell::HeroStart:
-                if (scan.hero) {
-                    error(lineNo, x + 1, "second hero start " + describeChar(c) + " (expected exactly one)");
+                // Up to four, in reading order: the first is player 1's.
+                if (scan.heroes == kMaxHeroStarts) {
+                    error(lineNo, x + 1, "fifth hero start " + describeChar(c) + " (at most 4: one per player)");
                     break;
                 }
-                scan.hero = true;
-                level.heroX = x;
-                level.heroY = y;
+                if (scan.heroes++ == 0) {
+                    level.heroX = x;
+                    level.heroY = y;
+                } else {
+                    level.moreHeroStarts.push_back({x, y});
+                }
                 break;
             default: {
                 Placement p;

@@ -92,13 +92,19 @@ struct TextPos {
 
 /// A parsed, valid level. Tile (x, y) has its centre at world position (x + 0.5, y + 0.5) metres;
 /// the map's top text row is y = height - 1 (north is +y, as in TickInput).
+/// Hero starts a map may hold (players 1..4).
+inline constexpr int kMaxHeroStarts = 4;
+
 struct Level {
     std::string file;                   // the name the level was parsed under
     std::string name;                   // name: shown in the HUD
     int width = 0, height = 0;          // in tiles
     std::vector<Tile> tiles;            // width * height, index y * width + x
     std::vector<Placement> placements;  // file order
-    int heroX = 0, heroY = 0;           // hero start tile
+    int heroX = 0, heroY = 0;           // player 1's start tile
+    /// Starts of players 2, 3, 4 when the map has them (map reading order: rows north to south, then
+    /// west to east, after player 1's). Players beyond these start on floor next to player 1.
+    std::vector<std::array<int, 2>> moreHeroStarts;
     GameParams params;
     /// brain.<kind> = path, empty when the level does not name one (the NPC system picks its default).
     std::array<std::string, kMonsterKindCount> brains;

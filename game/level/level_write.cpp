@@ -33,6 +33,7 @@ std::vector<std::string> mapRows(const Level& level) {
         }
     for (const Placement& p : level.placements) at(p.x, p.y) = legendNameOf(p.cell, p.kind).symbol;
     at(level.heroX, level.heroY) = legendNameOf(Cell::HeroStart, MonsterKind::Grunt).symbol;
+    for (const auto& [x, y] : level.moreHeroStarts) at(x, y) = legendNameOf(Cell::HeroStart, MonsterKind::Grunt).symbol;
     return rows;
 }
 
@@ -70,6 +71,7 @@ std::vector<std::string> levelTextLosses(const Level& level) {
         t = 1;
     };
     claim(level.heroX, level.heroY, "hero");
+    for (const auto& [x, y] : level.moreHeroStarts) claim(x, y, "hero");
     for (const Placement& p : level.placements) claim(p.x, p.y, legendNameOf(p.cell, p.kind).name);
     return losses;
 }

@@ -326,13 +326,16 @@ private:
             return;
         }
         if (cell == Cell::HeroStart) {
-            if (heroes_++ > 0) {
-                r_.error(t.at, "second hero at " + tileText(col, row) + " (the first is at " + tileText(heroCol_, heroRow_) +
-                                   "; expected exactly one)");
+            // Up to four starts (players 1..4 in cell order: rows north to south, then west to east).
+            if (heroes_ == kMaxHeroStarts) {
+                r_.error(t.at, "fifth hero at " + tileText(col, row) + " (the first is at " + tileText(heroCol_, heroRow_) +
+                                   "; at most 4: one per player)");
                 return;
             }
-            heroCol_ = col;
-            heroRow_ = row;
+            if (heroes_++ == 0) {
+                heroCol_ = col;
+                heroRow_ = row;
+            }
         }
         if (things_[i].name) {
             r_.error(t.at, std::string("two things on ") + tileText(col, row) + ": " + t.name->name + " and " +
@@ -411,11 +414,18 @@ private:
             const Cell c = terrain_[i] ? terrain_[i]->entry.cell : Cell::Floor;
             level.tiles[at] = c == Cell::Wall ? Tile::Wall : c == Cell::Door ? Tile::Door : c == Cell::Exit ? Tile::Exit : Tile::Floor;
         }
-        // placed_ is in cell order (rows north to south, columns west to east): .lvl file order.
+        // placed_ is in cell order (rows north to south, columns west to east): .lvl file order, which
+        // is also the players' order of the hero starts.
+        bool first = true;
         for (const Placement& p : placed_) {
             if (p.cell == Cell::HeroStart) {
-                level.heroX = p.x;
-                level.heroY = p.y;
+                if (first) {
+                    level.heroX = p.x;
+                    level.heroY = p.y;
+                } else {
+                    level.moreHeroStarts.push_back({p.x, p.y});
+                }
+                first = false;
             } else {
                 level.placements.push_back(p);
             }

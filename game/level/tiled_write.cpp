@@ -40,6 +40,7 @@ Cells cellsOf(const Level& level) {
                                         MonsterKind::Grunt);
         }
     c.things[at(level.heroX, level.heroY)] = gidOf(Cell::HeroStart, MonsterKind::Grunt);
+    for (const auto& [x, y] : level.moreHeroStarts) c.things[at(x, y)] = gidOf(Cell::HeroStart, MonsterKind::Grunt);
     for (const Placement& p : level.placements) {
         if (!objectProperties(p).empty())
             c.objects.push_back(&p);

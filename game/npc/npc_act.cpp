@@ -265,6 +265,9 @@ Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHer
     if (!targetIsHero || len(d) < 1.2f) return normalized(d);
     const CellPos c = World::cellOf(from);
     if (heroField_.at(c.x, c.y) == HeroField::kUnreachable) return normalized(d);
+    // With several heroes the field leads to the nearest one: follow it only towards the hero targeted.
+    const CellPos tc = World::cellOf(to);
+    if (heroField_.leadsTo(c.x, c.y) != heroField_.leadsTo(tc.x, tc.y)) return normalized(d);
     const CellPos n = heroField_.downhill(world.grid(), c.x, c.y);
     if (n == c) return normalized(d);
     return normalized(sub(World::cellCenter(n), from));

@@ -9,32 +9,44 @@
 
 namespace deixis::game {
 
-/// BFS steps to the hero's cell over a square window of the grid centred on the hero (half side
-/// `radius` cells), with the same rules as DistanceField (8-connected, no corner cutting). Rebuilt only
-/// when the hero changes cell or the grid changes, and shared by all NPCs: the NPCs that route on it are the ones that
-/// perceive the hero, i.e. within perception radius, so a window a few cells wider than that radius
+/// BFS steps to the nearest living hero's cell: one multi-source search from every hero at once, over
+/// a window of the grid around them (the heroes' bounding box grown by `radius` cells), with the same
+/// rules as DistanceField (8-connected, no corner cutting). Rebuilt only when a hero changes cell or
+/// dies, or the grid changes, and shared by all NPCs: the NPCs that route on it are the ones that
+/// perceive a hero, i.e. within perception radius, so a window a few cells wider than that radius
 /// serves them all while its cost stays the same on a 100 x 100 or a 1000 x 1000 map (the World's
-/// full-map field would cost O(map) per tick). Cells outside the window read as unreachable. The
-/// search itself is the shared DistanceField BFS over that window.
+/// full-map field would cost O(map) per tick) and does not grow with the number of heroes standing
+/// together. Heroes far apart make the window their bounding box. Cells outside it read as
+/// unreachable. With several heroes each cell also knows which hero it leads to (`leadsTo`), so an
+/// NPC after one hero does not follow the field to another.
 class HeroField {
 public:
     static constexpr std::uint16_t kUnreachable = 0xffff;
+    static constexpr std::uint8_t kNoHero = 0xff;
 
-    /// Rebuild unless the hero's cell, its being alive, the grid version and the window are unchanged.
+    /// Rebuild unless the living heroes' cells, the grid version and the window are unchanged.
     void update(const World& world, int radius);
     std::uint16_t at(int x, int y) const;
-    /// Neighbour one step closer to the hero, or (x, y) itself (at the hero, outside, unreachable).
+    /// Neighbour one step closer to the nearest hero, or (x, y) itself (at a hero, outside, unreachable).
     CellPos downhill(const Grid& grid, int x, int y) const;
-    /// Walkable neighbour farthest from the hero (fleeing), or (x, y) itself.
+    /// Walkable neighbour farthest from the heroes (fleeing), or (x, y) itself.
     CellPos uphill(const Grid& grid, int x, int y) const;
+    /// The player (0-based) whose hero downhill steps from (x, y) end at; kNoHero where unreachable.
+    /// Ties between heroes at the same distance go to the first in the BFS's neighbour order.
+    std::uint8_t leadsTo(int x, int y) const;
 
 private:
-    int side_ = 0;
+    void label(const Grid& grid);
+
     bool alive_ = false;
     std::uint64_t version_ = ~std::uint64_t{0};
-    CellPos source_{-1, -1};
+    CellRect window_;
     DistanceField field_;
-    std::vector<CellPos> sources_;  // the hero's cell, or none while it is dead (reused)
+    std::vector<CellPos> sources_;  // the living heroes' cells (reused)
+    std::vector<std::uint8_t> players_;  // the player of each source
+    std::vector<CellPos> built_;    // the sources the field was built from
+    std::vector<std::uint8_t> labels_;  // per window cell, with two heroes or more: leadsTo
+    std::vector<int> order_;        // label's scratch: window cells by distance
 };
 
 }  // namespace deixis::game

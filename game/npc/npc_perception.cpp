@@ -11,7 +11,7 @@ const char* sensorName(int sensor) {
     static constexpr const char* kNames[kSensorCount] = {
         "hero", "monster", "treasure", "food", "key", "potion", "block", "egg", "generator",
         "visible", "heard", "near", "touching", "far", "nearest", "sliding", "in_path", "blocking", "watched",
-        "lost", "hero_powered", "carrying", "hurt", "sees_hero", "sees_loot"};
+        "lost", "quarry", "hurt_by", "hero_powered", "carrying", "hurt", "sees_hero", "sees_loot"};
     return sensor >= 0 && sensor < kSensorCount ? kNames[sensor] : "?";
 }
 
@@ -34,6 +34,11 @@ AppraisalValue appraise(MonsterKind self, EntityKind kind, std::uint32_t flags, 
     const float fade = radius > 0 ? 1.0f - 0.5f * std::fmin(distance / radius, 1.0f) : 1.0f;
     a.interest *= fade;
     return a;
+}
+
+float heroRivalry(MonsterKind self, bool hurtMe, bool carriesLoot) {
+    const MonsterKindDef& me = monsterKindDef(self);
+    return (hurtMe ? 0.5f : 0.0f) + (carriesLoot && me.loot.interest > 0 ? 0.5f * me.loot.interest : 0.0f);
 }
 
 bool gridLineOfSight(const Grid& grid, Vec2 from, Vec2 to) {

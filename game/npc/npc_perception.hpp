@@ -23,8 +23,10 @@ enum Sensor : int {
     kSenseBlocking,  // a resting block between this NPC and the hero it is after
     kSenseWatched,   // inside the NPC's gaze cone right now
     kSenseLost,      // the hero, out of sight and hearing, and its last seen place reached or stale
+    kSenseQuarry,    // the one hero appraisal ranks first among the heroes in mind ("the hero I chase")
+    kSenseHurtBy,    // the hero whose bolt (or trampling) last hurt this NPC
     kFirstNullary,
-    kSenseHeroPowered = kFirstNullary,  // the hero drank a potion and is powered up
+    kSenseHeroPowered = kFirstNullary,  // the quarry (with no hero in mind: any hero) is powered up
     kSenseCarrying,                     // this NPC holds loot (thieves)
     kSenseHurt,                         // health below what it spawned with
     kSenseSeesHero,                     // some slot holds the hero, visible or heard
@@ -55,6 +57,7 @@ struct NpcBody {
     std::int32_t wanderTicks = 0;   // ticks until a new wander heading
     std::uint8_t wanderDir = 0;     // 0..7, kNeighbourDx/Dy order
     std::uint8_t carrying = 0;
+    EntityId hurtBy;                // the hero who last hurt it (NpcSystem::track, from DamageDealt events)
     std::int32_t pushTicks = 0;     // ticks pushed against the same block
     std::uint32_t pushTarget = 0xffffffffu;
     std::uint8_t fresh = 1;         // never fully sensed yet
@@ -95,6 +98,10 @@ struct AppraisalValue {
 };
 AppraisalValue appraise(MonsterKind self, EntityKind kind, std::uint32_t flags, float distance, float radius,
                         bool heroPowered);
+/// With more than one hero in play, how much more interesting one hero is than its distance alone makes
+/// it: the hero who hurt this NPC last (+0.5) and, for kinds that want loot, a hero carrying keys (half
+/// the kind's loot interest). 0 in a one-hero run, so single-player appraisal is unchanged.
+float heroRivalry(MonsterKind self, bool hurtMe, bool carriesLoot);
 
 /// Line of sight over the tile grid: a DDA walk (Amanatides-Woo) from `from` to `to` through the cells
 /// the segment crosses, blocked by walls, closed doors and occupied cells (resting ice blocks, also

@@ -12,11 +12,14 @@ using ai::SlotMask;
 
 void NpcSystem::sense(const World& world) {
     tick_ = world.tickCount();
-    const HeroView hero = world.hero();
-    heroAlive_ = hero.alive;
-    heroId_ = hero.id;
-    heroPos_ = hero.position;
-    heroPowered_ = hero.poweredTicks > 0;
+    heroCount_ = 0;
+    anyHeroPowered_ = false;
+    for (int h = 0; h < world.players(); ++h) {
+        const HeroView hero = world.hero(h);
+        if (!hero.alive) continue;
+        heroes_[static_cast<std::size_t>(heroCount_++)] = {hero.id, hero.position, hero.poweredTicks > 0, hero.keys > 0};
+        anyHeroPowered_ = anyHeroPowered_ || hero.poweredTicks > 0;
+    }
     applyPopulation(world);
     // A shoved ice block is loud (track heard it at the end of the last tick): NPCs that care about
     // sliding blocks look around at once, so a block launched between two of their senses gets no
@@ -75,20 +78,22 @@ void NpcSystem::senseRange(const World& world, int part, bool shove) {
 void NpcSystem::fullSense(const World& world, NpcPopulation& p, int npc, bool scan, PartScratch& ps) {
     NpcBody& body = p.body[static_cast<std::size_t>(npc)];
     body.fresh = 0;
-    // The hero is one known entity: its distance needs no tree query. Brains that perceive nothing else
-    // (grunts, ghosts) skip the Box2D query altogether, which keeps their sensing cost independent of
-    // how crowded the room is; the others query for their kinds only, and the hero joins the sorted list.
+    // The heroes are a few known entities: their distances need no tree query. Brains that perceive
+    // nothing else (grunts, ghosts) skip the Box2D query altogether, which keeps their sensing cost
+    // independent of how crowded the room is; the others query for their kinds only, and every hero in
+    // range joins the sorted list.
     const KindMask queryKinds = p.brain().queryKinds;
     const KindMask others = queryKinds & ~kindBit(EntityKind::Hero);
     if (others != 0 && scan) world.queryRadius(body.position, perception_, others, ps.neighbors);
     else ps.neighbors.clear();
-    if ((queryKinds & kindBit(EntityKind::Hero)) && heroAlive_) {
-        const float hd = len(sub(heroPos_, body.position));
-        if (hd <= perception_) {
-            const Neighbor hn{heroId_, EntityKind::Hero, hd};
+    if (queryKinds & kindBit(EntityKind::Hero))
+        for (int h = 0; h < heroCount_; ++h) {
+            const SensedHero& hero = heroes_[static_cast<std::size_t>(h)];
+            const float hd = len(sub(hero.position, body.position));
+            if (hd > perception_) continue;
+            const Neighbor hn{hero.id, EntityKind::Hero, hd};
             ps.neighbors.insert(std::lower_bound(ps.neighbors.begin(), ps.neighbors.end(), hn, byDistanceThenId), hn);
         }
-    }
     keepWorthwhile(world, p, npc, ps);
     lookAt(world, p, npc, ps);
     p.memory.offer(npc, ps.offers, tick_);
@@ -103,7 +108,9 @@ void NpcSystem::keepWorthwhile(const World& world, const NpcPopulation& p, int n
     for (const Neighbor& nb : ps.neighbors) {
         if (nb.id == self) continue;
         const std::uint32_t flags = world.flagsAt(nb.id.index);
-        const AppraisalValue a = appraise(p.kind(), nb.kind, flags, nb.distance, perception_, heroPowered_);
+        const SensedHero* hero = nb.kind == EntityKind::Hero ? sensedHero(nb.id) : nullptr;
+        AppraisalValue a = appraise(p.kind(), nb.kind, flags, nb.distance, perception_, hero && hero->powered);
+        if (coop_ && hero) a.interest += heroRivalry(p.kind(), p.body[static_cast<std::size_t>(npc)].hurtBy == nb.id, hero->loot);
         const float worth = a.interest + std::fabs(a.valence);
         if (worth < p.memory.minWorth()) continue;
         if (ps.kept.size() == keep) {
@@ -200,7 +207,7 @@ struct MaskBuilder {
     SlotMask m[kSensorCount + 1];
     float nearestDist[kEntityKindCount];
     int nearestSlot[kEntityKindCount];
-    int heroSlot = -1;
+    SlotMask heroSlots = 0;
 
     MaskBuilder() {
         // Zeroed two at a time on purpose: `= {}` compiles to `rep stos`, whose start-up alone cost a
@@ -262,8 +269,9 @@ void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
         SlotObject& so = slots[s];
         // Moving things are tracked every tick; treasure and resting blocks stay where they were seen.
         if (so.kind == EntityKind::Hero) {
-            if (heroAlive_ && so.id == heroId_ && so.distance <= perception_) so.position = heroPos_;
-            mb.heroSlot = s;
+            const SensedHero* hero = sensedHero(so.id);
+            if (hero && so.distance <= perception_) so.position = hero->position;
+            mb.heroSlots |= SlotMask{1} << s;
         } else if (so.kind == EntityKind::Monster || (so.kind == EntityKind::Block && (shoveWatch_ > 0 || so.sliding))) {
             // Resting blocks only move when shoved: look them up only for a while after a shove.
             if (world.alive(so.id)) {
@@ -285,19 +293,48 @@ void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
     for (int k = 0; k < kEntityKindCount; ++k)
         if (mb.nearestSlot[k] >= 0) m[kSenseNearest] |= SlotMask{1} << mb.nearestSlot[k];
     m[kSenseVisible] = p.visible[static_cast<std::size_t>(npc)] & occupied;
-    if (mb.heroSlot >= 0) {
-        SlotObject& so = slots[mb.heroSlot];
-        const SlotMask bit = SlotMask{1} << mb.heroSlot;
-        const float heroDist = heroAlive_ ? len(sub(heroPos_, body.position)) : 1e30f;
+    const int quarry = heroSlotsSense(p, npc, mb.heroSlots, slots, body, m);
+    const SlotMask heard = m[kSenseVisible] | m[kSenseHeard];
+    const bool seesHero = (heard & mb.heroSlots) != 0;
+    const bool seesLoot = (m[kSenseVisible] & (m[kSenseTreasure] | m[kSenseKey])) != 0;
+    // hero_powered is about the hero in mind; with none in mind, about any hero (one hero: that one).
+    const SensedHero* chased = quarry >= 0 ? sensedHero(slots[quarry].id) : nullptr;
+    const bool powered = quarry >= 0 ? chased && chased->powered : anyHeroPowered_;
+    const bool nullary[kSensorCount - kFirstNullary] = {powered, body.carrying != 0, body.health < body.startHealth,
+                                                        seesHero, seesLoot};
+    for (int s = kFirstNullary; s < kSensorCount; ++s) m[s] = nullary[s - kFirstNullary] ? ~SlotMask{0} : 0;
+    SlotMask* row = p.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.stride);
+    const SlotMask all = ai::allSlots(p.slots);
+    for (const auto& [s, pr] : d.sensorWrites) {
+        const SlotMask v = m[s] & all;
+        if (row[pr] == v) continue;  // most masks do not change from one tick to the next
+        row[pr] = v;
+        p.sensors.set(npc, pr, v);
+    }
+}
+
+int NpcSystem::heroSlotsSense(const NpcPopulation& p, int npc, SlotMask heroSlots, SlotObject* slots, const NpcBody& body,
+                              SlotMask* m) const {
+    // Per hero in mind: heard, lost, the blocks in the way to it, who hurt this NPC; and the quarry,
+    // the hero with the best appraisal (ties: the lower slot).
+    const NpcBrainDef& d = p.brain();
+    int quarry = -1;
+    float best = -1e30f;
+    for (SlotMask rest = heroSlots; rest != 0; rest &= rest - 1) {
+        const int hs = std::countr_zero(rest);
+        SlotObject& so = slots[hs];
+        const SlotMask bit = SlotMask{1} << hs;
+        const SensedHero* hero = sensedHero(so.id);
+        const float heroDist = hero ? len(sub(hero->position, body.position)) : 1e30f;
         if (heroDist <= perception_) {
             m[kSenseHeard] |= bit;
-            so.position = heroPos_;
+            so.position = hero->position;
             so.distance = heroDist;
             so.seenTick = tick_;
         } else if (!(m[kSenseVisible] & bit) && (tick_ - so.seenTick > kLostTicks || so.distance < 1.0f)) {
             m[kSenseLost] |= bit;
         }
-        // A resting block is in the way when it lies between this NPC and the hero, close ahead.
+        // A resting block is in the way when it lies between this NPC and the hero it is after, close ahead.
         if (d.sensor[kSenseBlocking] >= 0 && so.distance > 1e-4f) {
             const Vec2 toHero = sub(so.position, body.position);
             for (int s = 0; s < p.slots; ++s) {
@@ -308,20 +345,15 @@ void NpcSystem::updateMasks(const World& world, NpcPopulation& p, int npc) {
                     m[kSenseBlocking] |= SlotMask{1} << s;
             }
         }
+        if (body.hurtBy == so.id) m[kSenseHurtBy] |= bit;
+        const float worth = p.memory.interest(npc, hs);
+        if (worth > best) {
+            best = worth;
+            quarry = hs;
+        }
     }
-    const bool seesHero = mb.heroSlot >= 0 && (((m[kSenseVisible] | m[kSenseHeard]) >> mb.heroSlot) & 1u);
-    const bool seesLoot = (m[kSenseVisible] & (m[kSenseTreasure] | m[kSenseKey])) != 0;
-    const bool nullary[kSensorCount - kFirstNullary] = {heroPowered_, body.carrying != 0,
-                                                        body.health < body.startHealth, seesHero, seesLoot};
-    for (int s = kFirstNullary; s < kSensorCount; ++s) m[s] = nullary[s - kFirstNullary] ? ~SlotMask{0} : 0;
-    SlotMask* row = p.masks.data() + static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.stride);
-    const SlotMask all = ai::allSlots(p.slots);
-    for (const auto& [s, pr] : d.sensorWrites) {
-        const SlotMask v = m[s] & all;
-        if (row[pr] == v) continue;  // most masks do not change from one tick to the next
-        row[pr] = v;
-        p.sensors.set(npc, pr, v);
-    }
+    if (quarry >= 0) m[kSenseQuarry] |= SlotMask{1} << quarry;
+    return quarry;
 }
 
 void NpcSystem::updateFunctions(NpcPopulation& p, int npc) {

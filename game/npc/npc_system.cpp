@@ -17,6 +17,7 @@ NpcSystem::NpcSystem(const World& world, std::shared_ptr<const BrainSet> brains,
     options_.minParallelNpcs = std::max(options_.minParallelNpcs, 0);
     options_.scanInterval = (options_.scanInterval + options_.senseInterval - 1) / options_.senseInterval * options_.senseInterval;
     perception_ = world.params().perceptionRadius;
+    coop_ = world.players() > 1;
     pool_ = std::make_unique<TaskPool>(options_.threads);
     parts_.resize(static_cast<std::size_t>(pool_->threads()));
     for (PartScratch& ps : parts_) {
@@ -171,6 +172,12 @@ void NpcSystem::track(const World& world) {
     for (const WorldEvent& e : world.events()) {
         if (e.kind == EventKind::BlockPushed) ++shovesNoted_;
         if (e.subjectKind != EntityKind::Monster) continue;
+        if (e.kind == EventKind::DamageDealt && e.byKind == EntityKind::Hero) {
+            // Who hurt it, for hurt_by/1 and co-op appraisal (a bolt is credited to its shooter).
+            const Ref* r = ref(e.subject.index);
+            if (r && r->generation == e.subject.generation)
+                kinds_[static_cast<std::size_t>(r->kind)]->body[static_cast<std::size_t>(r->npc)].hurtBy = e.by;
+        }
         if (e.kind == EventKind::Died) {
             const Ref* r = ref(e.subject.index);
             if (r && r->generation == e.subject.generation) departures_.push_back({r->kind, r->npc});
@@ -272,6 +279,8 @@ void NpcSystem::hashInto(Hasher& h) const {
             h.u32(static_cast<std::uint32_t>(body.carrying) | static_cast<std::uint32_t>(body.wanderDir) << 8);
             h.i32(body.wanderTicks);
             h.i32(body.pushTicks);
+            // Read only in co-op appraisal and by hurt_by/1: other runs keep their hashes.
+            if (coop_ || p.brain().sensor[kSenseHurtBy] >= 0) h.u32(body.hurtBy.index);
             const ai::Handle* hr = p.memory.handleRow(n);
             const ai::Tick* lu = p.memory.lastUsedRow(n);
             for (int s = 0; s < p.slots; ++s) {

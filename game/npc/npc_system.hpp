@@ -177,6 +177,10 @@ private:
     void lookAt(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
     void refreshSlots(const World& world, NpcPopulation& p, int npc, bool scan, const PartScratch& ps);
     void updateMasks(const World& world, NpcPopulation& p, int npc);
+    /// updateMasks' part for the slots holding heroes (heard, lost, blocking, hurt_by, quarry); returns
+    /// the quarry's slot or -1.
+    int heroSlotsSense(const NpcPopulation& p, int npc, ai::SlotMask heroSlots, SlotObject* slots, const NpcBody& body,
+                       ai::SlotMask* m) const;
     void updateFunctions(NpcPopulation& p, int npc);
 
     // Think (npc_system.cpp).
@@ -204,11 +208,22 @@ private:
     std::array<std::unique_ptr<NpcPopulation>, kMonsterKindCount> kinds_{};
     std::vector<Ref> refs_;  // by entity slot
     std::uint32_t tick_ = 0;
-    // Per-tick world facts every NPC reads (read once in sense).
-    Vec2 heroPos_;
-    EntityId heroId_;
-    bool heroAlive_ = false;
-    bool heroPowered_ = false;
+    // Per-tick world facts every NPC reads (read once in sense): the living heroes in player order.
+    struct SensedHero {
+        EntityId id;
+        Vec2 position;
+        bool powered = false;
+        bool loot = false;  // carries keys
+    };
+    const SensedHero* sensedHero(EntityId id) const {
+        for (int h = 0; h < heroCount_; ++h)
+            if (heroes_[static_cast<std::size_t>(h)].id == id) return &heroes_[static_cast<std::size_t>(h)];
+        return nullptr;
+    }
+    std::array<SensedHero, kMaxPlayers> heroes_{};
+    int heroCount_ = 0;
+    bool anyHeroPowered_ = false;
+    bool coop_ = false;  // more than one hero in play: appraisal tells the heroes apart (heroRivalry)
     float perception_ = 8.0f;
     HeroField heroField_;  // shared by every chaser/fleer, brought up to date at the start of act
     std::unique_ptr<TaskPool> pool_;

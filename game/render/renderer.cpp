@@ -361,28 +361,32 @@ void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
     char buf[96];
     overlay_.push_back(panel(0, 0, w, barH, palette::kHudPanel));
     float x = 4.0f * fs;
-    std::snprintf(buf, sizeof buf, "SCORE %d", hud.score);
-    pushText(overlay_, x, textY, s, buf, palette::kHudText);
-    x += textWidth(buf, s) + 12.0f * fs;
+    if (!hud.players.empty()) {
+        x = hudPlayers(hud, textY, s);
+    } else {
+        std::snprintf(buf, sizeof buf, "SCORE %d", hud.score);
+        pushText(overlay_, x, textY, s, buf, palette::kHudText);
+        x += textWidth(buf, s) + 12.0f * fs;
 
-    pushText(overlay_, x, textY, s, "HEALTH", palette::kHudText);
-    x += textWidth("HEALTH", s) + 4.0f * fs;
-    const float barW = 60.0f * fs;
-    const float frac = std::clamp(static_cast<float>(hud.health) / static_cast<float>(std::max(1, hud.maxHealth)), 0.0f, 1.0f);
-    overlay_.push_back(panel(x, textY, barW, kGlyphHeight * fs, Colour{0.25f, 0.25f, 0.28f, 1}));
-    overlay_.push_back(panel(x, textY, std::round(barW * frac), kGlyphHeight * fs,
-                             frac < 0.25f ? palette::kHudHealthLow : palette::kHudHealth));
-    x += barW + 3.0f * fs;
-    std::snprintf(buf, sizeof buf, "%d", hud.health);
-    pushText(overlay_, x, textY, s, buf, palette::kHudText);
-    x += textWidth(buf, s) + 12.0f * fs;
+        pushText(overlay_, x, textY, s, "HEALTH", palette::kHudText);
+        x += textWidth("HEALTH", s) + 4.0f * fs;
+        const float barW = 60.0f * fs;
+        const float frac = std::clamp(static_cast<float>(hud.health) / static_cast<float>(std::max(1, hud.maxHealth)), 0.0f, 1.0f);
+        overlay_.push_back(panel(x, textY, barW, kGlyphHeight * fs, Colour{0.25f, 0.25f, 0.28f, 1}));
+        overlay_.push_back(panel(x, textY, std::round(barW * frac), kGlyphHeight * fs,
+                                 frac < 0.25f ? palette::kHudHealthLow : palette::kHudHealth));
+        x += barW + 3.0f * fs;
+        std::snprintf(buf, sizeof buf, "%d", hud.health);
+        pushText(overlay_, x, textY, s, buf, palette::kHudText);
+        x += textWidth(buf, s) + 12.0f * fs;
 
-    std::snprintf(buf, sizeof buf, "KEYS %d", hud.keys);
-    pushText(overlay_, x, textY, s, buf, palette::kKey);
-    x += textWidth(buf, s) + 12.0f * fs;
-    if (hud.poweredTicks > 0) {
-        std::snprintf(buf, sizeof buf, "POWER %.1fs", static_cast<double>(hud.poweredTicks) / 60.0);
-        pushText(overlay_, x, textY, s, buf, Colour{1.0f, 0.85f, 0.25f, 1});
+        std::snprintf(buf, sizeof buf, "KEYS %d", hud.keys);
+        pushText(overlay_, x, textY, s, buf, palette::kKey);
+        x += textWidth(buf, s) + 12.0f * fs;
+        if (hud.poweredTicks > 0) {
+            std::snprintf(buf, sizeof buf, "POWER %.1fs", static_cast<double>(hud.poweredTicks) / 60.0);
+            pushText(overlay_, x, textY, s, buf, Colour{1.0f, 0.85f, 0.25f, 1});
+        }
     }
 
     // Right-aligned: level name, tick, frame rate.
@@ -397,6 +401,33 @@ void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
         overlay_.push_back(panel(0, ny, textWidth(hud.notice, s) + 8.0f * fs, (kGlyphHeight + 4) * fs, Colour{0, 0, 0, 0.6f}));
         pushText(overlay_, 4.0f * fs, ny + 2.0f * fs, s, hud.notice, toneColour(hud.noticeTone));
     }
+}
+
+float Renderer::hudPlayers(const Hud& hud, float textY, int s) {
+    // Co-op: per player, in its hero's colour, "P1 120" then a short health bar and its keys.
+    const float fs = static_cast<float>(s);
+    char buf[48];
+    float x = 4.0f * fs;
+    for (std::size_t p = 0; p < hud.players.size(); ++p) {
+        const HudPlayer& pl = hud.players[p];
+        std::snprintf(buf, sizeof buf, "P%zu %d", p + 1, pl.score);
+        const Colour c = pl.alive ? pl.colour : Colour{0.5f, 0.5f, 0.55f, 1};
+        pushText(overlay_, x, textY, s, buf, c);
+        x += textWidth(buf, s) + 4.0f * fs;
+        const float barW = 30.0f * fs;
+        const float frac = std::clamp(static_cast<float>(pl.health) / static_cast<float>(std::max(1, hud.maxHealth)), 0.0f, 1.0f);
+        overlay_.push_back(panel(x, textY, barW, kGlyphHeight * fs, Colour{0.25f, 0.25f, 0.28f, 1}));
+        overlay_.push_back(panel(x, textY, std::round(barW * frac), kGlyphHeight * fs,
+                                 pl.poweredTicks > 0 ? Colour{1.0f, 0.85f, 0.25f, 1}
+                                 : frac < 0.25f      ? palette::kHudHealthLow
+                                                     : palette::kHudHealth));
+        x += barW + 3.0f * fs;
+        if (pl.alive) std::snprintf(buf, sizeof buf, "%d K%d", pl.health, pl.keys);
+        else std::snprintf(buf, sizeof buf, "DEAD");
+        pushText(overlay_, x, textY, s, buf, pl.alive ? palette::kHudText : c);
+        x += textWidth(buf, s) + 12.0f * fs;
+    }
+    return x;
 }
 
 void Renderer::hudStatus(const Hud& hud, float w, float h, int s) {

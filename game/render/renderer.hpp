@@ -120,6 +120,7 @@ private:
     void hudLabels();
     void hudCallouts(int scale, std::vector<LabelBox> taken);
     void hudBar(const Hud& hud, const FrameInfo& frame, float width, int scale);
+    float hudPlayers(const Hud& hud, float textY, int s);  // co-op: every player's numbers; returns the x after them
     void hudStatus(const Hud& hud, float width, float height, int scale);
     void hudProblems(const Hud& hud, float width, float height, int scale);
     /// One draw call's instances: terrain, the four entity groups, then the overlay.

@@ -71,7 +71,7 @@ Instance entityInstance(const game::World& world, const EntityView& e) {
     switch (e.kind) {
         case EntityKind::Hero:
             inst.shape = static_cast<float>(Shape::Hero);
-            inst.colour = palette::kHero;
+            inst.colour = palette::heroColour(world.playerAt(e.id.index));
             inst.angle = std::atan2(e.facing.y, e.facing.x);
             break;
         case EntityKind::Monster:
@@ -166,6 +166,20 @@ void buildScene(const game::World& world, Scene& scene) {
     const game::HeroView hero = world.hero();
     scene.hasHero = hero.alive;
     scene.hero = {hero.position.x, hero.position.y};
+    if (world.players() > 1) {
+        // The camera follows the living heroes' centre (the last one's place once all are dead).
+        float sx = 0, sy = 0;
+        int alive = 0;
+        for (int player = 0; player < world.players(); ++player) {
+            const game::HeroView h = world.hero(player);
+            if (!h.alive) continue;
+            sx += h.position.x;
+            sy += h.position.y;
+            ++alive;
+        }
+        scene.hasHero = alive > 0;
+        if (alive > 0) scene.hero = {sx / static_cast<float>(alive), sy / static_cast<float>(alive)};
+    }
     Hud& hud = scene.hud;
     hud.levelName = world.level().name;
     hud.score = hero.score;
@@ -174,10 +188,16 @@ void buildScene(const game::World& world, Scene& scene) {
     hud.keys = hero.keys;
     hud.tick = world.tickCount();
     hud.poweredTicks = hero.poweredTicks;
+    hud.players.clear();
+    if (world.players() > 1)
+        for (int player = 0; player < world.players(); ++player) {
+            const game::HeroView h = world.hero(player);
+            hud.players.push_back({h.score, h.alive ? h.health : 0, h.keys, h.poweredTicks, h.alive, palette::heroColour(player)});
+        }
     switch (world.outcome()) {
         case game::Outcome::Running: break;
         case game::Outcome::Completed: hud.status = "LEVEL COMPLETE"; break;
-        case game::Outcome::Died: hud.status = "YOU DIED"; break;
+        case game::Outcome::Died: hud.status = world.players() > 1 ? "ALL HEROES DIED" : "YOU DIED"; break;
         case game::Outcome::TimeUp: hud.status = "TIME UP"; break;
     }
 }

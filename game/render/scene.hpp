@@ -66,6 +66,13 @@ struct HudProblem {
     Tone tone = Tone::Error;
 };
 
+/// One player's numbers in a co-op HUD.
+struct HudPlayer {
+    std::int32_t score = 0, health = 0, keys = 0, poweredTicks = 0;
+    bool alive = true;
+    Colour colour;  // its hero's (palette::heroColour)
+};
+
 /// The numbers the HUD shows. The sim has no clock: fps comes from the caller (FrameInfo).
 struct Hud {
     std::string levelName;
@@ -75,6 +82,9 @@ struct Hud {
     std::int32_t keys = 0;
     std::uint32_t tick = 0;
     std::int32_t poweredTicks = 0;
+    /// With two players or more, every player (the fields above are player 1's); empty with one, and
+    /// the bar is drawn as it always was.
+    std::vector<HudPlayer> players;
     std::string status;  // "", "PAUSED", "LEVEL COMPLETE", "YOU DIED", "TIME UP"
     /// Live editing: the errors of the files saved broken and the warnings of what runs, in a panel at
     /// the bottom (red with any error, amber with warnings only), wrapped to the window's width, until
@@ -92,7 +102,7 @@ struct Scene {
     std::vector<Instance> tiles;
     std::vector<Instance> entities;
     bool hasHero = false;
-    Point hero;  // hero centre, for a following camera
+    Point hero;  // the living heroes' centre (player 1's alone in a one-player run), for a following camera
     Hud hud;
 
     void clear();
@@ -109,7 +119,12 @@ inline constexpr Colour kFloorAlt{0.18f, 0.17f, 0.21f, 1};  // checkerboard part
 inline constexpr Colour kWall{0.42f, 0.36f, 0.56f, 1};
 inline constexpr Colour kDoor{0.60f, 0.38f, 0.16f, 1};
 inline constexpr Colour kExit{0.10f, 0.75f, 0.55f, 1};
-inline constexpr Colour kHero{0.20f, 0.62f, 1.00f, 1};
+inline constexpr Colour kHero{0.20f, 0.62f, 1.00f, 1};  // player 1 (blue)
+/// The hero colour of player `player` (0-based): blue, red, yellow, green as Gauntlet's four.
+inline Colour heroColour(int player) {
+    constexpr Colour kColours[4] = {kHero, {1.00f, 0.32f, 0.28f, 1}, {1.00f, 0.86f, 0.20f, 1}, {0.30f, 0.90f, 0.40f, 1}};
+    return kColours[player >= 0 && player < 4 ? player : 0];
+}
 inline constexpr Colour kAfraid{0.22f, 0.30f, 0.95f, 1};
 inline constexpr Colour kTreasure{1.00f, 0.82f, 0.18f, 1};
 inline constexpr Colour kFood{0.92f, 0.30f, 0.30f, 1};

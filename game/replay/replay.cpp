@@ -271,9 +271,12 @@ std::vector<std::uint8_t> encodeReplay(const Replay& replay) {
     p.u32(h.digestInterval);
     p.u64(replay.initialHash);
     p.u32(replay.finalTick);
-    const std::vector<std::uint8_t> stream = encodeInputs(replay.inputs);
-    p.u32(static_cast<std::uint32_t>(stream.size()));
-    p.bytes(stream);
+    p.u8(static_cast<std::uint8_t>(replay.players()));
+    for (int player = 0; player < replay.players(); ++player) {
+        const std::vector<std::uint8_t> stream = encodeInputs(replay.inputsOf(player));
+        p.u32(static_cast<std::uint32_t>(stream.size()));
+        p.bytes(stream);
+    }
     p.u32(static_cast<std::uint32_t>(replay.checkpoints.size()));
     for (const Checkpoint& c : replay.checkpoints) {
         p.u64(c.hash);
@@ -311,10 +314,11 @@ std::optional<ReplayParse> checkSeal(std::span<const std::uint8_t> bytes, std::s
         return failure(ReplayError::Truncated, fileName,
                        "truncated replay: " + std::to_string(bytes.size()) + " bytes, shorter than the header");
     const auto version = static_cast<std::uint16_t>(readLe(bytes, 8, 2));
-    if (version != kReplayFormatVersion)
+    if (version < kOldestReplayFormatVersion || version > kReplayFormatVersion)
         return failure(ReplayError::Version, fileName,
-                       "replay format version " + std::to_string(version) + ", this build reads version " +
-                           std::to_string(kReplayFormatVersion) + " (re-record it)");
+                       "replay format version " + std::to_string(version) + ", this build reads versions " +
+                           std::to_string(kOldestReplayFormatVersion) + " to " + std::to_string(kReplayFormatVersion) +
+                           " (re-record it)");
     const std::uint64_t size = readLe(bytes, 12, 4);
     const std::uint64_t expected = kPreambleSize + size + kChecksumSize;
     if (bytes.size() < expected)
@@ -441,10 +445,17 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
     readHeader(r, rp.header);
     rp.initialHash = r.u64("initial hash");
     rp.finalTick = r.u32("final tick");
-    const std::uint32_t streamSize = r.u32("input stream length");
-    const std::size_t streamBase = r.offset();
-    const auto stream = r.take(streamSize, "input stream");
-    if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, rp.inputs, r);
+    const auto version = static_cast<std::uint16_t>(readLe(bytes, 8, 2));
+    const std::uint8_t players = version >= 2 ? r.u8("player count") : 1;
+    if (r.ok() && (players < 1 || players > kMaxPlayers))
+        r.fail("player count", "declares " + std::to_string(players) + " players, expected 1 to " + std::to_string(kMaxPlayers));
+    for (int player = 0; player < players && r.ok(); ++player) {
+        const std::uint32_t streamSize = r.u32("input stream length");
+        const std::size_t streamBase = r.offset();
+        const auto stream = r.take(streamSize, "input stream");
+        if (player > 0) rp.moreInputs.emplace_back();
+        if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, player == 0 ? rp.inputs : rp.moreInputs.back(), r);
+    }
     readCheckpoints(r, rp);
     readSnapshots(r, rp);
     rp.finalHash = r.u64("final hash");

@@ -39,10 +39,11 @@
 //   u32  checkpoint interval K (ticks), u32 entity digest interval D (ticks, a multiple of K, 0 = none)
 //   u64  state hash at tick 0 (after the world is built, before any input)
 //   u32  final tick T (number of ticks simulated)
-//   u32  input stream length in bytes, then the input stream:
+//   u8   player count N, 1..4 (version 2 only; a version 1 file has one player)
+//   N x  (u32 input stream length in bytes, then the input stream), player 1 first; each stream:
 //        records; one record = one byte `m | b << 4 | r << 6` (m = move 0..8, b = buttons 0..3,
 //        r = run length 1..3) or, when r = 0, that byte followed by a var run length (>= 4).
-//        The runs add up to exactly T ticks. Typical play costs well under one byte per tick.
+//        Each stream's runs add up to exactly T ticks. Typical play costs well under one byte per tick.
 //   u32  checkpoint count C = T / K, then C x (u64 state hash, u16 group digest) after tick K, 2K, ...,
 //        C*K. The group digest (bits 0-5 hero, 6-10 monsters, 11-15 everything else: other entities,
 //        RNG) lets verify say at the very first mismatching checkpoint which part of the world differs.
@@ -56,7 +57,9 @@
 //        moving entity per digest (resting items cost nothing after tick 0).
 //   u64  final state hash (after tick T), u8 outcome, i64 score
 //
-// Versioning: any change to this layout bumps kReplayFormatVersion; old files are refused by name.
+// Versioning: any change to this layout bumps kReplayFormatVersion. Version 1 (one input stream, no
+// player count) is still read, as a one-player replay; older or newer versions are refused by name.
+// Recordings are always written in the current version.
 
 #include <cstdint>
 #include <optional>
@@ -71,7 +74,9 @@
 namespace deixis::game {
 
 inline constexpr char kReplayMagic[8] = {'D', 'X', 'R', 'E', 'P', 'L', 'A', 'Y'};
-inline constexpr std::uint16_t kReplayFormatVersion = 1;
+inline constexpr std::uint16_t kReplayFormatVersion = 2;
+/// The oldest format version this build still reads.
+inline constexpr std::uint16_t kOldestReplayFormatVersion = 1;
 /// Default ticks between state-hash checkpoints (one second at 60 Hz).
 inline constexpr std::uint32_t kDefaultCheckpointInterval = 60;
 /// Default ticks between per-entity digests: as often as the checkpoints, budget permitting.
@@ -138,12 +143,19 @@ struct Replay {
     ReplayHeader header;
     std::uint64_t initialHash = 0;
     std::uint32_t finalTick = 0;
-    std::vector<InputRun> inputs;
+    std::vector<InputRun> inputs;                  // player 1's
+    std::vector<std::vector<InputRun>> moreInputs;  // players 2..N, in order (empty: a one-player run)
     std::vector<Checkpoint> checkpoints;
     std::vector<EntitySnapshot> snapshots;
     std::uint64_t finalHash = 0;
     ReplayOutcome outcome = ReplayOutcome::Running;
     std::int64_t score = 0;
+    /// Heroes in the recorded run.
+    int players() const { return 1 + static_cast<int>(moreInputs.size()); }
+    /// The runs of player `player` (0-based, < players()).
+    const std::vector<InputRun>& inputsOf(int player) const {
+        return player == 0 ? inputs : moreInputs[static_cast<std::size_t>(player - 1)];
+    }
     friend bool operator==(const Replay&, const Replay&) = default;
 };
 

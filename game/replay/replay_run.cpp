@@ -79,12 +79,14 @@ std::uint16_t groupDigest(const Simulation& sim) {
         h.u32(e.view.id.index);
         h.u64(e.hash);
     }
-    const HeroView v = world.hero();
-    hero.i32(v.score);
-    hero.i32(v.keys);
-    hero.i32(v.poweredTicks);
-    hero.i32(v.fireCooldown);
-    hero.i32(v.health);
+    for (int player = 0; player < world.players(); ++player) {
+        const HeroView v = world.hero(player);
+        hero.i32(v.score);
+        hero.i32(v.keys);
+        hero.i32(v.poweredTicks);
+        hero.i32(v.fireCooldown);
+        hero.i32(v.health);
+    }
     sim.hashMindsInto(monsters);  // monster minds (NPC working memory) count as monsters
     rest.u64(world.rng().state());
     rest.u32(static_cast<std::uint32_t>(world.outcome()));
@@ -167,15 +169,32 @@ Recorder::Recorder(const Simulation& sim, const RunFiles& files, std::string lev
     const std::uint32_t k = replay_.header.checkpointInterval;
     replay_.header.digestInterval = digestInterval ? (digestInterval + k - 1) / k * k : 0;
     replay_.initialHash = sim.lastHash();
+    replay_.moreInputs.resize(static_cast<std::size_t>(sim.players() - 1));
     // The tick-0 digest is the baseline later digests are coded against (resting entities then cost nothing).
     if (replay_.header.digestInterval) replay_.snapshots.push_back({0, entityDigests(world)});
 }
 
 TickInput Recorder::push(TickInput raw) {
-    const TickInput q = quantize(raw);
-    appendInput(replay_.inputs, q);
+    PlayerInputs inputs{};
+    inputs[0] = raw;
+    return pushPlayers(inputs)[0];
+}
+
+PlayerInputs Recorder::pushPlayers(const PlayerInputs& raw) {
+    PlayerInputs q{};
+    for (int player = 0; player < replay_.players(); ++player) {
+        q[static_cast<std::size_t>(player)] = quantize(raw[static_cast<std::size_t>(player)]);
+        appendInput(player == 0 ? replay_.inputs : replay_.moreInputs[static_cast<std::size_t>(player - 1)],
+                    q[static_cast<std::size_t>(player)]);
+    }
     ++replay_.finalTick;
     return q;
+}
+
+std::int64_t totalScore(const World& world) {
+    std::int64_t score = 0;
+    for (int player = 0; player < world.players(); ++player) score += world.hero(player).score;
+    return score;
 }
 
 void Recorder::afterTick(const Simulation& sim) {
@@ -199,7 +218,7 @@ std::vector<std::uint8_t> Recorder::finish(const Simulation& sim) {
         replay_.snapshots.push_back({t, entityDigests(world)});
     replay_.finalHash = t == 0 ? replay_.initialHash : sim.lastHash();
     replay_.outcome = toReplayOutcome(world.outcome());
-    replay_.score = world.hero().score;
+    replay_.score = totalScore(world);
     return encodeReplay(replay_);
 }
 
@@ -261,9 +280,10 @@ std::string describe(const EntityDifference& d) {
 
 ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, std::shared_ptr<const BrainSet> brains,
                            NpcOptions options, bool stopAtMismatch)
-    : replay_(&replay), level_(level), cursor_(replay.inputs), stopAtMismatch_(stopAtMismatch) {
+    : replay_(&replay), level_(level), stopAtMismatch_(stopAtMismatch) {
     level_.params.seed = replay.header.seed;
-    sim_ = std::make_unique<Simulation>(level_, std::move(brains), options);
+    for (int player = 0; player < replay.players(); ++player) cursors_.emplace_back(replay.inputsOf(player));
+    sim_ = std::make_unique<Simulation>(level_, std::move(brains), options, replay.players());
     report_.finalHash = sim_->lastHash();
     if (report_.finalHash != replay.initialHash)
         mismatch(0, replay.initialHash, report_.finalHash, "initial state hash");
@@ -297,7 +317,9 @@ void ReplayRunner::compareSnapshot(const EntitySnapshot& s) {
 void ReplayRunner::step() {
     if (done_) return;
     const Replay& r = *replay_;
-    sim_->tick(cursor_.next());
+    PlayerInputs inputs{};
+    for (std::size_t player = 0; player < cursors_.size(); ++player) inputs[player] = cursors_[player].next();
+    sim_->tickPlayers(inputs);
     const std::uint32_t t = ++report_.ticks;
     report_.finalHash = sim_->lastHash();
     const std::uint32_t k = r.header.checkpointInterval;
@@ -321,7 +343,7 @@ void ReplayRunner::step() {
         if (r.finalHash != report_.finalHash) mismatch(t, r.finalHash, report_.finalHash, "final hash");
         const ReplayOutcome o = toReplayOutcome(sim_->outcome());
         if (o != r.outcome) mismatch(t, static_cast<std::uint64_t>(r.outcome), static_cast<std::uint64_t>(o), "outcome");
-        const std::int64_t score = sim_->world().hero().score;
+        const std::int64_t score = totalScore(sim_->world());
         if (score != r.score)
             mismatch(t, static_cast<std::uint64_t>(r.score), static_cast<std::uint64_t>(score), "score");
     }

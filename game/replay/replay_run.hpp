@@ -34,11 +34,13 @@ namespace deixis::game {
 std::uint16_t entityDigest(const EntityView& view);
 /// Digests of every live entity, sorted by slot index.
 std::vector<EntityDigest> entityDigests(const World& world);
-/// The checkpoint group digest of a run: bits 0-5 the hero (its entity state and status: score, keys,
-/// power, cooldown), 6-10 all monsters and their minds (NPC memory), 11-15 everything else (other
+/// The checkpoint group digest of a run: bits 0-5 the heroes (their entity state and status: score,
+/// keys, power, cooldown), 6-10 all monsters and their minds (NPC memory), 11-15 everything else (other
 /// entities, the RNG, the outcome).
 std::uint16_t groupDigest(const Simulation& sim);
 
+/// The heroes' scores added up (a replay's score).
+std::int64_t totalScore(const World& world);
 /// "grunt", "ghost", ... for monsters, the EntityKind name otherwise.
 std::string entityLabel(const EntityView& view);
 
@@ -69,6 +71,8 @@ public:
              std::uint32_t digestInterval = kDefaultDigestInterval);
     /// Stores the input of the next tick and returns its quantized form: play the simulation on that.
     TickInput push(TickInput raw);
+    /// The same for every player of the run (entries past its player count are ignored).
+    PlayerInputs pushPlayers(const PlayerInputs& raw);
     /// After sim.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
     /// when within kDigestBudget).
     void afterTick(const Simulation& sim);
@@ -146,7 +150,7 @@ private:
     const Replay* replay_;
     Level level_;
     std::unique_ptr<Simulation> sim_;
-    InputCursor cursor_;
+    std::vector<InputCursor> cursors_;  // one per player
     std::size_t nextSnapshot_ = 0;
     bool stopAtMismatch_;
     bool done_ = false;

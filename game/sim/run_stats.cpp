@@ -5,7 +5,20 @@ namespace deixis::game {
 
 namespace {
 
+HeroTally* tallyOf(RunStats& s, EntityId hero) {
+    for (HeroTally& t : s.heroes)
+        if (t.hero == hero) return &t;
+    return nullptr;
+}
+
 void countDeath(RunStats& s, const WorldEvent& e) {
+    if (e.subjectKind == EntityKind::Monster && e.byKind == EntityKind::Hero && e.cause != Cause::Ghost)
+        if (HeroTally* t = tallyOf(s, e.by)) ++t->monstersKilled;
+    if (e.subjectKind == EntityKind::Hero)
+        if (HeroTally* t = tallyOf(s, e.subject)) {
+            t->died = true;
+            t->deathCause = e.cause;
+        }
     switch (e.subjectKind) {
         case EntityKind::Monster:
             if (e.cause == Cause::Bolt || e.cause == Cause::Crushed || e.cause == Cause::Trampled) ++s.monstersKilled;
@@ -35,6 +48,7 @@ void countDamage(RunStats& s, const WorldEvent& e, std::uint32_t tick) {
         return;
     }
     s.damageTaken += e.amount;
+    if (HeroTally* t = tallyOf(s, e.subject)) t->damageTaken += e.amount;
     if (e.byKind == EntityKind::Monster) s.damageByKind[static_cast<std::size_t>(e.byMonster)] += e.amount;
     s.hurts.push_back({tick, e.position, e.amount, e.cause, e.byMonster});
 }

@@ -21,6 +21,15 @@ struct HeroHurt {
 
 /// Game totals since the start of the run. The world reports events; this is their one reader for
 /// numbers (stats JSON, sweeps, tests). Counts are cumulative.
+/// One hero's share of a run's totals.
+struct HeroTally {
+    EntityId hero;                   // its entity
+    std::int32_t monstersKilled = 0; // shot or trampled by it (kills are credited to the bolt's shooter)
+    std::int32_t damageTaken = 0;    // from monsters (not the drain)
+    bool died = false;
+    Cause deathCause = Cause::None;
+};
+
 struct RunStats {
     std::int32_t monstersKilled = 0;    // shot, crushed or trampled by the powered hero
     std::int32_t monstersCrushed = 0;   // of which by sliding ice
@@ -43,6 +52,7 @@ struct RunStats {
     MonsterKind deathBy = MonsterKind::Grunt;  // for Melee and Ghost
     Vec2 deathPosition;
     std::vector<HeroHurt> hurts;        // every hit the hero took (not the drain), in order
+    std::vector<HeroTally> heroes;      // per player, player 1 first (the Simulation names their entities)
 
     /// Adds one tick's events (World::events()) at tick `tick`.
     void count(std::span<const WorldEvent> events, std::uint32_t tick);

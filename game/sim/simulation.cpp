@@ -8,22 +8,29 @@ const char* tickPhaseName(TickPhase phase) {
     return kNames[static_cast<int>(phase)];
 }
 
-Simulation::Simulation(const Level& level, std::shared_ptr<const BrainSet> brains, NpcOptions options)
+Simulation::Simulation(const Level& level, std::shared_ptr<const BrainSet> brains, NpcOptions options, int players)
     : brains_(brains ? std::move(brains) : std::make_shared<const BrainSet>()),
-      world_(std::make_unique<World>(level)),
+      world_(std::make_unique<World>(level, players)),
       npcs_(std::make_unique<NpcSystem>(*world_, brains_, options)) {
+    for (const HeroRow& hero : world_->heroes()) stats_.heroes.push_back({hero.entity});
     lastHash_ = stateHash();
 }
 
 Simulation::~Simulation() = default;
 
 std::uint64_t Simulation::tick(TickInput input, TickObserver* observer) {
+    PlayerInputs inputs{};
+    inputs[0] = input;
+    return tickPlayers(inputs, observer);
+}
+
+std::uint64_t Simulation::tickPlayers(const PlayerInputs& inputs, TickObserver* observer) {
     if (world_->outcome() != Outcome::Running) return lastHash_;
     auto done = [observer](TickPhase p) {
         if (observer) observer->phaseDone(p);
     };
     world_->beginTick();
-    world_->applyInput(input);  // the hero moves, fires, pushes
+    world_->applyInputs(inputs);  // the heroes move, fire, push
     done(TickPhase::Input);
     npcs_->sense(*world_);      // perception into working memory, sensor masks
     done(TickPhase::Sense);

@@ -34,7 +34,8 @@ class Simulation {
 public:
     /// `brains` come from compileBrains (sim/run_files.hpp reads them with the level). Kinds without
     /// a brain, or null brains, leave those monsters standing still (tests of the world alone).
-    Simulation(const Level& level, std::shared_ptr<const BrainSet> brains, NpcOptions options = {});
+    /// `players`: heroes in play, 1..kMaxPlayers (World's constructor places them).
+    Simulation(const Level& level, std::shared_ptr<const BrainSet> brains, NpcOptions options = {}, int players = 1);
     ~Simulation();
     Simulation(const Simulation&) = delete;
     Simulation& operator=(const Simulation&) = delete;
@@ -42,6 +43,10 @@ public:
     /// One 60 Hz tick; returns the state hash after it. Once the run is decided (outcome() is not
     /// Running) a tick changes nothing and returns the same hash.
     std::uint64_t tick(TickInput input, TickObserver* observer = nullptr);
+    /// The same with one input per player (player 1 first; entries past players() are ignored).
+    std::uint64_t tickPlayers(const PlayerInputs& inputs, TickObserver* observer = nullptr);
+    /// Heroes in play.
+    int players() const { return world_->players(); }
 
     /// Live editing, between two ticks: the monsters of every kind whose brain differs in `brains` think
     /// with the new one from the next tick on (NpcSystem::replaceBrain: bodies and working memory kept).

@@ -50,13 +50,49 @@ EntityKind placedKind(Cell cell) {
 
 }  // namespace
 
-World::World(const Level& level) : level_(level), state_(std::make_unique<WorldState>(level_, entities_)) {
+std::vector<CellPos> heroStarts(const Level& level, int players) {
+    std::vector<CellPos> out{{level.heroX, level.heroY}};
+    for (const auto& [x, y] : level.moreHeroStarts)
+        if (static_cast<int>(out.size()) < players) out.push_back({x, y});
+    if (static_cast<int>(out.size()) >= players) return out;
+    // 0 open, 1 passable but not a start (items, other starts), 2 closed (walls, doors, solid things).
+    const auto cells = static_cast<std::size_t>(level.width * level.height);
+    std::vector<std::uint8_t> state(cells, 0);
+    auto at = [&](int x, int y) { return static_cast<std::size_t>(y * level.width + x); };
+    for (int y = 0; y < level.height; ++y)
+        for (int x = 0; x < level.width; ++x)
+            if (level.tile(x, y) != Tile::Floor) state[at(x, y)] = level.tile(x, y) == Tile::Exit ? 1 : 2;
+    for (const Placement& p : level.placements) {
+        const EntityKind k = placedKind(p.cell);
+        state[at(p.x, p.y)] = entityKindDef(k).blocksWalkers || k == EntityKind::Door ? 2 : 1;
+    }
+    for (const CellPos c : out) state[at(c.x, c.y)] = 1;
+    std::vector<std::uint8_t> seen(cells, 0);
+    std::vector<CellPos> todo{out.front()};
+    seen[at(out.front().x, out.front().y)] = 1;
+    for (std::size_t next = 0; next < todo.size() && static_cast<int>(out.size()) < players; ++next) {
+        const CellPos c = todo[next];
+        for (int k = 0; k < 4; ++k) {
+            const int x = c.x + kNeighbourDx[k], y = c.y + kNeighbourDy[k];
+            if (x < 0 || y < 0 || x >= level.width || y >= level.height || seen[at(x, y)] || state[at(x, y)] == 2) continue;
+            seen[at(x, y)] = 1;
+            todo.push_back({x, y});
+            if (state[at(x, y)] == 0 && static_cast<int>(out.size()) < players) out.push_back({x, y});
+        }
+    }
+    return out;
+}
+
+World::World(const Level& level, int players) : level_(level), state_(std::make_unique<WorldState>(level_, entities_)) {
     WorldState& w = *state_;
-    // Bodies in file order: the hero, the doors (top row first), then the placements as the file has them.
-    const std::uint32_t hero = w.create(EntityKind::Hero, MonsterKind::Grunt, cellCenter({level.heroX, level.heroY}), Cause::Level);
-    HeroRow row;
-    row.entity = entities_.idAt(hero);
-    w.heroes.push_back(row);
+    // Bodies in file order: the heroes in player order, the doors (top row first), then the placements
+    // as the file has them.
+    for (const CellPos start : heroStarts(level, std::clamp(players, 1, kMaxPlayers))) {
+        const std::uint32_t hero = w.create(EntityKind::Hero, MonsterKind::Grunt, cellCenter(start), Cause::Level);
+        HeroRow row;
+        row.entity = entities_.idAt(hero);
+        w.heroes.push_back(row);
+    }
     for (int y = level.height - 1; y >= 0; --y)
         for (int x = 0; x < level.width; ++x)
             if (level.tile(x, y) == Tile::Door) w.create(EntityKind::Door, MonsterKind::Grunt, cellCenter({x, y}), Cause::Level);
@@ -94,8 +130,23 @@ void World::beginTick() {
 }
 
 void World::applyInput(TickInput input) {
+    PlayerInputs inputs{};
+    inputs[0] = input;
+    applyInputs(inputs);
+}
+
+void World::applyInputs(const PlayerInputs& inputs) {
     assertUnlocked();
-    rules::heroInput(*state_, state_->heroes.front(), input);
+    // In player order, so two bolts fired in one tick are born in that order.
+    for (std::size_t p = 0; p < state_->heroes.size(); ++p)
+        if (state_->heroes[p].alive) rules::heroInput(*state_, state_->heroes[p], inputs[p]);
+}
+
+int World::playerAt(std::uint32_t index) const {
+    const HeroTable& heroes = state_->heroes;
+    for (std::size_t p = 0; p < heroes.size(); ++p)
+        if (heroes[p].alive && heroes[p].entity.index == index) return static_cast<int>(p);
+    return -1;
 }
 
 void World::physics() {

@@ -24,6 +24,12 @@ struct WorldState;
 enum class FieldTarget : std::uint8_t { Hero, Treasure, Food, Key, Potion, Exit };
 inline constexpr int kFieldTargetCount = 6;
 
+/// Where the heroes of `players` players start (1..kMaxPlayers), player 1 first: the level's hero starts
+/// in their order, then, for players the level has no start for, the free floor cells nearest player 1's
+/// start (a breadth-first walk from it, E N W S, over floor not walled off; a free cell is floor with
+/// nothing placed on it and no other start). Fewer cells than players when the floor runs out.
+std::vector<CellPos> heroStarts(const Level& level, int players);
+
 /// The world of one run, built fresh from a Level (entities created in file order); identical level +
 /// inputs give identical hashes. Non-copyable and non-movable (Box2D keeps pointers into it).
 ///
@@ -34,14 +40,17 @@ inline constexpr int kFieldTargetCount = 6;
 /// NPC system between applyInput and physics, and it steers through the control functions below.
 class World {
 public:
-    explicit World(const Level& level);
+    /// `players` heroes (1..kMaxPlayers; clamped): player k starts on the level's k-th hero start, or on
+    /// free floor next to player 1 when the level has fewer (freeStartsNear).
+    explicit World(const Level& level, int players = 1);
     ~World();
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
     // --- The world's phases of a tick (Simulation::tick runs them in order, NPC phases in between) ----
     void beginTick();                  // forgets the last tick's events
-    void applyInput(TickInput input);  // the hero's velocity, facing, firing, pushing
+    void applyInput(TickInput input);  // player 1's velocity, facing, firing, pushing
+    void applyInputs(const PlayerInputs& inputs);  // every living hero's, in player order
     void physics();                    // b2World::Step(1/60, 8, 3), the movers read back
     void mechanics();                  // contacts, damage, pickups, doors, sliding ice, timers, the
                                        // outcome; then the tick's births; then tickCount + 1
@@ -60,7 +69,11 @@ public:
     std::uint32_t tickCount() const;
     Outcome outcome() const;
     /// Player 1's hero.
-    HeroView hero() const;
+    HeroView hero() const { return hero(0); }
+    /// The hero of player `player` + 1 (0-based, < heroes().size()).
+    HeroView hero(int player) const;
+    /// Heroes in play (1..kMaxPlayers).
+    int players() const { return static_cast<int>(heroes().size()); }
     /// Every hero's side row, in player order.
     const HeroTable& heroes() const;
 
@@ -69,6 +82,8 @@ public:
     std::uint32_t entityCapacity() const { return entities_.capacity(); }
     bool aliveAt(std::uint32_t index) const { return entities_.aliveAt(index); }
     bool alive(EntityId id) const { return entities_.alive(id); }
+    /// The player (0-based) whose hero is in slot `index`, or -1.
+    int playerAt(std::uint32_t index) const;
     /// Snapshot of the entity in slot `index` (must be aliveAt).
     EntityView entity(std::uint32_t index) const;
     EntityView entity(EntityId id) const { return entity(id.index); }

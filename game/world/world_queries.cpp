@@ -33,9 +33,9 @@ EntityView World::entity(std::uint32_t i) const {
     return v;
 }
 
-HeroView World::hero() const {
+HeroView World::hero(int player) const {
     const WorldState& w = *state_;
-    const HeroRow& row = w.heroes.front();
+    const HeroRow& row = w.heroes[static_cast<std::size_t>(std::clamp(player, 0, players() - 1))];
     const std::uint32_t i = row.entity.index;
     HeroView h;
     h.id = row.entity;

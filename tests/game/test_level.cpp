@@ -104,10 +104,16 @@ TEST_CASE("a map without a hero start is an error at the map line", "[level]") {
     CHECK_THAT(d.message, Catch::Contains("missing hero start"));
 }
 
-TEST_CASE("a second hero start is an error at the second '@'", "[level]") {
-    const Diagnostic d = onlyError("map:\n#####\n#@.@#\n#####\n");
-    CHECK(d.line == 3);
-    CHECK(d.col == 4);
+TEST_CASE("up to four hero starts in reading order; a fifth is an error at the fifth '@'", "[level][coop]") {
+    const LevelParse four = parseLevel("map:\n#######\n#@.@..#\n#..@.@#\n#######\n", "four.lvl");
+    REQUIRE(four.level);
+    CHECK(four.level->heroX == 1);
+    CHECK(four.level->heroY == 2);
+    CHECK(four.level->moreHeroStarts == std::vector<std::array<int, 2>>{{3, 2}, {3, 1}, {5, 1}});
+    const Diagnostic d = onlyError("map:\n#######\n#@.@.@#\n#@...@#\n#######\n");
+    CHECK(d.line == 4);
+    CHECK(d.col == 6);
+    CHECK(d.message == "fifth hero start '@' (at most 4: one per player)");
 }
 
 TEST_CASE("an unreachable exit is a warning of level check and the level still loads", "[level]") {

@@ -169,12 +169,12 @@ std::string crlf(const std::string& text) {
 }  // namespace
 
 TEST_CASE("CR LF line ends move no diagnostic: CSV cells, XML errors at a line end, strings past a line end", "[tiled][errors][text]") {
-    // A second hero and a bad CSV cell rows into the data: pugixml hands the CSV over with CR LF made
+    // A fifth hero and a bad CSV cell rows into the data: pugixml hands the CSV over with CR LF made
     // LF, so offsets inside it used to drift one column per row.
-    const std::vector<std::string> room = {"######", "#@...#", "#....#", "#....#", "#..@X#", "######"};
+    const std::vector<std::string> room = {"######", "#@@@.#", "#....#", "#....#", "#.@@X#", "######"};
     const std::string heroes = tmxMap({room});
     const Diagnostic lf = onlyErrorOf(heroes, "heroes.tmx");
-    CHECK(lf.message.starts_with("second hero at tile 3,4"));
+    CHECK(lf.message.starts_with("fifth hero at tile 3,4"));
     CHECK(positionOf(onlyErrorOf(crlf(heroes), "heroes.tmx")) == positionOf(lf));
     const std::string bad = replaceFirst(tmxMap({room}), ",4,", ",4x,");  // the exit's gid
     CHECK(positionOf(onlyErrorOf(bad, "csv.tmx")) == positionOf(bad, "4x"));

@@ -203,11 +203,16 @@ TEST_CASE("TMX errors: orientation, infinite, missing tileset, missing image", "
     CHECK(d.message == "cannot read tileset image 'nothere.png' (no such file)");
 }
 
-TEST_CASE("TMX errors: two heroes, a thing on a wall, two things on a tile, no hero", "[tiled][errors]") {
-    std::string t = tmxMap({{"######", "#@.@g#", "#..kX#", "######"}});
+TEST_CASE("TMX errors: five heroes, a thing on a wall, two things on a tile, no hero", "[tiled][errors]") {
+    std::string t = tmxMap({{"########", "#@@@@@g#", "#....kX#", "########"}});
     Diagnostic d = onlyErrorOf(t, "heroes.tmx");
-    CHECK(positionOf(d) == positionOf(t, "5,12"));  // the second hero's gid in the CSV
-    CHECK(d.message == "second hero at tile 3,1 (the first is at tile 1,1; expected exactly one)");
+    CHECK(positionOf(d) == positionOf(t, "5,12"));  // the fifth hero's gid in the CSV
+    CHECK(d.message == "fifth hero at tile 5,1 (the first is at tile 1,1; at most 4: one per player)");
+    // Four are the players' starts, in reading order.
+    const Level four = tiledLevel(tmxMap({{"#######", "#@.@.g#", "#@..@X#", "#######"}}), "four.tmx");
+    CHECK(four.heroX == 1);
+    CHECK(four.heroY == 2);
+    CHECK(four.moreHeroStarts == std::vector<std::array<int, 2>>{{3, 2}, {1, 1}, {4, 1}});
 
     t = tmxMap({{"######", "#@#..#", "#...X#", "######"}, {"      ", "  $   ", "      ", "      "}});
     d = onlyErrorOf(t, "onwall.tmx");
@@ -396,9 +401,11 @@ TEST_CASE("JSON errors name the JSON path of the bad value, at its line:col", "[
     CHECK(d.message == "properties[0].value: map property 'seed' has type int (given as a string); expected int "
                        "(change its type in Map > Map Properties)");
 
-    t = roomJson([](Json& j) { j["layers"][1]["data"][9] = 5; });  // a second hero at tile 3,1
+    t = roomJson([](Json& j) {  // four more heroes: the fifth at tile 2,2
+        for (const int cell : {8, 9, 13, 14}) j["layers"][1]["data"][cell] = 5;
+    });
     d = onlyErrorOf(t, "heroes.json");
-    CHECK(d.message == "layers[1].data[9]: second hero at tile 3,1 (the first is at tile 1,1; expected exactly one)");
+    CHECK(d.message == "layers[1].data[14]: fifth hero at tile 2,2 (the first is at tile 1,1; at most 4: one per player)");
     CHECK(d.line > 0);
 
     // Bad cells of a data array name the tile (Tiled's column, row) and the layer, not only data[9].
