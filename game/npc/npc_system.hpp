@@ -126,6 +126,9 @@ public:
     std::string traceText(const World& world, std::uint32_t entityIndex) const;
     /// The active behavior holding the legs (or gaze) of a monster, e.g. "chase"; empty if none.
     std::string activeBehavior(std::uint32_t entityIndex) const;
+    /// What the behavior holding a monster's legs was after in the last tick (the hero it chases, the
+    /// treasure it runs to), or an invalid id (no target, nobody holds the legs, not an NPC).
+    EntityId legsTarget(const World& world, std::uint32_t entityIndex) const;
     /// Entities in a monster's working memory (render overlay lines), slot order, live ones only.
     std::vector<EntityId> memoryOf(const World& world, std::uint32_t entityIndex) const;
     /// Working-memory slot count and occupancy of a monster (tests): {slots, occupied}; {0,0} if none.

@@ -100,6 +100,19 @@ std::string NpcSystem::activeBehavior(std::uint32_t entityIndex) const {
     return {};
 }
 
+EntityId NpcSystem::legsTarget(const World& world, std::uint32_t entityIndex) const {
+    const Ref* r = ref(entityIndex);
+    if (!r) return {};
+    const NpcPopulation& p = *kinds_[static_cast<std::size_t>(r->kind)];
+    const NpcBrainDef& d = p.brain();
+    if (d.legs < 0) return {};
+    const auto nr = static_cast<std::size_t>(p.arbiter.resources());
+    const ai::ResourceGrant& g = p.grants[static_cast<std::size_t>(r->npc) * nr + static_cast<std::size_t>(d.legs)];
+    if (g.behavior < 0 || g.slot < 0) return {};
+    const ai::Handle h = p.memory.handle(r->npc, g.slot);
+    return h != 0 && world.alive(fromHandle(h)) ? fromHandle(h) : EntityId{};
+}
+
 std::vector<EntityId> NpcSystem::memoryOf(const World& world, std::uint32_t entityIndex) const {
     std::vector<EntityId> out;
     const Ref* r = ref(entityIndex);

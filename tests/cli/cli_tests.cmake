@@ -337,3 +337,25 @@ deixis_cli_test(cli.level_convert_copy_tileset EXIT 0
 deixis_cli_test(cli.level_convert_foreign_tileset EXIT 2
   STDERR_RE "deixis.tsx: error: a deixis.tsx or deixis.png that differs from the shipped tileset is in the way \\(not overwritten\\)"
   COMMAND sh -c "rm -rf '${_conv}-own' && mkdir -p '${_conv}-own' && echo mine > '${_conv}-own/deixis.tsx' && exec '${DEIXIS_BIN}' level convert --copy-tileset '${PROJECT_SOURCE_DIR}/levels/tutorial.lvl' '${_conv}-own/t.tmx'")
+
+# --- co-op: players, per-player scripts, bad input --------------------------------------------------
+deixis_cli_test(cli.coop_players_five EXIT 2 STDERR_RE "deixis play: --players: Value 5 not in range 1 to 4"
+                COMMAND ${DEIXIS_BIN} play --headless --players 5)
+deixis_cli_test(cli.coop_players_zero EXIT 2 STDERR_RE "deixis record: --players: Value 0 not in range 1 to 4"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot --players 0 --out ${DEIXIS_REPLAY_OUT}/none.replay)
+deixis_cli_test(cli.coop_five_starts EXIT 1 STDERR_RE "bad_five_heroes.lvl:6:6: error: fifth hero start '@' \\(at most 4: one per player\\)"
+                COMMAND ${DEIXIS_BIN} level check ${PROJECT_SOURCE_DIR}/tests/levels/bad_five_heroes.lvl)
+deixis_cli_test(cli.coop_script_missing_player EXIT 2
+                STDERR_RE "coop_three.input:4:1: error: input for player 3, but the run has 2 players \\(--players 3 plays it\\)"
+                COMMAND ${DEIXIS_BIN} play ${DEIXIS_ARENA} --headless --players 2 --input ${PROJECT_SOURCE_DIR}/tests/replays/coop_three.input)
+deixis_cli_test(cli.coop_autopilot_missing_player EXIT 2 STDERR_RE "--autopilot 3: no player 3 in a 2-player run"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot 3 --players 2 --out ${DEIXIS_REPLAY_OUT}/none.replay)
+deixis_cli_test(cli.coop_two_players EXIT 0 STDOUT_RE "outcome [a-z_]+, score [0-9]+, health [0-9]+, .*\n  player 2: score [0-9]+, health"
+                COMMAND ${DEIXIS_BIN} play ${DEIXIS_ARENA} --headless --players 2 --ticks 120 --stats ${DEIXIS_REPLAY_OUT}/coop_stats.json)
+deixis_cli_test(cli.coop_autopilot_some EXIT 0 STDOUT_RE "recorded 120 ticks"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --autopilot 2-3 --players 3 --ticks 120 --out ${DEIXIS_REPLAY_OUT}/some.replay)
+deixis_cli_test(cli.coop_script_three EXIT 0 STDOUT_RE "recorded 90 ticks"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_ARENA} --input ${PROJECT_SOURCE_DIR}/tests/replays/coop_three.input --players 3
+                        --out ${DEIXIS_REPLAY_OUT}/three.replay)
+deixis_cli_test(replay.coop_nine_players EXIT 1 STDERR_RE "corrupt replay: player count: declares 9 players, expected 1 to 4"
+                COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/replay/nine_players.replay --verify)

@@ -18,14 +18,17 @@ constexpr std::size_t kChecksum = 8;
 /// What a decoded replay promises (replay.hpp): runs add up to the final tick, one checkpoint per K ticks,
 /// digests in tick order with entities sorted by id; and encoding it gives bytes that decode to it again.
 void checkReplay(const game::Replay& r) {
-    std::uint64_t ticks = 0;
-    for (const game::InputRun& run : r.inputs) {
-        expect(run.count >= 1, "an input run of zero ticks");
-        expect(run.input.move <= game::TickInput::kMaxMove && run.input.buttons <= game::TickInput::kButtonMask,
-               "an input outside the quantized range");
-        ticks += run.count;
+    expect(r.players() >= 1 && r.players() <= game::kMaxPlayers, "a player count outside 1..4");
+    for (int player = 0; player < r.players(); ++player) {
+        std::uint64_t ticks = 0;
+        for (const game::InputRun& run : r.inputsOf(player)) {
+            expect(run.count >= 1, "an input run of zero ticks");
+            expect(run.input.move <= game::TickInput::kMaxMove && run.input.buttons <= game::TickInput::kButtonMask,
+                   "an input outside the quantized range");
+            ticks += run.count;
+        }
+        expect(ticks == r.finalTick, "a player's input runs do not add up to the final tick");
     }
-    expect(ticks == r.finalTick, "input runs do not add up to the final tick");
     expect(r.header.checkpointInterval > 0 && r.checkpoints.size() == r.finalTick / r.header.checkpointInterval,
            "checkpoint count does not match final tick / interval");
     for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
@@ -75,6 +78,9 @@ void fuzzInputScript(std::span<const std::uint8_t> bytes) {
     const game::InputScript s = game::parseInputScript(text, kScriptFile);
     checkDiagnostics(s.errors, text, kScriptFile);
     expect(s.errors.empty() || s.runs.empty(), "runs despite errors");
+    for (int player = 1; player < game::kMaxPlayers; ++player)
+        expect(s.errors.empty() || s.runsOf(player).empty(), "another player's runs despite errors");
+    expect(s.players() >= 1 && s.players() <= game::kMaxPlayers, "a script for a player outside 1..4");
     for (std::size_t i = 0; i < s.runs.size(); ++i) {
         const game::InputRun& run = s.runs[i];
         expect(run.count >= 1, "an input run of zero ticks");

@@ -98,7 +98,7 @@ TEST_CASE("TaskPool ranges cover every item once, on aligned boundaries", "[npc]
 TEST_CASE("every golden replay verifies with its NPCs on 1, 2 and 4 threads", "[npc][threads][replay]") {
     // The committed hashes were recorded on one thread; the workers are forced on even where the
     // level has few monsters, and must really have run.
-    for (const char* name : {"tutorial", "dungeon", "icefield", "icefield_patrol", "arena_fight", "crowd"}) {
+    for (const char* name : {"tutorial", "dungeon", "icefield", "icefield_patrol", "arena_fight", "crowd", "coop_dungeon", "coop_arena4"}) {
         for (int threads : {1, 2, 4}) {
             INFO(name << " on " << threads << " threads");
             std::uint64_t workerParts = 0;

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 deixis=${DEIXIS:-./deixis}
 out=tests/replays
 
-# name                 level                            input                                   ticks
+# name                 level                            input                                   ticks  players
 golden=(
   "tutorial            levels/tutorial.lvl              --autopilot                             3600"
   "dungeon             levels/dungeon.lvl               --autopilot                             3600"
@@ -18,8 +18,10 @@ golden=(
   "arena_autopilot     tests/replays/replay_arena.lvl    --autopilot                             1800"
   "arena_fight         tests/replays/replay_arena.lvl    --input=$out/arena_fight.input          900"
   "crowd               tests/replays/crowd.lvl           --autopilot                             600"
+  "coop_dungeon        levels/dungeon.lvl               --autopilot                             3600   2"
+  "coop_arena4         tests/replays/replay_arena.lvl    --autopilot                             1800   4"
 )
 for line in "${golden[@]}"; do
-  read -r name level input ticks <<<"$line"
-  "$deixis" record "$level" "$input" --ticks "$ticks" --out "$out/$name.replay"
+  read -r name level input ticks players <<<"$line"
+  "$deixis" record "$level" "$input" --ticks "$ticks" --players "${players:-1}" --out "$out/$name.replay"
 done
