@@ -33,8 +33,9 @@ fs::path scratch(const std::string& name) {
 struct WindowGame {
     deixis::testing::Xvfb x;
     Child game;
-    explicit WindowGame(const fs::path& dir)
-        : game({DEIXIS_EXE, "play", std::string(DEIXIS_SOURCE_DIR) + "/levels/tutorial.lvl", "--stats", "stats.json"},
+    explicit WindowGame(const fs::path& dir, const std::string& players = "1")
+        : game({DEIXIS_EXE, "play", std::string(DEIXIS_SOURCE_DIR) + "/levels/tutorial.lvl", "--stats", "stats.json",
+                "--players", players},
                dir.string()) {
         REQUIRE(x.ok());
         REQUIRE(game.started());
@@ -86,4 +87,23 @@ TEST_CASE("R restarts the level from tick 0, and Esc still quits with 0", "[app]
     CHECK(before > 0);
     CHECK(stats["hero"]["position"][0].get<double>() == Approx(1.5));  // back at the start, not moved since
     CHECK(stats["hero"]["bolts_fired"].get<int>() == 0);
+}
+
+TEST_CASE("two players on one keyboard: WASD moves player 1, arrows and right Ctrl are player 2's", "[app][window][keys][coop]") {
+    const fs::path dir = scratch("keys_coop");
+    WindowGame w(dir, "2");
+    hold("Down", 0.6);       // player 2 (east of player 1) walks south, out of player 1's way
+    hold("d", 0.8);          // player 1 walks east
+    hold("Control_R", 0.3);  // player 2 fires
+    sh("xdotool key Escape");
+    REQUIRE(w.game.wait() == 0);
+    const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
+    INFO(stats.dump());
+    REQUIRE(stats["heroes"].size() == 2);
+    const nlohmann::json& one = stats["heroes"][0];
+    const nlohmann::json& two = stats["heroes"][1];
+    CHECK(one["position"][0].get<double>() > 3.0);  // walked east from x = 1.5
+    CHECK(two["position"][1].get<double>() < one["position"][1].get<double>() - 1.0);  // went south
+    CHECK(two["position"][0].get<double>() == Approx(2.5).margin(0.2));  // and only south
+    CHECK(stats["hero"]["bolts_fired"].get<int>() >= 1);  // the run's bolts: player 2's shot
 }
