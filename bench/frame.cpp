@@ -37,6 +37,7 @@ struct FrameOptions {
     bool json = false;
     bool quick = false;
     int runs = 5;             // whole sweeps; each figure reported is the median of its runs
+    int heroes = 1;           // heroes in the arena (co-op: the others start next to the first)
 };
 
 enum Phase { kInput, kSense, kThink, kAct, kPhysics, kMechanics, kHash, kPhaseCount };  // = game::TickPhase
@@ -88,7 +89,7 @@ Result runScenario(const FrameOptions& o, int npcs, int objects, int threads) {
     game::NpcOptions no;
     no.senseInterval = o.senseInterval;
     no.threads = threads;
-    game::Simulation sim(level, load.files->brains, no);
+    game::Simulation sim(level, load.files->brains, no, o.heroes);
     double sum[kPhaseCount] = {};
     double npcTicks = 0;
     const game::TickInput idle{};
@@ -283,6 +284,9 @@ std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
     app.add_option("--runs", o.runs,
                    "runs of the whole sweep, each scenario in a fresh world; every figure is the median of its runs")
         ->capture_default_str();
+    app.add_option("--heroes", o.heroes, "heroes in the arena (1..4; co-op sensing and the multi-source hero field)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 4));
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
     // The same parse (help, one-line usage errors) as the deixis subcommands: users run `./deixis bench`.
