@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/command.hpp"
 #include "app/play_loops.hpp"
 #include "app/signals.hpp"
 #include "render/context.hpp"
+#include "render/gamepads.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
 
@@ -99,6 +101,48 @@ PlayerKeys heldKeys(int players) {
     return keys;
 }
 
+/// Adds what each claimed controller holds to its player's keys (a player can use both).
+void addPads(const render::Gamepads& pads, int players, PlayerKeys& keys) {
+    for (int p = 0; p < players; ++p) {
+        const render::PadState s = pads.state(p);
+        if (!s.connected) continue;
+        HeldKeys& k = keys[static_cast<std::size_t>(p)];
+        k.right = k.right || s.dx > 0;
+        k.left = k.left || s.dx < 0;
+        k.up = k.up || s.dy > 0;
+        k.down = k.down || s.dy < 0;
+        k.fire = k.fire || s.fire;
+        k.use = k.use || s.use;
+    }
+}
+
+/// A controller's event: players joining and leaving, Start as P, Back as R.
+void handlePad(PlaySession& session, WindowState& ws, render::Gamepads& pads, const SDL_Event& ev) {
+    // Controllers take the players without keys first (3, 4), then the keyboard's from the last (2, 1),
+    // never one the autopilot drives.
+    const int players = session.sim().players();
+    const int keyed = players == 1 ? 1 : 2;
+    std::vector<int> order;
+    for (int p = keyed; p < players; ++p) order.push_back(p);
+    for (int p = keyed - 1; p >= 0; --p) order.push_back(p);
+    std::erase_if(order, [&](int p) { return session.piloted(p); });
+    const render::Gamepads::Event g = pads.handle(ev, order);
+    const std::uint32_t tick = session.sim().tickCount();
+    using Action = render::Gamepads::Action;
+    switch (g.action) {
+        case Action::None: return;
+        case Action::Joined: std::printf("controller joined as player %d at tick %u\n", g.player + 1, tick); break;
+        case Action::Resumed: std::printf("controller of player %d back at tick %u\n", g.player + 1, tick); break;
+        case Action::Lost: std::printf("controller of player %d unplugged at tick %u: its hero stands\n", g.player + 1, tick); break;
+        case Action::NoFreePlayer:
+            std::printf("no free player for this controller (play with --players N for more heroes)\n");
+            break;
+        case Action::Pause: handleKey(session, ws, SDLK_p); return;
+        case Action::Restart: handleKey(session, ws, SDLK_r); return;
+    }
+    std::fflush(stdout);
+}
+
 /// Frames per second, averaged over half a second.
 struct FpsMeter {
     Uint64 start = SDL_GetPerformanceCounter();
@@ -131,6 +175,8 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     WindowState ws;
     ws.overlay = session.options().overlay;
     render::Scene scene;
+    render::Gamepads pads;
+    if (std::string why; !pads.open(&why)) std::fprintf(stderr, "deixis play: %s\n", why.c_str());
 
     while (!ws.quit && !stopRequested()) {
         // Input events: quitting, pausing, restarting, inspecting. Movement is sampled per tick below.
@@ -138,6 +184,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
             if (ev.type == SDL_QUIT) ws.quit = true;
             if (ev.type == SDL_KEYDOWN && !ev.key.repeat) handleKey(session, ws, ev.key.keysym.sym);
             if (ev.type == SDL_MOUSEBUTTONDOWN && ev.button.button == SDL_BUTTON_LEFT) handleClick(session, ws, ev.button, ctx, *renderer);
+            handlePad(session, ws, pads, ev);
         }
         session.pollEdits();  // between ticks: saved brains swap in, a saved level restarts
 
@@ -145,7 +192,8 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         const Uint64 now = SDL_GetPerformanceCounter();
         accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
         last = now;
-        const PlayerKeys keys = heldKeys(session.sim().players());
+        PlayerKeys keys = heldKeys(session.sim().players());
+        addPads(pads, session.sim().players(), keys);
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);
             if (ws.paused || session.ended()) continue;
