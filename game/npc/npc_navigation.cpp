@@ -57,10 +57,12 @@ void HeroField::label(const Grid& grid) {
                 far = std::max(far, d);
                 order_.push_back(static_cast<int>(cell(x, y)));
             }
-    std::vector<int> start(static_cast<std::size_t>(far) + 2, 0);
+    std::vector<int>& start = buckets_;
+    start.assign(static_cast<std::size_t>(far) + 2, 0);
     for (const int i : order_) ++start[static_cast<std::size_t>(at(w.x0 + i % w.width, w.y0 + i / w.width)) + 1];
     for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
-    std::vector<int> sorted(order_.size());
+    std::vector<int>& sorted = sorted_;
+    sorted.resize(order_.size());
     for (const int i : order_) sorted[static_cast<std::size_t>(start[at(w.x0 + i % w.width, w.y0 + i / w.width)]++)] = i;
     for (std::size_t s = sources_.size(); s-- > 0;)  // the first player wins a cell two heroes share
         if (w.contains(sources_[s].x, sources_[s].y)) labels_[cell(sources_[s].x, sources_[s].y)] = players_[s];

@@ -46,7 +46,7 @@ private:
     std::vector<std::uint8_t> players_;  // the player of each source
     std::vector<CellPos> built_;    // the sources the field was built from
     std::vector<std::uint8_t> labels_;  // per window cell, with two heroes or more: leadsTo
-    std::vector<int> order_;        // label's scratch: window cells by distance
+    std::vector<int> order_, buckets_, sorted_;  // label's scratch (a counting sort by distance), reused
 };
 
 }  // namespace deixis::game

@@ -8,6 +8,7 @@
 #include "input/autopilot.hpp"
 #include "input/input_script.hpp"
 #include "level/level_file.hpp"
+#include "npc/npc_navigation.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_run.hpp"
 #include "sim_fixture.hpp"
@@ -75,6 +76,27 @@ TEST_CASE("each hero has its own input, score and keys; the run ends when all ar
     for (int t = 0; t < 60 && two.outcome() == Outcome::Running; ++t)
         two.tickPlayers(inputs({}, {static_cast<std::uint8_t>(Direction::E), 0}));
     CHECK(two.outcome() == Outcome::Completed);
+}
+
+TEST_CASE("the hero field is one search from every hero, and each cell knows the hero it leads to", "[coop][npc]") {
+    const Level level = sourceLevel("tests/levels/coop_room.lvl");
+    const World one(level), two(level, 2);
+    HeroField single, both;
+    single.update(one, 16);
+    both.update(two, 16);
+    // West of the middle the nearest hero is player 1, east of it player 2; one hero: player 1 everywhere.
+    CHECK(both.at(3, 3) == 2);
+    CHECK(both.at(26, 3) == 2);
+    CHECK(single.at(15, 3) == 14);
+    CHECK(both.leadsTo(3, 3) == 0);
+    CHECK(both.leadsTo(26, 3) == 1);
+    CHECK(single.leadsTo(15, 3) == 0);
+    CHECK(single.leadsTo(26, 3) == HeroField::kNoHero);  // outside its window
+    CHECK(both.leadsTo(0, 0) == HeroField::kNoHero);  // a wall
+    // Downhill from the east side ends at player 2.
+    CellPos c{20, 2};
+    for (int step = 0; step < 40 && both.at(c.x, c.y) > 0; ++step) c = both.downhill(two.grid(), c.x, c.y);
+    CHECK(c == World::cellOf(two.hero(1).position));
 }
 
 TEST_CASE("with two heroes, at least 80% of the monsters chase the hero nearer to them", "[coop][npc]") {
