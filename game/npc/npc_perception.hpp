@@ -45,6 +45,7 @@ inline constexpr float kGazeCosine = 0.5f;     // gaze cone half-angle 60 degree
 inline constexpr float kPeripheral = 0.4f;     // fraction of perception radius seen outside the cone
 inline constexpr std::uint32_t kLostTicks = 300;  // a hero unseen this long is lost (5 s)
 inline constexpr int kMaxKept = 16;            // candidates kept per full sense (after appraisal)
+inline constexpr float kHeroStickiness = 0.1f; // co-op: appraisal a one-hero brain's hero in mind is ahead by
 
 /// Where an NPC is and what it is doing between ticks (one per NPC, SoA vector element).
 struct NpcBody {

@@ -95,6 +95,7 @@ void NpcSystem::fullSense(const World& world, NpcPopulation& p, int npc, bool sc
             ps.neighbors.insert(std::lower_bound(ps.neighbors.begin(), ps.neighbors.end(), hn, byDistanceThenId), hn);
         }
     keepWorthwhile(world, p, npc, ps);
+    if (coop_ && p.brain().sensor[kSenseQuarry] < 0 && p.brain().sensor[kSenseHurtBy] < 0) keepOneHero(p, npc, ps);
     lookAt(world, p, npc, ps);
     p.memory.offer(npc, ps.offers, tick_);
     refreshSlots(world, p, npc, scan, ps);
@@ -127,6 +128,32 @@ void NpcSystem::keepWorthwhile(const World& world, const NpcPopulation& p, int n
         }
         ps.kept.insert(at, c);
     }
+}
+
+void NpcSystem::keepOneHero(NpcPopulation& p, int npc, PartScratch& ps) const {
+    // A brain written for one hero (it declares neither quarry/1 nor hurt_by/1) keeps one hero in mind:
+    // the one appraisal ranks first, the hero it already has winning ties within kHeroStickiness (so it
+    // does not dither between two heroes at about the same distance). The others leave its memory.
+    int best = -1;
+    float bestWorth = -1e30f;
+    for (std::size_t c = 0; c < ps.kept.size(); ++c) {
+        const Candidate& k = ps.kept[c];
+        if (k.kind != EntityKind::Hero) continue;
+        const float stick = p.memory.find(npc, toHandle(k.id)) >= 0 ? kHeroStickiness : 0.0f;
+        const float worth = k.interest + std::fabs(k.valence) + stick;
+        if (worth > bestWorth) {
+            bestWorth = worth;
+            best = static_cast<int>(c);
+        }
+    }
+    if (best < 0) return;  // no hero in range: whichever it has in mind stays (searched for, then lost)
+    const EntityId chosen = ps.kept[static_cast<std::size_t>(best)].id;
+    std::erase_if(ps.kept, [&](const Candidate& k) { return k.kind == EntityKind::Hero && k.id != chosen; });
+    const auto s0 = static_cast<std::size_t>(npc) * static_cast<std::size_t>(p.slots);
+    for (int s = 0; s < p.slots; ++s)
+        if (p.memory.handle(npc, s) != 0 && p.slot[s0 + static_cast<std::size_t>(s)].kind == EntityKind::Hero &&
+            fromHandle(p.memory.handle(npc, s)) != chosen)
+            p.memory.forget(npc, s);
 }
 
 void NpcSystem::lookAt(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const {

@@ -177,6 +177,7 @@ private:
     void senseRange(const World& world, int part, bool shove);
     void fullSense(const World& world, NpcPopulation& p, int npc, bool scan, PartScratch& ps);
     void keepWorthwhile(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
+    void keepOneHero(NpcPopulation& p, int npc, PartScratch& ps) const;
     void lookAt(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
     void refreshSlots(const World& world, NpcPopulation& p, int npc, bool scan, const PartScratch& ps);
     void updateMasks(const World& world, NpcPopulation& p, int npc);

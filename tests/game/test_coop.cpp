@@ -31,6 +31,16 @@ std::unique_ptr<Simulation> coop(const Level& level, int players, NpcOptions opt
 
 float distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+/// The hero a monster is after: the one its legs chase, or (in melee, its goal met, no behavior
+/// moving it) the hero it has in mind. Invalid when neither.
+EntityId heroAfter(const Simulation& sim, std::uint32_t monster) {
+    const World& world = sim.world();
+    if (const EntityId t = sim.npcs().legsTarget(world, monster); t.valid() && world.kindAt(t.index) == EntityKind::Hero) return t;
+    for (const EntityId e : sim.npcs().memoryOf(world, monster))
+        if (world.kindAt(e.index) == EntityKind::Hero) return e;
+    return {};
+}
+
 /// Player 1 moves `move` for `ticks` ticks while the others stand (or do `other`).
 PlayerInputs inputs(TickInput one, TickInput two = {}) {
     PlayerInputs in{};
@@ -107,7 +117,7 @@ TEST_CASE("with two heroes, at least 80% of the monsters chase the hero nearer t
     const EntityId west = world.hero(0).id, east = world.hero(1).id;
     int chasing = 0, nearer = 0;
     for (const EntityId m : world.monsters()) {
-        const EntityId target = sim->npcs().legsTarget(world, m.index);
+        const EntityId target = heroAfter(*sim, m.index);
         if (target != west && target != east) continue;
         ++chasing;
         const Vec2 p = world.positionAt(m.index);
@@ -124,18 +134,23 @@ TEST_CASE("when the hero they chase dies, the monsters turn to the other within 
     auto sim = coop(level, 2);
     const World& world = sim->world();
     const EntityId other = world.hero(1).id;
-    int died = -1;
+    const EntityId first = world.hero(0).id;
+    int died = -1, onFirst = 0;
     for (int t = 0; t < 600 && died < 0; ++t) {
+        onFirst = 0;
+        for (const EntityId m : world.monsters()) onFirst += heroAfter(*sim, m.index) == first;
         sim->tick({});
         if (!world.hero(0).alive) died = t;
     }
+    INFO(onFirst << " of " << world.monsters().size() << " grunts were after player 1 the tick before it died");
+    CHECK(onFirst == static_cast<int>(world.monsters().size()));
     REQUIRE(died >= 0);  // the grunts round player 1 killed it
     REQUIRE(world.hero(1).alive);
     REQUIRE(sim->outcome() == Outcome::Running);  // one hero left: the run goes on
     int switched = -1;
     for (int t = 0; t <= 120 && switched < 0; ++t) {
         bool all = true;
-        for (const EntityId m : world.monsters()) all = all && sim->npcs().legsTarget(world, m.index) == other;
+        for (const EntityId m : world.monsters()) all = all && heroAfter(*sim, m.index) == other;
         if (all) switched = t;
         else sim->tick({});
     }
@@ -176,11 +191,12 @@ TEST_CASE("a monster hit by hero 2 while chasing hero 1 turns to hero 2 when its
     const Level level = sourceLevel("tests/levels/coop_avenger.lvl");
     World fresh(level, 2);
     CHECK(afterTheHit(level) == fresh.hero(1).id);  // coop_avenger.pl: hurt_by/1 adds strength
-    // The shipped grunt brain chases any hero it hears and keeps the one it is after.
+    // The shipped grunt brain, written for one hero, holds one: the one appraisal ranks first, and the
+    // hero who hurt it last gets +0.5, more than the two metres between the heroes' distances.
     std::string text = readSource("tests/levels/coop_avenger.lvl");
     text.erase(text.find("brain.grunt"), std::string("brain.grunt = coop_avenger.pl\n").size());
     const Level shipped = levelFrom(text, std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/coop_shipped.lvl");
-    CHECK(afterTheHit(shipped) == fresh.hero(0).id);
+    CHECK(afterTheHit(shipped) == fresh.hero(1).id);
 }
 
 TEST_CASE("a 4-hero run is the same on 1 and 2 threads, tick for tick", "[coop][threads]") {
