@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "play_loops.hpp"
 #include "signals.hpp"
 #include "render/context.hpp"
+#include "render/gamepads.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/renderer.hpp"
 
@@ -74,16 +76,71 @@ render::OverlayFocus overlayFocus(const WindowState& ws, render::RenderContext& 
     return focus;
 }
 
-HeldKeys heldKeys() {
+/// The keys each player holds. One player: arrows or WASD, space fires, E uses. Two or more share the
+/// keyboard: player 1 WASD + space (fire) / E (use), player 2 arrows + right Ctrl (fire) / right Shift
+/// (use); players 3 and 4 have no keys (the autopilot can drive them: --autopilot 3-4).
+PlayerKeys heldKeys(int players) {
     const Uint8* k = SDL_GetKeyboardState(nullptr);
-    HeldKeys h;
-    h.right = k[SDL_SCANCODE_RIGHT] || k[SDL_SCANCODE_D];
-    h.left = k[SDL_SCANCODE_LEFT] || k[SDL_SCANCODE_A];
-    h.up = k[SDL_SCANCODE_UP] || k[SDL_SCANCODE_W];
-    h.down = k[SDL_SCANCODE_DOWN] || k[SDL_SCANCODE_S];
-    h.fire = k[SDL_SCANCODE_SPACE];
-    h.use = k[SDL_SCANCODE_E];
-    return h;
+    PlayerKeys keys{};
+    HeldKeys& one = keys[0];
+    const bool shared = players == 1;
+    one.right = k[SDL_SCANCODE_D] || (shared && k[SDL_SCANCODE_RIGHT]);
+    one.left = k[SDL_SCANCODE_A] || (shared && k[SDL_SCANCODE_LEFT]);
+    one.up = k[SDL_SCANCODE_W] || (shared && k[SDL_SCANCODE_UP]);
+    one.down = k[SDL_SCANCODE_S] || (shared && k[SDL_SCANCODE_DOWN]);
+    one.fire = k[SDL_SCANCODE_SPACE];
+    one.use = k[SDL_SCANCODE_E];
+    if (shared) return keys;
+    HeldKeys& two = keys[1];
+    two.right = k[SDL_SCANCODE_RIGHT];
+    two.left = k[SDL_SCANCODE_LEFT];
+    two.up = k[SDL_SCANCODE_UP];
+    two.down = k[SDL_SCANCODE_DOWN];
+    two.fire = k[SDL_SCANCODE_RCTRL];
+    two.use = k[SDL_SCANCODE_RSHIFT];
+    return keys;
+}
+
+/// Adds what each claimed controller holds to its player's keys (a player can use both).
+void addPads(const render::Gamepads& pads, int players, PlayerKeys& keys) {
+    for (int p = 0; p < players; ++p) {
+        const render::PadState s = pads.state(p);
+        if (!s.connected) continue;
+        HeldKeys& k = keys[static_cast<std::size_t>(p)];
+        k.right = k.right || s.dx > 0;
+        k.left = k.left || s.dx < 0;
+        k.up = k.up || s.dy > 0;
+        k.down = k.down || s.dy < 0;
+        k.fire = k.fire || s.fire;
+        k.use = k.use || s.use;
+    }
+}
+
+/// A controller's event: players joining and leaving, Start as P, Back as R.
+void handlePad(PlaySession& session, WindowState& ws, render::Gamepads& pads, const SDL_Event& ev) {
+    // Controllers take the players without keys first (3, 4), then the keyboard's from the last (2, 1),
+    // never one the autopilot drives.
+    const int players = session.sim().players();
+    const int keyed = players == 1 ? 1 : 2;
+    std::vector<int> order;
+    for (int p = keyed; p < players; ++p) order.push_back(p);
+    for (int p = keyed - 1; p >= 0; --p) order.push_back(p);
+    std::erase_if(order, [&](int p) { return session.piloted(p); });
+    const render::Gamepads::Event g = pads.handle(ev, order);
+    const std::uint32_t tick = session.sim().tickCount();
+    using Action = render::Gamepads::Action;
+    switch (g.action) {
+        case Action::None: return;
+        case Action::Joined: std::printf("controller joined as player %d at tick %u\n", g.player + 1, tick); break;
+        case Action::Resumed: std::printf("controller of player %d back at tick %u\n", g.player + 1, tick); break;
+        case Action::Lost: std::printf("controller of player %d unplugged at tick %u: its hero stands\n", g.player + 1, tick); break;
+        case Action::NoFreePlayer:
+            std::printf("no free player for this controller (play with --players N for more heroes)\n");
+            break;
+        case Action::Pause: handleKey(session, ws, SDLK_p); return;
+        case Action::Restart: handleKey(session, ws, SDLK_r); return;
+    }
+    std::fflush(stdout);
 }
 
 /// Frames per second, averaged over half a second.
@@ -118,6 +175,8 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     WindowState ws;
     ws.overlay = session.options().overlay;
     render::Scene scene;
+    render::Gamepads pads;
+    if (std::string why; !pads.open(&why)) std::fprintf(stderr, "deixis play: %s\n", why.c_str());
 
     while (!ws.quit && !stopRequested()) {
         // Input events: quitting, pausing, restarting, inspecting. Movement is sampled per tick below.
@@ -125,6 +184,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
             if (ev.type == SDL_QUIT) ws.quit = true;
             if (ev.type == SDL_KEYDOWN && !ev.key.repeat) handleKey(session, ws, ev.key.keysym.sym);
             if (ev.type == SDL_MOUSEBUTTONDOWN && ev.button.button == SDL_BUTTON_LEFT) handleClick(session, ws, ev.button, ctx, *renderer);
+            handlePad(session, ws, pads, ev);
         }
         session.pollEdits();  // between ticks: saved brains swap in, a saved level restarts
 
@@ -132,7 +192,8 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         const Uint64 now = SDL_GetPerformanceCounter();
         accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
         last = now;
-        const HeldKeys keys = heldKeys();
+        PlayerKeys keys = heldKeys(session.sim().players());
+        addPads(pads, session.sim().players(), keys);
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);
             if (ws.paused || session.ended()) continue;

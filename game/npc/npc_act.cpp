@@ -274,7 +274,18 @@ Vec2 NpcSystem::routeTo(const World& world, Vec2 from, Vec2 to, bool targetIsHer
     // (A hero beyond arm's reach takes the field whatever the line: no grid walk needed for it.)
     if ((!targetIsHero || len(d) < 1.2f) && gridLineOfSight(world.grid(), from, to)) return normalized(d);
     const CellPos c = World::cellOf(from);
-    const CellPos n = targetIsHero ? heroField_.downhill(world.grid(), c.x, c.y) : localStep(world, c, World::cellOf(to), ps);
+    const CellPos tc = World::cellOf(to);
+    CellPos n = c;
+    if (!targetIsHero) {
+        n = localStep(world, c, tc, ps);
+    } else if (heroField_.at(c.x, c.y) == HeroField::kUnreachable) {
+        return normalized(d);  // outside the field's window: no way known
+    } else if (heroField_.leadsTo(c.x, c.y) == heroField_.leadsTo(tc.x, tc.y)) {
+        n = heroField_.downhill(world.grid(), c.x, c.y);
+    } else {
+        // With several heroes the field leads to the nearest one: towards another, a search of its own.
+        n = localStep(world, c, tc, ps);
+    }
     if (n == c) return normalized(d);  // at the target's cell, or no way known: straight is all there is
     return normalized(sub(World::cellCenter(n), from));
 }
