@@ -1,5 +1,5 @@
 # The game, one library per folder. Each link line below states what a folder may use; nothing links
-# upward (core <- level <- world <- npc <- sim <- replay, input <- render <- sweep <- app).
+# upward (core <- level <- world <- npc <- sim <- replay, input <- render, audio <- sweep <- app).
 add_subdirectory(cli)     # deixis_cli:    CLI11 parsing with one usage rule, --threads, exit codes (app and benches)
 add_subdirectory(files)   # deixis_files:  reading, writing and watching files (the only place the product does)
 add_subdirectory(core)    # deixis_core:   tick input, hash, RNG, task pool
@@ -10,5 +10,6 @@ add_subdirectory(sim)     # deixis_sim:    Simulation: one run of a level, ownin
 add_subdirectory(replay)  # deixis_replay: the replay format, recording and re-simulation
 add_subdirectory(input)   # deixis_input:  the autopilot and input scripts
 add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or an OSMesa buffer
+add_subdirectory(audio)   # deixis_audio:  sound effects synthesized in code, a mixer on SDL2 audio, events to sounds
 add_subdirectory(sweep)   # deixis_sweep:  balance sweeps: many seeded runs, summaries, pictures
 add_subdirectory(app)     # deixis:        the command line

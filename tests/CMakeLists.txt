@@ -21,6 +21,8 @@ deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
 # The `deixis` binary driven as a player would: live editing, keys in a real window (Xvfb + xdotool).
 deixis_test_suite(deixis_app_tests    app    nlohmann_json::nlohmann_json PkgConfig::STB)
 deixis_test_suite(deixis_sweep_tests  sweep  deixis_sweep)
+# Sound: the synth and mixer, the events' cues, and the PCM of a run through SDL's disk driver.
+deixis_test_suite(deixis_audio_tests  audio  deixis_audio deixis_input deixis_sim deixis_files)
 deixis_test_suite(deixis_fuzz_tests   fuzz   deixis_replay deixis_input)  # fuzz seeds + regressions
 
 # CLI smoke tests and scripted end-to-end checks live in cli/.
