@@ -12,6 +12,7 @@
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
 #include "play_loops.hpp"
+#include "play_sound.hpp"
 #include "run_load.hpp"
 #include "signals.hpp"
 #include "files/dirs.hpp"
@@ -43,6 +44,10 @@ void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
         ->expected(2);
     cli.add_flag("--overlay", opt.overlay,
                  "draw what the monsters think (F1: memory lines, behaviour labels), also into --screenshot");
+    cli.add_flag("--mute", opt.mute, "start with the sound muted (M toggles it)");
+    cli.add_flag("--audio", opt.audio,
+                 "headless with sound: ticks keep time with the audio device (tick N sounds at frame N*800+6400 "
+                 "of a 48 kHz stream; tests use SDL_AUDIODRIVER=disk)");
     addThreadsOption(cli, opt.threads);
 }
 
@@ -73,7 +78,8 @@ std::unique_ptr<render::RenderContext> openWindow(const PlayOptions& opt, const 
 int runPlay(int argc, char** argv) {
     CLI::App cli{"Plays LEVEL (default levels/tutorial.lvl) in a window, or headless when there is no display.\n"
                  "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P pauses, R restarts, Esc quits,\n"
-                 "F1 shows what the monsters perceive, F12 saves a screenshot. In a window, saving the level or a\n"
+                 "F1 shows what the monsters perceive, F12 saves a screenshot, M mutes, - and = change the volume.\n"
+                 "In a window, saving the level or a\n"
                  "brain file reloads it (live editing; --watch does the same headless). Started on files that\n"
                  "do not load, a window or --watch shows their problems and waits for a save that fixes them.\n"
                  "Headless runs use the autopilot unless --input is given, for --ticks (default 3600 = 60 s).",
@@ -123,6 +129,9 @@ int runPlay(int argc, char** argv) {
     if (opt.watch) std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each live-editing event as it happens
     PlaySession session(std::move(files), opt, source, std::move(script), warnings);
     if (!session.openTrace()) return kExitUsage;
+    // Sound in a window, or headless when asked (--audio); none at all in other headless runs.
+    std::unique_ptr<audio::GameAudio> sound = headless && !opt.audio ? nullptr : openSound("play", opt.mute, headless);
+    session.setAudio(sound.get());
     if (!headless) {
         rc = playWindow(session, *window);
         window.reset();  // no SDL_Quit: see SdlWindowContext's destructor
@@ -134,6 +143,10 @@ int runPlay(int argc, char** argv) {
         : (source == InputSource::Script ? static_cast<std::uint32_t>(std::clamp<std::uint64_t>(scriptTicks, 1, kMaxTicks))
                                          : kDefaultHeadlessTicks);
     rc = playHeadless(session, ticks);
+    if (sound) {  // headless --audio: the last sounds play out, then what was played
+        sound->playOut();
+        std::printf("%s\n", sound->summary().c_str());
+    }
     if (defaultOutputs && rc == kExitOk) {
         const std::uint32_t played = session.sim().tickCount();
         std::printf("no display: played %s headless with the autopilot for %u ticks (%.0f s of game time)\n"

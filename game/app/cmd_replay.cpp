@@ -13,6 +13,7 @@
 
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
+#include "play_sound.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 #include "level/brain_files.hpp"
@@ -40,6 +41,7 @@ struct Options {
     std::uint32_t every = 1;
     int threads = 1;
     bool overlay = false;  // draw the NPC overlay into frames and the window
+    bool mute = false;     // the window's sound starts muted
 };
 
 unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
@@ -159,11 +161,13 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
     double fps = 0;
     bool paused = false, quit = false;
     int holdFrames = 60;  // keep the last frame up for a moment before closing
+    const std::unique_ptr<audio::GameAudio> sound = openSound("replay", o.mute, /*paced=*/false);
     while (!quit && holdFrames > 0) {
         for (SDL_Event e; SDL_PollEvent(&e);) {
             if (e.type == SDL_QUIT) quit = true;
             if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) quit = true;
             if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_p) paused = !paused;
+            if (e.type == SDL_KEYDOWN && !e.key.repeat) handleSoundKey(sound.get(), e.key.keysym.sym, run.report().ticks);
         }
         const auto now = Clock::now();
         const std::chrono::duration<double> dt = now - last;
@@ -173,7 +177,9 @@ std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
         // Update: fixed 60 Hz ticks; at most a few per frame so a stall does not freeze the window.
         for (int n = 0; accumulator >= tickLength && n < 8; ++n) {
             accumulator -= tickLength;
-            if (!run.done()) run.step();
+            if (run.done()) continue;
+            run.step();
+            if (sound) sound->afterTick(run.world());  // the tick's events, once it is over
         }
         if (run.done()) --holdFrames;
         // Draw
@@ -268,6 +274,7 @@ int runReplay(int argc, char** argv) {
     cli.add_flag("--force", o.force, "try a changed level or another build anyway, and report where it desyncs");
     cli.add_option("--level", o.levelOverride, "use this level file instead of the recorded path");
     cli.add_flag("--overlay", o.overlay, "draw what the monsters think (memory lines, behaviour labels) into frames and the window");
+    cli.add_flag("--mute", o.mute, "in the window: start with the sound muted (M toggles it, - and = change the volume)");
     addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
     // Initialization: the file, then everything it depends on, each refusal one line.

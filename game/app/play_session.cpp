@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "play_loops.hpp"
 #include "run_report.hpp"
+#include "audio/game_audio.hpp"
 #include "files/dirs.hpp"
 #include "files/files.hpp"
 #include "render/context.hpp"
@@ -92,12 +93,15 @@ game::TickInput PlaySession::nextInput(const HeldKeys& k) {
 void PlaySession::step(const HeldKeys& keys) {
     ++sessionTicks_;
     const game::TickInput raw = nextInput(keys);
+    if (audio_) audio_->beforeTick(sim_->tickCount());  // paced (headless --audio): keeps time with the device
     if (recorder_) {
         sim_->tick(recorder_->push(raw));  // the simulation plays the quantized input that is stored
         recorder_->afterTick(*sim_);
     } else {
         sim_->tick(raw);
     }
+    // Sound hears the tick once it is over, as every other reader of events does (see "One tick").
+    if (audio_) audio_->afterTick(sim_->world());
     // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
     if (trace_.isOpen()) {
         const std::string line = sim_->npcs().traceJson(sim_->world(), traceEntity_);

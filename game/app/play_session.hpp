@@ -21,6 +21,9 @@ namespace deixis::render {
 class RenderContext;
 class Renderer;
 }  // namespace deixis::render
+namespace deixis::audio {
+class GameAudio;
+}
 
 namespace deixis::app {
 
@@ -35,6 +38,8 @@ struct PlayOptions {
     bool overlay = false;  // F1 overlay on from the start (window) / drawn into the screenshot (headless)
     std::optional<std::uint64_t> seed;
     std::vector<std::string> trace;  // --trace NPC_ID FILE
+    bool mute = false;   // --mute: sound starts muted (M toggles)
+    bool audio = false;  // --audio: headless with sound, paced by the audio device's clock
 };
 
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.
@@ -81,6 +86,10 @@ public:
     /// The path of an on-demand screenshot (F12, SIGUSR1): next to --screenshot, with the tick.
     std::string shotPath() const;
 
+    /// Sound: each finished tick's events go to `audio` (null: silent). Not owned.
+    void setAudio(audio::GameAudio* audio) { audio_ = audio; }
+    audio::GameAudio* audio() const { return audio_; }
+
     const game::Simulation& sim() const { return *sim_; }
     const PlayOptions& options() const { return options_; }
     InputSource source() const { return source_; }
@@ -107,6 +116,7 @@ private:
     render::Tone noticeTone_ = render::Tone::Good;
     std::uint32_t noticeUntil_ = 0;  // session ticks
     std::uint64_t sessionTicks_ = 0;
+    audio::GameAudio* audio_ = nullptr;
 };
 
 }  // namespace deixis::app

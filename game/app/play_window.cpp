@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "play_loops.hpp"
+#include "play_sound.hpp"
 #include "signals.hpp"
 #include "render/context.hpp"
 #include "render/npc_overlay.hpp"
@@ -41,7 +42,9 @@ void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
             ws.inspected = game::EntityId::kNone;
             std::printf("restarted %s at tick %u\n", session.options().levelPath.c_str(), tick);
             break;
-        default: return;
+        default:
+            handleSoundKey(session.audio(), key, tick);  // M, -, =: prints its own line
+            return;
     }
     std::fflush(stdout);
 }

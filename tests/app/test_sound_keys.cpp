@@ -1,0 +1,59 @@
+// Sound in a real window under Xvfb (SDL's disk audio driver as the device): --mute, M, - and =, as a
+// player presses them, and what the device was given.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "child.hpp"
+
+namespace fs = std::filesystem;
+using deixis::testing::Child;
+using deixis::testing::sh;
+
+TEST_CASE("a window starts muted with --mute, M unmutes, minus and equals step the volume, and fire is heard", "[app][window][sound]") {
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / "sound_keys";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path pcm = dir / "window.raw";
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    setenv("SDL_DISKAUDIOFILE", pcm.c_str(), 1);
+    deixis::testing::Xvfb x;
+    REQUIRE(x.ok());
+    Child game({DEIXIS_EXE, "play", std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/audio_room.lvl", "--mute"}, dir.string());
+    REQUIRE(game.started());
+    REQUIRE(sh("xdotool search --sync --name 'Deixis - Audio room' windowfocus --sync >/dev/null") == 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Muted: firing makes no sound.
+    sh("xdotool keydown space");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sh("xdotool keyup space");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const std::uintmax_t mutedBytes = fs::file_size(pcm);
+    sh("xdotool key m");
+    CHECK(game.waitFor("^sound on at tick [0-9]+$"));
+    sh("xdotool key equal");
+    CHECK(game.waitFor("^volume 90% at tick [0-9]+$"));
+    sh("xdotool key equal equal");
+    CHECK(game.waitFor("^volume 100% at tick [0-9]+$"));
+    CHECK(game.waitFor("^volume 100% at tick [0-9]+$"));  // the top: a press more stays there
+    sh("xdotool key minus");
+    CHECK(game.waitFor("^volume 90% at tick [0-9]+$"));
+    sh("xdotool keydown space");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    sh("xdotool keyup space");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sh("xdotool key Escape");
+    REQUIRE(game.wait() == 0);
+    CHECK(game.err().find("playing silent") == std::string::npos);
+    const std::string bytes = deixis::testing::slurp(pcm);
+    REQUIRE(bytes.size() > mutedBytes);
+    REQUIRE(mutedBytes % 4 == 0);
+    const auto* samples = reinterpret_cast<const std::int16_t*>(bytes.data());
+    const std::size_t mutedSamples = static_cast<std::size_t>(mutedBytes / 2), all = bytes.size() / 2;
+    // While muted the device got only zeros; once M unmuted it, the bolts were heard.
+    CHECK(std::all_of(samples, samples + mutedSamples, [](std::int16_t v) { return v == 0; }));
+    CHECK(std::any_of(samples + mutedSamples, samples + all, [](std::int16_t v) { return std::abs(static_cast<int>(v)) > 1000; }));
+}
