@@ -1,4 +1,4 @@
-// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot|soak ...`, run by `./deixis bench`).
+// Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot|soak|audio ...`, run by `./deixis bench`).
 #pragma once
 
 namespace deixis::bench {
@@ -20,5 +20,9 @@ int runPilotBench(int argc, char** argv);
 /// `soak`: simulated minutes of a crowded arena with a lockstep twin, invariants checked every tick and
 /// resident memory for growth; exit 1 when any check failed (bench/soak.cpp). argv[0] is "soak".
 int runSoakBench(int argc, char** argv);
+
+/// `audio`: sound's cost per tick on the simulation thread and per buffer in the mixer (bench/audio.cpp).
+/// argv[0] is "audio".
+int runAudioBench(int argc, char** argv);
 
 }  // namespace deixis::bench

@@ -1,4 +1,4 @@
-// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot` and `soak` (see bench.hpp).
+// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot`, `soak` and `audio` (see bench.hpp).
 #include "bench.hpp"
 
 #include <cstdio>
@@ -13,7 +13,8 @@ void printUsage(std::FILE* out) {
                  "  kernel   rule executors (batched, scalar, naive) vs CLIPS and SWI-Prolog, ns per NPC tick\n"
                  "  frame    whole game ticks with many NPCs\n"
                  "  pilot    the autopilot's cost on a large map, against the hero standing still\n"
-                 "  soak     simulated minutes of a crowded arena, invariants checked every tick, memory kept flat\n");
+                 "  soak     simulated minutes of a crowded arena, invariants checked every tick, memory kept flat\n"
+                 "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n");
 }
 
 }  // namespace
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(name, "frame")) return runFrameBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "pilot")) return runPilotBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "soak")) return runSoakBench(argc - 1, argv + 1);
+    if (!std::strcmp(name, "audio")) return runAudioBench(argc - 1, argv + 1);
     std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
     return kBenchUsage;
 }

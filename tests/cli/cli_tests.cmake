@@ -63,6 +63,10 @@ if(TARGET deixis-bench)
     "-DCMD=${DEIXIS_BENCH_BIN};soak;--npcs;600;--minutes;0.2;--threads;2" -DEXIT=0
     "-DSTDOUT_RE=hash_mismatch +0\n.*target: violations of every kind +0  bar +0  met"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
+  # Sound's cost (bench/audio.cpp): the JSON row is there, with cues heard; no timing is judged here.
+  add_test(NAME bench.audio_quick COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};audio;--quick;--json" -DEXIT=0
+    "-DSTDOUT_RE=^[{].level.: .levels/dungeon.lvl., .ticks.: 600, .events.: [1-9][0-9]*, .cues.: [1-9][0-9]*,.*sound_ns_per_tick_mean.: [0-9.]+,.*mix_full_us_per_buffer_max.: [0-9.]+[}]"
+    -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${DEIXIS_CLI_EXPECT})
   add_test(NAME bench.soak_bad_minutes COMMAND ${CMAKE_COMMAND} "-DCMD=${DEIXIS_BENCH_BIN};soak;--minutes;0" -DEXIT=2
     "-DSTDERR_RE=^deixis bench soak: --minutes must be a number above 0 \\(up to 100000\\)\n$"
     -DWORKDIR=${PROJECT_BINARY_DIR} -P ${DEIXIS_CLI_EXPECT})
@@ -367,7 +371,7 @@ deixis_cli_test(cli.level_convert_foreign_tileset EXIT 2
 # Private headers per folder: what bench/ and tests/ see is only what each folder publishes.
 set(_published "")
 foreach(_lib deixis_cli deixis_core deixis_files deixis_level deixis_world deixis_npc deixis_sim deixis_replay
-             deixis_input deixis_render deixis_sweep deixis_ai)
+             deixis_input deixis_render deixis_audio deixis_sweep deixis_ai)
   string(APPEND _published "$<JOIN:$<TARGET_PROPERTY:${_lib},INTERFACE_INCLUDE_DIRECTORIES>,|>|")
 endforeach()
 add_test(NAME layout.private_headers_are_private
