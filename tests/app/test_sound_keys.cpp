@@ -57,3 +57,33 @@ TEST_CASE("a window starts muted with --mute, M unmutes, minus and equals step t
     CHECK(std::all_of(samples, samples + mutedSamples, [](std::int16_t v) { return v == 0; }));
     CHECK(std::any_of(samples + mutedSamples, samples + all, [](std::int16_t v) { return std::abs(static_cast<int>(v)) > 1000; }));
 }
+
+TEST_CASE("replay in a window is heard, and silent with --mute", "[app][window][sound]") {
+    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / "sound_replay";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // The sound test's script fires at ticks 31 and 91: two seconds of it are enough.
+    REQUIRE(sh("cd '" + dir.string() + "' && '" DEIXIS_EXE "' record '" DEIXIS_SOURCE_DIR "/tests/levels/audio_room.lvl' --input '"
+               DEIXIS_SOURCE_DIR "/tests/levels/audio_room.txt' --ticks 120 --out run.replay >/dev/null") == 0);
+    deixis::testing::Xvfb x;
+    REQUIRE(x.ok());
+    setenv("SDL_AUDIODRIVER", "disk", 1);
+    for (const bool mute : {false, true}) {
+        INFO((mute ? "--mute" : "with sound"));
+        const fs::path pcm = dir / (mute ? "muted.raw" : "heard.raw");
+        setenv("SDL_DISKAUDIOFILE", pcm.c_str(), 1);
+        std::vector<std::string> argv{DEIXIS_EXE, "replay", "run.replay"};
+        if (mute) argv.push_back("--mute");
+        Child replay(argv, dir.string());
+        REQUIRE(replay.started());
+        REQUIRE(replay.wait(30) == 0);  // it plays the 120 ticks, holds the last frame, and closes
+        CHECK(replay.err().find("playing silent") == std::string::npos);
+        const std::string bytes = deixis::testing::slurp(pcm);
+        REQUIRE(bytes.size() > 4 * 48000);  // two seconds of stream at least
+        const auto* s = reinterpret_cast<const std::int16_t*>(bytes.data());
+        const std::size_t n = bytes.size() / 2;
+        const bool any = std::any_of(s, s + n, [](std::int16_t v) { return std::abs(static_cast<int>(v)) > 1000; });
+        CHECK(any == !mute);
+        if (mute) CHECK(std::all_of(s, s + n, [](std::int16_t v) { return v == 0; }));
+    }
+}

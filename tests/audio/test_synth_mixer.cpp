@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 
 #include "audio/mixer.hpp"
@@ -154,4 +156,28 @@ TEST_CASE("a full cue queue drops cues instead of blocking", "[audio][mixer]") {
     for (int i = 0; i < 1000; ++i) accepted += m.submit({Effect::Hit, 0, 1}, 1'000'000);
     CHECK(accepted == 256);
     CHECK(m.dropped() == 1000 - 256);
+}
+
+TEST_CASE("mixer thread: cues queued on one thread while another mixes all start, none lost", "[audio][mixer][thread]") {
+    // The game's thread and SDL's audio thread, as in play (the TSan build runs this: -R thread).
+    const SoundBank bank(kRate);
+    Mixer m(bank, 4);
+    constexpr int kCues = 5000;
+    std::atomic<bool> done{false};
+    std::thread audio([&] {
+        std::vector<std::int16_t> out(2 * 64);
+        while (!done.load() || m.started() + m.dropped() < kCues) m.render(out.data(), 64);
+    });
+    int queued = 0;
+    for (int i = 0; i < kCues; ++i) {
+        while (!m.submit({static_cast<Effect>(i % kEffectCount), 0, 0.1f})) std::this_thread::yield();  // full: wait
+        ++queued;
+        m.setVolume(static_cast<float>(i % 10) / 10.0f);
+        m.setMuted(i % 2 == 0);
+    }
+    done.store(true);
+    audio.join();
+    CHECK(queued == kCues);
+    CHECK(m.started() == static_cast<std::uint64_t>(kCues));
+    CHECK(m.stolen() <= static_cast<std::uint64_t>(kCues));
 }
