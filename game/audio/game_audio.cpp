@@ -66,9 +66,11 @@ void GameAudio::callback(void* self, std::uint8_t* stream, int bytes) {
 
 void GameAudio::beforeTick(std::uint32_t tickCount) {
     if (!options_.paced) return;
+    if (tickCount < lastTick_) runStart_ = mixer_.framesRendered();  // a new run starts at the stream's now
+    lastTick_ = tickCount;
     // The tick about to run ends at tickCount + 1; its sounds are due kPacedLeadFrames after the audio
     // clock reaches its frame, so waiting for that frame keeps the game exactly the lead ahead.
-    const std::uint64_t due = std::uint64_t{tickCount + 1} * kFramesPerTick;
+    const std::uint64_t due = runStart_ + std::uint64_t{tickCount + 1} * kFramesPerTick;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);  // a stalled device
     while (mixer_.framesRendered() < due && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -77,7 +79,7 @@ void GameAudio::beforeTick(std::uint32_t tickCount) {
 void GameAudio::afterTick(const game::World& world) {
     tickCues_.clear();
     cues_.map(world, tickCues_);
-    const std::uint64_t at = options_.paced ? pacedFrameOfTick(world.tickCount()) : Mixer::kNow;
+    const std::uint64_t at = options_.paced ? runStart_ + pacedFrameOfTick(world.tickCount()) : Mixer::kNow;
     for (const Cue& cue : tickCues_) mixer_.submit(cue, at);
     if (options_.paced && !tickCues_.empty()) lastScheduled_ = at;
 }

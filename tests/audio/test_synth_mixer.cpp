@@ -166,7 +166,8 @@ TEST_CASE("mixer thread: cues queued on one thread while another mixes all start
     std::atomic<bool> done{false};
     std::thread audio([&] {
         std::vector<std::int16_t> out(2 * 64);
-        while (!done.load() || m.started() + m.dropped() < kCues) m.render(out.data(), 64);
+        // Every cue gets in at last (a full queue refuses it and the producer tries again), so mix until all started.
+        while (!done.load() || m.started() < static_cast<std::uint64_t>(kCues)) m.render(out.data(), 64);
     });
     int queued = 0;
     for (int i = 0; i < kCues; ++i) {

@@ -46,7 +46,8 @@ public:
     GameAudio& operator=(const GameAudio&) = delete;
 
     /// Paced: waits until the audio clock has mixed up to the tick about to run (`tickCount` ticks done
-    /// so far). Unpaced: returns at once.
+    /// so far). Unpaced: returns at once. A tick count lower than the last one is a new run (a restart,
+    /// a reloaded level): its tick 0 is then the stream's current frame, not frame 0.
     void beforeTick(std::uint32_t tickCount);
     /// The tick `world` just finished: its cues go to the mixer.
     void afterTick(const game::World& world);
@@ -79,6 +80,8 @@ private:
     std::uint32_t device_ = 0;
     std::string driver_;
     std::uint64_t lastScheduled_ = 0;
+    std::uint64_t runStart_ = 0;   // paced: the stream frame of this run's tick 0 (0 for the first run)
+    std::uint32_t lastTick_ = 0;
 };
 
 }  // namespace deixis::audio
