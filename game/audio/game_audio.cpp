@@ -2,13 +2,43 @@
 #include "audio/game_audio.hpp"
 
 #include <SDL2/SDL.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 namespace deixis::audio {
+
+namespace {
+
+/// ALSA's library prints a line of its own to stderr when it finds no device ("ALSA lib pcm.c:...:
+/// Unknown PCM default") before SDL reports the same failure, which the game prints as its one notice.
+/// While the device opens, ALSA's printer (when SDL has loaded ALSA) is a no-op; then it is ALSA's again.
+class QuietAlsa {
+public:
+    QuietAlsa() {
+        void* lib = dlopen("libasound.so.2", RTLD_LAZY | RTLD_NOLOAD);  // only if SDL loaded it
+        if (!lib) return;
+        if (void* symbol = dlsym(lib, "snd_lib_error_set_handler")) std::memcpy(&set_, &symbol, sizeof set_);
+        dlclose(lib);  // SDL still holds it
+        if (set_) set_(&quiet);
+    }
+    ~QuietAlsa() {
+        if (set_) set_(nullptr);  // ALSA's default printer
+    }
+    QuietAlsa(const QuietAlsa&) = delete;
+    QuietAlsa& operator=(const QuietAlsa&) = delete;
+
+private:
+    using Handler = void (*)(const char*, int, const char*, int, const char*, ...);
+    static void quiet(const char*, int, const char*, int, const char*, ...) {}
+    int (*set_)(Handler) = nullptr;
+};
+
+}  // namespace
 
 GameAudio::GameAudio(const AudioOptions& options) : options_(options), bank_(kSampleRate), mixer_(bank_) {
     mixer_.setMuted(options.muted);
@@ -31,7 +61,10 @@ std::unique_ptr<GameAudio> GameAudio::open(const AudioOptions& options, std::str
     want.userdata = audio.get();
     SDL_AudioSpec have{};
     // No allowed changes: SDL converts to what the hardware wants, so the mixer's clock is always 48 kHz.
-    audio->device_ = SDL_OpenAudioDevice(nullptr, 0, &want, &have, 0);
+    {
+        const QuietAlsa quiet;
+        audio->device_ = SDL_OpenAudioDevice(nullptr, 0, &want, &have, 0);
+    }
     if (audio->device_ == 0) {
         if (why) *why = std::string("no audio device: ") + SDL_GetError();
         SDL_QuitSubSystem(SDL_INIT_AUDIO);

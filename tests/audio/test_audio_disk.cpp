@@ -203,3 +203,18 @@ TEST_CASE("no audio device: one notice and the run goes on silent with the same 
     CHECK(std::count(r.errors.begin(), r.errors.end(), '\n') == 1);
     CHECK(r.output.find("final hash " + hex(run.hash)) != std::string::npos);
 }
+
+TEST_CASE("no sound card behind ALSA: one notice, not ALSA's own line too", "[audio][disk]") {
+    setenv("SDL_AUDIODRIVER", "alsa", 1);
+    game::ProgramOptions options;
+    options.captureOutput = true;
+    const game::ProgramResult r =
+        game::runProgram({DEIXIS_EXE, "play", kLevel, "--headless", "--input", kScript, "--audio", "--ticks", "2"}, options);
+    REQUIRE(r.ok());
+    if (r.output.find("audio: alsa") != std::string::npos) SUCCEED("this machine has an ALSA device: nothing to report");
+    else {
+        CHECK(r.errors.find("ALSA lib") == std::string::npos);
+        CHECK(r.errors.find("deixis play: no audio device: ALSA") != std::string::npos);
+        CHECK(std::count(r.errors.begin(), r.errors.end(), '\n') == 1);
+    }
+}
