@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "play_loops.hpp"
 #include "run_report.hpp"
+#include "audio/game_audio.hpp"
 #include "files/dirs.hpp"
 #include "files/files.hpp"
 #include "render/context.hpp"
@@ -102,12 +103,15 @@ void PlaySession::step(const PlayerKeys& keys) {
     game::PlayerInputs raw{};
     for (int player = 0; player < sim_->players(); ++player)
         raw[static_cast<std::size_t>(player)] = nextInput(player, keys[static_cast<std::size_t>(player)]);
+    if (audio_) audio_->beforeTick(sim_->tickCount());  // paced (headless --audio): keeps time with the device
     if (recorder_) {
         sim_->tickPlayers(recorder_->pushPlayers(raw));  // the simulation plays the quantized input that is stored
         recorder_->afterTick(*sim_);
     } else {
         sim_->tickPlayers(raw);
     }
+    // Sound hears the tick once it is over, as every other reader of events does (see "One tick").
+    if (audio_) audio_->afterTick(sim_->world());
     // --trace: one JSON line per tick while the NPC is alive (its working memory, masks, goals, behaviors).
     if (trace_.isOpen()) {
         const std::string line = sim_->npcs().traceJson(sim_->world(), traceEntity_);
