@@ -191,6 +191,20 @@ std::optional<HeaderKeyType> headerKeyType(std::string_view key) {
     return std::nullopt;
 }
 
+std::optional<std::pair<double, double>> headerKeyRange(std::string_view key) {
+    const KeySpec* s = findSpec(key);
+    if (!s || (s->type != HeaderKeyType::Float && s->type != HeaderKeyType::Int)) return std::nullopt;
+    return std::make_pair(static_cast<double>(s->minValue), static_cast<double>(s->maxValue));
+}
+
+double headerKeyValue(const Level& level, std::string_view key) {
+    const KeySpec* s = findSpec(key);
+    if (!s) return 0;
+    if (s->type == HeaderKeyType::Float) return static_cast<double>(level.params.*(s->f));
+    if (s->type == HeaderKeyType::Int) return static_cast<double>(level.params.*(s->i));
+    return 0;
+}
+
 std::optional<KeyProblem> setHeaderKey(Level& level, std::string_view key, std::string_view value) {
     if (key.starts_with("brain.")) {
         const int k = brainKind(key.substr(6));

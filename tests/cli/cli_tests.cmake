@@ -329,6 +329,10 @@ set_tests_properties(sweep.hostile_names PROPERTIES TIMEOUT 600 PASS_REGULAR_EXP
 add_test(NAME sweep.merge_summary COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_merge_test.sh ${DEIXIS_BIN}
                                           ${PROJECT_BINARY_DIR}/test-out/sweep_merge ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.merge_summary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep merge test: ok")
+# --- tune: a tiny arena tuned end to end (files, one changed line, resume, Ctrl-C, unreachable, bad input) ---
+add_test(NAME tune.arena_end_to_end COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tune_test.sh ${DEIXIS_BIN}
+                                        ${PROJECT_BINARY_DIR}/test-out/tune ${PROJECT_SOURCE_DIR}/tests/levels/tune_arena.lvl)
+set_tests_properties(tune.arena_end_to_end PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "tune test: ok")
 
 # --- level check: design warnings, brains resolved, the exit-code rule, help texts (designer's loop) ---
 # Warnings only (exit 0), each at the thing it is about; then the brain each monster kind uses.

@@ -36,6 +36,12 @@ enum class HeaderKeyType { Name, Seed, Float, Int, Brain };
 /// The type of a header key (`brain.<kind>` included), or nullopt when there is no such key.
 std::optional<HeaderKeyType> headerKeyType(std::string_view key);
 
+/// The accepted range (inclusive) of a numeric header key (Float or Int; the seed is not a quantity),
+/// or nullopt for any other key.
+std::optional<std::pair<double, double>> headerKeyRange(std::string_view key);
+/// The value of the numeric header key `key` in `level` (0 for any other key).
+double headerKeyValue(const Level& level, std::string_view key);
+
 /// Why a key/value pair was refused, and whether the key itself (unknown) or its value is at fault.
 struct KeyProblem {
     bool atKey = false;
