@@ -283,7 +283,8 @@ std::string chooseRange(TunePlan& plan, const std::string& range, const game::Le
         if (dots == std::string::npos || !okA || b.empty() || *end != '\0' || !std::isfinite(plan.spec.lo) || !std::isfinite(plan.spec.hi))
             return "--range expects LO..HI (two numbers, e.g. 0.2..2), not " + game::quoteToken(range);
     } else {
-        const double v = game::headerKeyValue(level, plan.param);
+        // The value as the file writes it ("0.9", not the float's 0.899999976...), so the ends are round too.
+        const double v = std::stod(valueText(plan.param, game::headerKeyValue(level, plan.param)));
         if (v <= 0) return "--range is needed: " + plan.param + " is " + num(v) + " in the level, so there is no default range around it";
         plan.spec.lo = std::max(minV, integer ? std::floor(v / 4) : v / 4);
         plan.spec.hi = std::min(maxV, integer ? std::ceil(v * 4) : v * 4);
