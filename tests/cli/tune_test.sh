@@ -31,6 +31,14 @@ assert len(steps) == len(rows) == s["steps"] and sum(x["runs"] for x in steps) =
 assert len({x["seed"] for x in steps} | {v["seed"]}) == len(steps) + 1, "seeds repeat"
 PY
 
+# The same arena as a TMX map: the same steps, and tuned.tmx differs from the map in that property only.
+"$deixis" level convert "$level" "$root/arena.tmx" > /dev/null 2>&1 || fail "level convert"
+"$deixis" tune "$root/arena.tmx" "${tune[@]:2}" --out "$root/t" > "$root/t.log" 2>&1 || fail "tune of a TMX map exited $?: $(tail -3 "$root/t.log")"
+cmp -s "$root/a/steps.jsonl" "$root/t/steps.jsonl" || fail "the TMX map was tuned through other steps than the .lvl"
+changed=$(diff "$root/arena.tmx" "$root/t/tuned.tmx" || true)
+[ "$(grep -c '^[<>]' <<< "$changed")" -eq 2 ] || fail "tuned.tmx differs in more than one line: $changed"
+grep -q '^>   <property name="monster_speed" type="float" value="[0-9.]*"/>$' <<< "$changed" || fail "tuned.tmx: $changed"
+
 # Resume: the first three steps kept, the rest played again gives the same steps as the whole run.
 mkdir -p "$root/b" && cp "$root/a/tune.json" "$root/b/" && head -3 "$root/a/steps.jsonl" > "$root/b/steps.jsonl"
 "$deixis" tune --resume "$root/b" --jobs 1 > "$root/b.log" 2>&1 || fail "resume exited $?: $(tail -3 "$root/b.log")"
