@@ -438,7 +438,7 @@ int runTuneSearch(const TunePlan& plan, const game::RunFiles& base, std::vector<
 
 int runTune(int argc, char** argv) {
     CLI::App cli{"Finds the value of one numeric level key (--param) that makes the autopilot win --target of its runs:\n"
-                 "the range ends and middle first (the direction of the effect), then a bisection on the win rate,\n"
+                 "the range ends and middle first (the direction of the effect), then a bracketing search on the win rate,\n"
                  "each step a sweep of fresh seeds, until a value's 95% Wilson interval lies inside target +- tolerance.\n"
                  "Writes DIR/tuned.lvl (the level with only that value changed), DIR/steps.csv and steps.jsonl, DIR/tune.png\n"
                  "and DIR/summary.json (with a verification sweep on seeds the search did not use). Exit 1 when the target\n"

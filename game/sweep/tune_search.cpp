@@ -158,7 +158,7 @@ TuneDecision nextTuneStep(const TuneSpec& spec, const std::vector<TuneStep>& don
             return decision(TuneVerdict::Unreachable, near, d,
                             "even at " + spec.name + " = " + num(near.value) + " the autopilot wins " + rateText(near.wins, near.runs) +
                                 ", " + (above ? "above" : "below") + " the target " + num(spec.target) + " +- " + num(spec.tolerance) +
-                                " (" + ends + "); widen --range or change another key");
+                                " (" + ends + (clear ? "" : ": the rate hardly changes across the range") + "); widen --range or change another key");
         }
         return ask(near.value, moreRuns(spec, near), d, "more runs at the range end nearest the target, " + at(spec, near));
     }
