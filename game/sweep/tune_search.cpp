@@ -54,6 +54,94 @@ bool disjointFromBand(const TuneSpec& spec, const Point& p) {
     return p.lo > spec.target + spec.tolerance || p.hi < spec.target - spec.tolerance;
 }
 
+/// What every phase of the search reads: the spec, the steps pooled by value, the runs left.
+struct Search {
+    const TuneSpec& spec;
+    double res = 1;
+    int left = 0;
+    std::vector<Point> points;
+
+    double snap(double x) const { return std::clamp(std::round(x / res) * res, spec.lo, spec.hi); }
+    double distance(const Point& p) const { return std::abs(p.p - spec.target); }
+    /// The point nearest the target (more runs first on a tie).
+    Point best(const std::vector<Point>& among) const {
+        return *std::min_element(among.begin(), among.end(), [&](const Point& a, const Point& b) {
+            return distance(a) != distance(b) ? distance(a) < distance(b) : a.runs > b.runs;
+        });
+    }
+    const Point* find(double v) const {
+        for (const Point& p : points)
+            if (p.value == v) return &p;
+        return nullptr;
+    }
+    /// Measure there, or stop when the budget is spent.
+    TuneDecision ask(double value, int runs, int direction, std::string reason) const {
+        if (left <= 0)
+            return decision(TuneVerdict::BudgetSpent, best(points), direction,
+                            "all " + std::to_string(spec.maxRuns) + " runs of --max-runs are spent before an interval fitted inside the band");
+        return measure(value, std::max(1, std::min(runs, left)), direction, std::move(reason));
+    }
+};
+
+/// The bracket phase (the range ends lie on both sides of the target, direction d): more runs at a
+/// value the fitted line puts near the target, else the fitted crossing inside the bracket.
+TuneDecision bracketStep(const Search& s, int d) {
+    const TuneSpec& spec = s.spec;
+    const std::vector<Point>& points = s.points;
+
+    // The bracket: the largest value clearly below the target (by direction) and the smallest value
+    // above it clearly above; a range end where none is clearly so.
+    const auto below = [&](const Point& p) { return d > 0 ? p.hi < spec.target : p.lo > spec.target; };
+    const auto above = [&](const Point& p) { return d > 0 ? p.lo > spec.target : p.hi < spec.target; };
+    const Point* a = &points.front();
+    for (const Point& p : points)
+        if (below(p) && p.value > a->value) a = &p;
+    const Point* b = &points.back();
+    for (const Point& p : points)
+        if (above(p) && p.value > a->value && p.value < b->value) b = &p;
+
+    // Inside the bracket every rate is compatible with the target within noise: a line fitted to all
+    // of them (weighted by runs) says where the crossing is better than any one value's estimate can.
+    // Only rates within a quarter of the target where there are two such values: the curve is nearer a
+    // line there than out at the range ends.
+    int local = 0;
+    for (const Point& p : points) local += p.value >= a->value && p.value <= b->value && s.distance(p) <= 0.25;
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const Point& p : points)
+        if (p.value >= a->value && p.value <= b->value && (local < 2 || s.distance(p) <= 0.25)) {
+            sw += p.runs, sx += p.runs * p.value, sy += p.runs * p.p;
+            sxx += p.runs * p.value * p.value, sxy += p.runs * p.value * p.p;
+        }
+    const double mx = sx / sw, my = sy / sw, vxx = sxx / sw - mx * mx;
+    const double slope = vxx > 0 ? (sxy / sw - mx * my) / vxx : 0;
+    const bool fitted = slope * d > 0;
+    const auto fit = [&](double v) { return my + slope * (v - mx); };
+
+    // A value the line puts near the target and whose own interval holds it: more runs there.
+    const Point* c = nullptr;
+    for (const Point& p : points)
+        if (fitted && p.value >= a->value && p.value <= b->value && p.lo <= spec.target && p.hi >= spec.target &&
+            std::abs(fit(p.value) - spec.target) <= spec.tolerance / 3 && (!c || p.runs > c->runs))
+            c = &p;
+    if (c) return s.ask(c->value, moreRuns(spec, *c), d, "more runs at " + at(spec, *c) + ": its interval is wider than the band");
+
+    const double margin = (b->value - a->value) / 6;  // the bracket shrinks by a sixth at least
+    const double x = s.snap(fitted ? std::clamp(mx + (spec.target - my) / slope, a->value + margin, b->value - margin)
+                                 : (a->value + b->value) / 2);
+    if (const Point* m = s.find(x); m && x > a->value && x < b->value)
+        return s.ask(m->value, moreRuns(spec, *m), d, "more runs at the fitted crossing, " + at(spec, *m));
+    if (x <= a->value || x >= b->value) {
+        const Point n = s.distance(*a) <= s.distance(*b) ? *a : *b;
+        if (disjointFromBand(spec, n))
+            return decision(TuneVerdict::Unreachable, n, d,
+                            "the win rate jumps over the band between " + at(spec, *a) + " and " + at(spec, *b) +
+                                ": no value on the grid of " + num(s.res) + " gives " + num(spec.target) + " +- " + num(spec.tolerance));
+        return s.ask(n.value, moreRuns(spec, n), d, "more runs at " + at(spec, n) + ", its neighbours on the grid are measured");
+    }
+    return s.ask(x, spec.runsPerStep, d,
+               std::string(fitted ? "the fitted crossing" : "the middle") + " between " + at(spec, *a) + " and " + at(spec, *b));
+}
+
 }  // namespace
 
 std::string rateText(int wins, int runs) {
@@ -92,59 +180,40 @@ std::vector<TuneStep> pooledSteps(const std::vector<TuneStep>& done) {
 }
 
 TuneDecision nextTuneStep(const TuneSpec& spec, const std::vector<TuneStep>& done) {
-    const double res = tuneResolution(spec);
-    auto snap = [&](double x) { return std::clamp(std::round(x / res) * res, spec.lo, spec.hi); };
     int used = 0;
-    for (const TuneStep& s : done) used += s.runs;
-    const int left = spec.maxRuns - used;
-    std::vector<Point> points;
-    for (const TuneStep& s : pooledSteps(done)) points.push_back(pointOf(s));
-    const auto distance = [&](const Point& p) { return std::abs(p.p - spec.target); };
-    const auto best = [&](const std::vector<Point>& among) {
-        return *std::min_element(among.begin(), among.end(), [&](const Point& a, const Point& b) {
-            return distance(a) != distance(b) ? distance(a) < distance(b) : a.runs > b.runs;
-        });
-    };
-    const auto find = [&](double v) -> const Point* {
-        for (const Point& p : points)
-            if (p.value == v) return &p;
-        return nullptr;
-    };
+    for (const TuneStep& st : done) used += st.runs;
+    Search s{spec, tuneResolution(spec), spec.maxRuns - used, {}};
+    for (const TuneStep& st : pooledSteps(done)) s.points.push_back(pointOf(st));
+    const std::vector<Point>& points = s.points;
 
     // Done: a value whose interval lies inside the band (the closest estimate if several).
     std::vector<Point> inside;
     for (const Point& p : points)
         if (p.lo >= spec.target - spec.tolerance && p.hi <= spec.target + spec.tolerance) inside.push_back(p);
-    const Point* endLo = find(spec.lo);
-    const Point* endHi = find(spec.hi);
+    const Point* endLo = s.find(spec.lo);
+    const Point* endHi = s.find(spec.hi);
     const int seen = endLo && endHi ? (endHi->p > endLo->p ? 1 : endHi->p < endLo->p ? -1 : 0) : 0;
-    if (!inside.empty()) return decision(TuneVerdict::Found, best(inside), seen, "its 95% interval lies inside the band");
-    const auto ask = [&](double value, int runs, int direction, std::string reason) {
-        if (left <= 0)
-            return decision(TuneVerdict::BudgetSpent, best(points), direction,
-                            "all " + std::to_string(spec.maxRuns) + " runs of --max-runs are spent before an interval fitted inside the band");
-        return measure(value, std::max(1, std::min(runs, left)), direction, std::move(reason));
-    };
+    if (!inside.empty()) return decision(TuneVerdict::Found, s.best(inside), seen, "its 95% interval lies inside the band");
 
     // The range ends and the middle: the direction of the effect, and whether the target is inside.
-    const double mid = snap((spec.lo + spec.hi) / 2);
+    const double mid = s.snap((spec.lo + spec.hi) / 2);
     const std::pair<double, const char*> first[] = {{spec.lo, "the low end of the range"},
                                                     {spec.hi, "the high end of the range"},
                                                     {mid, "the middle of the range"}};
     for (const auto& [v, what] : first)
-        if (!find(v)) return ask(v, spec.runsPerStep, 0, what);
-    const Point pl = *find(spec.lo), ph = *find(spec.hi), pm = *find(mid);
+        if (!s.find(v)) return s.ask(v, spec.runsPerStep, 0, what);
+    const Point pl = *s.find(spec.lo), ph = *s.find(spec.hi), pm = *s.find(mid);
     const bool clear = pl.hi < ph.lo || ph.hi < pl.lo;
     int d = ph.p > pl.p ? 1 : ph.p < pl.p ? -1 : 0;
     const std::string ends = at(spec, pl) + ", " + at(spec, pm) + ", " + at(spec, ph);
     if (!clear && ((pm.lo > pl.hi && pm.lo > ph.hi) || (pm.hi < pl.lo && pm.hi < ph.lo)))
-        return decision(TuneVerdict::NotMonotone, best(points), 0,
+        return decision(TuneVerdict::NotMonotone, s.best(points), 0,
                         "the win rate is not monotone in the range: " + ends + "; narrow --range to one side");
     if (clear)
         for (std::size_t i = 0; i < points.size(); ++i)
             for (std::size_t j = i + 1; j < points.size(); ++j)
                 if (d > 0 ? points[i].lo > points[j].hi : points[i].hi < points[j].lo)
-                    return decision(TuneVerdict::NotMonotone, best(points), d,
+                    return decision(TuneVerdict::NotMonotone, s.best(points), d,
                                     "the win rate is not monotone in the range: " + at(spec, points[i]) + " but " +
                                         at(spec, points[j]) + ", against the direction of the range ends; narrow --range");
     if (d == 0) d = 1;  // the ends do not differ at all: any direction will do for the bracket
@@ -152,7 +221,7 @@ TuneDecision nextTuneStep(const TuneSpec& spec, const std::vector<TuneStep>& don
 
     // Both ends on one side of the target: unreachable when the nearer end is clearly outside the band.
     if ((g(pl) < 0) == (g(ph) < 0)) {
-        const Point& near = distance(pl) <= distance(ph) ? pl : ph;
+        const Point& near = s.distance(pl) <= s.distance(ph) ? pl : ph;
         if (disjointFromBand(spec, near)) {
             const bool above = near.p > spec.target;
             return decision(TuneVerdict::Unreachable, near, d,
@@ -160,60 +229,10 @@ TuneDecision nextTuneStep(const TuneSpec& spec, const std::vector<TuneStep>& don
                                 ", " + (above ? "above" : "below") + " the target " + num(spec.target) + " +- " + num(spec.tolerance) +
                                 " (" + ends + (clear ? "" : ": the rate hardly changes across the range") + "); widen --range or change another key");
         }
-        return ask(near.value, moreRuns(spec, near), d, "more runs at the range end nearest the target, " + at(spec, near));
+        return s.ask(near.value, moreRuns(spec, near), d, "more runs at the range end nearest the target, " + at(spec, near));
     }
-
-    // The bracket: the largest value clearly below the target (by direction) and the smallest value
-    // above it clearly above; a range end where none is clearly so.
-    const auto below = [&](const Point& p) { return d > 0 ? p.hi < spec.target : p.lo > spec.target; };
-    const auto above = [&](const Point& p) { return d > 0 ? p.lo > spec.target : p.hi < spec.target; };
-    const Point* a = &points.front();
-    for (const Point& p : points)
-        if (below(p) && p.value > a->value) a = &p;
-    const Point* b = &points.back();
-    for (const Point& p : points)
-        if (above(p) && p.value > a->value && p.value < b->value) b = &p;
-
-    // Inside the bracket every rate is compatible with the target within noise: a line fitted to all
-    // of them (weighted by runs) says where the crossing is better than any one value's estimate can.
-    // Only rates within a quarter of the target where there are two such values: the curve is nearer a
-    // line there than out at the range ends.
-    int local = 0;
-    for (const Point& p : points) local += p.value >= a->value && p.value <= b->value && distance(p) <= 0.25;
-    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (const Point& p : points)
-        if (p.value >= a->value && p.value <= b->value && (local < 2 || distance(p) <= 0.25)) {
-            sw += p.runs, sx += p.runs * p.value, sy += p.runs * p.p;
-            sxx += p.runs * p.value * p.value, sxy += p.runs * p.value * p.p;
-        }
-    const double mx = sx / sw, my = sy / sw, vxx = sxx / sw - mx * mx;
-    const double slope = vxx > 0 ? (sxy / sw - mx * my) / vxx : 0;
-    const bool fitted = slope * d > 0;
-    const auto fit = [&](double v) { return my + slope * (v - mx); };
-
-    // A value the line puts near the target and whose own interval holds it: more runs there.
-    const Point* c = nullptr;
-    for (const Point& p : points)
-        if (fitted && p.value >= a->value && p.value <= b->value && p.lo <= spec.target && p.hi >= spec.target &&
-            std::abs(fit(p.value) - spec.target) <= spec.tolerance / 3 && (!c || p.runs > c->runs))
-            c = &p;
-    if (c) return ask(c->value, moreRuns(spec, *c), d, "more runs at " + at(spec, *c) + ": its interval is wider than the band");
-
-    const double margin = (b->value - a->value) / 6;  // the bracket shrinks by a sixth at least
-    const double x = snap(fitted ? std::clamp(mx + (spec.target - my) / slope, a->value + margin, b->value - margin)
-                                 : (a->value + b->value) / 2);
-    if (const Point* m = find(x); m && x > a->value && x < b->value)
-        return ask(m->value, moreRuns(spec, *m), d, "more runs at the fitted crossing, " + at(spec, *m));
-    if (x <= a->value || x >= b->value) {
-        const Point n = distance(*a) <= distance(*b) ? *a : *b;
-        if (disjointFromBand(spec, n))
-            return decision(TuneVerdict::Unreachable, n, d,
-                            "the win rate jumps over the band between " + at(spec, *a) + " and " + at(spec, *b) +
-                                ": no value on the grid of " + num(res) + " gives " + num(spec.target) + " +- " + num(spec.tolerance));
-        return ask(n.value, moreRuns(spec, n), d, "more runs at " + at(spec, n) + ", its neighbours on the grid are measured");
-    }
-    return ask(x, spec.runsPerStep, d,
-               std::string(fitted ? "the fitted crossing" : "the middle") + " between " + at(spec, *a) + " and " + at(spec, *b));
+    return bracketStep(s, d);
 }
+
 
 }  // namespace deixis::app
