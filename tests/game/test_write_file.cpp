@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -44,12 +45,16 @@ std::size_t leftovers(const fs::path& dir) {
 TEST_CASE("writeFile: writers on four threads at once leave one whole version and no temporaries", "[files][write]") {
     const fs::path dir = scratch("threads");
     const std::string path = (dir / "table.json").string();
+    // Catch2's assertions are not thread-safe: the threads count their failures, the test checks after.
+    std::atomic<int> failed{0};
     std::vector<std::thread> threads;
     for (int w = 0; w < 4; ++w)
         threads.emplace_back([&, w] {
-            for (int i = 0; i < 20; ++i) CHECK(writeFile(path, contentOf(w)));
+            for (int i = 0; i < 20; ++i)
+                if (!writeFile(path, contentOf(w))) ++failed;
         });
     for (std::thread& t : threads) t.join();
+    CHECK(failed == 0);
     const auto text = readFile(path);
     REQUIRE(text);
     CHECK(wholeVersion(*text, 4));
