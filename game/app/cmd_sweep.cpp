@@ -13,6 +13,7 @@
 
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
+#include "core/hex.hpp"
 #include "run_load.hpp"
 #include "sweep/sweep_pictures.hpp"
 #include "sweep/sweep_run.hpp"
@@ -40,17 +41,11 @@ nlohmann::ordered_json planJson(const SweepPlan& p) {
     return j;
 }
 
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
-    return buf;
-}
-
 /// The content hash of a level's brains, together (in MonsterKind order).
 std::string brainsHash(const game::RunFiles& files) {
     std::string all;
-    for (const game::BrainSource& b : files.brainSources) all += hex(b.hash);
-    return hex(game::hashBytes(all));
+    for (const game::BrainSource& b : files.brainSources) all += game::hashHex(b.hash);
+    return game::hashHex(game::hashBytes(all));
 }
 
 /// `file` relative to the directory `dir` (both made absolute, links followed), as the plan stores it.
@@ -68,7 +63,7 @@ void stampLevels(SweepPlan& plan, const fs::path& out, const std::vector<std::un
     for (std::size_t l = 0; l < plan.levels.size(); ++l) {
         if (!levels[l]) continue;
         plan.levelFiles[l] = relativeTo(levels[l]->levelFound, out);
-        plan.levelHashes[l] = hex(game::hashBytes(levels[l]->levelBytes));
+        plan.levelHashes[l] = game::hashHex(game::hashBytes(levels[l]->levelBytes));
         plan.brainHashes[l] = brainsHash(*levels[l]);
     }
 }
@@ -246,7 +241,7 @@ std::unique_ptr<game::RunFiles> findMergedLevel(const SweepPlan& plan, std::size
         game::RunFilesLoad load = game::loadRunFiles(path);
         if (!load.files) continue;
         const bool same = l >= plan.levelHashes.size() || plan.levelHashes[l].empty() ||
-                          (hex(game::hashBytes(load.files->levelBytes)) == plan.levelHashes[l] &&
+                          (game::hashHex(game::hashBytes(load.files->levelBytes)) == plan.levelHashes[l] &&
                            (l >= plan.brainHashes.size() || brainsHash(*load.files) == plan.brainHashes[l]));
         if (same) return std::move(load.files);
         changed = path;

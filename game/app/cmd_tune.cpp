@@ -17,6 +17,7 @@
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
 #include "core/hash.hpp"
+#include "core/hex.hpp"
 #include "files/files.hpp"
 #include "level/level_edit.hpp"
 #include "level/level_file.hpp"
@@ -61,12 +62,6 @@ nlohmann::ordered_json planJson(const TunePlan& p) {
     j["verify_runs"] = p.verifyRuns;
     j["level_hash"] = p.levelHash;
     return j;
-}
-
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
-    return buf;
 }
 
 /// The value as the level file writes it: a whole number for an Int key, else the shortest float text.
@@ -487,7 +482,7 @@ int runTune(int argc, char** argv) {
     int rc = kExitOk;
     const std::unique_ptr<game::RunFiles> base = loadRun(plan.level, {}, false, &rc);
     if (!base) return rc;
-    const std::string hash = hex(game::hashBytes(base->levelBytes));
+    const std::string hash = game::hashHex(game::hashBytes(base->levelBytes));
     if (!resume.empty()) {
         if (hash != plan.levelHash)
             return usage(plan.level + " has changed since the tune in " + resume + " started (content hash " + hash + ", was " +

@@ -8,6 +8,7 @@
 #include <optional>
 #include <system_error>
 
+#include "core/hex.hpp"
 #include "files/named_path.hpp"
 
 namespace deixis::game {
@@ -32,12 +33,6 @@ ReplayOutcome toReplayOutcome(Outcome o) {
         case Outcome::TimeUp: return ReplayOutcome::TimeUp;
     }
     return ReplayOutcome::Running;
-}
-
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
-    return buf;
 }
 
 }  // namespace
@@ -397,8 +392,8 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
                           std::to_string(kTickRate) + " Hz with " + std::to_string(kVelocityIterations) + "/" +
                           std::to_string(kPositionIterations));
     if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
-        refuse(true, "level " + ai::printable(h.levelPath) + " has changed since recording (content hash " + hex(now) +
-                         ", recorded " + hex(h.levelHash) + ")");
+        refuse(true, "level " + ai::printable(h.levelPath) + " has changed since recording (content hash " + hashHex(now) +
+                         ", recorded " + hashHex(h.levelHash) + ")");
     return c;
 }
 

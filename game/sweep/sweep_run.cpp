@@ -11,6 +11,7 @@
 #include <functional>
 #include <thread>
 
+#include "core/hex.hpp"
 #include "input/autopilot.hpp"
 #include "sim/simulation.hpp"
 
@@ -21,12 +22,6 @@ namespace {
 constexpr std::uint32_t kUndecidedCap = 60 * 60 * 60;  // a level without a time limit: one hour at most
 
 double rounded(float v) { return std::round(static_cast<double>(v) * 100.0) / 100.0; }
-
-std::string hex(std::uint64_t v) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
-    return buf;
-}
 
 nlohmann::ordered_json deathOf(const game::RunStats& s) {
     if (!s.heroDied) return nullptr;
@@ -69,7 +64,7 @@ nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& l
     j["kills"] = stats.monstersKilled;
     j["loot_stolen"] = stats.lootStolen;
     j["blocks_broken"] = stats.blocksBroken;
-    j["hash"] = hex(sim.lastHash());
+    j["hash"] = hashHex(sim.lastHash());
     j["death"] = deathOf(stats);
     j["hurts"] = hurts;
     return j;
