@@ -64,7 +64,7 @@ nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& l
     j["kills"] = stats.monstersKilled;
     j["loot_stolen"] = stats.lootStolen;
     j["blocks_broken"] = stats.blocksBroken;
-    j["hash"] = hashHex(sim.lastHash());
+    j["hash"] = game::hashHex(sim.lastHash());
     j["death"] = deathOf(stats);
     j["hurts"] = hurts;
     return j;
