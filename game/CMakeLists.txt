@@ -13,4 +13,5 @@ add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or 
 add_subdirectory(audio)   # deixis_audio:  sound effects synthesized in code, a mixer on SDL2 audio, events to sounds
 add_subdirectory(sweep)   # deixis_sweep:  balance sweeps: many seeded runs, summaries, pictures
 add_subdirectory(scores)  # deixis_scores: high-score tables, saved under a lock through a temporary and a rename
+add_subdirectory(shell)   # deixis_shell:  campaign files, the level catalogue, menus and name entry (no window)
 add_subdirectory(app)     # deixis:        the command line

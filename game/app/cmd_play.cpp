@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "arcade.hpp"
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
 #include "play_loops.hpp"
 #include "play_sound.hpp"
 #include "run_load.hpp"
+#include "score_table.hpp"
 #include "signals.hpp"
 #include "files/dirs.hpp"
 #include "render/context.hpp"
@@ -26,7 +28,7 @@ constexpr std::uint32_t kDefaultHeadlessTicks = 3600;  // 60 s of game time
 constexpr std::uint32_t kMaxTicks = 100'000'000;
 
 void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
-    cli.add_option("level", opt.levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json)");
+    cli.add_option("level", opt.levelPath, "level file: .lvl, or a Tiled map (.tmx, .tmj, .json); none: the title screen in a window");
     cli.add_flag("--headless", opt.headless, "no window: simulate with OSMesa rendering (automatic without a display)");
     auto* autoOpt = cli.add_flag("--autopilot", opt.autopilot,
                                  "[PLAYERS] the autopilot plays every hero, or only PLAYERS (2, 2-4, 1,3); also in a window");
@@ -52,6 +54,7 @@ void addPlayOptions(CLI::App& cli, PlayOptions& opt) {
                  "headless with sound: ticks keep time with the audio device (tick N sounds at frame N*800+6400 "
                  "of a 48 kHz stream; tests use SDL_AUDIODRIVER=disk)");
     addThreadsOption(cli, opt.threads);
+    addArcadeOptions(cli, opt);  // --campaign, --scores, --name (arcade_options.cpp)
 }
 
 /// Whether a window will be tried: not --headless, and a display to open it on.
@@ -103,6 +106,19 @@ int runPlay(int argc, char** argv) {
         }
         opt.piloted = *set;
     }
+    opt.levelGiven = cli.get_option("level")->count() > 0;
+    if (const std::optional<int> bad = checkArcadeOptions(cli, opt)) return *bad;
+    if (opt.campaign && (opt.headless || !displayAsked(opt))) return playCampaignHeadless(opt);
+    if (opt.campaign || (!opt.levelGiven && displayAsked(opt) && !opt.ticks && opt.inputPath.empty())) {
+        bool autoHeadless = false;
+        std::unique_ptr<render::RenderContext> window = openWindow(opt, opt.campaign ? "Campaign" : "Arcade", autoHeadless);
+        if (window) {
+            const int arcadeRc = playArcade(opt, *window, opt.campaign ? ArcadeStart::Campaign : ArcadeStart::Title);
+            window.reset();
+            return arcadeRc;
+        }
+        if (opt.campaign) return playCampaignHeadless(opt);  // no window after all: the campaign headless
+    }
     int rc = kExitOk;
     game::InputScript script;
     if (!opt.inputPath.empty()) {
@@ -151,7 +167,7 @@ int runPlay(int argc, char** argv) {
     std::unique_ptr<audio::GameAudio> sound = headless && !opt.audio ? nullptr : openSound("play", opt.mute, headless);
     session.setAudio(sound.get());
     if (!headless) {
-        rc = playWindow(session, *window);
+        rc = playLevelWindow(session, *window, sound.get());
         window.reset();  // no SDL_Quit: see SdlWindowContext's destructor
         return rc;
     }
@@ -161,6 +177,9 @@ int runPlay(int argc, char** argv) {
         : (source == InputSource::Script ? static_cast<std::uint32_t>(std::clamp<std::uint64_t>(scriptTicks, 1, kMaxTicks))
                                          : kDefaultHeadlessTicks);
     rc = playHeadless(session, ticks);
+    if (!opt.scoresPath.empty() && rc == kExitOk)  // asked for: the run's score enters the level's table
+        saveScore(opt.scoresPath, levelTableKey(levelTitle(session.sim().world().level().name, opt.levelPath)),
+                  {scores::arcadeName(opt.name), session.sim().world().hero().score, session.sim().tickCount(), todayUtc()});
     if (sound) {  // headless --audio: the last sounds play out, then what was played
         sound->playOut();
         std::printf("%s\n", sound->summary().c_str());

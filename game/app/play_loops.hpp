@@ -13,8 +13,14 @@ class RenderContext;
 
 namespace deixis::app {
 
+/// What wraps a level in the window (the arcade shell: pause menu, a campaign's carried score, what
+/// follows the end); see level_shell.hpp.
+class LevelShell;
+
 /// The window loop: keys (arrows/WASD, space, E, P, R, F1, F12, Esc), clicks, live editing, 60 Hz.
-int playWindow(PlaySession& session, render::RenderContext& ctx);
+/// With a `shell`, every event goes to it first, it holds the level still while its menus are up,
+/// draws over each frame and says when the loop ends (Esc and P then open its pause menu).
+int playWindow(PlaySession& session, render::RenderContext& ctx, LevelShell* shell = nullptr);
 
 /// Headless: as fast as possible to the tick count (then the screenshot); with --watch, paced at 60
 /// ticks per second of real time with live editing, until --ticks of real time or SIGINT/SIGTERM.

@@ -43,6 +43,11 @@ struct PlayOptions {
     std::uint32_t piloted = 0;       // with autopilot: which players it drives (bit p-1); 0 = every one
     bool mute = false;   // --mute: sound starts muted (M toggles)
     bool audio = false;  // --audio: headless with sound, paced by the audio device's clock
+    // The arcade shell (arcade.hpp): a campaign, and where high scores go.
+    bool levelGiven = false;             // a LEVEL on the command line (else a window opens the title screen)
+    std::optional<std::string> campaign;  // --campaign [FILE] ("" = the shipped one)
+    std::string scoresPath;              // --scores FILE: the table a headless or recorded run may write
+    std::string name = "BOT";            // --name: the three letters a headless run's score goes under
 };
 
 /// Where the hero's input comes from each tick: the keyboard (window only), the autopilot or a script.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "level_shell.hpp"
 #include "play_loops.hpp"
 #include "play_sound.hpp"
 #include "signals.hpp"
@@ -24,6 +25,7 @@ namespace {
 struct WindowState {
     bool paused = false, quit = false, overlay = false, shot = false;
     std::uint32_t inspected = game::EntityId::kNone;  // the monster last clicked: its mind is drawn beside it
+    LevelShell* shell = nullptr;  // the arcade shell's menus, or none
 };
 
 void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
@@ -31,6 +33,10 @@ void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
     switch (key) {
         case SDLK_ESCAPE: ws.quit = true; break;
         case SDLK_p:
+            if (ws.shell) {  // a controller's Start: the shell's pause menu
+                ws.shell->pause();
+                return;
+            }
             ws.paused = !ws.paused;
             std::printf("%s at tick %u\n", ws.paused ? "paused" : "resumed", tick);
             break;
@@ -163,7 +169,7 @@ struct FpsMeter {
 
 }  // namespace
 
-int playWindow(PlaySession& session, render::RenderContext& ctx) {
+int playWindow(PlaySession& session, render::RenderContext& ctx, LevelShell* shell) {
     std::string error;
     std::unique_ptr<render::Renderer> renderer = render::Renderer::create(ctx.gl(), &error);
     if (!renderer) {
@@ -177,6 +183,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     double accumulator = 0;
     WindowState ws;
     ws.overlay = session.options().overlay;
+    ws.shell = shell;
     render::Scene scene;
     render::Gamepads pads;
     if (std::string why; !pads.open(&why)) std::fprintf(stderr, "deixis play: %s\n", why.c_str());
@@ -184,6 +191,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     while (!ws.quit && !stopRequested()) {
         // Input events: quitting, pausing, restarting, inspecting. Movement is sampled per tick below.
         for (SDL_Event ev; SDL_PollEvent(&ev);) {
+            if (shell && shell->event(ev)) continue;
             if (ev.type == SDL_QUIT) ws.quit = true;
             if (ev.type == SDL_KEYDOWN && !ev.key.repeat) handleKey(session, ws, ev.key.keysym.sym);
             if (ev.type == SDL_MOUSEBUTTONDOWN && ev.button.button == SDL_BUTTON_LEFT) handleClick(session, ws, ev.button, ctx, *renderer);
@@ -199,15 +207,17 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         addPads(pads, session.sim().players(), keys);
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);
-            if (ws.paused || session.ended()) continue;
+            if (ws.paused || session.ended() || (shell && shell->holding())) continue;
             if (ticks && session.sim().tickCount() >= *ticks) break;
             session.step(keys);
         }
         // A bounded run (tests, demos) ends at its tick count or when the game is decided.
         if (ticks && (session.sim().tickCount() >= *ticks || session.ended())) ws.quit = true;
+        if (shell && shell->finished()) ws.quit = true;
 
         // Draw
         session.buildScene(scene);
+        if (shell) shell->decorate(scene);
         if (ws.paused && scene.hud.status.empty()) scene.hud.status = "PAUSED";
         if (ws.overlay) render::drawNpcOverlay(session.sim(), *renderer, overlayFocus(ws, ctx, *renderer));
         if (ws.inspected != game::EntityId::kNone) {

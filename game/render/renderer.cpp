@@ -291,11 +291,13 @@ void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale,
 void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, int height) {
     const int s = hudFontScale(height);
     hudLabels();  // first, so the HUD stays readable above them
-    if (!frame.showHud) return;
     const float w = static_cast<float>(width), h = static_cast<float>(height);
-    hudBar(scene.hud, frame, w, s);
-    hudStatus(scene.hud, w, h, s);
-    hudProblems(scene.hud, w, h, s);
+    if (frame.showHud) {
+        hudBar(scene.hud, frame, w, s);
+        hudStatus(scene.hud, w, h, s);
+        hudProblems(scene.hud, w, h, s);
+    }
+    hudMenu(scene.hud.menu, w, h, s);  // last: a menu is over everything
 }
 
 void Renderer::hudLabels() {

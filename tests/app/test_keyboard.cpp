@@ -46,7 +46,7 @@ struct WindowGame {
 
 }  // namespace
 
-TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, Esc quits with 0", "[app][window][keys]") {
+TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, Esc then Q quits with 0", "[app][window][keys]") {
     const fs::path dir = scratch("keys_play");
     WindowGame w(dir);
     hold("Right", 0.8);  // the tutorial's hero starts in the top-left corner, facing east
@@ -63,7 +63,7 @@ TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, 
     const std::optional<std::string> resumed = w.game.waitFor("^resumed at tick [0-9]+$");
     REQUIRE(resumed);
     CHECK(resumed->substr(resumed->find("tick")) == paused->substr(paused->find("tick")));
-    sh("xdotool key Escape");
+    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     INFO(stats.dump());
@@ -72,14 +72,14 @@ TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, 
     CHECK(stats["outcome"] == "running");
 }
 
-TEST_CASE("R restarts the level from tick 0, and Esc still quits with 0", "[app][window][keys]") {
+TEST_CASE("R restarts the level from tick 0, and Esc then Q still quits with 0", "[app][window][keys]") {
     const fs::path dir = scratch("keys_restart");
     WindowGame w(dir);
     hold("Right", 0.5);
     sh("xdotool key r");
     const std::optional<std::string> restarted = w.game.waitFor("^restarted .*tutorial\\.lvl at tick [0-9]+$");
     REQUIRE(restarted);
-    sh("xdotool key Escape");
+    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     const unsigned before = static_cast<unsigned>(std::stoul(restarted->substr(restarted->rfind(' ') + 1)));
@@ -95,7 +95,7 @@ TEST_CASE("two players on one keyboard: WASD moves player 1, arrows and right Ct
     hold("Down", 0.6);       // player 2 (east of player 1) walks south, out of player 1's way
     hold("d", 0.8);          // player 1 walks east
     hold("Control_R", 0.3);  // player 2 fires
-    sh("xdotool key Escape");
+    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     INFO(stats.dump());

@@ -197,7 +197,7 @@ TEST_CASE("live editing in a window under Xvfb: the same walk-through, quit with
     Child game({kDeixis, "play", "live.lvl", "--input", "idle.txt", "--trace", "1", "trace.jsonl"}, s.dir.string());
     REQUIRE(deixis::testing::sh("xdotool search --sync --name 'Deixis - Live arena' windowfocus --sync >/dev/null") == 0);
     liveEditWalkthrough(game, s, [] { deixis::testing::sh("xdotool key F12"); });
-    deixis::testing::sh("xdotool key Escape");
+    deixis::testing::sh("xdotool key Escape q");  // the pause menu, then quit
     CHECK(game.wait() == 0);
     CHECK(game.out().find("play live.lvl (window)") != std::string::npos);
 }
@@ -260,7 +260,7 @@ TEST_CASE("a window started on a broken brain shows the panel over the level and
     Child game({kDeixis, "play", "live.lvl", "--input", "idle.txt", "--trace", "1", "trace.jsonl"}, s.dir.string());
     REQUIRE(deixis::testing::sh("xdotool search --sync --name 'Deixis - live.lvl' windowfocus --sync >/dev/null") == 0);
     startBrokenThenFix(game, s, original, [] { deixis::testing::sh("xdotool key F12"); });
-    deixis::testing::sh("xdotool key Escape");
+    deixis::testing::sh("xdotool key Escape q");  // the pause menu, then quit
     CHECK(game.wait() == 0);
 }
 

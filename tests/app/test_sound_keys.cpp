@@ -45,7 +45,7 @@ TEST_CASE("a window starts muted with --mute, M unmutes, minus and equals step t
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     sh("xdotool keyup space");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    sh("xdotool key Escape");
+    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(game.wait() == 0);
     CHECK(game.err().find("playing silent") == std::string::npos);
     const std::string bytes = deixis::testing::slurp(pcm);

@@ -411,3 +411,9 @@ deixis_cli_test(cli.coop_script_three EXIT 0 STDOUT_RE "recorded 90 ticks"
                         --out ${DEIXIS_REPLAY_OUT}/three.replay)
 deixis_cli_test(replay.coop_nine_players EXIT 1 STDERR_RE "corrupt replay: player count: declares 9 players, expected 1 to 4"
                 COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/replay/nine_players.replay --verify)
+
+# --- campaign: play --campaign headless (two small levels, carried score and health), bad campaign files,
+# a level missing mid-campaign, and the high-score table through --scores (issue 20) ---
+add_test(NAME cli.campaign_headless COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/campaign_test.sh ${DEIXIS_BIN}
+                                            ${PROJECT_BINARY_DIR}/test-out/campaign ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.campaign_headless PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "campaign test: ok")

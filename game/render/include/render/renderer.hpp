@@ -123,6 +123,7 @@ private:
     float hudPlayers(const Hud& hud, float textY, int s);  // co-op: every player's numbers; returns the x after them
     void hudStatus(const Hud& hud, float width, float height, int scale);
     void hudProblems(const Hud& hud, float width, float height, int scale);
+    void hudMenu(const HudMenu& menu, float width, float height, int scale);  // menu_draw.cpp
     /// One draw call's instances: terrain, the four entity groups, then the overlay.
     struct Batch {
         const Instance* data = nullptr;

@@ -73,6 +73,23 @@ struct HudPlayer {
     Colour colour;  // its hero's (palette::heroColour)
 };
 
+/// One line of a menu card's text (a score table row, a control, a diagnostic): monospaced, in its colour.
+struct HudLine {
+    std::string text;
+    Colour colour{0.92f, 0.92f, 0.95f, 1};
+};
+
+/// A menu card over the frame (title screen, pause menu, high scores, name entry), drawn by the HUD's
+/// font over a dimmed picture; nothing when `title` is empty. Drawn even when the HUD bar is not.
+struct HudMenu {
+    std::string title;
+    bool banner = false;          // the title in the title screen's large letters
+    std::vector<HudLine> lines;   // text between the title and the items
+    std::vector<std::string> items;
+    int selected = -1;            // the highlighted item
+    std::string footer;           // key hints at the card's foot
+};
+
 /// The numbers the HUD shows. The sim has no clock: fps comes from the caller (FrameInfo).
 struct Hud {
     std::string levelName;
@@ -93,6 +110,7 @@ struct Hud {
     std::string problemsTitle;  // the panel's first line; empty: chosen by the tones of the problems
     std::string notice;         // one line at the top left under the bar, e.g. "reloaded grunt.pl"
     Tone noticeTone = Tone::Good;
+    HudMenu menu;  // a menu over everything (the arcade shell's screens)
 };
 
 /// Everything one frame draws, in world metres. Tile instances are in row order; entities in draw order

@@ -1,0 +1,5 @@
+# deixis_shell: what the arcade shell around a level knows without a window: campaign files, the level
+# catalogue, the carry-over rule, menus and arcade name entry (the window draws them; tests drive them).
+add_library(deixis_shell STATIC campaign.cpp menu.cpp)
+target_include_directories(deixis_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(deixis_shell PUBLIC deixis_level deixis_files PRIVATE deixis_warnings)
