@@ -44,7 +44,7 @@ void Arcade::run(ArcadeStart start) {
 Flow Arcade::title() {
     game::Menu menu("DEIXIS", {"Start campaign", "Choose level", "High scores", "Controls", "Quit"});
     const std::vector<render::HudLine> lines = {
-        {"     a Gauntlet of monsters that pass their roles", render::Colour{0.6f, 0.75f, 0.95f, 1}}, {""}};
+        {"a Gauntlet of monsters that pass their roles", render::Colour{0.6f, 0.75f, 0.95f, 1}}, {""}};
     for (;;) {
         const Flow f = menuScreen("title", menu, lines, "Up/Down choose   Enter select   Esc quit", true);
         if (f != Flow::Chosen) return Flow::Quit;
