@@ -2,6 +2,7 @@
 #include <SDL2/SDL.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -41,8 +42,8 @@ Arcade::~Arcade() { renderer_.reset(); }  // before the window's context
 
 void Arcade::screenshot(const std::string& ui) {
     std::string name = ui;
-    for (char& c : name)
-        if (c == ' ' || c == '/') c = '-';
+    for (char& c : name)  // "shot-high-scores.png": the card's title, as a file name
+        c = c == ' ' || c == '/' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     const std::string path = game::ownOutputPath(game::OwnOutput::Picture, "shot-" + name + ".png");
     if (saveFramebuffer(ctx_, path)) std::printf("screenshot %s\n", path.c_str());
     std::fflush(stdout);
