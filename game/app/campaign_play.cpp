@@ -36,9 +36,11 @@ game::RunFilesLoad loadCampaignLevel(const game::Campaign& campaign, std::size_t
     const game::CampaignLevel& entry = campaign.levels[index];
     game::RunFilesLoad load = game::loadRunFiles(entry.path);
     printDiagnostics(load.diagnostics, true);
-    if (!load.files) {
-        std::fprintf(stderr, "%s:%d:%d: error: level %zu of %zu (%s) did not load: the campaign stops here\n", campaign.file.c_str(),
-                     entry.line, entry.col, index + 1, campaign.levels.size(), entry.entry.c_str());
+    if (!load.files) {  // the campaign's line too, on the terminal and on the window's problem card
+        load.diagnostics.push_back({campaign.file, entry.line, entry.col, ai::Severity::Error,
+                                    "level " + std::to_string(index + 1) + " of " + std::to_string(campaign.levels.size()) + " (" +
+                                        entry.entry + ") did not load: the campaign stops here"});
+        std::fprintf(stderr, "%s\n", ai::format(load.diagnostics.back()).c_str());
         return load;
     }
     if (carriedHealth >= 0) {

@@ -82,8 +82,11 @@ std::unique_ptr<render::RenderContext> openWindow(const PlayOptions& opt, const 
 }
 
 int runPlay(int argc, char** argv) {
-    CLI::App cli{"Plays LEVEL (default levels/tutorial.lvl) in a window, or headless when there is no display.\n"
-                 "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P pauses, R restarts, Esc quits,\n"
+    CLI::App cli{"Plays LEVEL in a window, or headless when there is no display (default levels/tutorial.lvl);\n"
+                 "in a window without LEVEL, the title screen (campaign, levels, high scores). --campaign plays\n"
+                 "levels/campaign.txt (or FILE) in order, headless one line per level.\n"
+                 "Keys: arrows/WASD move (8 directions), space fires, E pushes/uses, P or Esc pause (the menu:\n"
+                 "Resume, Restart level, Quit to title; Esc then Q quits the game), R restarts,\n"
                  "With --players 2: player 1 WASD + space/E, player 2 arrows + right Ctrl (fire) / right Shift (use).\n"
                  "F1 shows what the monsters perceive, F12 saves a screenshot, M mutes, - and = change the volume.\n"
                  "In a window, saving the level or a\n"
