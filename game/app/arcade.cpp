@@ -37,8 +37,7 @@ int playLevelWindow(PlaySession& session, render::RenderContext& ctx, audio::Gam
 
 void Arcade::run(ArcadeStart start) {
     if (start == ArcadeStart::Campaign && campaign(options_.campaign ? *options_.campaign : std::string()) == Flow::Quit) return;
-    while (title() != Flow::Quit) {
-    }
+    title();  // until Quit
 }
 
 Flow Arcade::title() {
@@ -66,12 +65,10 @@ Flow Arcade::chooseLevel() {
     for (const game::CatalogueEntry& e : levels) items.push_back(e.loads ? e.name : e.name + " (does not load)");
     items.push_back("Back");
     game::Menu menu("CHOOSE LEVEL", items);
-    for (;;) {
-        const Flow f = menuScreen("choose level", menu, {}, "Up/Down choose   Enter play   Esc back");
-        if (f != Flow::Chosen || menu.selected() == static_cast<int>(levels.size())) return f == Flow::Quit ? Flow::Quit : Flow::Back;
-        if (playSingle(levels[static_cast<std::size_t>(menu.selected())].path) == Flow::Quit) return Flow::Quit;
-        return Flow::Back;  // after a level: the title screen
-    }
+    const Flow f = menuScreen("choose level", menu, {}, "Up/Down choose   Enter play   Esc back");
+    if (f != Flow::Chosen || menu.selected() == static_cast<int>(levels.size())) return f == Flow::Quit ? Flow::Quit : Flow::Back;
+    // After the level (and its score): back to the title screen.
+    return playSingle(levels[static_cast<std::size_t>(menu.selected())].path) == Flow::Quit ? Flow::Quit : Flow::Back;
 }
 
 std::unique_ptr<PlaySession> Arcade::session(std::unique_ptr<game::RunFiles> files, const std::string& path,

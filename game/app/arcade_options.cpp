@@ -26,6 +26,11 @@ void addArcadeOptions(CLI::App& cli, PlayOptions& opt) {
 std::optional<int> checkArcadeOptions(const CLI::App& cli, PlayOptions& opt) {
     if (cli.get_option("--campaign")->count() == 0) return std::nullopt;
     opt.campaign = gCampaignArg;
+    if (game::isLevelFileName(gCampaignArg)) {  // its map lines would each be a campaign error
+        std::fprintf(stderr, "deixis play: --campaign takes a campaign file (one level a line), not the level '%s': "
+                             "deixis play LEVEL plays one\n", gCampaignArg.c_str());
+        return kExitUsage;
+    }
     const char* why = opt.levelGiven            ? "give a LEVEL or --campaign, not both"
                       : !opt.recordPath.empty() ? "--record"
                       : !opt.inputPath.empty()  ? "--input"

@@ -84,6 +84,8 @@ bool PauseMenuShell::event(const SDL_Event& ev) {
         return false;  // the loop quits as it always did
     }
     if (session_.ended()) return endKey(ev);
+    // A controller's Start stays with the controllers (it claims a player, or pauses and resumes via pause()).
+    if (ev.type == SDL_CONTROLLERBUTTONDOWN && ev.cbutton.button == SDL_CONTROLLER_BUTTON_START) return false;
     if (!menu_) {
         if (ev.type != SDL_KEYDOWN || ev.key.repeat) return false;
         if (ev.key.keysym.sym != SDLK_ESCAPE && ev.key.keysym.sym != SDLK_p) return false;
@@ -126,6 +128,8 @@ void PauseMenuShell::decorate(render::Scene& scene) {
     const game::Outcome o = session_.sim().outcome();
     hud.status.clear();
     hud.menu.title = outcomeTitle(o);
+    if (frame_.campaign && o != game::Outcome::Completed)
+        hud.menu.lines.push_back({"GAME OVER at " + frame_.label, render::Colour{1.0f, 0.45f, 0.4f, 1}});
     hud.menu.lines.push_back({"SCORE " + std::to_string(total(0)) + "   TICKS " + std::to_string(session_.sim().tickCount())});
     const bool next = frame_.campaign && o == game::Outcome::Completed;
     hud.menu.footer = next ? "Enter: next level" : "Enter: continue";

@@ -62,6 +62,8 @@ set +e
 [ $rc = 2 ] || fail "LEVEL and --campaign: exit $rc"
 "$deixis" play --campaign --headless --record "$root/x.replay" > /dev/null 2> "$root/rec.err"; rc=$?
 [ $rc = 2 ] && grep -q -- "--record takes one level" "$root/rec.err" || fail "--campaign --record: exit $rc, $(cat "$root/rec.err")"
+"$deixis" play --campaign levels/tutorial.lvl --headless > /dev/null 2> "$root/lvl.err"; rc=$?
+[ $rc = 2 ] && [ "$(wc -l < "$root/lvl.err")" = 1 ] || fail "--campaign LEVEL: exit $rc, $(cat "$root/lvl.err")"
 set -e
 
 # --- high scores: a run writes the table, a second run reads it and ranks against it ---------------------
