@@ -17,7 +17,7 @@ endfunction()
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
 deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios deixis_soak deixis_scores deixis_shell
                   nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)
-deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
+deixis_test_suite(deixis_render_tests render deixis_render deixis_input deixis_shell)
 # The `deixis` binary driven as a player would: live editing, keys in a real window (Xvfb + xdotool).
 deixis_test_suite(deixis_app_tests    app    nlohmann_json::nlohmann_json PkgConfig::STB)
 deixis_test_suite(deixis_sweep_tests  sweep  deixis_sweep)

@@ -9,7 +9,7 @@
 
 #include "arcade.hpp"
 #include "level_shell.hpp"
-#include "menu_input.hpp"
+#include "shell/menu_input.hpp"
 #include "render/gamepads.hpp"
 #include "render/renderer.hpp"
 #include "shell/campaign.hpp"
@@ -65,7 +65,7 @@ private:
     audio::GameAudio* sound_;
     std::unique_ptr<render::Renderer> renderer_;
     render::Gamepads pads_;
-    MenuInput input_;
+    game::MenuInput input_;
     render::Scene scene_;
     std::string scoresPath_;  // empty: this run leaves the high scores alone
     std::string levelsDir_;

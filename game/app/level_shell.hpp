@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "menu_input.hpp"
+#include "shell/menu_input.hpp"
 #include "play_session.hpp"
 #include "shell/menu.hpp"
 
@@ -68,7 +68,7 @@ private:
 
     PlaySession& session_;
     LevelFrame frame_;
-    MenuInput input_;
+    game::MenuInput input_;
     std::optional<game::Menu> menu_;
     LevelExit exit_ = LevelExit::Playing;
     Uint64 endedAt_ = 0;  // SDL_GetTicks64() + 1 when the level was first seen decided, 0 before

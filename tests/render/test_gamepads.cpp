@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/gamepads.hpp"
+#include "shell/menu_input.hpp"
 
 namespace deixis::render {
 namespace {
@@ -142,6 +143,55 @@ TEST_CASE("virtual controllers: Start claims a player, the stick moves it, unplu
     seen.clear();
     press(third, SDL_CONTROLLER_BUTTON_START, pads, claimable, seen);
     CHECK(has(seen, Gamepads::Action::NoFreePlayer, -1));
+}
+
+}  // namespace deixis::render
+
+namespace deixis::render {
+
+TEST_CASE("a controller works the menus: d-pad and stick move once per push, A picks, B goes back", "[gamepad][menu]") {
+    using game::MenuKey;
+    Gamepads pads;  // opens the controllers, so their events arrive (none of them claims a player in a menu)
+    std::string why;
+    REQUIRE(pads.open(&why));
+    VirtualPad pad("Deixis menu pad");
+    REQUIRE(pad.device >= 0);
+    game::MenuInput input;
+    // What the menu gets from the events since the last call.
+    auto keys = [&] {
+        std::vector<MenuKey> out;
+        SDL_PumpEvents();
+        for (SDL_Event e; SDL_PollEvent(&e);) {
+            pads.handle(e, {});
+            if (const std::optional<MenuKey> k = input.key(e)) out.push_back(*k);
+        }
+        return out;
+    };
+    keys();
+    auto tap = [&](SDL_GameControllerButton b) {
+        pad.button(b, true);
+        std::vector<MenuKey> got = keys();
+        pad.button(b, false);
+        for (MenuKey k : keys()) got.push_back(k);
+        return got;
+    };
+    CHECK(tap(SDL_CONTROLLER_BUTTON_DPAD_DOWN) == std::vector<MenuKey>{MenuKey::Down});
+    CHECK(tap(SDL_CONTROLLER_BUTTON_DPAD_UP) == std::vector<MenuKey>{MenuKey::Up});
+    CHECK(tap(SDL_CONTROLLER_BUTTON_DPAD_RIGHT) == std::vector<MenuKey>{MenuKey::Right});
+    CHECK(tap(SDL_CONTROLLER_BUTTON_A) == std::vector<MenuKey>{MenuKey::Select});
+    CHECK(tap(SDL_CONTROLLER_BUTTON_B) == std::vector<MenuKey>{MenuKey::Back});
+    // The stick: one key per push out of the dead zone, however long it is held or how far it moves.
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTY, 20000);
+    CHECK(keys() == std::vector<MenuKey>{MenuKey::Down});
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTY, 32767);
+    CHECK(keys().empty());
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTY, 0);
+    CHECK(keys().empty());
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTY, -32768);
+    CHECK(keys() == std::vector<MenuKey>{MenuKey::Up});
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTY, 0);
+    pad.axis(SDL_CONTROLLER_AXIS_LEFTX, -30000);
+    CHECK(keys() == std::vector<MenuKey>{MenuKey::Left});
 }
 
 }  // namespace deixis::render

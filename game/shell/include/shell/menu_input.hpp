@@ -7,15 +7,15 @@
 
 #include "shell/menu.hpp"
 
-namespace deixis::app {
+namespace deixis::game {
 
 /// Turns events into menu keys. A stick counts once each time it leaves the centre (no auto-repeat).
 class MenuInput {
 public:
-    std::optional<game::MenuKey> key(const SDL_Event& ev);
+    std::optional<MenuKey> key(const SDL_Event& ev);
 
 private:
     int stickX_ = 0, stickY_ = 0;  // the left stick's last direction (-1, 0, 1)
 };
 
-}  // namespace deixis::app
+}  // namespace deixis::game

@@ -1,14 +1,14 @@
 // Menu keys from SDL events (see menu_input.hpp).
-#include "menu_input.hpp"
+#include "shell/menu_input.hpp"
 
 #include "render/gamepads.hpp"
 
-namespace deixis::app {
+namespace deixis::game {
 
 namespace {
 
-std::optional<game::MenuKey> keyboardKey(SDL_Keycode k) {
-    using game::MenuKey;
+std::optional<MenuKey> keyboardKey(SDL_Keycode k) {
+    
     switch (k) {
         case SDLK_UP: case SDLK_w: return MenuKey::Up;
         case SDLK_DOWN: case SDLK_s: return MenuKey::Down;
@@ -20,8 +20,8 @@ std::optional<game::MenuKey> keyboardKey(SDL_Keycode k) {
     }
 }
 
-std::optional<game::MenuKey> padButton(Uint8 b) {
-    using game::MenuKey;
+std::optional<MenuKey> padButton(Uint8 b) {
+    
     switch (b) {
         case SDL_CONTROLLER_BUTTON_DPAD_UP: return MenuKey::Up;
         case SDL_CONTROLLER_BUTTON_DPAD_DOWN: return MenuKey::Down;
@@ -35,7 +35,7 @@ std::optional<game::MenuKey> padButton(Uint8 b) {
 
 }  // namespace
 
-std::optional<game::MenuKey> MenuInput::key(const SDL_Event& ev) {
+std::optional<MenuKey> MenuInput::key(const SDL_Event& ev) {
     if (ev.type == SDL_KEYDOWN) return keyboardKey(ev.key.keysym.sym);  // key repeat scrolls a list
     if (ev.type == SDL_CONTROLLERBUTTONDOWN) return padButton(ev.cbutton.button);
     if (ev.type != SDL_CONTROLLERAXISMOTION) return std::nullopt;
@@ -46,8 +46,8 @@ std::optional<game::MenuKey> MenuInput::key(const SDL_Event& ev) {
     if (dir == last) return std::nullopt;
     last = dir;
     if (dir == 0) return std::nullopt;
-    if (ev.caxis.axis == SDL_CONTROLLER_AXIS_LEFTX) return dir > 0 ? game::MenuKey::Right : game::MenuKey::Left;
-    return dir > 0 ? game::MenuKey::Down : game::MenuKey::Up;  // SDL's y axis grows downwards
+    if (ev.caxis.axis == SDL_CONTROLLER_AXIS_LEFTX) return dir > 0 ? MenuKey::Right : MenuKey::Left;
+    return dir > 0 ? MenuKey::Down : MenuKey::Up;  // SDL's y axis grows downwards
 }
 
-}  // namespace deixis::app
+}  // namespace deixis::game
