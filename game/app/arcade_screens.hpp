@@ -67,6 +67,9 @@ private:
     render::Gamepads pads_;
     game::MenuInput input_;
     render::Scene scene_;
+    // The still picture behind the menus: the tutorial at tick 0 (none when it does not load).
+    std::unique_ptr<game::RunFiles> backdropFiles_;
+    std::unique_ptr<game::Simulation> backdrop_;
     std::string scoresPath_;  // empty: this run leaves the high scores alone
     std::string levelsDir_;
     int rc_ = 0;

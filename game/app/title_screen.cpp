@@ -36,6 +36,11 @@ Arcade::Arcade(const PlayOptions& options, render::RenderContext& ctx, audio::Ga
         rc_ = kExitUsage;
     }
     if (std::string why; !pads_.open(&why)) std::fprintf(stderr, "deixis play: %s\n", why.c_str());
+    game::RunFilesLoad load = game::loadRunFiles((std::filesystem::path(levelsDir_) / "tutorial.lvl").string());
+    if (load.files) {  // never ticked: a picture of the first level under the dimmed menus
+        backdropFiles_ = std::move(load.files);
+        backdrop_ = std::make_unique<game::Simulation>(backdropFiles_->level, backdropFiles_->brains);
+    }
 }
 
 Arcade::~Arcade() { renderer_.reset(); }  // before the window's context
@@ -60,7 +65,8 @@ Flow Arcade::screen(const std::function<void(render::HudMenu&)>& fill, const Key
             if (const std::optional<game::MenuKey> k = input_.key(ev))
                 if (const std::optional<Flow> out = onKey(*k)) return *out;
         }
-        scene_.clear();
+        if (backdrop_) render::buildScene(backdrop_->world(), scene_);
+        else scene_.clear();
         fill(scene_.hud.menu);
         renderer_->draw(scene_, ctx_.width(), ctx_.height(), {0, false, -1});
         if (shot || takeScreenshotRequest()) screenshot(scene_.hud.menu.title);

@@ -77,7 +77,7 @@ void Renderer::hudMenu(const HudMenu& menu, float w, float h, int s) {
     cardW = std::min(cardW + 2 * pad, w);
     cardH += 2 * pad;
     const float x0 = std::floor((w - cardW) * 0.5f), y0 = std::floor(std::max(0.0f, (h - cardH) * 0.5f));
-    overlay_.push_back(card(x0, y0, cardW, cardH, Colour{0.05f, 0.05f, 0.09f, 0.94f}));
+    overlay_.push_back(card(x0, y0, cardW, cardH, Colour{0.05f, 0.05f, 0.09f, 0.98f}));
     overlay_.push_back(card(x0, y0, cardW, 2.0f * fs, kTitle));  // a gold rule along the top edge
     // Left-aligned lines (tables) share one left edge, so their columns line up under each other.
     const float linesX = std::floor((w - linesW) * 0.5f);
