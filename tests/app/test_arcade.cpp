@@ -90,6 +90,11 @@ TEST_CASE("title -> Start campaign plays the first level, pause -> Quit to title
     REQUIRE(paused);
     CHECK(std::stoul(paused->substr(paused->rfind(' ') + 1)) > 5);  // the level was playing
     REQUIRE(a.game.waitFor("^ui pause: Resume \\| Restart level \\| Quit to title$"));
+    sh("xdotool key Down Return");  // Restart level: tick 0 again, playing
+    REQUIRE(a.game.waitFor("^restarted .*levels/tutorial\\.lvl at tick [0-9]+$"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    sh("xdotool key p");
+    REQUIRE(a.game.waitFor("^paused at tick [0-9]+$"));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     sh("xdotool key Down Down Return");
     REQUIRE(a.game.waitFor("^ui quit to title$"));
