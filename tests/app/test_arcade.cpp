@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <set>
 #include <string>
@@ -144,4 +145,26 @@ TEST_CASE("a won campaign shows the victory screen, takes three letters and keep
     REQUIRE(j["tables"]["campaign:campaign_two"].size() == 1);
     CHECK(j["tables"]["campaign:campaign_two"][0]["name"] == "BZC");
     CHECK(j["tables"]["campaign:campaign_two"][0]["score"] == 300);
+}
+
+TEST_CASE("an XDG_DATA_HOME that cannot be written: the name is taken, one line says why it was not saved, the game goes on", "[app][window][arcade][scores]") {
+    const fs::path dir = scratch("arcade_unwritable");
+    Arcade a(dir, {"--campaign", std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/campaign_two.txt", "--autopilot"});
+    // A file where the data folder should be: no one, not even root, can make deixis/ under it.
+    std::ofstream(dir / "xdg") << "not a folder\n";
+    REQUIRE(a.game.waitFor("^ui victory: Continue$", false, 40));
+    sh("xdotool key Return");
+    REQUIRE(a.game.waitFor("^ui name entry campaign:campaign_two, score 300$"));
+    sh("xdotool key Return Return Return");
+    REQUIRE(a.game.waitFor("^ui name AAA$"));
+    REQUIRE(a.game.waitFor("^ui high scores campaign:campaign_two$"));
+    sh("xdotool key Return");
+    REQUIRE(a.game.waitFor("^ui title: "));
+    sh("xdotool key Escape");
+    REQUIRE(a.game.wait() == 0);
+    const std::string err = a.game.err();
+    INFO(err);
+    const std::string table = (dir / "xdg" / "deixis" / "scores.json").string();
+    CHECK(err.find(table + ": error: ") != std::string::npos);
+    CHECK(a.game.out().find("high score: AAA") == std::string::npos);  // not claimed as saved
 }
