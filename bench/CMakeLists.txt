@@ -15,7 +15,7 @@ target_link_libraries(deixis_soak PUBLIC deixis_sim PRIVATE deixis_warnings)
 if(DEIXIS_BENCH)
   file(GLOB DEIXIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_executable(deixis-bench ${DEIXIS_BENCH_SOURCES})
-  target_link_libraries(deixis-bench PRIVATE deixis_sim deixis_audio deixis_input deixis_scenarios deixis_soak deixis_cli nlohmann_json::nlohmann_json
+  target_link_libraries(deixis-bench PRIVATE deixis_sim deixis_audio deixis_input deixis_scrub deixis_scenarios deixis_soak deixis_cli nlohmann_json::nlohmann_json
                                              deixis_warnings /usr/lib/libclips.a m Threads::Threads)
   # CLIPS headers are C and not warning-clean under -Wpedantic: system includes.
   target_include_directories(deixis-bench SYSTEM PRIVATE /usr/include/clips)

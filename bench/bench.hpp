@@ -25,4 +25,8 @@ int runSoakBench(int argc, char** argv);
 /// argv[0] is "audio".
 int runAudioBench(int argc, char** argv);
 
+/// `seek`: indexing and seeking a 10-minute dungeon replay (fork-based checkpoints), seek and `why`
+/// latencies against the targets (bench/seek.cpp). argv[0] is "seek".
+int runSeekBench(int argc, char** argv);
+
 }  // namespace deixis::bench

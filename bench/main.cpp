@@ -14,7 +14,8 @@ void printUsage(std::FILE* out) {
                  "  frame    whole game ticks with many NPCs\n"
                  "  pilot    the autopilot's cost on a large map, against the hero standing still\n"
                  "  soak     simulated minutes of a crowded arena, invariants checked every tick, memory kept flat\n"
-                 "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n");
+                 "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n"
+                 "  seek     indexing a 10-minute dungeon replay, then seeking in it and asking why, against the targets\n");
 }
 
 }  // namespace
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(name, "pilot")) return runPilotBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "soak")) return runSoakBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "audio")) return runAudioBench(argc - 1, argv + 1);
+    if (!std::strcmp(name, "seek")) return runSeekBench(argc - 1, argv + 1);
     std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
     return kBenchUsage;
 }

@@ -25,7 +25,32 @@ Colour slotColour(game::EntityKind kind) {
 
 }  // namespace
 
+void OverlayOps::drawInto(Renderer& renderer) const {
+    for (const Line& l : lines) renderer.addLine(l.a, l.b, l.colour);
+    for (const Callout& c : callouts) renderer.addCallout(c.centre, c.radius, c.text, c.colour);
+}
+
 void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const OverlayFocus& focus) {
+    OverlayOps ops;
+    collectNpcOverlay(sim, ops, focus);
+    ops.drawInto(renderer);
+}
+
+std::vector<OverlayOps::Line> memoryLines(const game::Simulation& sim, std::uint32_t entity) {
+    std::vector<OverlayOps::Line> out;
+    const game::World& world = sim.world();
+    const game::NpcSystem& npcs = sim.npcs();
+    const game::EntityView m = world.entity(entity);
+    for (const game::EntityId held : npcs.memoryOf(world, entity)) {
+        const game::EntityView o = world.entity(held);
+        out.push_back({{m.position.x, m.position.y}, {o.position.x, o.position.y}, slotColour(o.kind)});
+    }
+    return out;
+}
+
+void collectNpcOverlay(const game::Simulation& sim, OverlayOps& ops, const OverlayFocus& focus) {
+    ops.lines.clear();
+    ops.callouts.clear();
     const game::World& world = sim.world();
     const game::NpcSystem& npcs = sim.npcs();
     constexpr Colour kHeading{1.0f, 1.0f, 1.0f, 0.7f};
@@ -56,17 +81,17 @@ void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const Overl
         if (npcs.population(m.monsterKind)) {
             for (const game::EntityId held : npcs.memoryOf(world, r.index)) {
                 const game::EntityView o = world.entity(held);
-                renderer.addLine(centre, {o.position.x, o.position.y}, slotColour(o.kind));
+                ops.lines.push_back({centre, {o.position.x, o.position.y}, slotColour(o.kind)});
             }
             label = npcs.activeBehavior(r.index);
             if (label.empty()) label = "idle";
         } else {
             // No mind: what the world knows, half a second of travel at the current velocity.
-            renderer.addLine(centre, {m.position.x + m.velocity.x * 0.5f, m.position.y + m.velocity.y * 0.5f}, kHeading);
+            ops.lines.push_back({centre, {m.position.x + m.velocity.x * 0.5f, m.position.y + m.velocity.y * 0.5f}, kHeading});
             label = game::monsterKindName(m.monsterKind);
         }
         label += " #" + std::to_string(r.index);  // the id --trace takes
-        renderer.addCallout(centre, m.radius, label, (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText);
+        ops.callouts.push_back({centre, m.radius, label, (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText});
     }
 }
 

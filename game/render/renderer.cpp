@@ -265,6 +265,14 @@ void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
 
 void Renderer::addRect(Point min, Point max, Colour colour) { rects_.push_back({min, max, colour}); }
 
+void Renderer::addScreenPanel(float x, float y, float w, float h, Colour colour) {
+    screen_.push_back(panel(x, y, w, h, colour));
+}
+
+void Renderer::addScreenText(float x, float y, int scale, std::string_view text, Colour colour) {
+    pushText(screen_, x, y, scale, text, colour);
+}
+
 void Renderer::addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour) {
     callouts_.push_back({centre, bodyRadius, std::string(text), colour});
 }
@@ -291,11 +299,14 @@ void Renderer::pushText(std::vector<Instance>& out, float x, float y, int scale,
 void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, int height) {
     const int s = hudFontScale(height);
     hudLabels();  // first, so the HUD stays readable above them
-    if (!frame.showHud) return;
-    const float w = static_cast<float>(width), h = static_cast<float>(height);
-    hudBar(scene.hud, frame, w, s);
-    hudStatus(scene.hud, w, h, s);
-    hudProblems(scene.hud, w, h, s);
+    if (frame.showHud) {
+        const float w = static_cast<float>(width), h = static_cast<float>(height);
+        hudBar(scene.hud, frame, w, s);
+        hudStatus(scene.hud, w, h, s);
+        hudProblems(scene.hud, w, h, s);
+    }
+    overlay_.insert(overlay_.end(), screen_.begin(), screen_.end());  // the caller's UI on top of all
+    screen_.clear();
 }
 
 void Renderer::hudLabels() {

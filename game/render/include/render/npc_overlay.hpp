@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/scene.hpp"
 
@@ -29,6 +30,29 @@ struct OverlayFocus {
 /// are always readable; move the cursor to read others). Fills the renderer's debug layer; call once per
 /// frame before Renderer::draw.
 void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const OverlayFocus& focus = {});
+
+/// The F1 overlay as data: the lines and callouts drawNpcOverlay adds, in the order it adds them, so a
+/// process that has no window (the replay's seek runner) can compute it and the window draw it later.
+struct OverlayOps {
+    struct Line {
+        Point a, b;
+        Colour colour;
+    };
+    struct Callout {
+        Point centre;
+        float radius = 0;
+        std::string text;
+        Colour colour;
+    };
+    std::vector<Line> lines;
+    std::vector<Callout> callouts;
+    /// Adds everything to the renderer's debug layer (as drawNpcOverlay does).
+    void drawInto(Renderer& renderer) const;
+};
+/// Computes the F1 overlay of `sim` into `ops` (cleared first).
+void collectNpcOverlay(const game::Simulation& sim, OverlayOps& ops, const OverlayFocus& focus = {});
+/// The lines from the monster in slot `entity` to what it holds in working memory (the inspector's).
+std::vector<OverlayOps::Line> memoryLines(const game::Simulation& sim, std::uint32_t entity);
 
 /// The live monster whose body is nearest to `at` (world metres) within one metre, if any.
 std::optional<std::uint32_t> pickMonster(const game::World& world, Point at);

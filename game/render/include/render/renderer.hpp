@@ -96,6 +96,11 @@ public:
     void addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour = palette::kHudText);
     /// A filled rectangle over the world (heat maps), from `min` to `max` in world metres; alpha blends.
     void addRect(Point min, Point max, Colour colour);
+    /// Screen-space UI on top of the HUD (the replay window's timeline and panels), in pixels from the
+    /// top-left, for the next frame only: a filled rectangle, and a line of text in the HUD font at
+    /// `scale` (hudFontScale for the HUD's size) whose top-left is (x, y).
+    void addScreenPanel(float x, float y, float w, float h, Colour colour);
+    void addScreenText(float x, float y, int scale, std::string_view text, Colour colour = palette::kHudText);
 
     /// Draws one frame of `scene` into a viewport of width x height pixels (the whole drawable),
     /// then clears the debug layer. Never changes the scene.
@@ -176,6 +181,7 @@ private:
         Colour colour;
     };
     std::vector<Rect> rects_;
+    std::vector<Instance> screen_;          // addScreenPanel / addScreenText, drawn after the HUD
     std::vector<Instance> overlay_;         // screen-space HUD + labels, rebuilt every frame
     std::vector<Instance> sortedEntities_;  // the scene's entities regrouped by shader group
     Scene scene_;
