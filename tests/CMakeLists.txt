@@ -15,7 +15,7 @@ function(deixis_test_suite name dir)
 endfunction()
 
 deixis_test_suite(deixis_ai_tests     ai     deixis_ai)
-deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_input deixis_scenarios deixis_soak deixis_scores
+deixis_test_suite(deixis_game_tests   game   deixis_replay deixis_scrub deixis_input deixis_scenarios deixis_soak deixis_scores
                   nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::ZSTD)
 deixis_test_suite(deixis_render_tests render deixis_render deixis_input)
 # The `deixis` binary driven as a player would: live editing, keys in a real window (Xvfb + xdotool).

@@ -22,6 +22,9 @@ void makeEndless(game::Level& level) {
     level.params.timeLimit = 0;
     level.params.heroHealth = 1'000'000'000;
     level.params.heroMaxHealth = 1'000'000'000;
+    // The autopilot finds the exit in about two and a half minutes of the dungeon: the exit becomes floor.
+    for (game::Tile& t : level.tiles)
+        if (t == game::Tile::Exit) t = game::Tile::Floor;
 }
 
 }  // namespace deixis::scrub

@@ -104,7 +104,6 @@ Frame makeFrame(const game::Simulation& sim) {
     f.tick = sim.tickCount();
     f.hash = sim.lastHash();
     render::buildScene(sim.world(), f.scene);
-    f.scene.tiles.clear();
     const game::World& world = sim.world();
     for (const game::EntityId id : world.monsters()) {
         if (!world.alive(id)) continue;
