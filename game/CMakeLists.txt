@@ -10,8 +10,8 @@ add_subdirectory(sim)     # deixis_sim:    Simulation: one run of a level, ownin
 add_subdirectory(replay)  # deixis_replay: the replay format, recording and re-simulation
 add_subdirectory(input)   # deixis_input:  the autopilot and input scripts
 add_subdirectory(render)  # deixis_render: GL 3.3 renderer in an SDL2 window or an OSMesa buffer
-add_subdirectory(scrub)   # deixis_scrub:  seeking in replays (fork-based checkpoints), frames and minds for the replay window
 add_subdirectory(audio)   # deixis_audio:  sound effects synthesized in code, a mixer on SDL2 audio, events to sounds
+add_subdirectory(scrub)   # deixis_scrub:  seeking in replays (fork-based checkpoints), frames and minds for the replay window
 add_subdirectory(sweep)   # deixis_sweep:  balance sweeps: many seeded runs, summaries, pictures
 add_subdirectory(scores)  # deixis_scores: high-score tables, saved under a lock through a temporary and a rename
 add_subdirectory(app)     # deixis:        the command line

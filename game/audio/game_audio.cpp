@@ -117,6 +117,10 @@ void GameAudio::afterTick(const game::World& world) {
     if (options_.paced && !tickCues_.empty()) lastScheduled_ = at;
 }
 
+void GameAudio::play(const std::vector<Cue>& cues) {
+    for (const Cue& cue : cues) mixer_.submit(cue, Mixer::kNow);
+}
+
 void GameAudio::stepVolume(int steps) {
     // Whole steps, so ten presses always reach 0 or 1 exactly.
     const float v = std::round(mixer_.volume() / kVolumeStep + static_cast<float>(steps)) * kVolumeStep;

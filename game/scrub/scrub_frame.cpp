@@ -95,6 +95,7 @@ void readHud(Reader& r, render::Hud& hud) {
 }
 
 static_assert(std::is_trivially_copyable_v<render::HudPlayer>);
+static_assert(std::is_trivially_copyable_v<audio::Cue>);
 static_assert(std::is_trivially_copyable_v<render::OverlayOps::Line>);
 
 }  // namespace
@@ -150,6 +151,7 @@ void encodeFrame(std::uint32_t request, const Frame& f, std::vector<std::uint8_t
         w.pod(c.centre), w.pod(c.radius), w.pod(c.colour);
         w.str(c.text);
     }
+    w.pods(f.cues.data(), f.cues.size());
 }
 
 bool decodeFrame(std::span<const std::uint8_t> bytes, Frame& f) {
@@ -170,6 +172,7 @@ bool decodeFrame(std::span<const std::uint8_t> bytes, Frame& f) {
         r.str(c.text);
         f.overlay.callouts.push_back(std::move(c));
     }
+    r.pods(f.cues);
     return r.ok && r.at == bytes.size();
 }
 

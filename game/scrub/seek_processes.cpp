@@ -13,12 +13,28 @@
 #include <optional>
 #include <vector>
 
+#include "audio/sound_cues.hpp"
 #include "replay/replay_run.hpp"
 #include "seek_shared.hpp"
 
 namespace deixis::scrub {
 
 namespace {
+
+/// What a checkpoint copies: the re-simulation and the sound cues' little state across ticks.
+struct Pass {
+    game::ReplayRunner run;
+    audio::SoundCues sounds;
+    std::vector<audio::Cue> cues;  // of the last tick
+    Pass(const game::Replay& replay, const game::Level& level, std::shared_ptr<const game::BrainSet> brains,
+         game::NpcOptions options)
+        : run(replay, level, std::move(brains), options, /*stopAtMismatch=*/true) {}
+    void step() {
+        run.step();
+        cues.clear();
+        sounds.map(run.world(), cues);
+    }
+};
 
 /// Sends one message; a runner whose caller is gone has nothing left to do.
 void sendMessage(int fd, const std::vector<std::uint8_t>& bytes) {
@@ -43,8 +59,9 @@ void sendText(int fd, MessageType type, std::uint32_t request, const std::string
 }
 
 /// Simulates to `tick`; false (an Error sent) when the replay desyncs on the way.
-bool runTo(game::ReplayRunner& run, std::uint32_t tick, std::uint32_t request, int fd) {
-    while (!run.done() && run.report().ticks < tick) run.step();
+bool runTo(Pass& pass, std::uint32_t tick, std::uint32_t request, int fd) {
+    const game::ReplayRunner& run = pass.run;
+    while (!run.done() && run.report().ticks < tick) pass.step();
     if (run.report().ok) return true;
     sendText(fd, MessageType::Error, request,
              "desync at tick " + std::to_string(run.report().mismatchTick) + ": this build does not reproduce the replay");
@@ -66,8 +83,9 @@ bool sameTiles(const std::vector<render::Instance>& a, const std::vector<render:
 }
 
 /// A runner's work: frames from req.tick on while it is the latest frame request, or one mind.
-void answer(game::ReplayRunner& run, const Request& req, SeekServer::Shared* shared, int fd, const SeekOptions& options) {
-    if (!runTo(run, req.tick, req.id, fd)) return;
+void answer(Pass& pass, const Request& req, SeekServer::Shared* shared, int fd, const SeekOptions& options) {
+    const game::ReplayRunner& run = pass.run;
+    if (!runTo(pass, req.tick, req.id, fd)) return;
     std::vector<std::uint8_t> bytes;
     if (req.kind == RequestKind::Mind) {
         const std::string atom(req.atom, strnlen(req.atom, sizeof req.atom));
@@ -79,13 +97,14 @@ void answer(game::ReplayRunner& run, const Request& req, SeekServer::Shared* sha
     for (std::uint32_t n = 0; n < req.count; ++n) {
         if (n > 0) {
             if (run.done() || shared->latestFrames.load(std::memory_order_acquire) != req.id) break;
-            run.step();
+            pass.step();
             if (!run.report().ok) {
                 sendText(fd, MessageType::Error, req.id, "desync at tick " + std::to_string(run.report().mismatchTick));
                 return;
             }
         }
-        const Frame frame = makeFrame(run.sim());
+        Frame frame = makeFrame(run.sim());
+        if (run.report().ticks > 0) frame.cues = pass.cues;
         if (n == 0 || !sameTiles(frame.scene.tiles, sentTiles)) {
             sentTiles = frame.scene.tiles;
             sendTiles(fd, req.id, sentTiles);
@@ -97,7 +116,7 @@ void answer(game::ReplayRunner& run, const Request& req, SeekServer::Shared* sha
 }
 
 /// A paused copy of the indexer at one tick: forks a runner per request, until its pipe closes.
-[[noreturn]] void runCheckpoint(game::ReplayRunner& run, int readFd, SeekServer::Shared* shared, int answerFd,
+[[noreturn]] void runCheckpoint(Pass& run, int readFd, SeekServer::Shared* shared, int answerFd,
                                 const SeekOptions& options) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the indexer gone: nobody can ask any more
     std::signal(SIGCHLD, SIG_IGN);        // runners are reaped by the kernel
@@ -130,6 +149,7 @@ std::uint8_t markersOf(const game::World& world) {
 
 /// The indexer: the linear pass and the dispatch of requests to checkpoints.
 struct Indexer {
+    Pass& pass;
     game::ReplayRunner& run;
     SeekServer::Shared* shared;
     int requestFd, answerFd;
@@ -145,7 +165,7 @@ struct Indexer {
             ::close(fds[1]);
             ::close(requestFd);
             for (const int fd : checkpoints) ::close(fd);
-            runCheckpoint(run, fds[0], shared, answerFd, options);
+            runCheckpoint(pass, fds[0], shared, answerFd, options);
         }
         ::close(fds[0]);
         if (pid < 0) {
@@ -208,7 +228,7 @@ struct Indexer {
             if (!serve(0)) ::_exit(0);
             serveWaiting();
             if (run.done()) break;
-            run.step();
+            pass.step();
             if (!run.report().ok) {
                 shared->desyncTick.store(run.report().mismatchTick);
                 shared->state.store(static_cast<std::uint32_t>(IndexState::Desync));
@@ -234,8 +254,8 @@ void runIndexer(const game::Replay& replay, const game::Level& level, std::share
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the caller gone: end the whole tree
     game::NpcOptions npc;
     npc.threads = 1;  // a forked copy has no worker threads: run on this one
-    game::ReplayRunner run(replay, level, std::move(brains), npc, /*stopAtMismatch=*/true);
-    Indexer indexer{run, shared, requestFd, answerFd, options, {}, {}, {}};
+    Pass pass(replay, level, std::move(brains), npc);
+    Indexer indexer{pass, pass.run, shared, requestFd, answerFd, options, {}, {}, {}};
     indexer.index();
     ::_exit(0);  // index() ends the process itself; this only says so to the compiler
 }

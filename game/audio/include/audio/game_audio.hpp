@@ -51,6 +51,8 @@ public:
     void beforeTick(std::uint32_t tickCount);
     /// The tick `world` just finished: its cues go to the mixer.
     void afterTick(const game::World& world);
+    /// The same for cues mapped elsewhere (the replay window's frames carry their tick's cues).
+    void play(const std::vector<Cue>& cues);
     /// Paced: waits (at most 3 s) until the last sound queued has been mixed to its end, so the stream
     /// holds the whole run. The destructor does it too. Unpaced: returns at once.
     void playOut();

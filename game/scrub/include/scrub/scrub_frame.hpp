@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "audio/mixer.hpp"
 #include "render/npc_overlay.hpp"
 #include "render/scene.hpp"
 
@@ -39,6 +40,7 @@ struct Frame {
     render::Scene scene;  // the runner's has the tiles; the caller's leaves scene.tiles empty (see `tiles`)
     std::vector<MonsterSpot> monsters;
     render::OverlayOps overlay;  // the F1 overlay of this tick
+    std::vector<audio::Cue> cues;  // the sounds this tick made (audio::SoundCues, run along the whole pass)
 };
 
 /// One monster's mind after one tick: the inspector's dump and `deixis why`'s answer, computed by the
