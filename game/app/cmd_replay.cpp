@@ -14,7 +14,7 @@
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
 #include "replay_load.hpp"
-#include "play_sound.hpp"
+#include "replay_window.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
 #include "level/brain_files.hpp"
@@ -43,6 +43,8 @@ struct Options {
     int threads = 1;
     bool overlay = false;  // draw the NPC overlay into frames and the window
     bool mute = false;     // the window's sound starts muted
+    bool paused = false;
+    std::string panelJson, screenshot;
 };
 
 unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
@@ -143,58 +145,26 @@ int runHeadless(const Options& o, game::ReplayRunner& run) {
     return report(o, run);
 }
 
-/// Plays the replay in a window at 60 Hz (P pauses, Esc quits). Returns nullopt when no window can open.
-std::optional<int> runWindow(const Options& o, game::ReplayRunner& run) {
+/// The scrubbable window (replay_window.cpp). The seek processes start first: they must not inherit the
+/// window. nullopt when there is no window (or no processes): the caller re-simulates headless.
+std::optional<int> runWindow(const Options& o, const game::Replay& replay, const game::RunFiles& files) {
     std::string error;
-    render::WindowDef def;
-    def.title = "Deixis replay - " + o.file;
-    std::unique_ptr<render::RenderContext> context = render::createSdlWindowContext(def, &error);
-    std::unique_ptr<render::Renderer> renderer;
-    if (context) renderer = render::Renderer::create(context->gl(), &error);
-    if (!context || !renderer) {
-        std::fprintf(stderr, "deixis replay: no window (%s); re-simulating headless\n", error.c_str());
+    scrub::SeekOptions seek;
+    std::error_code ec;
+    seek.relativeTo = std::filesystem::current_path(ec).string();  // brain files named as `deixis why` names them
+    std::unique_ptr<scrub::SeekServer> server = scrub::SeekServer::start(replay, files.level, files.brains, seek, &error);
+    if (!server) {
+        std::fprintf(stderr, "deixis replay: cannot start seeking (%s); re-simulating headless\n", error.c_str());
         return std::nullopt;
     }
-    using Clock = std::chrono::steady_clock;
-    const auto tickLength = std::chrono::duration<double>(1.0 / game::kTickRate);
-    auto last = Clock::now();
-    std::chrono::duration<double> accumulator{0};
-    double fps = 0;
-    bool paused = false, quit = false;
-    int holdFrames = 60;  // keep the last frame up for a moment before closing
-    const std::unique_ptr<audio::GameAudio> sound = openSound("replay", o.mute, /*paced=*/false);
-    while (!quit && holdFrames > 0) {
-        for (SDL_Event e; SDL_PollEvent(&e);) {
-            if (e.type == SDL_QUIT) quit = true;
-            if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) quit = true;
-            if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_p) paused = !paused;
-            if (e.type == SDL_KEYDOWN && !e.key.repeat) handleSoundKey(sound.get(), e.key.keysym.sym, run.report().ticks);
-        }
-        const auto now = Clock::now();
-        const std::chrono::duration<double> dt = now - last;
-        last = now;
-        if (dt.count() > 0) fps = 0.9 * fps + 0.1 / dt.count();
-        if (!paused) accumulator += dt;
-        // Update: fixed 60 Hz ticks; at most a few per frame so a stall does not freeze the window.
-        for (int n = 0; accumulator >= tickLength && n < 8; ++n) {
-            accumulator -= tickLength;
-            if (run.done()) continue;
-            run.step();
-            if (sound) sound->afterTick(run.world());  // the tick's events, once it is over
-        }
-        if (run.done()) --holdFrames;
-        // Draw
-        render::FrameInfo info;
-        info.framesPerSecond = static_cast<float>(fps);
-        if (o.overlay) render::drawNpcOverlay(run.sim(), *renderer);
-        renderer->draw(run.world(), context->width(), context->height(), info);
-        context->present();
-    }
-    if (!run.done()) {
-        std::printf("stopped at tick %u of %u\n", run.report().ticks, run.totalTicks());
-        return run.report().ok ? kExitOk : report(o, run);
-    }
-    return report(o, run);
+    ReplayWindowOptions w;
+    w.file = o.file;
+    w.overlay = o.overlay;
+    w.mute = o.mute;
+    w.paused = o.paused;
+    w.panelJson = o.panelJson;
+    w.screenshot = o.screenshot;
+    return runReplayWindow(w, replay, *server);
 }
 
 int runReplay(int argc, char** argv) {
@@ -213,6 +183,10 @@ int runReplay(int argc, char** argv) {
     cli.add_option("--level", o.levelOverride, "use this level file instead of the recorded path");
     cli.add_flag("--overlay", o.overlay, "draw what the monsters think (memory lines, behaviour labels) into frames and the window");
     cli.add_flag("--mute", o.mute, "in the window: start with the sound muted (M toggles it, - and = change the volume)");
+    cli.add_flag("--paused", o.paused, "in the window: start paused at tick 0 (space plays)");
+    cli.add_option("--panel-json", o.panelJson, "in the window: keep FILE up to date with the tick shown, where its monsters are "
+                                                "on screen and the clicked one's mind and why (for tools and tests)");
+    cli.add_option("--screenshot", o.screenshot, "in the window: F12 writes the frame to FILE (default replay_tick_N.png)");
     addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
     // Initialization: the file, then everything it depends on, each refusal one line.
@@ -223,11 +197,11 @@ int runReplay(int argc, char** argv) {
     const std::unique_ptr<game::RunFiles> files = loadReplayRun(o.file, o.levelOverride, o.force, replay, &rc);
     if (!files) return rc;
     const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
+    if (!headless)
+        if (const std::optional<int> windowRc = runWindow(o, replay, *files)) return *windowRc;
     game::NpcOptions options;
     options.threads = o.threads;  // any count gives the same hashes
-    game::ReplayRunner run(replay, files->level, files->brains, options, /*stopAtMismatch=*/headless);
-    if (!headless)
-        if (const std::optional<int> windowRc = runWindow(o, run)) return *windowRc;
+    game::ReplayRunner run(replay, files->level, files->brains, options, /*stopAtMismatch=*/true);
     return runHeadless(o, run);
 }
 
