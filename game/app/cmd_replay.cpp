@@ -14,6 +14,7 @@
 #include "cli/cli_parse.hpp"
 #include "command.hpp"
 #include "replay_load.hpp"
+#include "replay_plot.hpp"
 #include "replay_window.hpp"
 #include "files/files.hpp"
 #include "files/named_path.hpp"
@@ -45,6 +46,8 @@ struct Options {
     bool mute = false;     // the window's sound starts muted
     bool paused = false;
     std::string panelJson, screenshot;
+    std::optional<std::uint32_t> npc;  // with --plot
+    std::string plot;
 };
 
 unsigned long long u(std::uint64_t v) { return static_cast<unsigned long long>(v); }
@@ -187,6 +190,10 @@ int runReplay(int argc, char** argv) {
     cli.add_option("--panel-json", o.panelJson, "in the window: keep FILE up to date with the tick shown, where its monsters are "
                                                 "on screen and the clicked one's mind and why (for tools and tests)");
     cli.add_option("--screenshot", o.screenshot, "in the window: F12 writes the frame to FILE (default replay_tick_N.png)");
+    auto* plotOpt = cli.add_option("--plot", o.plot, "with --npc: draw that monster's behaviours, goal strengths and "
+                                                     "working memory over the replay into OUT.png (gnuplot), no window");
+    cli.add_option("--npc", o.npc, "with --plot: the monster's entity id (as F1 and deixis why show it)")->needs(plotOpt);
+    plotOpt->needs("--npc");
     addThreadsOption(cli, o.threads);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "replay")) return *rc;
     // Initialization: the file, then everything it depends on, each refusal one line.
@@ -196,6 +203,7 @@ int runReplay(int argc, char** argv) {
     const game::Replay& replay = *loaded;
     const std::unique_ptr<game::RunFiles> files = loadReplayRun(o.file, o.levelOverride, o.force, replay, &rc);
     if (!files) return rc;
+    if (!o.plot.empty()) return plotMonster(o.file, replay, *files, *o.npc, o.plot);
     const bool headless = o.headless || o.verify || o.timedemo || !o.renderDir.empty() || !hasDisplay();
     if (!headless)
         if (const std::optional<int> windowRc = runWindow(o, replay, *files)) return *windowRc;

@@ -411,3 +411,8 @@ deixis_cli_test(cli.coop_script_three EXIT 0 STDOUT_RE "recorded 90 ticks"
                         --out ${DEIXIS_REPLAY_OUT}/three.replay)
 deixis_cli_test(replay.coop_nine_players EXIT 1 STDERR_RE "corrupt replay: player count: declares 9 players, expected 1 to 4"
                 COMMAND ${DEIXIS_BIN} replay ${PROJECT_SOURCE_DIR}/tests/fuzz/regressions/replay/nine_players.replay --verify)
+
+# --- replay --plot: one monster's behaviours, goals and memory over a replay (issue 22) ---------------
+add_test(NAME cli.replay_plot COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/replay_plot_test.sh ${DEIXIS_BIN}
+                                      ${PROJECT_BINARY_DIR}/test-out/replay_plot ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.replay_plot PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "replay plot test: ok")
