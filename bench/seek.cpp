@@ -28,7 +28,7 @@ constexpr double kIndexTargetS = 5.0, kSeekTargetMs = 250.0, kWhyIndexedTargetMs
 struct SeekOptions {
     std::string level = "levels/dungeon.lvl";
     std::uint32_t ticks = 36'000;
-    std::uint32_t interval = 480;
+    std::uint32_t interval = 300;
     int seeks = 50;
     std::uint64_t seed = 22;
     bool json = false;
@@ -133,7 +133,7 @@ int runSeekBench(int argc, char** argv) {
     SeekOptions o;
     app.add_option("--level", o.level, "level to record on (default levels/dungeon.lvl)");
     app.add_option("--ticks", o.ticks, "ticks to record (default 36000: ten minutes)")->check(CLI::Range(10u, 10'000'000u));
-    app.add_option("--interval", o.interval, "ticks between checkpoints (default 480)")->check(CLI::Range(1u, 1'000'000u));
+    app.add_option("--interval", o.interval, "ticks between checkpoints (default 300)")->check(CLI::Range(1u, 1'000'000u));
     app.add_option("--seeks", o.seeks, "seeks each way (default 50)")->check(CLI::Range(1, 100000));
     app.add_option("--seed", o.seed, "seed of the seek targets");
     app.add_flag("--json", o.json, "print one JSON object");

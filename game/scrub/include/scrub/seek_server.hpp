@@ -31,7 +31,7 @@
 namespace deixis::scrub {
 
 struct SeekOptions {
-    std::uint32_t interval = 480;  // K: ticks between checkpoints (a seek simulates fewer than K ticks)
+    std::uint32_t interval = 300;  // K: ticks between checkpoints (a seek simulates fewer than K ticks)
     std::string relativeTo;        // brain file names in `why` text are relative to this directory
 };
 
