@@ -246,7 +246,8 @@ int finish(const View& v, const scrub::SeekServer& server, const game::Replay& r
     }
     const std::optional<std::uint64_t> last = server.linearHash(replay.finalTick);
     if (server.indexDone() && last && *last == replay.finalHash && v.at == replay.finalTick && !v.touched)
-        std::printf("verified %u ticks, final hash 0x%016llx\n", replay.finalTick, static_cast<unsigned long long>(*last));
+        std::printf("verified %u ticks, %zu checkpoints, final hash 0x%016llx\n", replay.finalTick, replay.checkpoints.size(),
+                    static_cast<unsigned long long>(*last));  // the index passed every one, as headless verify says
     else
         std::printf("stopped at tick %u of %u\n", v.at, replay.finalTick);
     return kExitOk;

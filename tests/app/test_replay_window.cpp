@@ -43,7 +43,7 @@ TEST_CASE("replay window: pause, ten ticks back, click a monster: the panel is w
     Child replay({DEIXIS_EXE, "replay", "tests/replays/dungeon.replay", "--mute", "--panel-json", panel.string()}, DEIXIS_SOURCE_DIR);
     REQUIRE(replay.started());
     REQUIRE(sh("xdotool search --sync --name 'Deixis replay' windowfocus --sync >/dev/null") == 0);
-    REQUIRE(panelWhen(panel, [](const json& j) { return j["tick"].get<int>() >= 60; }));  // a second of play
+    REQUIRE(panelWhen(panel, [](const json& j) { return j["tick"].get<int>() >= 120; }));  // two seconds of play
     sh("xdotool key space");
     const std::optional<json> paused = panelWhen(panel, [](const json& j) { return !j["playing"].get<bool>(); });
     REQUIRE(paused);
@@ -53,16 +53,26 @@ TEST_CASE("replay window: pause, ten ticks back, click a monster: the panel is w
     const std::optional<json> back = panelWhen(panel, [&](const json& j) { return j["tick"].get<int>() == t; });
     REQUIRE(back);
     REQUIRE_FALSE((*back)["monsters"].empty());
-    const json& monster = (*back)["monsters"][0];
-    const int npc = monster["id"];
-    sh("xdotool search --name 'Deixis replay' mousemove --window %1 " + std::to_string(static_cast<int>(monster["x"].get<double>())) +
-       " " + std::to_string(static_cast<int>(monster["y"].get<double>())) + " click 1");
-    const std::optional<json> clicked = panelWhen(panel, [&](const json& j) {
-        return j["selected"] == npc && j.contains("mind") && j["mind"]["tick"] == t;
-    });
-    REQUIRE(clicked);
+    // A monster spawned this very tick has no mind yet (it starts with its first sense): the panel says
+    // so, and the test clicks the next one.
+    int npc = -1;
+    std::optional<json> clicked;
+    for (const json& monster : (*back)["monsters"]) {
+        const int id = monster["id"];
+        sh("xdotool search --name 'Deixis replay' mousemove --window %1 " + std::to_string(static_cast<int>(monster["x"].get<double>())) +
+           " " + std::to_string(static_cast<int>(monster["y"].get<double>())) + " click 1");
+        clicked = panelWhen(panel, [&](const json& j) {
+            return j["selected"] == id && j.contains("mind") && j["mind"]["tick"] == t && j["mind"]["npc"] == id;
+        });
+        REQUIRE(clicked);
+        if ((*clicked)["mind"]["ok"] == true) {
+            npc = id;
+            break;
+        }
+        CHECK((*clicked)["mind"]["error"].get<std::string>().find("not a monster with a brain") != std::string::npos);
+    }
+    REQUIRE(npc >= 0);
     const json& mind = (*clicked)["mind"];
-    CHECK(mind["ok"] == true);
     CHECK(mind["inspector"].get<std::string>().find("memory (") != std::string::npos);
 
     const fs::path whyOut = dir / "why.json";
