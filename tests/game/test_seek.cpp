@@ -74,6 +74,16 @@ TEST_CASE("a seek shows the linear run's state at the tick, from before, after a
     REQUIRE(server->waitIndexed());
     CHECK_FALSE(server->desyncTick());
     for (std::uint32_t t = 0; t <= total; t += 37) CHECK(server->linearHash(t) == fx.linear[t]);
+    // The timeline's markers: in 25 s of the dungeon the autopilot shoots monsters and picks things up.
+    int deaths = 0, pickups = 0;
+    for (std::uint32_t t = 0; t <= total; ++t) {
+        deaths += (server->markers(t) & scrub::kMarkDeath) != 0;
+        pickups += (server->markers(t) & scrub::kMarkPickup) != 0;
+        CHECK((server->markers(t) & scrub::kMarkReload) == 0);  // replays record no reloads
+    }
+    CHECK(deaths > 0);
+    CHECK(pickups > 0);
+    CHECK(server->markers(0) == 0);
 }
 
 TEST_CASE("a frame stream from a seek is the linear run tick after tick", "[scrub][seek]") {
