@@ -265,6 +265,14 @@ void Renderer::addLabel(Point pos, std::string_view text, Colour colour) {
 
 void Renderer::addRect(Point min, Point max, Colour colour) { rects_.push_back({min, max, colour}); }
 
+void Renderer::addScreenPanel(float x, float y, float w, float h, Colour colour) {
+    screen_.push_back(panel(x, y, w, h, colour));
+}
+
+void Renderer::addScreenText(float x, float y, int scale, std::string_view text, Colour colour) {
+    pushText(screen_, x, y, scale, text, colour);
+}
+
 void Renderer::addCallout(Point centre, float bodyRadius, std::string_view text, Colour colour) {
     callouts_.push_back({centre, bodyRadius, std::string(text), colour});
 }
@@ -297,6 +305,8 @@ void Renderer::buildHud(const Scene& scene, const FrameInfo& frame, int width, i
         hudStatus(scene.hud, w, h, s);
         hudProblems(scene.hud, w, h, s);
     }
+    overlay_.insert(overlay_.end(), screen_.begin(), screen_.end());  // the caller's UI above the HUD
+    screen_.clear();
     hudMenu(scene.hud.menu, w, h, s);  // last: a menu is over everything
 }
 

@@ -417,3 +417,8 @@ deixis_cli_test(replay.coop_nine_players EXIT 1 STDERR_RE "corrupt replay: playe
 add_test(NAME cli.campaign_headless COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/campaign_test.sh ${DEIXIS_BIN}
                                             ${PROJECT_BINARY_DIR}/test-out/campaign ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.campaign_headless PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "campaign test: ok")
+
+# --- replay --plot: one monster's behaviours, goals and memory over a replay (issue 22) ---------------
+add_test(NAME cli.replay_plot COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/replay_plot_test.sh ${DEIXIS_BIN}
+                                      ${PROJECT_BINARY_DIR}/test-out/replay_plot ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.replay_plot PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "replay plot test: ok")
