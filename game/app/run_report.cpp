@@ -40,6 +40,9 @@ nlohmann::ordered_json runReport(const game::Simulation& sim) {
                           {"position", {h.position.x, h.position.y}},
                           {"monsters_killed", t.monstersKilled},
                           {"damage_taken", t.damageTaken},
+                          {"damage_dealt", t.damageDealt},
+                          {"generators_destroyed", t.generatorsDestroyed},
+                          {"robbed", {{"times", t.timesRobbed}, {"keys", t.keysRobbed}, {"points", t.pointsRobbed}}},
                           {"death", t.died ? game::causeName(t.deathCause) : ""}});
     }
     j["players"] = world.players();

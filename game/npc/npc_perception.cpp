@@ -11,7 +11,7 @@ const char* sensorName(int sensor) {
     static constexpr const char* kNames[kSensorCount] = {
         "hero", "monster", "treasure", "food", "key", "potion", "block", "egg", "generator",
         "visible", "heard", "near", "touching", "far", "nearest", "sliding", "in_path", "blocking", "watched",
-        "lost", "struck", "quarry", "hurt_by", "hero_powered", "carrying", "hurt", "sees_hero", "sees_loot"};
+        "lost", "struck", "quarry", "hurt_by", "has_loot", "hero_powered", "carrying", "hurt", "sees_hero", "sees_loot"};
     return sensor >= 0 && sensor < kSensorCount ? kNames[sensor] : "?";
 }
 

@@ -17,7 +17,8 @@ void NpcSystem::sense(const World& world) {
     for (int h = 0; h < world.players(); ++h) {
         const HeroView hero = world.hero(h);
         if (!hero.alive) continue;
-        heroes_[static_cast<std::size_t>(heroCount_++)] = {hero.id, hero.position, hero.poweredTicks > 0, hero.keys > 0};
+        heroes_[static_cast<std::size_t>(heroCount_++)] = {hero.id, hero.position, hero.poweredTicks > 0, hero.keys > 0,
+                                                           world.heroCarriesLoot(world.heroes()[static_cast<std::size_t>(h)])};
         anyHeroPowered_ = anyHeroPowered_ || hero.poweredTicks > 0;
     }
     applyPopulation(world);
@@ -375,6 +376,7 @@ int NpcSystem::heroSlotsSense(const NpcPopulation& p, int npc, SlotMask heroSlot
             }
         }
         if (body.hurtBy == so.id) m[kSenseHurtBy] |= bit;
+        if (hero && hero->robbable) m[kSenseHasLoot] |= bit;
         const float worth = p.memory.interest(npc, hs);
         if (worth > best) {
             best = worth;

@@ -14,6 +14,8 @@ HeroTally* tallyOf(RunStats& s, EntityId hero) {
 void countDeath(RunStats& s, const WorldEvent& e) {
     if (e.subjectKind == EntityKind::Monster && e.byKind == EntityKind::Hero && e.cause != Cause::Ghost)
         if (HeroTally* t = tallyOf(s, e.by)) ++t->monstersKilled;
+    if (e.subjectKind == EntityKind::Generator && e.byKind == EntityKind::Hero)
+        if (HeroTally* t = tallyOf(s, e.by)) ++t->generatorsDestroyed;
     if (e.subjectKind == EntityKind::Hero)
         if (HeroTally* t = tallyOf(s, e.subject)) {
             t->died = true;
@@ -41,7 +43,21 @@ void countDeath(RunStats& s, const WorldEvent& e) {
     }
 }
 
+void countTheft(RunStats& s, const WorldEvent& e) {
+    ++s.lootStolen;
+    if (e.subjectKind != EntityKind::Hero) return;  // off the floor
+    HeroTally* t = tallyOf(s, e.subject);
+    if (!t) return;
+    ++t->timesRobbed;
+    // A theft from a hero takes a key (amount 1) when it has one, else treasure_score points.
+    if (e.amount == 1) ++t->keysRobbed;
+    else t->pointsRobbed += e.amount;
+}
+
 void countDamage(RunStats& s, const WorldEvent& e, std::uint32_t tick) {
+    // A bolt names its shooter, trampling the powered hero: damage dealt is credited to that hero.
+    if (e.byKind == EntityKind::Hero && (e.subjectKind == EntityKind::Monster || e.subjectKind == EntityKind::Generator))
+        if (HeroTally* t = tallyOf(s, e.by)) t->damageDealt += e.amount;
     if (e.subjectKind != EntityKind::Hero) return;
     if (e.cause == Cause::Drain) {
         s.drainTaken += e.amount;
@@ -65,7 +81,7 @@ void RunStats::count(std::span<const WorldEvent> events, std::uint32_t tick) {
                 break;
             case EventKind::Died: countDeath(*this, e); break;
             case EventKind::BlockPushed: ++blocksPushed; break;
-            case EventKind::LootTaken: ++lootStolen; break;
+            case EventKind::LootTaken: countTheft(*this, e); break;
             case EventKind::DamageDealt: countDamage(*this, e, tick); break;
         }
     }

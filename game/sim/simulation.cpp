@@ -18,6 +18,15 @@ Simulation::Simulation(const Level& level, std::shared_ptr<const BrainSet> brain
 
 Simulation::~Simulation() = default;
 
+int Simulation::joinPlayer() {
+    if (world_->tickCount() == 0) return -1;
+    const int player = world_->joinPlayer();
+    if (player < 0) return -1;
+    stats_.heroes.push_back({world_->hero(player).id});
+    npcs_->heroesChanged(*world_);
+    return player;
+}
+
 std::uint64_t Simulation::tick(TickInput input, TickObserver* observer) {
     PlayerInputs inputs{};
     inputs[0] = input;

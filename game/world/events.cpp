@@ -35,6 +35,7 @@ const char* causeName(Cause cause) {
         case Cause::Shattered: return "shattered";
         case Cause::Fizzled: return "fizzled";
         case Cause::Removed: return "removed";
+        case Cause::Joined: return "joined";
     }
     return "?";
 }

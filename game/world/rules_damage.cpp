@@ -59,9 +59,12 @@ void damageMonster(WorldState& w, std::uint32_t i, std::int32_t damage, Cause ca
     const bool carrying = t.loot().has(i);
     const EntityKind loot = t.loot().get(i).item;
     w.kill(i, cause, by);
-    // Kills are scored to the hero who made them (a bolt's shooter, a trampling hero), else the first.
-    HeroRow* hero = by.id.valid() ? w.heroRowOf(by.id.index) : nullptr;
-    if (!hero || by.kind != EntityKind::Hero) hero = &w.heroes.front();
+    // Kills are scored to the hero who made them (a bolt's shooter, a trampling hero, the hero who
+    // shoved the crushing block), else the first.
+    EntityId credited = by.kind == EntityKind::Hero ? by.id : EntityId{};
+    if (by.kind == EntityKind::Block && by.id.valid() && t.alive(by.id)) credited = t.blocks()[by.id.index].pusher;
+    HeroRow* hero = credited.valid() ? w.heroRowOf(credited.index) : nullptr;
+    if (!hero || hero->entity != credited) hero = &w.heroes.front();
     hero->score += cause == Cause::Crushed ? P.killScore * 5 : P.killScore;
     // A thief drops its loot where it dies: what it took, a treasure or a key.
     if (carrying) w.pendingSpawns.push_back(spawnRequest(loot, MonsterKind::Grunt, p, {}, Cause::Dropped));

@@ -83,6 +83,7 @@ void pushBlock(WorldState& w, HeroRow& hero) {
     w.physics.startSliding(b, velocity);
     w.index.sliding.push_back(b);
     w.entities.setSlide(b, dir);
+    w.entities.setPusher(b, hero.entity);
     w.entities.setTimer(b, 0);
     w.entities.setFacing(b, {static_cast<float>(step.x), static_cast<float>(step.y)});
 }
@@ -129,7 +130,8 @@ void updateBlocks(WorldState& w) {
         const std::uint32_t owner = w.cellOwner(c);
         if (owner != EntityId::kNone && w.entities.aliveAt(owner) && w.entities.kind(owner) == EntityKind::Egg) {
             w.kill(owner, Cause::Crushed, w.actorAt(b));
-            w.heroes.front().score += P.killScore * 5;
+            HeroRow* pusher = w.heroRowOf(w.entities.blocks()[b].pusher.index);
+            (pusher && pusher->entity == w.entities.blocks()[b].pusher ? *pusher : w.heroes.front()).score += P.killScore * 5;
         }
         if (!blockCanEnter(w, {c.x + step.x, c.y + step.y})) stopAt(w, b, c);
     }

@@ -230,6 +230,7 @@ bool World::stealLoot(EntityId thief, EntityId item) {
     WorldState& w = *state_;
     if (!alive(thief) || entities_.kind(thief.index) != EntityKind::Monster || (entities_.flags(thief.index) & kFlagCarrying))
         return false;
+    if (alive(item) && entities_.kind(item.index) == EntityKind::Hero) return robHero(thief, item);
     if (!alive(item) || !(kindBit(entities_.kind(item.index)) & (kindBit(EntityKind::Treasure) | kindBit(EntityKind::Key))))
         return false;
     // The item is gone at once, so a second thief this tick finds it dead.
@@ -237,6 +238,66 @@ bool World::stealLoot(EntityId thief, EntityId item) {
     entities_.setFlags(thief.index, kFlagCarrying, 0);
     entities_.setLoot(thief.index, entities_.kind(item.index));
     w.kill(item.index, Cause::Stolen, w.actorAt(thief.index));
+    return true;
+}
+
+int World::joinPlayer() {
+    assertUnlocked();
+    WorldState& w = *state_;
+    if (w.heroes.size() >= static_cast<std::size_t>(kMaxPlayers) || w.outcome != Outcome::Running) return -1;
+    const auto anchor = std::find_if(w.heroes.begin(), w.heroes.end(), [](const HeroRow& h) { return h.alive; });
+    if (anchor == w.heroes.end()) return -1;
+    const std::optional<CellPos> cell = freeCellNear(cellOf(entities_.position(anchor->entity.index)));
+    if (!cell) return -1;
+    const std::uint32_t hero = w.create(EntityKind::Hero, MonsterKind::Grunt, cellCenter(*cell), Cause::Joined);
+    HeroRow row;
+    row.entity = entities_.idAt(hero);
+    w.heroes.push_back(row);
+    return static_cast<int>(w.heroes.size()) - 1;
+}
+
+std::optional<CellPos> World::freeCellNear(CellPos from) const {
+    const Grid& g = grid();
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(width() * height()), 0);
+    auto at = [&](CellPos c) { return static_cast<std::size_t>(c.y * width() + c.x); };
+    std::vector<CellPos> todo{from};
+    seen[at(from)] = 1;
+    std::vector<Neighbor> near;
+    for (std::size_t next = 0; next < todo.size(); ++next) {
+        for (int k = 0; k < 4; ++k) {
+            const CellPos c{todo[next].x + kNeighbourDx[k], todo[next].y + kNeighbourDy[k]};
+            if (!g.inside(c.x, c.y) || seen[at(c)] || !g.walkable(c.x, c.y)) continue;
+            seen[at(c)] = 1;
+            todo.push_back(c);
+            if (g.tile(c.x, c.y) != Tile::Floor) continue;  // an exit would end the level at once
+            queryRadius(cellCenter(c), 1.0f, kAllKinds, near);
+            if (near.empty()) return c;
+        }
+    }
+    return std::nullopt;
+}
+
+bool World::robHero(EntityId thief, EntityId heroId) {
+    // Gauntlet's thief: a key if the hero has one (keys open the way on), else a treasure's worth of
+    // its score; the thief carries it as it would a key or treasure from the floor, and drops it where
+    // it dies, for any hero to take back.
+    WorldState& w = *state_;
+    HeroRow* hero = w.heroRowOf(heroId.index);
+    if (!hero || hero->entity != heroId || !hero->alive) return false;
+    EntityKind taken = EntityKind::Key;
+    std::int32_t amount = 1;
+    if (hero->keys > 0) {
+        --hero->keys;
+    } else if (w.params.treasureScore > 0 && hero->score >= w.params.treasureScore) {
+        hero->score -= w.params.treasureScore;
+        taken = EntityKind::Treasure;
+        amount = w.params.treasureScore;
+    } else {
+        return false;  // nothing on it worth taking
+    }
+    w.report(EventKind::LootTaken, Cause::Stolen, heroId.index, w.actorAt(thief.index), amount);
+    entities_.setFlags(thief.index, kFlagCarrying, 0);
+    entities_.setLoot(thief.index, taken);
     return true;
 }
 

@@ -26,6 +26,7 @@ enum Sensor : int {
     kSenseStruck,    // this monster's melee blow landed on it in the last tick
     kSenseQuarry,    // the one hero appraisal ranks first among the heroes in mind ("the hero I chase")
     kSenseHurtBy,    // the hero whose bolt (or trampling) last hurt this NPC
+    kSenseHasLoot,   // a hero with something a thief can take (a key, or a treasure's worth of score)
     kFirstNullary,
     kSenseHeroPowered = kFirstNullary,  // the quarry (with no hero in mind: any hero) is powered up
     kSenseCarrying,                     // this NPC holds loot (thieves)

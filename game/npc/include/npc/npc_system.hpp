@@ -95,6 +95,8 @@ public:
     /// Perception into working memory and sensor masks. Reads the world as the last tick left it (and
     /// what track noted of its events: a shoved ice block is heard at the next sense).
     void sense(const World& world);
+    /// A hero joined mid-level (World::joinPlayer): from now on appraisal tells the heroes apart.
+    void heroesChanged(const World& world) { coop_ = world.players() > 1; }
     /// Every kind's rules to closure, batched, then its goal network: each behavior's target slot. Reads
     /// nothing of the world (which it locks while the parts run).
     void think(const World& world);
@@ -227,6 +229,7 @@ private:
         Vec2 position;
         bool powered = false;
         bool loot = false;  // carries keys
+        bool robbable = false;  // has_loot/1: a key or a treasure's worth of score (World::heroCarriesLoot)
     };
     const SensedHero* sensedHero(EntityId id) const {
         for (int h = 0; h < heroCount_; ++h)

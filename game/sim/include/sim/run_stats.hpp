@@ -26,6 +26,11 @@ struct HeroTally {
     EntityId hero;                   // its entity
     std::int32_t monstersKilled = 0; // shot or trampled by it (kills are credited to the bolt's shooter)
     std::int32_t damageTaken = 0;    // from monsters (not the drain)
+    std::int32_t damageDealt = 0;    // hit points its bolts and trampling took off monsters and generators
+    std::int32_t generatorsDestroyed = 0;  // by its bolts
+    std::int32_t timesRobbed = 0;    // thieves that took something off it (World::stealLoot on a hero)
+    std::int32_t keysRobbed = 0;     // of which keys
+    std::int32_t pointsRobbed = 0;   // and score taken (treasure_score per theft without a key)
     bool died = false;
     Cause deathCause = Cause::None;
 };

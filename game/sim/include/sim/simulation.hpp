@@ -47,6 +47,10 @@ public:
     std::uint64_t tickPlayers(const PlayerInputs& inputs, TickObserver* observer = nullptr);
     /// Heroes in play.
     int players() const { return world_->players(); }
+    /// A player joins between two ticks (World::joinPlayer: a new hero next to player 1; its stats
+    /// row and the monsters' co-op appraisal follow). Returns the new player (0-based) or -1. Not at
+    /// tick 0: a hero there would be a starting player (--players N), and a replay could not tell.
+    int joinPlayer();
 
     /// Live editing, between two ticks: the monsters of every kind whose brain differs in `brains` think
     /// with the new one from the next tick on (NpcSystem::replaceBrain: bodies and working memory kept).

@@ -26,6 +26,7 @@ struct GeneratorRow {
 /// An ice block's slide.
 struct BlockRow {
     Direction slide = Direction::None;  // E, N, W or S while sliding
+    EntityId pusher;                    // the hero who shoved it last (its crushes are credited to it)
 };
 /// The map cell a block, door, generator or egg claims (its owner in the world's cell table).
 struct CellRow {
@@ -141,6 +142,8 @@ public:
     void setParent(std::uint32_t i, EntityId generator);
     void setSchedule(std::uint32_t i, GeneratorRow schedule);
     void setSlide(std::uint32_t i, Direction d);
+    /// Who shoved a block (not hashed: it only names whom a crush is credited to, and the scores are).
+    void setPusher(std::uint32_t i, EntityId hero) { blockRows_.edit(i).pusher = hero; }
     void setCell(std::uint32_t i, CellPos cell);
     void setShooter(std::uint32_t i, EntityId hero);
     /// A monster picks up loot of kind `item` (it has none: kFlagCarrying is the caller's to set).

@@ -37,6 +37,7 @@ enum class Cause : std::uint8_t {
     Shattered,  // Died: an ice block the hero shoved against something
     Fizzled,    // Died: a bolt at the end of its range, or one that hit something
     Removed,    // Died: removed by a tool or test (World::requestKill)
+    Joined,     // Spawned: the hero of a player who joined mid-level (World::joinPlayer)
 };
 
 /// "spawned", "died", ... and "level", "generator", ... (logs, stats keys).

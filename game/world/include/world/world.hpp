@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/hash.hpp"
@@ -144,14 +145,26 @@ public:
     /// A thief takes loot: the rule is the world's. Succeeds when `thief` is a live monster carrying
     /// nothing and `item` a live treasure or key; then the item is gone (a LootTaken event, then its
     /// Died), and the thief carries its kind (kFlagCarrying and a loot row): it drops the same where it
-    /// dies. (The NPC system decides when to try.)
+    /// dies. (The NPC system decides when to try.) `item` may also be a living hero: the thief robs it
+    /// of a key if it has one, else of treasure_score points of its score (false when it has neither:
+    /// heroCarriesLoot); a LootTaken event names the hero as its subject, with the points or 1 key.
     bool stealLoot(EntityId thief, EntityId item);
+    /// Whether a thief touching hero row `hero` would take something (a key, or a treasure's worth of score).
+    bool heroCarriesLoot(const HeroRow& hero) const {
+        return hero.keys > 0 || (params().treasureScore > 0 && hero.score >= params().treasureScore);
+    }
     /// A monster breaks an ice block it has been pushing: it is gone at once (a Died event with
     /// Cause::Broken). false when `block` is not a live block.
     bool breakBlock(EntityId by, EntityId block);
     /// Asks for a new entity, created at the end of the next tick with the tick's other births, in
     /// request order. For Monster, Generator and Egg, `monsterKind` selects the kind. For tools and tests.
     void requestSpawn(EntityKind kind, MonsterKind monsterKind, Vec2 position);
+    /// A player joins mid-level (a controller's Start): a new hero, the next player, on the free floor
+    /// nearest player 1 (the first living hero when player 1 is dead): a breadth-first walk from its
+    /// cell, E N W S, over walkable cells, taking the first that is floor (not an exit) with no entity's
+    /// centre within a metre. Between ticks; returns the new player (0-based), or -1 when kMaxPlayers
+    /// already play, the run is decided, no hero is alive, or no free cell is reachable.
+    int joinPlayer();
     /// Ends an entity as the next tick begins (its Died event is that tick's; its slot is freed at the
     /// tick's end). For tools and tests, between ticks.
     void requestKill(EntityId id);
@@ -186,6 +199,8 @@ public:
 
 private:
     void hashWorld(Hasher& hasher, bool useCache) const;
+    bool robHero(EntityId thief, EntityId hero);
+    std::optional<CellPos> freeCellNear(CellPos from) const;
     void assertUnlocked() const;
 
     struct FieldCache {
