@@ -77,7 +77,18 @@ void PlaySession::restart() {
     }
 }
 
+int PlaySession::joinPlayer() {
+    const int player = sim_->joinPlayer();
+    if (player < 0) return -1;
+    if (recorder_) recorder_->playerJoined(*sim_);
+    static const std::vector<game::InputRun> kNoScript;  // a joined player's input is its controller's
+    pilots_.push_back(game::AutopilotState::forPlayer(options_.seed, player));
+    cursors_.emplace_back(player < script_.players() ? script_.runsOf(player) : kNoScript);
+    return player;
+}
+
 bool PlaySession::piloted(int player) const {
+    if (player >= options_.players) return false;  // joined mid-level: a controller plays it
     if (options_.piloted != 0) return (options_.piloted >> player) & 1u;
     return source_ == InputSource::Autopilot;
 }

@@ -74,8 +74,12 @@ public:
     void restart();
     /// One tick on the session's input sources (`keys` for the players on the keyboard).
     void step(const PlayerKeys& keys);
-    /// Whether the autopilot drives player `player` (0-based).
+    /// Whether the autopilot drives player `player` (0-based). Never a player who joined mid-level.
     bool piloted(int player) const;
+    /// A player joins mid-level (a controller's Start with no free player): game::Simulation::joinPlayer,
+    /// and a recording records the join. Returns the new player (0-based) or -1 (four play, the run
+    /// is decided or at tick 0, or no free floor next to player 1).
+    int joinPlayer();
     /// Live editing: checks the watched files and applies what changed (between two ticks). Every save
     /// prints one line: `reloaded FILE at tick N` or `FILE: unchanged ...` on stdout, or its diagnostics
     /// and `FILE: not reloaded ...` on stderr. No-op unless watching.

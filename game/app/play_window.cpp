@@ -24,6 +24,7 @@ namespace {
 struct WindowState {
     bool paused = false, quit = false, overlay = false, shot = false;
     std::uint32_t inspected = game::EntityId::kNone;  // the monster last clicked: its mind is drawn beside it
+    render::Gamepads* pads = nullptr;  // joined players' controllers let go on a restart
 };
 
 void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
@@ -41,6 +42,7 @@ void handleKey(PlaySession& session, WindowState& ws, SDL_Keycode key) {
         case SDLK_F12: ws.shot = true; break;
         case SDLK_r:
             session.restart();
+            if (ws.pads) ws.pads->releaseFrom(session.sim().players());
             ws.inspected = game::EntityId::kNone;
             std::printf("restarted %s at tick %u\n", session.options().levelPath.c_str(), tick);
             break;
@@ -123,22 +125,24 @@ void addPads(const render::Gamepads& pads, int players, PlayerKeys& keys) {
 void handlePad(PlaySession& session, WindowState& ws, render::Gamepads& pads, const SDL_Event& ev) {
     // Controllers take the players without keys first (3, 4), then the keyboard's from the last (2, 1),
     // never one the autopilot drives.
+    // The keyboard's players are the run's first ones (a hero who joined mid-level has only its pad).
     const int players = session.sim().players();
-    const int keyed = players == 1 ? 1 : 2;
+    const int keyed = session.options().players == 1 ? 1 : 2;
     std::vector<int> order;
     for (int p = keyed; p < players; ++p) order.push_back(p);
     for (int p = keyed - 1; p >= 0; --p) order.push_back(p);
     std::erase_if(order, [&](int p) { return session.piloted(p); });
-    const render::Gamepads::Event g = pads.handle(ev, order);
+    const render::Gamepads::Event g = pads.handle(ev, order, [&] { return session.joinPlayer(); });
     const std::uint32_t tick = session.sim().tickCount();
     using Action = render::Gamepads::Action;
     switch (g.action) {
         case Action::None: return;
         case Action::Joined: std::printf("controller joined as player %d at tick %u\n", g.player + 1, tick); break;
+        case Action::Added: std::printf("player %d joined at tick %u\n", g.player + 1, tick); break;
         case Action::Resumed: std::printf("controller of player %d back at tick %u\n", g.player + 1, tick); break;
         case Action::Lost: std::printf("controller of player %d unplugged at tick %u: its hero stands\n", g.player + 1, tick); break;
         case Action::NoFreePlayer:
-            std::printf("no free player for this controller (play with --players N for more heroes)\n");
+            std::printf("no free player for this controller (four heroes play, or no free floor next to player 1)\n");
             break;
         case Action::Pause: handleKey(session, ws, SDLK_p); return;
         case Action::Restart: handleKey(session, ws, SDLK_r); return;
@@ -179,6 +183,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
     ws.overlay = session.options().overlay;
     render::Scene scene;
     render::Gamepads pads;
+    ws.pads = &pads;
     if (std::string why; !pads.open(&why)) std::fprintf(stderr, "deixis play: %s\n", why.c_str());
 
     while (!ws.quit && !stopRequested()) {
@@ -195,7 +200,7 @@ int playWindow(PlaySession& session, render::RenderContext& ctx) {
         const Uint64 now = SDL_GetPerformanceCounter();
         accumulator = std::min(accumulator + static_cast<double>(now - last) / freq, 0.25);
         last = now;
-        PlayerKeys keys = heldKeys(session.sim().players());
+        PlayerKeys keys = heldKeys(session.options().players);
         addPads(pads, session.sim().players(), keys);
         while (accumulator >= static_cast<double>(game::kTickSeconds)) {
             accumulator -= static_cast<double>(game::kTickSeconds);

@@ -63,7 +63,13 @@ Gamepads::Event Gamepads::add(int deviceIndex) {
     return {};
 }
 
-Gamepads::Event Gamepads::handle(const SDL_Event& e, const std::vector<int>& claimOrder) {
+void Gamepads::releaseFrom(int players) {
+    for (Pad& p : pads_)
+        if (p.player >= players) p.player = -1;
+    std::erase_if(pads_, [](const Pad& p) { return p.player < 0 && !p.controller; });
+}
+
+Gamepads::Event Gamepads::handle(const SDL_Event& e, const std::vector<int>& claimOrder, const std::function<int()>& addPlayer) {
     switch (e.type) {
         case SDL_CONTROLLERDEVICEADDED: return add(e.cdevice.which);
         case SDL_CONTROLLERDEVICEREMOVED: {
@@ -90,6 +96,10 @@ Gamepads::Event Gamepads::handle(const SDL_Event& e, const std::vector<int>& cla
                     if (held) continue;
                     p->player = player;
                     return {Action::Joined, player};
+                }
+                if (const int added = addPlayer ? addPlayer() : -1; added >= 0) {
+                    p->player = added;
+                    return {Action::Added, added};
                 }
                 return {Action::NoFreePlayer, -1};
             }

@@ -176,14 +176,20 @@ std::uint64_t readLe(std::span<const std::uint8_t> b, std::size_t at, int n) {
 }
 
 // Decodes the input stream into runs; false (with reader error) on any invalid record.
+// `mayJoin`: a later player's stream, which may open with kAbsentMove records (joined mid-level).
 bool decodeInputs(std::span<const std::uint8_t> stream, std::size_t base, std::uint32_t finalTick,
-                  std::vector<InputRun>& runs, Reader& outer) {
+                  std::vector<InputRun>& runs, Reader& outer, bool mayJoin) {
     Reader r(stream, base);
     std::uint64_t total = 0;
     while (!r.atEnd() && r.ok()) {
         const std::uint8_t b = r.u8("input record");
         const std::uint8_t move = b & 0x0F;
-        if (move > kMaxMove) {
+        const bool absent = move == kAbsentMove && mayJoin;
+        if (absent && (((b >> 4) & kButtonMask) != 0 || !runs.empty())) {
+            r.fail("input record", "a player not yet joined holds buttons, or is absent after having joined");
+            break;
+        }
+        if (move > kMaxMove && !absent) {
             r.fail("input record", "move direction " + std::to_string(move) + " out of range 0..8");
             break;
         }
@@ -231,7 +237,8 @@ std::vector<std::uint8_t> encodeInputs(const std::vector<InputRun>& runs) {
     Writer w;
     for (const InputRun& run : runs) {
         if (run.count == 0) continue;
-        const TickInput q = quantize(run.input);
+        // A not-yet-joined player's record keeps its marker (quantize would make it "stand still").
+        const TickInput q = run.input.move == kAbsentMove ? TickInput{kAbsentMove, 0} : quantize(run.input);
         const auto head = static_cast<std::uint8_t>(q.move | (q.buttons << 4));
         if (run.count <= 3) {
             w.u8(static_cast<std::uint8_t>(head | (run.count << 6)));
@@ -454,7 +461,10 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
         const std::size_t streamBase = r.offset();
         const auto stream = r.take(streamSize, "input stream");
         if (player > 0) rp.moreInputs.emplace_back();
-        if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, player == 0 ? rp.inputs : rp.moreInputs.back(), r);
+        if (r.ok()) decodeInputs(stream, streamBase, rp.finalTick, player == 0 ? rp.inputs : rp.moreInputs.back(), r, player > 0);
+        // Players join in order: a later one never before an earlier one.
+        if (r.ok() && player > 1 && rp.joinTick(player) < rp.joinTick(player - 1))
+            r.fail("input stream", "player " + std::to_string(player + 1) + " joins before player " + std::to_string(player));
     }
     readCheckpoints(r, rp);
     readSnapshots(r, rp);

@@ -203,6 +203,13 @@ std::int64_t totalScore(const World& world) {
     return score;
 }
 
+bool Recorder::playerJoined(const Simulation& sim) {
+    if (sim.players() != replay_.players() + 1 || replay_.finalTick == 0) return false;
+    // Absent until now: the replay re-simulates the join just before the join's first recorded tick.
+    replay_.moreInputs.push_back({{TickInput{kAbsentMove, 0}, replay_.finalTick}});
+    return true;
+}
+
 void Recorder::afterTick(const Simulation& sim) {
     const World& world = sim.world();
     const std::uint32_t t = replay_.finalTick;
@@ -289,7 +296,7 @@ ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, std::shared
     : replay_(&replay), level_(level), stopAtMismatch_(stopAtMismatch) {
     level_.params.seed = replay.header.seed;
     for (int player = 0; player < replay.players(); ++player) cursors_.emplace_back(replay.inputsOf(player));
-    sim_ = std::make_unique<Simulation>(level_, std::move(brains), options, replay.players());
+    sim_ = std::make_unique<Simulation>(level_, std::move(brains), options, replay.startingPlayers());
     report_.finalHash = sim_->lastHash();
     if (report_.finalHash != replay.initialHash)
         mismatch(0, replay.initialHash, report_.finalHash, "initial state hash");
@@ -325,6 +332,20 @@ void ReplayRunner::step() {
     const Replay& r = *replay_;
     PlayerInputs inputs{};
     for (std::size_t player = 0; player < cursors_.size(); ++player) inputs[player] = cursors_[player].next();
+    // A player who joined mid-level joins again just before its first recorded tick, as it did live.
+    for (int player = sim_->players(); player < static_cast<int>(cursors_.size()); ++player) {
+        if (inputs[static_cast<std::size_t>(player)].move == kAbsentMove) break;
+        if (sim_->joinPlayer() != player) {
+            mismatch(report_.ticks + 1, static_cast<std::uint64_t>(player), static_cast<std::uint64_t>(sim_->players()), "join");
+            if (stopAtMismatch_) {
+                done_ = true;
+                return;
+            }
+            break;
+        }
+    }
+    for (TickInput& in : inputs)
+        if (in.move == kAbsentMove) in = {};
     sim_->tickPlayers(inputs);
     const std::uint32_t t = ++report_.ticks;
     report_.finalHash = sim_->lastHash();

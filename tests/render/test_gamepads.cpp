@@ -3,10 +3,14 @@
 
 #include <SDL2/SDL.h>
 
+#include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "level/level.hpp"
 #include "render/gamepads.hpp"
+#include "sim/simulation.hpp"
 
 namespace deixis::render {
 namespace {
@@ -39,11 +43,11 @@ struct VirtualPad {
 };
 
 /// Pumps SDL's events through the controllers; the game-relevant ones, in order.
-std::vector<Gamepads::Event> pump(Gamepads& pads, const std::vector<int>& claimable) {
+std::vector<Gamepads::Event> pump(Gamepads& pads, const std::vector<int>& claimable, const std::function<int()>& add = {}) {
     std::vector<Gamepads::Event> out;
     SDL_PumpEvents();
     for (SDL_Event e; SDL_PollEvent(&e);)
-        if (const Gamepads::Event g = pads.handle(e, claimable); g.action != Gamepads::Action::None) out.push_back(g);
+        if (const Gamepads::Event g = pads.handle(e, claimable, add); g.action != Gamepads::Action::None) out.push_back(g);
     return out;
 }
 
@@ -54,11 +58,29 @@ bool has(const std::vector<Gamepads::Event>& events, Gamepads::Action action, in
 }
 
 void press(VirtualPad& pad, SDL_GameControllerButton b, Gamepads& pads, const std::vector<int>& claimable,
-           std::vector<Gamepads::Event>& seen) {
+           std::vector<Gamepads::Event>& seen, const std::function<int()>& add = {}) {
     pad.button(b, true);
-    for (const Gamepads::Event& e : pump(pads, claimable)) seen.push_back(e);
+    for (const Gamepads::Event& e : pump(pads, claimable, add)) seen.push_back(e);
     pad.button(b, false);
-    for (const Gamepads::Event& e : pump(pads, claimable)) seen.push_back(e);
+    for (const Gamepads::Event& e : pump(pads, claimable, add)) seen.push_back(e);
+}
+
+/// One tick's input of player `player` from its controller, as the window turns PadState into keys.
+game::TickInput padInput(const Gamepads& pads, int player) {
+    const PadState s = pads.state(player);
+    constexpr std::uint8_t kDir[3][3] = {{6, 7, 8}, {5, 0, 1}, {4, 3, 2}};
+    game::TickInput in;
+    in.move = kDir[s.dy + 1][s.dx + 1];
+    if (s.fire) in.buttons |= game::TickInput::kFire;
+    return in;
+}
+
+void tickPads(game::Simulation& sim, const Gamepads& pads, int ticks) {
+    for (int t = 0; t < ticks; ++t) {
+        game::PlayerInputs in{};
+        for (int p = 0; p < sim.players(); ++p) in[static_cast<std::size_t>(p)] = padInput(pads, p);
+        sim.tickPlayers(in);
+    }
 }
 
 }  // namespace
@@ -142,6 +164,61 @@ TEST_CASE("virtual controllers: Start claims a player, the stick moves it, unplu
     seen.clear();
     press(third, SDL_CONTROLLER_BUTTON_START, pads, claimable, seen);
     CHECK(has(seen, Gamepads::Action::NoFreePlayer, -1));
+}
+
+TEST_CASE("hot-plug: Start on a new controller mid-level adds a hero next to player 1; unplugged it stands", "[gamepad][coop]") {
+    game::LevelParse lp = game::parseLevel("health_drain = 0\ntime_limit = 0\nmap:\n############\n#..........#\n#.@......X.#\n#..........#\n############\n",
+                                           "hotplug.lvl");
+    REQUIRE(lp.level);
+    game::Simulation sim(*lp.level, nullptr);
+    Gamepads pads;
+    std::string why;
+    REQUIRE(pads.open(&why));
+    const std::vector<int> claimable{0};  // one player, on the keyboard: the first controller shares it
+    const auto add = [&] { return sim.joinPlayer(); };
+    VirtualPad first("Deixis hot-plug pad one");
+    REQUIRE(first.device >= 0);
+    pump(pads, claimable, add);
+    std::vector<Gamepads::Event> seen;
+    press(first, SDL_CONTROLLER_BUTTON_START, pads, claimable, seen, add);
+    CHECK(has(seen, Gamepads::Action::Joined, 0));
+    tickPads(sim, pads, 60);  // the level runs a second
+    REQUIRE(sim.players() == 1);
+
+    VirtualPad second("Deixis hot-plug pad two");
+    REQUIRE(second.device >= 0);
+    pump(pads, claimable, add);
+    seen.clear();
+    press(second, SDL_CONTROLLER_BUTTON_START, pads, claimable, seen, add);
+    REQUIRE(has(seen, Gamepads::Action::Added, 1));
+    REQUIRE(sim.players() == 2);
+    const game::Vec2 one = sim.world().hero(0).position, two = sim.world().hero(1).position;
+    CHECK(std::abs(one.x - two.x) + std::abs(one.y - two.y) <= 2.5f);  // next to player 1
+
+    second.axis(SDL_CONTROLLER_AXIS_LEFTX, 32767);  // player 2 walks east
+    pump(pads, claimable, add);
+    tickPads(sim, pads, 20);
+    const float walked = sim.world().hero(1).position.x;
+    CHECK(walked > two.x + 0.5f);
+    CHECK(sim.world().hero(0).position.x == Approx(one.x));  // player 1 stood
+
+    second.unplug();  // its hero stands, the stick forgotten
+    seen = pump(pads, claimable, add);
+    CHECK(has(seen, Gamepads::Action::Lost, 1));
+    tickPads(sim, pads, 30);
+    const float stood = sim.world().hero(1).position.x;
+    tickPads(sim, pads, 30);
+    CHECK(sim.world().hero(1).position.x == Approx(stood));
+    CHECK(sim.players() == 2);  // the hero stays in the game
+
+    VirtualPad back("Deixis hot-plug pad two");  // the same controller again: it resumes player 2
+    REQUIRE(back.device >= 0);
+    seen = pump(pads, claimable, add);
+    CHECK(has(seen, Gamepads::Action::Resumed, 1));
+    back.axis(SDL_CONTROLLER_AXIS_LEFTX, -32768);
+    pump(pads, claimable, add);
+    tickPads(sim, pads, 20);
+    CHECK(sim.world().hero(1).position.x < stood - 0.5f);
 }
 
 }  // namespace deixis::render

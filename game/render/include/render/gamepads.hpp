@@ -4,6 +4,7 @@
 #include <SDL2/SDL.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ void stickDirection(int x, int y, int& dx, int& dy);
 /// The game controllers. SDL's GameController subsystem is started with them, so its built-in mapping
 /// database and SDL_GAMECONTROLLERCONFIG apply. A controller plugged in is opened at once but plays
 /// only once its Start is pressed: then it claims the first player of the caller's claim order that
-/// no controller holds. Unplugged, its player keeps the claim and stands still; the same controller (by GUID)
+/// no controller holds; with none left, the caller may add a player for it (a hero joining mid-level).
+/// Unplugged, its player keeps the claim and stands still; the same controller (by GUID)
 /// plugged in again resumes it. On a claimed controller Start pauses and Back restarts.
 class Gamepads {
 public:
@@ -41,14 +43,19 @@ public:
     bool open(std::string* why);
 
     /// What a controller event meant for the game.
-    enum class Action { None, Joined, Resumed, Lost, Pause, Restart, NoFreePlayer };
+    enum class Action { None, Joined, Resumed, Lost, Pause, Restart, NoFreePlayer, Added };
     struct Event {
         Action action = Action::None;
         int player = -1;  // 0-based
     };
     /// One SDL event (others are ignored): devices added and removed, Start and Back pressed.
     /// `claimOrder`: the players (0-based) a controller may claim, in the order they are claimed.
-    Event handle(const SDL_Event& event, const std::vector<int>& claimOrder);
+    /// `addPlayer`: called when Start finds none of them free; it adds a player and returns it (0-based),
+    /// or -1 (then NoFreePlayer). The controller claims the added player (Added).
+    Event handle(const SDL_Event& event, const std::vector<int>& claimOrder, const std::function<int()>& addPlayer = {});
+    /// Controllers of players `players` and above let them go (a restart with fewer heroes): their
+    /// next Start claims or adds a player again.
+    void releaseFrom(int players);
 
     /// What player `player`'s controller holds now (nothing when it has none, or it is unplugged).
     PadState state(int player) const;

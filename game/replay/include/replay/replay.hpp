@@ -44,6 +44,8 @@
 //        records; one record = one byte `m | b << 4 | r << 6` (m = move 0..8, b = buttons 0..3,
 //        r = run length 1..3) or, when r = 0, that byte followed by a var run length (>= 4).
 //        Each stream's runs add up to exactly T ticks. Typical play costs well under one byte per tick.
+//        A player who joined mid-level opens its stream with m = 15 (kAbsentMove, b = 0) for the ticks
+//        before its join; players join in order.
 //   u32  checkpoint count C = T / K, then C x (u64 state hash, u16 group digest) after tick K, 2K, ...,
 //        C*K. The group digest (bits 0-5 hero, 6-10 monsters, 11-15 everything else: other entities,
 //        RNG) lets verify say at the very first mismatching checkpoint which part of the world differs.
@@ -84,6 +86,11 @@ inline constexpr std::uint32_t kDefaultDigestInterval = 60;
 /// Bytes per recorded tick the per-entity digests (after tick 0) may use on average: the size/precision
 /// trade-off of a desync report, keeping whole files under ~2 bytes per tick.
 inline constexpr double kDigestBudget = 1.0;
+
+/// The move value of an input record for a player who has not joined yet (4 bits; directions use 0..8).
+/// Only at the start of player 2..N's stream, without buttons: a player who joined mid-level (a
+/// controller's Start) is absent until its join tick. Files without it read as before.
+inline constexpr std::uint8_t kAbsentMove = 15;
 
 /// FNV-1a 64 over bytes: level/brain content hashes and the file checksum.
 std::uint64_t contentHash(std::span<const std::uint8_t> bytes);
@@ -155,6 +162,17 @@ struct Replay {
     /// The runs of player `player` (0-based, < players()).
     const std::vector<InputRun>& inputsOf(int player) const {
         return player == 0 ? inputs : moreInputs[static_cast<std::size_t>(player - 1)];
+    }
+    /// Ticks before player `player` joined (0: played from the start): its leading kAbsentMove run.
+    std::uint32_t joinTick(int player) const {
+        const std::vector<InputRun>& runs = inputsOf(player);
+        return !runs.empty() && runs.front().input.move == kAbsentMove ? runs.front().count : 0;
+    }
+    /// Heroes at tick 0 (the others joined later, in player order).
+    int startingPlayers() const {
+        int n = 1;
+        while (n < players() && joinTick(n) == 0) ++n;
+        return n;
     }
     friend bool operator==(const Replay&, const Replay&) = default;
 };

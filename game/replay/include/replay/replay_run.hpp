@@ -77,6 +77,9 @@ public:
     TickInput push(TickInput raw);
     /// The same for every player of the run (entries past its player count are ignored).
     PlayerInputs pushPlayers(const PlayerInputs& raw);
+    /// After sim.joinPlayer() succeeded (between ticks): the new player's stream starts, absent
+    /// (kAbsentMove) for the ticks recorded so far. false when `sim` did not just gain one player.
+    bool playerJoined(const Simulation& sim);
     /// After sim.tick(): stores the checkpoint hash (every K ticks) and entity digests (every D,
     /// when within kDigestBudget).
     void afterTick(const Simulation& sim);
