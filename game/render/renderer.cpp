@@ -127,51 +127,6 @@ float textWidth(std::string_view text, int scale) {
 
 }  // namespace
 
-int hudFontScale(int viewportHeight) { return std::clamp(viewportHeight / 270, 1, 4); }
-int hudHeight(int viewportHeight) { return hudFontScale(viewportHeight) * 13; }
-
-Camera cameraFor(const Scene& scene, int width, int height) {
-    Camera cam;
-    cam.viewportWidth = std::max(1, width);
-    cam.viewportHeight = std::max(1, height);
-    const float top = static_cast<float>(hudHeight(cam.viewportHeight));
-    const float areaW = static_cast<float>(cam.viewportWidth);
-    const float areaH = std::max(1.0f, static_cast<float>(cam.viewportHeight) - top);
-    const float mapW = static_cast<float>(std::max(1, scene.mapWidth));
-    const float mapH = static_cast<float>(std::max(1, scene.mapHeight));
-    const float fit = std::min(areaW / mapW, areaH / mapH);
-    if (fit >= Camera::kMinTilePixels) {
-        cam.pixelsPerMetre = fit;
-        cam.viewLeft = 0;
-        cam.viewTop = mapH;
-        cam.originX = std::floor((areaW - mapW * fit) * 0.5f);
-        cam.originY = top + std::floor((areaH - mapH * fit) * 0.5f);
-        return cam;
-    }
-    // Follow the hero; on each axis the map is larger than the view, clamp to the map's edges,
-    // otherwise centre the map on that axis.
-    cam.following = true;
-    const float ppm = Camera::kMinTilePixels;
-    cam.pixelsPerMetre = ppm;
-    const float viewW = areaW / ppm, viewH = areaH / ppm;
-    const Point focus = scene.hasHero ? scene.hero : Point{mapW * 0.5f, mapH * 0.5f};
-    if (viewW >= mapW) {
-        cam.viewLeft = 0;
-        cam.originX = std::floor((areaW - mapW * ppm) * 0.5f);
-    } else {
-        cam.viewLeft = std::clamp(focus.x - viewW * 0.5f, 0.0f, mapW - viewW);
-        cam.originX = 0;
-    }
-    if (viewH >= mapH) {
-        cam.viewTop = mapH;
-        cam.originY = top + std::floor((areaH - mapH * ppm) * 0.5f);
-    } else {
-        cam.viewTop = std::clamp(focus.y + viewH * 0.5f, viewH, mapH);
-        cam.originY = top;
-    }
-    return cam;
-}
-
 std::unique_ptr<Renderer> Renderer::create(const GlApi& gl, std::string* error) {
     std::unique_ptr<Renderer> r(new Renderer(gl));
     if (!r->init(error)) return nullptr;

@@ -135,6 +135,7 @@ void Scene::clear() {
     entities.clear();
     hasHero = false;
     hero = {};
+    heroes.clear();
     hud = {};
 }
 
@@ -166,6 +167,9 @@ void buildScene(const game::World& world, Scene& scene) {
     const game::HeroView hero = world.hero();
     scene.hasHero = hero.alive;
     scene.hero = {hero.position.x, hero.position.y};
+    scene.heroes.clear();
+    for (int player = 0; player < world.players(); ++player)
+        if (const game::HeroView h = world.hero(player); h.alive) scene.heroes.push_back({h.position.x, h.position.y});
     if (world.players() > 1) {
         // The camera follows the living heroes' centre (the last one's place once all are dead).
         float sx = 0, sy = 0;

@@ -2,6 +2,7 @@
 // layer and a bitmap-font HUD. At most eight draw calls a frame whatever the number of monsters.
 #pragma once
 
+#include "render/camera.hpp"
 #include "render/gl_api.hpp"
 #include "render/label_layout.hpp"
 #include "render/scene.hpp"
@@ -16,39 +17,6 @@ class World;
 }
 
 namespace deixis::render {
-
-/// World metres -> screen pixels (origin top-left, y down, as in screenshots).
-///
-/// The camera fits the whole map into the area below the HUD bar, letterboxed and centred, so a
-/// player sees every monster. When that would make a tile smaller than kMinTilePixels (maps larger
-/// than about 80 x 45 tiles in a 1280 x 720 window) it keeps kMinTilePixels per tile and follows
-/// the hero instead, clamped so it never shows beyond the map's edge on an axis the map fills.
-struct Camera {
-    static constexpr float kMinTilePixels = 16.0f;
-
-    float pixelsPerMetre = 1;  // zoom
-    float viewLeft = 0;        // world x shown at screen x = originX
-    float viewTop = 0;         // world y shown at screen y = originY
-    float originX = 0;         // screen pixel of the view's top-left corner
-    float originY = 0;
-    int viewportWidth = 1, viewportHeight = 1;
-    bool following = false;    // true when the map does not fit and the camera follows the hero
-
-    Point worldToScreen(Point world) const {
-        return {originX + (world.x - viewLeft) * pixelsPerMetre, originY + (viewTop - world.y) * pixelsPerMetre};
-    }
-    Point screenToWorld(Point screen) const {
-        return {viewLeft + (screen.x - originX) / pixelsPerMetre, viewTop - (screen.y - originY) / pixelsPerMetre};
-    }
-};
-
-/// The HUD bar's height in pixels for a viewport height (the font scales with the window).
-int hudHeight(int viewportHeight);
-/// Pixel scale of the 5x7 font for a viewport height: 1 below 540 px, 2 up to 809 px, ... at most 4.
-int hudFontScale(int viewportHeight);
-
-/// The camera a frame of `scene` uses in a viewport of width x height pixels.
-Camera cameraFor(const Scene& scene, int width, int height);
 
 /// `text` broken into lines of at most `columns` characters, at spaces where it can (a word longer than
 /// a line is cut); every line after the first starts with two spaces, so a wrapped message reads as one.

@@ -103,6 +103,7 @@ struct Scene {
     std::vector<Instance> entities;
     bool hasHero = false;
     Point hero;  // the living heroes' centre (player 1's alone in a one-player run), for a following camera
+    std::vector<Point> heroes;  // every living hero's position, player order (the co-op camera keeps them in view)
     Hud hud;
 
     void clear();
