@@ -35,6 +35,8 @@ nlohmann::ordered_json planJson(const SweepPlan& p) {
     j["ticks"] = p.ticks;
     j["shard"] = p.shard;
     j["shards"] = p.shards;
+    j["players"] = p.players;
+    j["set"] = p.sets;
     j["level_files"] = p.levelFiles;
     j["level_hashes"] = p.levelHashes;
     j["brain_hashes"] = p.brainHashes;
@@ -125,6 +127,27 @@ std::vector<std::unique_ptr<game::RunFiles>> loadLevels(const std::vector<std::s
     return levels;
 }
 
+/// sweep --set KEY=VALUE, on every level (after the plan stamped the files' own hashes). false with a
+/// printed line on a malformed pair, an unknown key or a bad value.
+bool applySets(const SweepPlan& plan, std::vector<std::unique_ptr<game::RunFiles>>& levels) {
+    for (const std::string& set : plan.sets) {
+        const std::size_t eq = set.find('=');
+        if (eq == std::string::npos || eq == 0) {
+            std::fprintf(stderr, "deixis sweep: --set expects KEY=VALUE, not '%s'\n", set.c_str());
+            return false;
+        }
+        for (std::size_t l = 0; l < levels.size(); ++l) {
+            std::string why;
+            levels[l] = withLevelKey(*levels[l], set.substr(0, eq), set.substr(eq + 1), &why);
+            if (!levels[l]) {
+                std::fprintf(stderr, "deixis sweep: --set %s: %s\n", set.c_str(), why.c_str());
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 std::optional<std::pair<int, int>> parseShard(const std::string& text) {
     int i = 0, n = 0;
     char slash = 0, rest = 0;
@@ -161,6 +184,10 @@ int runSweepCommand(int argc, char** argv) {
         ->check(CLI::Range(1u, 100'000'000u));
     cli.add_option("--seed", plan.seed, "sweep seed S: run i plays the seed derived from S and i (default 1)");
     cli.add_option("--shard", shard, "I/N: play every N-th run starting at run I (merge the shards after)");
+    cli.add_option("--players", plan.players, "heroes per run, 1..4, all on the autopilot (default 1): co-op win rates")
+        ->check(CLI::Range(1, 4));
+    cli.add_option("--set", plan.sets, "KEY=VALUE: play every level with this level key (or Tiled map property) changed "
+                   "(repeatable; tune's fan-out uses it)");
     cli.add_option("--out", out, "output directory")->required();
     addScaleOption(cli, scale);
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "sweep")) return *rc;
@@ -173,9 +200,10 @@ int runSweepCommand(int argc, char** argv) {
         std::tie(plan.shard, plan.shards) = *s;
     }
     int rc = kExitOk;
-    const std::vector<std::unique_ptr<game::RunFiles>> levels = loadLevels(plan.levels, &rc);
+    std::vector<std::unique_ptr<game::RunFiles>> levels = loadLevels(plan.levels, &rc);
     if (levels.empty()) return rc;
     stampLevels(plan, out, levels);
+    if (!applySets(plan, levels)) return kExitUsage;
     const std::vector<RunRecord> records = playSweep(plan, levels, jobs);
     std::vector<nlohmann::ordered_json> runs;
     for (const RunRecord& r : records) runs.push_back(r.line);
@@ -198,6 +226,8 @@ bool readShard(const fs::path& dir, SweepPlan& plan, std::vector<nlohmann::order
         plan.ticks = j["ticks"];
         plan.shard = j["shard"];
         plan.shards = j["shards"];
+        plan.players = j.value("players", 1);
+        plan.sets = j.value("set", std::vector<std::string>{});
         plan.levelFiles = j.value("level_files", std::vector<std::string>{});
         plan.levelHashes = j.value("level_hashes", std::vector<std::string>{});
         plan.brainHashes = j.value("brain_hashes", std::vector<std::string>{});
@@ -214,8 +244,8 @@ bool readShard(const fs::path& dir, SweepPlan& plan, std::vector<nlohmann::order
 /// Why shard `p` (in `dir`) cannot join shards planned as `plan`: empty when it can.
 std::string shardMismatch(const SweepPlan& plan, const SweepPlan& p, const std::string& first) {
     if (p.levels != plan.levels || p.runs != plan.runs || p.seed != plan.seed || p.ticks != plan.ticks ||
-        p.shards != plan.shards)
-        return "a shard of another sweep (levels, runs, seed, ticks or shard count differ)";
+        p.shards != plan.shards || p.players != plan.players || p.sets != plan.sets)
+        return "a shard of another sweep (levels, runs, seed, ticks, players, --set or shard count differ)";
     for (std::size_t l = 0; l < plan.levels.size(); ++l) {
         const auto at = [&](const std::vector<std::string>& v) { return l < v.size() ? v[l] : std::string(); };
         for (const auto& [mine, theirs, what] : {std::tuple{at(p.levelHashes), at(plan.levelHashes), "level"},

@@ -23,6 +23,7 @@
 #include "level/level_file.hpp"
 #include "level/level_schema.hpp"
 #include "run_load.hpp"
+#include "tune_fanout.hpp"
 #include "sim/run_files.hpp"
 #include "sweep/sweep_run.hpp"
 #include "sweep/sweep_summary.hpp"
@@ -45,6 +46,7 @@ struct TunePlan {
     std::uint64_t seed = 1;
     std::uint32_t ticks = 0;
     int verifyRuns = kVerifyRunsMin;
+    int players = 1;  // heroes per run, all on the autopilot: a co-op win rate
     std::string levelHash;
 };
 
@@ -60,6 +62,7 @@ nlohmann::ordered_json planJson(const TunePlan& p) {
     j["seed"] = p.seed;
     j["ticks"] = p.ticks;
     j["verify_runs"] = p.verifyRuns;
+    j["players"] = p.players;
     j["level_hash"] = p.levelHash;
     return j;
 }
@@ -169,15 +172,11 @@ bool writeSteps(const TunePlan& plan, const std::vector<StepRecord>& steps) {
 /// The level's files with `key` set to `value` (the very text tuned.lvl gets); brains are shared, and
 /// compiled again only when the key sizes their working memory.
 std::unique_ptr<game::RunFiles> filesAt(const game::RunFiles& base, const std::string& key, double value) {
-    auto files = std::make_unique<game::RunFiles>(base);
-    if (game::setHeaderKey(files->level, key, valueText(key, value))) return nullptr;
-    if (key == "wm_slots") {
-        game::RunFilesLoad load = game::loadLevelBrains(files->level);
-        if (!load.files) return nullptr;
-        files->brains = load.files->brains;
-    }
-    return files;
+    return withLevelKey(base, key, valueText(key, value), nullptr);
 }
+
+FanOut gFanOut;  // tune --sshlogin/--shards: every step's sweep as shards through GNU parallel
+int gStep = 0;   // the step being played (its fan-out folder)
 
 /// Plays `runs` runs at `value` with sweep seed `seed` (sweep_run's runs): the number won.
 std::optional<int> playAt(const TunePlan& plan, const game::RunFiles& base, double value, int runs, std::uint64_t seed,
@@ -193,6 +192,9 @@ std::optional<int> playAt(const TunePlan& plan, const game::RunFiles& base, doub
     sweep.runs = runs;
     sweep.seed = seed;
     sweep.ticks = plan.ticks;
+    sweep.players = plan.players;
+    if (gFanOut.on())
+        return playShards(gFanOut, {gStep++, plan.level, plan.param, valueText(plan.param, value), runs, seed, plan.ticks, plan.players});
     int wins = 0;
     for (const RunRecord& r : playSweep(sweep, levels, jobs)) wins += r.line["outcome"] == "completed";
     return wins;
@@ -221,6 +223,7 @@ std::optional<TunePlan> readPlan(const std::string& dir, std::vector<StepRecord>
         p.seed = j.at("seed");
         p.ticks = j.at("ticks");
         p.verifyRuns = j.at("verify_runs");
+        p.players = j.value("players", 1);
         p.levelHash = j.at("level_hash");
         const std::optional<std::string> lines = game::readFile((d / "steps.jsonl").string());
         std::istringstream in(lines.value_or(""));
@@ -378,6 +381,7 @@ int finish(const TunePlan& plan, const game::RunFiles& base, const std::vector<S
     }
     summary["total_runs"] = total;
     summary["seed"] = plan.seed;
+    summary["players"] = plan.players;
     summary["wall_s"] = std::round(seconds * 10) / 10;
     TunePlot picture{plan.level + ": " + plan.param + " for a " + num(plan.spec.target * 100) + "% win rate", plan.param,
                      plan.spec.target, plan.spec.tolerance, found, d.value};
@@ -455,14 +459,20 @@ int runTune(int argc, char** argv) {
     cli.add_option("--jobs", jobs, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
     CLI::Option* seedOpt = cli.add_option("--seed", plan.seed, "seed S: every step's and the verification's seeds derive from it (default 1)");
     CLI::Option* ticksOpt = cli.add_option("--ticks", plan.ticks, "ticks per run at most (default: until decided)")->check(CLI::Range(1u, 100'000'000u));
+    CLI::Option* playersOpt = cli.add_option("--players", plan.players, "heroes per run, 1..4, all on the autopilot (default 1)")
+                                  ->check(CLI::Range(1, 4));
     CLI::Option* outOpt = cli.add_option("--out", plan.out, "output directory");
+    cli.add_option("--sshlogin", gFanOut.sshlogins, "LOGIN: play each step's sweep as shards through GNU parallel on this ssh "
+                   "login (repeatable; ':' is this machine; --jobs shards at once per host)");
+    cli.add_option("--shards", gFanOut.shards, "shards per step with --sshlogin (default 8)")->check(CLI::Range(1, 4096));
     cli.add_option("--resume", resume, "DIR: continue the interrupted tune in DIR (only --jobs may be given with it)");
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "tune")) return *rc;
 
     std::vector<StepRecord> steps;
     if (!resume.empty()) {
-        for (CLI::Option* o : {levelOpt, paramOpt, rangeOpt, targetOpt, tolOpt, rpsOpt, maxOpt, verifyOpt, seedOpt, ticksOpt, outOpt})
-            if (o->count()) return usage("--resume takes the tune's options from " + resume + "/tune.json: give only --jobs with it");
+        for (CLI::Option* o : {levelOpt, paramOpt, rangeOpt, targetOpt, tolOpt, rpsOpt, maxOpt, verifyOpt, seedOpt, ticksOpt, playersOpt, outOpt})
+            if (o->count())
+                return usage("--resume takes the tune's options from " + resume + "/tune.json: give only --jobs, --sshlogin or --shards with it");
         std::optional<TunePlan> p = readPlan(resume, steps);
         if (!p) return kExitUsage;
         plan = *p;
@@ -494,6 +504,9 @@ int runTune(int argc, char** argv) {
         plan.levelHash = hash;
         if (!write(fs::path(plan.out) / "tune.json", planJson(plan).dump(2) + "\n") || !writeSteps(plan, steps)) return kExitUsage;
     }
+    gFanOut.jobsPerHost = jobs;
+    gFanOut.workDir = plan.out;
+    gStep = static_cast<int>(steps.size());
     return runTuneSearch(plan, *base, std::move(steps), jobs);
 }
 

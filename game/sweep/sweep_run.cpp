@@ -13,6 +13,7 @@
 
 #include "core/hex.hpp"
 #include "input/autopilot.hpp"
+#include "level/level_schema.hpp"
 #include "sim/simulation.hpp"
 
 namespace deixis::app {
@@ -32,14 +33,30 @@ nlohmann::ordered_json deathOf(const game::RunStats& s) {
     return d;
 }
 
+/// Plays one run to its end: one autopilot per hero, each with a style of its own from the run's seed
+/// (player 1's is the one-player sweep's, so a one-player run is what it always was).
+void playToEnd(game::Simulation& sim, std::uint64_t seed, std::uint32_t limit) {
+    if (sim.players() == 1) {
+        game::AutopilotState pilot(seed);
+        while (sim.outcome() == game::Outcome::Running && sim.tickCount() < limit) sim.tick(game::autopilot(sim.world(), pilot));
+        return;
+    }
+    std::vector<game::AutopilotState> pilots;
+    for (int p = 0; p < sim.players(); ++p) pilots.push_back(game::AutopilotState::forPlayer(seed, p));
+    while (sim.outcome() == game::Outcome::Running && sim.tickCount() < limit) {
+        game::PlayerInputs in{};
+        for (int p = 0; p < sim.players(); ++p)
+            in[static_cast<std::size_t>(p)] = game::autopilot(sim.world(), pilots[static_cast<std::size_t>(p)], p);
+        sim.tickPlayers(in);
+    }
+}
+
 nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& levelName, int run, std::uint64_t seed,
-                               std::uint32_t maxTicks) {
+                               std::uint32_t maxTicks, int players) {
     game::Level level = files.level;
     level.params.seed = seed;
-    game::Simulation sim(level, files.brains);
-    game::AutopilotState pilot(seed);
-    const std::uint32_t limit = maxTicks ? maxTicks : kUndecidedCap;
-    while (sim.outcome() == game::Outcome::Running && sim.tickCount() < limit) sim.tick(game::autopilot(sim.world(), pilot));
+    game::Simulation sim(level, files.brains, {}, players);
+    playToEnd(sim, seed, maxTicks ? maxTicks : kUndecidedCap);
 
     const game::RunStats& stats = sim.stats();
     const game::HeroView hero = sim.world().hero();
@@ -67,6 +84,16 @@ nlohmann::ordered_json playOne(const game::RunFiles& files, const std::string& l
     j["hash"] = game::hashHex(sim.lastHash());
     j["death"] = deathOf(stats);
     j["hurts"] = hurts;
+    if (players > 1) {  // co-op: every hero's end (a one-player line stays as it was)
+        nlohmann::ordered_json heroes = nlohmann::ordered_json::array();
+        for (int p = 0; p < players; ++p) {
+            const game::HeroView h = sim.world().hero(p);
+            heroes.push_back({{"alive", h.alive}, {"score", h.score}, {"health", h.health},
+                              {"kills", stats.heroes[static_cast<std::size_t>(p)].monstersKilled}});
+        }
+        j["players"] = players;
+        j["heroes"] = heroes;
+    }
     return j;
 }
 
@@ -94,6 +121,24 @@ private:
 };
 
 }  // namespace
+
+std::unique_ptr<game::RunFiles> withLevelKey(const game::RunFiles& base, const std::string& key, const std::string& value,
+                                             std::string* why) {
+    auto files = std::make_unique<game::RunFiles>(base);
+    if (const std::optional<game::KeyProblem> p = game::setHeaderKey(files->level, key, value)) {
+        if (why) *why = p->message;
+        return nullptr;
+    }
+    if (key == "wm_slots") {
+        game::RunFilesLoad load = game::loadLevelBrains(files->level);
+        if (!load.files) {
+            if (why) *why = "the brains do not compile with wm_slots = " + value;
+            return nullptr;
+        }
+        files->brains = load.files->brains;
+    }
+    return files;
+}
 
 std::uint64_t runSeed(std::uint64_t sweepSeed, int run) {
     // splitmix64 of (S, i): neighbouring runs get unrelated seeds, and 0 (the default style) never comes.
@@ -145,7 +190,7 @@ std::vector<RunRecord> playSweep(const SweepPlan& plan, const std::vector<std::u
         for (std::size_t i; (i = next.fetch_add(1)) < records.size();) {
             RunRecord& rec = records[i];
             rec.line = playOne(*levels[static_cast<std::size_t>(rec.level)], plan.levels[static_cast<std::size_t>(rec.level)],
-                               rec.run, runSeed(plan.seed, rec.run), plan.ticks);
+                               rec.run, runSeed(plan.seed, rec.run), plan.ticks, plan.players);
             done.fetch_add(1);
         }
     };

@@ -333,10 +333,14 @@ set_tests_properties(sweep.hostile_names PROPERTIES TIMEOUT 600 PASS_REGULAR_EXP
 add_test(NAME sweep.merge_summary COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/sweep_merge_test.sh ${DEIXIS_BIN}
                                           ${PROJECT_BINARY_DIR}/test-out/sweep_merge ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.merge_summary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "sweep merge test: ok")
+# sweep --players N (co-op win rates), --set KEY=VALUE, their bad values.
+add_test(NAME sweep.coop_players COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/coop_sweep_test.sh ${DEIXIS_BIN}
+                                         ${PROJECT_BINARY_DIR}/test-out/coop_sweep ${PROJECT_SOURCE_DIR}/tests/levels/tune_arena.lvl)
+set_tests_properties(sweep.coop_players PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "coop sweep test: ok")
 # --- tune: a tiny arena tuned end to end (files, one changed line, resume, Ctrl-C, unreachable, bad input) ---
 add_test(NAME tune.arena_end_to_end COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tune_test.sh ${DEIXIS_BIN}
                                         ${PROJECT_BINARY_DIR}/test-out/tune ${PROJECT_SOURCE_DIR}/tests/levels/tune_arena.lvl)
-set_tests_properties(tune.arena_end_to_end PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "tune test: ok")
+set_tests_properties(tune.arena_end_to_end PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "tune test: ok")
 
 # --- why: a monster's reasons at one tick (issue 22) ------------------------------------------------
 # On the golden dungeon replay: grunt #31's chase at tick 818 (goal path, proof down to the sensors,

@@ -31,6 +31,15 @@ assert len(steps) == len(rows) == s["steps"] and sum(x["runs"] for x in steps) =
 assert len({x["seed"] for x in steps} | {v["seed"]}) == len(steps) + 1, "seeds repeat"
 PY
 
+# Fan-out: every step's sweep as 4 shards through GNU parallel on this machine (--sshlogin :), as over
+# ssh hosts: the same runs on the same seeds, so the same steps and the same tuned value.
+"$deixis" "${tune[@]}" --sshlogin : --shards 4 --out "$root/f" > "$root/f.log" 2>&1 || fail "fan-out tune exited $?: $(tail -3 "$root/f.log")"
+cmp -s "$root/a/steps.jsonl" "$root/f/steps.jsonl" || fail "the fanned-out tune took other steps"
+cmp -s "$root/a/tuned.lvl" "$root/f/tuned.lvl" || fail "the fanned-out tune chose another value"
+python3 -c "import json,sys; a,f=(json.load(open(d+'/summary.json'))['verification'] for d in sys.argv[1:]); assert a==f,(a,f)" \
+  "$root/a" "$root/f" || fail "the fanned-out verification differs"
+[ ! -e "$root/f/fanout/step0" ] || fail "the fan-out left its shards behind"
+
 # The same arena as a TMX map: the same steps, and tuned.tmx differs from the map in that property only.
 "$deixis" level convert "$level" "$root/arena.tmx" > /dev/null 2>&1 || fail "level convert"
 "$deixis" tune "$root/arena.tmx" "${tune[@]:2}" --out "$root/t" > "$root/t.log" 2>&1 || fail "tune of a TMX map exited $?: $(tail -3 "$root/t.log")"

@@ -19,11 +19,18 @@ struct SweepPlan {
     std::uint64_t seed = 1;           // S: run i plays seed runSeed(S, i)
     std::uint32_t ticks = 0;          // per run at most; 0 = until the run is decided (time limit, death, exit)
     int shard = 0, shards = 1;        // this process plays runs shard, shard + shards, ...
+    int players = 1;                  // heroes per run (1..4), every one on the autopilot
+    std::vector<std::string> sets;    // KEY=VALUE level keys changed in every level (sweep --set)
     // Per level, in `levels` order (empty in plans of older versions, and until the levels are read):
     std::vector<std::string> levelFiles;   // the level file relative to the plan's own directory
     std::vector<std::string> levelHashes;  // content hash of the level file's bytes ("0x..." hex)
     std::vector<std::string> brainHashes;  // content hash of the brains it uses, together
 };
+
+/// `base` with level key `key` set to `value` (the text a level file would hold): brains shared, compiled
+/// again only when the key sizes their working memory (wm_slots). null and *why on a bad key or value.
+std::unique_ptr<game::RunFiles> withLevelKey(const game::RunFiles& base, const std::string& key, const std::string& value,
+                                             std::string* why);
 
 /// A distinct picture name per level (DIR/<name>-damage.png): the file stem; where two levels share it,
 /// the file name with its extension (`arena.tmx`, `arena.json`); where those are the same too, with its
