@@ -175,12 +175,16 @@ std::unique_ptr<game::RunFiles> filesAt(const game::RunFiles& base, const std::s
     return withLevelKey(base, key, valueText(key, value), nullptr);
 }
 
-FanOut gFanOut;  // tune --sshlogin/--shards: every step's sweep as shards through GNU parallel
-int gStep = 0;   // the step being played (its fan-out folder)
+/// How a tune plays its sweeps: on `jobs` threads here, or fanned out (--sshlogin) as shards.
+struct HowToPlay {
+    int jobs = 1;
+    FanOut fan;
+    int step = 0;  // sweeps played so far (a fan-out's folder number)
+};
 
 /// Plays `runs` runs at `value` with sweep seed `seed` (sweep_run's runs): the number won.
 std::optional<int> playAt(const TunePlan& plan, const game::RunFiles& base, double value, int runs, std::uint64_t seed,
-                          int jobs) {
+                          HowToPlay& how) {
     std::vector<std::unique_ptr<game::RunFiles>> levels;
     levels.push_back(filesAt(base, plan.param, value));
     if (!levels.back()) {
@@ -193,10 +197,10 @@ std::optional<int> playAt(const TunePlan& plan, const game::RunFiles& base, doub
     sweep.seed = seed;
     sweep.ticks = plan.ticks;
     sweep.players = plan.players;
-    if (gFanOut.on())
-        return playShards(gFanOut, {gStep++, plan.level, plan.param, valueText(plan.param, value), runs, seed, plan.ticks, plan.players});
+    if (how.fan.on())
+        return playShards(how.fan, {how.step++, plan.level, plan.param, valueText(plan.param, value), runs, seed, plan.ticks, plan.players});
     int wins = 0;
-    for (const RunRecord& r : playSweep(sweep, levels, jobs)) wins += r.line["outcome"] == "completed";
+    for (const RunRecord& r : playSweep(sweep, levels, how.jobs)) wins += r.line["outcome"] == "completed";
     return wins;
 }
 
@@ -343,7 +347,7 @@ bool writeTunedLevel(const TunePlan& plan, const game::RunFiles& base, double va
 
 /// Plays the verification sweep and writes summary.json; prints the result. The exit code.
 int finish(const TunePlan& plan, const game::RunFiles& base, const std::vector<StepRecord>& steps, const TuneDecision& d,
-           int jobs, double seconds) {
+           HowToPlay& how, double seconds) {
     int used = 0;
     std::vector<TuneStep> plain;
     for (const StepRecord& s : steps) used += s.step.runs, plain.push_back(s.step);
@@ -368,7 +372,7 @@ int finish(const TunePlan& plan, const game::RunFiles& base, const std::vector<S
         const std::uint64_t seed = runSeed(plan.seed, kVerifySeedIndex);
         std::fprintf(stderr, "tune: verifying %s = %s with %d runs on fresh seeds\n", plan.param.c_str(),
                      valueText(plan.param, d.value).c_str(), plan.verifyRuns);
-        const std::optional<int> wins = playAt(plan, base, d.value, plan.verifyRuns, seed, jobs);
+        const std::optional<int> wins = playAt(plan, base, d.value, plan.verifyRuns, seed, how);
         if (!wins) return kExitUsage;
         nlohmann::ordered_json v = rateJson(*wins, plan.verifyRuns);
         const auto [lo, hi] = wilson95(*wins, plan.verifyRuns);
@@ -404,7 +408,7 @@ int finish(const TunePlan& plan, const game::RunFiles& base, const std::vector<S
     return ok ? kExitCheckFailed : kExitUsage;
 }
 
-int runTuneSearch(const TunePlan& plan, const game::RunFiles& base, std::vector<StepRecord> steps, int jobs) {
+int runTuneSearch(const TunePlan& plan, const game::RunFiles& base, std::vector<StepRecord> steps, HowToPlay& how) {
     const auto started = std::chrono::steady_clock::now();
     std::vector<TuneStep> done;
     int used = 0;
@@ -419,10 +423,10 @@ int runTuneSearch(const TunePlan& plan, const game::RunFiles& base, std::vector<
         if (d.verdict != TuneVerdict::Measure) {
             std::signal(SIGINT, SIG_DFL);
             std::signal(SIGTERM, SIG_DFL);
-            return finish(plan, base, steps, d, jobs, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+            return finish(plan, base, steps, d, how, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
         }
         const std::uint64_t seed = runSeed(plan.seed, kStepSeedBase + static_cast<int>(steps.size()));
-        const std::optional<int> wins = playAt(plan, base, d.value, d.runs, seed, jobs);
+        const std::optional<int> wins = playAt(plan, base, d.value, d.runs, seed, how);
         if (!wins) return kExitUsage;
         steps.push_back({{d.value, d.runs, *wins}, seed, d.reason});
         done.push_back(steps.back().step);
@@ -445,7 +449,8 @@ int runTune(int argc, char** argv) {
                  "deixis tune"};
     TunePlan plan;
     std::string range, resume;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    HowToPlay how;
+    how.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     CLI::Option* levelOpt = cli.add_option("level", plan.level, "level file (.lvl or .tmx)");
     CLI::Option* paramOpt = cli.add_option("--param", plan.param, "the level key to tune (generator_interval, monster_speed, hero_health, ...)");
     CLI::Option* rangeOpt = cli.add_option("--range", range, "LO..HI: values searched (default: a quarter to four times the level's value)");
@@ -456,16 +461,17 @@ int runTune(int argc, char** argv) {
                               ->check(CLI::Range(1, 10000000));
     CLI::Option* verifyOpt = cli.add_option("--verify-runs", plan.verifyRuns, "runs of the verification sweep (default and least 256)")
                                  ->check(CLI::Range(kVerifyRunsMin, 10000000));
-    cli.add_option("--jobs", jobs, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
+    cli.add_option("--jobs", how.jobs, "worker threads, or with --sshlogin shards at once per host (default: all cores)")
+        ->check(CLI::Range(1, 256));
     CLI::Option* seedOpt = cli.add_option("--seed", plan.seed, "seed S: every step's and the verification's seeds derive from it (default 1)");
     CLI::Option* ticksOpt = cli.add_option("--ticks", plan.ticks, "ticks per run at most (default: until decided)")->check(CLI::Range(1u, 100'000'000u));
     CLI::Option* playersOpt = cli.add_option("--players", plan.players, "heroes per run, 1..4, all on the autopilot (default 1)")
                                   ->check(CLI::Range(1, 4));
     CLI::Option* outOpt = cli.add_option("--out", plan.out, "output directory");
-    cli.add_option("--sshlogin", gFanOut.sshlogins, "LOGIN: play each step's sweep as shards through GNU parallel on this ssh "
+    cli.add_option("--sshlogin", how.fan.sshlogins, "LOGIN: play each step's sweep as shards through GNU parallel on this ssh "
                    "login (repeatable; ':' is this machine; --jobs shards at once per host)");
-    cli.add_option("--shards", gFanOut.shards, "shards per step with --sshlogin (default 8)")->check(CLI::Range(1, 4096));
-    cli.add_option("--resume", resume, "DIR: continue the interrupted tune in DIR (only --jobs may be given with it)");
+    cli.add_option("--shards", how.fan.shards, "shards per step with --sshlogin (default 8)")->check(CLI::Range(1, 4096));
+    cli.add_option("--resume", resume, "DIR: continue the interrupted tune in DIR (only --jobs, --sshlogin, --shards with it)");
     if (const std::optional<int> rc = parseCommandLine(cli, argc, argv, "tune")) return *rc;
 
     std::vector<StepRecord> steps;
@@ -504,10 +510,10 @@ int runTune(int argc, char** argv) {
         plan.levelHash = hash;
         if (!write(fs::path(plan.out) / "tune.json", planJson(plan).dump(2) + "\n") || !writeSteps(plan, steps)) return kExitUsage;
     }
-    gFanOut.jobsPerHost = jobs;
-    gFanOut.workDir = plan.out;
-    gStep = static_cast<int>(steps.size());
-    return runTuneSearch(plan, *base, std::move(steps), jobs);
+    how.fan.jobsPerHost = how.jobs;
+    how.fan.workDir = plan.out;
+    how.step = static_cast<int>(steps.size());
+    return runTuneSearch(plan, *base, std::move(steps), how);
 }
 
 const CommandRegistration kRegistration{{"tune", "find the value of a level key that gives a target win rate", runTune}};
