@@ -344,12 +344,17 @@ void Renderer::hudBar(const Hud& hud, const FrameInfo& frame, float w, int s) {
         }
     }
 
-    // Right-aligned: level name, tick, frame rate.
-    if (frame.framesPerSecond > 0)
-        std::snprintf(buf, sizeof buf, "%s  TICK %u  %.0f FPS", hud.levelName.c_str(), hud.tick,
-                      static_cast<double>(frame.framesPerSecond));
-    else
-        std::snprintf(buf, sizeof buf, "%s  TICK %u", hud.levelName.c_str(), hud.tick);
+    // Right-aligned: level name, tick, frame rate; the name gives way when the players' part (four
+    // heroes in a narrow window) would run into it.
+    for (const bool named : {true, false}) {
+        const char* name = named ? hud.levelName.c_str() : "";
+        const char* gap = named ? "  " : "";
+        if (frame.framesPerSecond > 0)
+            std::snprintf(buf, sizeof buf, "%s%sTICK %u  %.0f FPS", name, gap, hud.tick, static_cast<double>(frame.framesPerSecond));
+        else
+            std::snprintf(buf, sizeof buf, "%s%sTICK %u", name, gap, hud.tick);
+        if (!named || w - textWidth(buf, s) - 4.0f * fs >= x) break;
+    }
     pushText(overlay_, w - textWidth(buf, s) - 4.0f * fs, textY, s, buf, Colour{0.7f, 0.7f, 0.78f, 1});
     if (!hud.notice.empty()) {
         const float ny = barH + 2.0f * fs;
