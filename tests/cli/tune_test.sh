@@ -40,6 +40,14 @@ python3 -c "import json,sys; a,f=(json.load(open(d+'/summary.json'))['verificati
   "$root/a" "$root/f" || fail "the fanned-out verification differs"
 [ ! -e "$root/f/fanout/step0" ] || fail "the fan-out left its shards behind"
 
+# Co-op: --players 2 tunes two autopilot heroes' win rate; tune.json and summary.json keep the count.
+rc=0; "$deixis" tune "$level" --param monster_speed --range 1..4 --target 0.5 --runs-per-step 16 --max-runs 48 --jobs 2 \
+  --players 2 --out "$root/p2" > "$root/p2.log" 2>&1 || rc=$?
+[ "$rc" -le 1 ] || fail "a 2-player tune exited $rc: $(tail -2 "$root/p2.log")"
+python3 -c "import json,sys; d=sys.argv[1]; assert json.load(open(d+'/tune.json'))['players']==2; assert json.load(open(d+'/summary.json'))['players']==2" \
+  "$root/p2" || fail "the player count is not kept"
+[ "$(wc -l < "$root/p2/steps.jsonl")" -ge 3 ] || fail "the 2-player tune measured fewer than the three first steps"
+
 # The same arena as a TMX map: the same steps, and tuned.tmx differs from the map in that property only.
 "$deixis" level convert "$level" "$root/arena.tmx" > /dev/null 2>&1 || fail "level convert"
 "$deixis" tune "$root/arena.tmx" "${tune[@]:2}" --out "$root/t" > "$root/t.log" 2>&1 || fail "tune of a TMX map exited $?: $(tail -3 "$root/t.log")"
@@ -87,6 +95,7 @@ bad "'brain.grunt' is not a numeric level key" --param brain.grunt --target 0.5
 bad "outside the range of monster_speed (0..50 in the level schema)" --param monster_speed --range 1..60 --target 0.5
 bad "--target 1.5 is not a win rate" --param monster_speed --target 1.5
 bad "--tolerance 0 is out of range" --param monster_speed --target 0.5 --tolerance 0
+bad "--players: Value 5 not in range 1 to 4" --param monster_speed --target 0.5 --players 5
 bad "--range expects LO..HI" --param monster_speed --range fast --target 0.5
 bad "the range 3..1 is empty" --param monster_speed --range 3..1 --target 0.5
 echo "tune test: ok"
