@@ -16,19 +16,26 @@ constexpr std::size_t kPreamble = 16;  // magic, version, flags, payload length 
 constexpr std::size_t kChecksum = 8;
 
 /// What a decoded replay promises (replay.hpp): runs add up to the final tick, one checkpoint per K ticks,
-/// digests in tick order with entities sorted by id; and encoding it gives bytes that decode to it again.
+/// digests in tick order with entities sorted by id, a not-yet-joined player's "absent" run only at the
+/// start of player 2..N's stream and players joining in order; and encoding it gives bytes that decode
+/// to it again.
 void checkReplay(const game::Replay& r) {
     expect(r.players() >= 1 && r.players() <= game::kMaxPlayers, "a player count outside 1..4");
     for (int player = 0; player < r.players(); ++player) {
         std::uint64_t ticks = 0;
-        for (const game::InputRun& run : r.inputsOf(player)) {
+        const std::vector<game::InputRun>& runs = r.inputsOf(player);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const game::InputRun& run = runs[i];
             expect(run.count >= 1, "an input run of zero ticks");
-            expect(run.input.move <= game::TickInput::kMaxMove && run.input.buttons <= game::TickInput::kButtonMask,
+            const bool absent = run.input.move == game::kAbsentMove && run.input.buttons == 0 && player > 0 && i == 0;
+            expect(absent || (run.input.move <= game::TickInput::kMaxMove && run.input.buttons <= game::TickInput::kButtonMask),
                    "an input outside the quantized range");
             ticks += run.count;
         }
         expect(ticks == r.finalTick, "a player's input runs do not add up to the final tick");
+        if (player > 1) expect(r.joinTick(player) >= r.joinTick(player - 1), "players joining out of order");
     }
+    expect(r.startingPlayers() >= 1, "no player at tick 0");
     expect(r.header.checkpointInterval > 0 && r.checkpoints.size() == r.finalTick / r.header.checkpointInterval,
            "checkpoint count does not match final tick / interval");
     for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
