@@ -129,13 +129,15 @@ std::unique_ptr<game::RunFiles> withLevelKey(const game::RunFiles& base, const s
         if (why) *why = p->message;
         return nullptr;
     }
-    if (key == "wm_slots") {
+    if (key == "wm_slots" || key.rfind("brain.", 0) == 0) {
         game::RunFilesLoad load = game::loadLevelBrains(files->level);
         if (!load.files) {
-            if (why) *why = "the brains do not compile with wm_slots = " + value;
+            if (why) *why = load.diagnostics.empty() ? "the brains do not compile with " + key + " = " + value
+                                                     : ai::format(load.diagnostics.front());
             return nullptr;
         }
         files->brains = load.files->brains;
+        files->brainSources = load.files->brainSources;
     }
     return files;
 }

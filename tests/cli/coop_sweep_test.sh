@@ -40,4 +40,5 @@ bad "players" --players 0
 bad "--set expects KEY=VALUE" --set monster_speed
 bad "unknown key 'monster_sped'" --set monster_sped=2
 bad "out of range" --set monster_speed=99
+bad "cannot read brain.thief file" --set brain.thief=nope.pl   # a brain named by --set is loaded, not ignored
 echo "coop sweep test: ok"

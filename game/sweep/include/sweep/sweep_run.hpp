@@ -28,7 +28,8 @@ struct SweepPlan {
 };
 
 /// `base` with level key `key` set to `value` (the text a level file would hold): brains shared, compiled
-/// again only when the key sizes their working memory (wm_slots). null and *why on a bad key or value.
+/// again only when the key sizes their working memory (wm_slots) or names one (brain.KIND). null and *why
+/// on a bad key or value, or a brain that does not load.
 std::unique_ptr<game::RunFiles> withLevelKey(const game::RunFiles& base, const std::string& key, const std::string& value,
                                              std::string* why);
 
