@@ -31,6 +31,23 @@ assert len(steps) == len(rows) == s["steps"] and sum(x["runs"] for x in steps) =
 assert len({x["seed"] for x in steps} | {v["seed"]}) == len(steps) + 1, "seeds repeat"
 PY
 
+# Fan-out: every step's sweep as 4 shards through GNU parallel on this machine (--sshlogin :), as over
+# ssh hosts: the same runs on the same seeds, so the same steps and the same tuned value.
+"$deixis" "${tune[@]}" --sshlogin : --shards 4 --out "$root/f" > "$root/f.log" 2>&1 || fail "fan-out tune exited $?: $(tail -3 "$root/f.log")"
+cmp -s "$root/a/steps.jsonl" "$root/f/steps.jsonl" || fail "the fanned-out tune took other steps"
+cmp -s "$root/a/tuned.lvl" "$root/f/tuned.lvl" || fail "the fanned-out tune chose another value"
+python3 -c "import json,sys; a,f=(json.load(open(d+'/summary.json'))['verification'] for d in sys.argv[1:]); assert a==f,(a,f)" \
+  "$root/a" "$root/f" || fail "the fanned-out verification differs"
+[ ! -e "$root/f/fanout/step0" ] || fail "the fan-out left its shards behind"
+
+# Co-op: --players 2 tunes two autopilot heroes' win rate; tune.json and summary.json keep the count.
+rc=0; "$deixis" tune "$level" --param monster_speed --range 1..4 --target 0.5 --runs-per-step 16 --max-runs 48 --jobs 2 \
+  --players 2 --out "$root/p2" > "$root/p2.log" 2>&1 || rc=$?
+[ "$rc" -le 1 ] || fail "a 2-player tune exited $rc: $(tail -2 "$root/p2.log")"
+python3 -c "import json,sys; d=sys.argv[1]; assert json.load(open(d+'/tune.json'))['players']==2; assert json.load(open(d+'/summary.json'))['players']==2" \
+  "$root/p2" || fail "the player count is not kept"
+[ "$(wc -l < "$root/p2/steps.jsonl")" -ge 3 ] || fail "the 2-player tune measured fewer than the three first steps"
+
 # The same arena as a TMX map: the same steps, and tuned.tmx differs from the map in that property only.
 "$deixis" level convert "$level" "$root/arena.tmx" > /dev/null 2>&1 || fail "level convert"
 "$deixis" tune "$root/arena.tmx" "${tune[@]:2}" --out "$root/t" > "$root/t.log" 2>&1 || fail "tune of a TMX map exited $?: $(tail -3 "$root/t.log")"
@@ -78,6 +95,7 @@ bad "'brain.grunt' is not a numeric level key" --param brain.grunt --target 0.5
 bad "outside the range of monster_speed (0..50 in the level schema)" --param monster_speed --range 1..60 --target 0.5
 bad "--target 1.5 is not a win rate" --param monster_speed --target 1.5
 bad "--tolerance 0 is out of range" --param monster_speed --target 0.5 --tolerance 0
+bad "--players: Value 5 not in range 1 to 4" --param monster_speed --target 0.5 --players 5
 bad "--range expects LO..HI" --param monster_speed --range fast --target 0.5
 bad "the range 3..1 is empty" --param monster_speed --range 3..1 --target 0.5
 echo "tune test: ok"
