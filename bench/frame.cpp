@@ -13,6 +13,7 @@
 
 #include "cli/cli_parse.hpp"
 #include "bench.hpp"
+#include "frame_physics.hpp"
 #include "files/gnuplot.hpp"
 #include "scenarios/arena.hpp"
 #include "sim/run_files.hpp"
@@ -40,6 +41,7 @@ struct FrameOptions {
     bool quick = false;
     int runs = 5;             // whole sweeps; each figure reported is the median of its runs
     int heroes = 1;           // heroes in the arena (co-op: the others start next to the first)
+    PhysicsBenchOptions physics;  // the arena and big_horde rows, lod beside baseline
 };
 
 enum Phase { kInput, kSense, kThink, kAct, kPhysics, kMechanics, kHash, kPhaseCount };  // = game::TickPhase
@@ -124,13 +126,7 @@ std::string fmt(double v, const char* f = "%.3f") {
 }
 
 // The issue's targets, checked against one run of the sweep (only those it has the scenarios for).
-struct Target {
-    std::string name;     // JSON key
-    std::string text;     // one line for the table
-    double value = 0, bar = 0;
-    bool met = false;
-    std::vector<double> runs;  // the value in each run of the sweep, when there are several
-};
+using Target = FrameTarget;
 
 // "1k", "100k", "2500": world sizes in target names.
 std::string countName(int n) { return n % 1000 == 0 ? std::to_string(n / 1000) + "k" : std::to_string(n); }
@@ -170,22 +166,20 @@ std::vector<Target> checkTargets(const FrameOptions& o, const std::vector<Result
     return out;
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 // Each target's median over the runs of the sweep, each run's value kept beside it.
-std::vector<Target> medianTargets(const FrameOptions& o, const std::vector<std::vector<Result>>& runs) {
+std::vector<Target> medianTargets(const FrameOptions& o, const std::vector<std::vector<Result>>& runs,
+                                  const std::vector<std::vector<PhysicsRow>>& physicsRuns) {
     std::vector<Target> out;
-    for (const std::vector<Result>& run : runs)
-        for (const Target& t : checkTargets(o, run)) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        std::vector<Target> of = checkTargets(o, runs[r]);
+        if (r < physicsRuns.size())
+            for (Target& t : physicsTargets(o.physics, physicsRuns[r])) of.push_back(std::move(t));
+        for (const Target& t : of) {
             auto at = std::find_if(out.begin(), out.end(), [&](const Target& x) { return x.name == t.name; });
             if (at == out.end()) at = out.insert(out.end(), t);
             at->runs.push_back(t.value);
         }
+    }
     for (Target& t : out) {
         t.value = median(t.runs);
         t.met = t.value <= t.bar;
@@ -291,6 +285,7 @@ std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
         ->check(CLI::Range(1, 4));
     app.add_flag("--json", o.json, "print one JSON object instead of the table");
     app.add_flag("--quick", o.quick, "small scenarios and few ticks, for a smoke test (a few seconds)");
+    addPhysicsOptions(app, o.physics);
     // The same parse (help, one-line usage errors) as the deixis subcommands: users run `./deixis bench`.
     if (const std::optional<int> rc = app::parseCommandLine(app, argc, argv, "bench frame")) return *rc;
     if (o.quick) {
@@ -303,6 +298,13 @@ std::optional<int> parseFrameOptions(int argc, char** argv, FrameOptions& o) {
         unless("--object-sweep", o.objectSweep, std::vector<int>{1000, 4000});
         unless("--sweep-npcs", o.fixedNpcs, 200);
         unless("--runs", o.runs, 1);
+        quickPhysics(app, o.physics);
+    }
+    o.physics.seed = o.seed;
+    o.physics.senseInterval = o.senseInterval;
+    if (const std::optional<std::string> bad = physicsOptionsProblem(o.physics)) {
+        std::fprintf(stderr, "deixis bench frame: %s\n", bad->c_str());
+        return kBenchUsage;
     }
     if (o.ticks < 1 || o.warmup < 0 || o.senseInterval < 1 || o.senseInterval > 64) {
         std::fprintf(stderr, "deixis bench frame: --ticks must be >= 1, --warmup >= 0, --sense-interval 1..64\n");
@@ -360,7 +362,8 @@ std::string jsonList(const std::vector<double>& v) {
     return out + "]";
 }
 
-void printJson(const FrameOptions& o, const std::vector<Result>& results, const std::vector<Target>& targets) {
+void printJson(const FrameOptions& o, const std::vector<Result>& results, const std::vector<PhysicsRow>& physics,
+               const std::vector<Target>& targets) {
     std::string out = "{\"scenarios\":[";
     for (std::size_t i = 0; i < results.size(); ++i) {
         const Result& r = results[i];
@@ -374,7 +377,7 @@ void printJson(const FrameOptions& o, const std::vector<Result>& results, const 
                fmt(r.aiUsPerNpc, "%.6f") + ",\"npcs_alive_at_end\":" + std::to_string(r.liveNpcsEnd) +
                ",\"runs\":{\"total\":" + jsonList(r.runTotals) + ",\"ai_us_per_npc\":" + jsonList(r.runAiUsPerNpc) + "}}";
     }
-    out += "],\"targets\":{";
+    out += "],\"physics\":" + physicsJson(physics) + ",\"targets\":{";
     for (std::size_t i = 0; i < targets.size(); ++i)
         out += (i ? ",\"" : "\"") + targets[i].name + "\":{\"value\":" + fmt(targets[i].value, "%.6f") +
                ",\"bar\":" + fmt(targets[i].bar, "%.3f") + ",\"met\":" + (targets[i].met ? "true" : "false") +
@@ -416,12 +419,16 @@ int runFrameBench(int argc, char** argv) {
     FrameOptions o;
     if (const std::optional<int> rc = parseFrameOptions(argc, argv, o)) return *rc;
     const std::vector<std::vector<Result>> runs = runSweeps(o, planJobs(o));
+    const std::vector<std::vector<PhysicsRow>> physicsRuns = runPhysicsSweeps(o.physics, o.runs);
     const std::vector<Result> results = medianResults(runs);
-    const std::vector<Target> targets = medianTargets(o, runs);
+    const std::vector<PhysicsRow> physics = medianPhysicsRows(physicsRuns);
+    const std::vector<Target> targets = medianTargets(o, runs, physicsRuns);
+    writePhysicsPlot(o.physics, physics, o.outDir);
     if (o.json) {
-        printJson(o, results, targets);
+        printJson(o, results, physics, targets);
         return kBenchOk;
     }
+    printPhysicsTable(o.physics, physics);
     printTable(o, results, targets);
     writeCsvAndPlot(o, results);
     return kBenchOk;

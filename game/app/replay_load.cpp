@@ -84,7 +84,9 @@ std::unique_ptr<game::RunFiles> loadReplayRun(const std::string& file, const std
             std::fprintf(stderr, "%s\n", ai::format(d).c_str());
     }
     if (!load.files) return nullptr;
-    for (const game::Compatibility& c : {game::checkCompatibility(replay.header, load.files->levelBytes),
+    for (const game::Compatibility& c : {game::checkCompatibility(replay.header, load.files->levelBytes,
+                                                                  load.files->level.params.velocityIterations,
+                                                                  load.files->level.params.positionIterations),
                                          game::checkBrains(replay.header, load.files->brainSources)}) {
         if (c.ok) continue;
         if (!force || !c.forcible) {

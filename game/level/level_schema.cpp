@@ -92,6 +92,11 @@ const std::vector<KeySpec>& keySpecs() {
         i("generator_health", &GameParams::generatorHealth, 1, 100000, "bolts to destroy a generator");
         f("block_speed", &GameParams::blockSpeed, 0.5f, 60, "m/s of a sliding ice block");
         f("egg_hatch", &GameParams::eggHatch, 0, 3600, "seconds until an egg hatches a sno-bee");
+        f("lod_radius", &GameParams::lodRadius, 0, 10000,
+          "m; a monster farther than this plus 2 m from every hero leaves the Box2D step and moves on the grid "
+          "(no shoves; bolts and sliding ice pass it) until it comes within this radius again (0 = off; see \"Simulation level of detail\")");
+        i("velocity_iterations", &GameParams::velocityIterations, 1, 20, "Box2D solver velocity iterations per tick");
+        i("position_iterations", &GameParams::positionIterations, 1, 20, "Box2D solver position iterations per tick");
         return s;
     }();
     return specs;

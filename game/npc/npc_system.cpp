@@ -231,6 +231,13 @@ void NpcSystem::fanOut(const World& world, const std::function<void(int)>& job) 
     for (int part = 0; part < pool_->threads(); ++part) job(part);
 }
 
+TaskPool* NpcSystem::pool() const {
+    int live = 0;
+    for (const auto& p : kinds_)
+        if (p) live += p->live;
+    return pool_->threads() > 1 && live >= options_.minParallelNpcs ? pool_.get() : nullptr;
+}
+
 void NpcSystem::think(const World& world) {
     fanOut(world, [&](int part) { thinkRange(part); });
 }

@@ -2,6 +2,7 @@
 #include "render/npc_overlay.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 #include <string>
@@ -20,6 +21,19 @@ Colour slotColour(game::EntityKind kind) {
         case game::EntityKind::Key: return {1.0f, 0.85f, 0.2f, 0.9f};
         case game::EntityKind::Block: return {0.55f, 0.85f, 1.0f, 0.9f};
         default: return {0.8f, 0.8f, 0.8f, 0.6f};
+    }
+}
+
+constexpr Colour kLodText{0.6f, 0.6f, 0.6f, 0.55f};
+
+/// Every other segment of a 16-gon: a dashed ring, unlike the solid lines of working memory.
+void drawLodRing(Renderer& renderer, Point centre, float radius) {
+    constexpr Colour kLodRing{0.7f, 0.7f, 0.7f, 0.6f};
+    constexpr int kSides = 16;
+    for (int k = 0; k < kSides; k += 2) {
+        const float a0 = 6.2831853f * static_cast<float>(k) / kSides, a1 = 6.2831853f * static_cast<float>(k + 1) / kSides;
+        renderer.addLine({centre.x + radius * std::cos(a0), centre.y + radius * std::sin(a0)},
+                         {centre.x + radius * std::cos(a1), centre.y + radius * std::sin(a1)}, kLodRing);
     }
 }
 
@@ -66,6 +80,13 @@ void drawNpcOverlay(const game::Simulation& sim, Renderer& renderer, const Overl
             label = game::monsterKindName(m.monsterKind);
         }
         label += " #" + std::to_string(r.index);  // the id --trace takes
+        if (m.flags & game::kFlagLod) {
+            // Out of the Box2D step (lod_radius): a dashed grey ring around the body and a dim label,
+            // so the overlay shows where the level of detail begins.
+            drawLodRing(renderer, centre, m.radius + 0.12f);
+            renderer.addCallout(centre, m.radius, label + " lod", kLodText);
+            continue;
+        }
         renderer.addCallout(centre, m.radius, label, (m.flags & game::kFlagAfraid) ? palette::kIce : palette::kHudText);
     }
 }

@@ -125,8 +125,8 @@ ReplayHeader makeHeader(const Simulation& sim, std::string levelPath, std::strin
     h.brains = std::move(brains);
     h.seed = world.params().seed;
     h.tickRate = kTickRate;
-    h.velocityIterations = kVelocityIterations;
-    h.positionIterations = kPositionIterations;
+    h.velocityIterations = static_cast<std::uint16_t>(world.params().velocityIterations);
+    h.positionIterations = static_cast<std::uint16_t>(world.params().positionIterations);
     return h;
 }
 
@@ -371,7 +371,8 @@ std::string comparableBuildId(std::string_view buildId) {
     return id;
 }
 
-Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBytes) {
+Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBytes, int velocityIterations,
+                                 int positionIterations) {
     Compatibility c;
     auto refuse = [&](bool forcible, std::string message) {
         if (!c.ok) return;
@@ -385,12 +386,11 @@ Compatibility checkCompatibility(const ReplayHeader& h, std::string_view levelBy
         refuse(true, "recorded with Box2D " + std::to_string(h.box2dMajor) + "." + std::to_string(h.box2dMinor) + "." +
                          std::to_string(h.box2dRevision) + ", this build uses " + std::to_string(b2_version.major) +
                          "." + std::to_string(b2_version.minor) + "." + std::to_string(b2_version.revision));
-    if (h.tickRate != kTickRate || h.velocityIterations != kVelocityIterations ||
-        h.positionIterations != kPositionIterations)
+    if (h.tickRate != kTickRate || h.velocityIterations != velocityIterations || h.positionIterations != positionIterations)
         refuse(false, "recorded at " + std::to_string(h.tickRate) + " Hz with " + std::to_string(h.velocityIterations) +
                           "/" + std::to_string(h.positionIterations) + " solver iterations, this build runs " +
-                          std::to_string(kTickRate) + " Hz with " + std::to_string(kVelocityIterations) + "/" +
-                          std::to_string(kPositionIterations));
+                          std::to_string(kTickRate) + " Hz with " + std::to_string(velocityIterations) + "/" +
+                          std::to_string(positionIterations));
     if (const std::uint64_t now = contentHash(levelBytes); now != h.levelHash)
         refuse(true, "level " + ai::printable(h.levelPath) + " has changed since recording (content hash " + hashHex(now) +
                          ", recorded " + hashHex(h.levelHash) + ")");

@@ -38,7 +38,7 @@ std::uint64_t Simulation::tickPlayers(const PlayerInputs& inputs, TickObserver* 
     done(TickPhase::Think);
     npcs_->act(*world_);        // arbitration -> steering, loot, broken ice
     done(TickPhase::Act);
-    world_->physics();          // pending spawns and kills, b2World::Step
+    world_->physics(npcs_->pool());  // level of detail, b2World::Step
     done(TickPhase::Physics);
     world_->mechanics();        // contacts, damage, pickups, doors, sliding ice, timers, the outcome
     npcs_->track(*world_);      // the tick's births and deaths, from the world's events

@@ -4,6 +4,7 @@ add_library(deixis_world STATIC
   entity_table.cpp                              # entities: columns, side rows, rosters, the hash cache
   physics_bridge.cpp                            # everything Box2D knows
   rules_hero.cpp rules_damage.cpp rules_pickups.cpp rules_doors.cpp rules_generators.cpp rules_ice.cpp
+  rules_lod.cpp                                 # simulation level of detail: far monsters off the step
   events.cpp grid.cpp static_index.cpp)
 # Published headers in include/world/ (what other folders may use); the rest of this folder is private.
 target_include_directories(deixis_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -260,6 +260,7 @@ void PhysicsBridge::detach(std::uint32_t i) {
         body_[i] = nullptr;
         return;
     }
+    if (entities_.moving(i)) return;  // a monster out of the step: no body, no chunk membership
     if (!entityKindDef(entities_.kind(i)).solid) return;
     SolidChunk& chunk = chunks_[chunkAt(entities_.position(i))];
     chunk.solids.erase(std::find(chunk.solids.begin(), chunk.solids.end(), i));
@@ -288,7 +289,21 @@ void PhysicsBridge::setVelocity(std::uint32_t i, Vec2 velocity) {
     if (i < body_.size() && body_[i] && body_[i]->GetType() == b2_dynamicBody) {
         body_[i]->SetLinearVelocity(toB2(velocity));
         entities_.syncMover(i, entities_.position(i), velocity);
+    } else if (i < body_.size() && !body_[i] && entities_.moving(i) && entities_.kind(i) == EntityKind::Monster) {
+        entities_.syncMover(i, entities_.position(i), velocity);  // out of the step: the table is its body
     }
+}
+
+void PhysicsBridge::leaveStep(std::uint32_t i) {
+    if (!inStep(i)) return;
+    world_->DestroyBody(body_[i]);
+    body_[i] = nullptr;
+}
+
+void PhysicsBridge::rejoinStep(std::uint32_t i) {
+    if (inStep(i) || !entities_.moving(i)) return;
+    attach(i);  // a body at the table position, as at birth
+    body_[i]->SetLinearVelocity(toB2(entities_.velocity(i)));
 }
 
 void PhysicsBridge::applyForce(std::uint32_t i, Vec2 force) {
@@ -334,7 +349,7 @@ void PhysicsBridge::activateNearMovers(std::uint32_t tick, float margin) {
     const std::uint32_t until = tick + kActivationLinger;
     const auto nx = static_cast<std::uint32_t>(chunksX_);
     for (const std::uint32_t i : entities_.movers()) {
-        if (entities_.kind(i) == EntityKind::Block) continue;
+        if (entities_.kind(i) == EntityKind::Block || !body_[i]) continue;  // out of the step: the grid is its wall
         const Vec2 p = entities_.position(i);
         const float r = entities_.radius(i) + margin;
         const ChunkRange near = chunksIn({p.x - r, p.y - r}, {p.x + r, p.y + r});
@@ -354,14 +369,14 @@ void PhysicsBridge::step(std::uint32_t tick, float margin, const std::vector<std
     listener_->events.clear();
     for (const std::uint32_t h : heroes)
         if (h < body_.size() && body_[h]) stepStart_[h] = body_[h]->GetTransform();
-    world_->Step(kTickSeconds, kVelocityIterations, kPositionIterations);
+    world_->Step(kTickSeconds, params_.velocityIterations, params_.positionIterations);
     if (forcesApplied_) {
         world_->ClearForces();
         forcesApplied_ = false;
     }
     // Positions are copied as Box2D reports them, so queries compute bit-identical distances.
     for (const std::uint32_t i : entities_.movers())
-        entities_.syncMover(i, fromB2(body_[i]->GetPosition()), fromB2(body_[i]->GetLinearVelocity()));
+        if (body_[i]) entities_.syncMover(i, fromB2(body_[i]->GetPosition()), fromB2(body_[i]->GetLinearVelocity()));
 }
 
 const std::vector<ContactPair>& PhysicsBridge::contacts() {

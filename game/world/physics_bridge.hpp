@@ -82,14 +82,22 @@ public:
     /// table position (back onto its chunk body). The table's moving flag follows.
     void startSliding(std::uint32_t block, Vec2 velocity);
     void stopSliding(std::uint32_t block);
+    /// Simulation level of detail (physics_lod.cpp decides when): a monster leaves the step (its body
+    /// goes; it stays a mover of the table, which the world then moves on the grid) or rejoins it (a
+    /// body again, at its table position and velocity). Bodies are destroyed rather than disabled:
+    /// Box2D 2.4's step walks every body in its list, enabled or not.
+    void leaveStep(std::uint32_t monster);
+    void rejoinStep(std::uint32_t monster);
+    bool inStep(std::uint32_t i) const { return i < body_.size() && body_[i]; }
 
     /// Velocity and force of a dynamic body (hero, monsters); others ignore them. setVelocity also
-    /// writes the table.
+    /// writes the table (and is all a monster out of the step gets; it feels no forces).
     void setVelocity(std::uint32_t i, Vec2 velocity);
     void applyForce(std::uint32_t i, Vec2 force);
     /// Activates the chunks near movers, remembers each hero's transform (pickups are tested there:
-    /// see overlapsAtStepStart), steps b2World(1/60, 8, 3), then copies the movers' positions and
-    /// velocities back into the table.
+    /// see overlapsAtStepStart), steps b2World(1/60) with the level's iterations (8, 3 by default),
+    /// then copies the movers' positions and velocities back into the table (those out of the step
+    /// are the world's to move).
     void step(std::uint32_t tick, float activationMargin, const std::vector<std::uint32_t>& heroes);
 
     /// The begin-contacts of the last step, sorted by the pair of ids (so the order never depends on

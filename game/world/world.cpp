@@ -149,10 +149,12 @@ int World::playerAt(std::uint32_t index) const {
     return -1;
 }
 
-void World::physics() {
+void World::physics(TaskPool* pool) {
     assertUnlocked();
     WorldState& w = *state_;
+    rules::updateLod(w, pool);
     w.physics.step(w.tick, activationMargin(w.params), w.heroSlots());
+    rules::moveLodMonsters(w, pool);
     for (const std::uint32_t i : entities_.movers())  // sliding ice has its own list
         if (entities_.kind(i) != EntityKind::Block) w.index.moving.move(i, entities_.position(i).x, entities_.position(i).y);
 }

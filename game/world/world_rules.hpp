@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "core/task_pool.hpp"
 #include "core/tick_input.hpp"
 #include "world_state.hpp"
 
@@ -38,6 +39,15 @@ void updateTimers(WorldState& w);
 void pushBlock(WorldState& w, HeroRow& hero);
 /// Sliding blocks crush monsters and eggs, stop at walls, other blocks or a hero.
 void updateBlocks(WorldState& w);
+
+// rules_lod.cpp: simulation level of detail (lod_radius; docs/architecture.md, "Simulation level of detail").
+/// Before the step: monsters beyond lod_radius + kLodHysteresis of every hero leave it (kFlagLod),
+/// those within lod_radius rejoin it. Does nothing when lod_radius is 0. With a pool the distances
+/// are measured in its parts; the bodies change on this thread, in slot order.
+void updateLod(WorldState& w, TaskPool* pool);
+/// After the step: every monster out of it moves by its velocity, stopped by the grid (each writes
+/// only its own row, so the pool's parts split the movers).
+void moveLodMonsters(WorldState& w, TaskPool* pool);
 
 /// The 4-way direction (E, N, W, S) nearest to a facing vector; horizontal wins ties.
 Direction cardinal(Vec2 facing);

@@ -46,6 +46,7 @@ struct RuleScratch {
     std::vector<std::uint32_t> touching;
     std::vector<EntityId> ids;
     std::vector<Neighbor> near;
+    std::vector<std::uint8_t> lodChange;  // updateLod: per mover, 1 leave the step, 2 rejoin it, else 0
 };
 
 /// The state of one world, shared by its rooms: the facade (world.cpp), the queries, the rules

@@ -3,6 +3,7 @@
 
 #include "files/named_path.hpp"
 #include "harness.hpp"
+#include "level/level_schema.hpp"
 #include "level/level.hpp"
 
 namespace deixis::fuzz {
@@ -25,8 +26,9 @@ std::string describeLevel(const game::Level& l) {
     }
     for (std::size_t k = 0; k < l.brains.size(); ++k)
         out += '\n' + l.brains[k] + ' ' + std::to_string(l.brainPos[k].line) + ':' + std::to_string(l.brainPos[k].col);
-    // GameParams is 4-byte numbers and one trailing u64, without padding: its bytes are its values.
-    out.append(reinterpret_cast<const char*>(&l.params), sizeof l.params);
+    // GameParams key by key, as the level writers see it (every value that differs from its default);
+    // its bytes would include padding.
+    for (const auto& [key, value] : game::headerValues(l)) out += '\n' + key + '=' + value;
     for (const std::string& d : l.dependencies) out += '\n' + d;
     return out;
 }

@@ -65,6 +65,9 @@ struct GameParams {
     int generatorHealth = 5;           // generator_health: bolts to destroy a generator
     float blockSpeed = 10.0f;          // block_speed: m/s of a sliding ice block
     float eggHatch = 12.0f;            // egg_hatch: seconds until an egg hatches a sno-bee
+    float lodRadius = 0.0f;            // lod_radius: m; monsters farther from every hero move without Box2D (0 = off)
+    int velocityIterations = 8;        // velocity_iterations: Box2D solver velocity iterations per step
+    int positionIterations = 3;        // position_iterations: Box2D solver position iterations per step
     std::uint64_t seed = 1;            // seed: the world RNG seed
 
     bool operator==(const GameParams&) const = default;

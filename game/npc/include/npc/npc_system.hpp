@@ -140,6 +140,9 @@ public:
     const NpcPopulation* population(MonsterKind kind) const { return kinds_[static_cast<std::size_t>(kind)].get(); }
     /// Parts of the NPC phases that ran on worker threads so far (0 with one thread or few NPCs).
     std::uint64_t workerParts() const { return pool_->workerParts(); }
+    /// The NPC phases' threads, lent to the world's physics (level of detail) between act and mechanics;
+    /// null below minParallelNpcs live NPCs, where waking the workers costs more than the work.
+    TaskPool* pool() const;
 
 private:
     /// Per-part scratch of the parallel phases (no allocation per tick in steady state).

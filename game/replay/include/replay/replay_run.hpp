@@ -170,7 +170,10 @@ struct Compatibility {
 };
 /// Compares the replay's header with this build (build id ignoring sanitizers, Box2D version, tick
 /// rate, iterations) and with the level bytes found on disk.
-Compatibility checkCompatibility(const ReplayHeader& header, std::string_view levelBytes);
+/// The iterations are the level's (velocity_iterations, position_iterations; the defaults when the
+/// level is not at hand).
+Compatibility checkCompatibility(const ReplayHeader& header, std::string_view levelBytes,
+                                 int velocityIterations = kVelocityIterations, int positionIterations = kPositionIterations);
 /// Compares the replay's brain stamps with the brain files found now (forcible when they differ).
 Compatibility checkBrains(const ReplayHeader& header, const std::vector<BrainSource>& brains);
 /// The build id with the parts that do not change floating-point results removed ("+san").

@@ -9,8 +9,8 @@ namespace deixis::game {
 
 inline constexpr int kTickRate = 60;                     // ticks per second, fixed
 inline constexpr float kTickSeconds = 1.0f / kTickRate;  // one tick of game time
-inline constexpr int kVelocityIterations = 8;            // Box2D solver iterations, fixed for determinism
-inline constexpr int kPositionIterations = 3;
+inline constexpr int kVelocityIterations = 8;            // Box2D solver iterations: the defaults of the level keys
+inline constexpr int kPositionIterations = 3;            // velocity_iterations and position_iterations
 
 struct Vec2 {
     float x = 0, y = 0;
@@ -48,6 +48,10 @@ inline constexpr std::uint32_t kFlagPowered = 1u << 1;   // the hero while a pot
 inline constexpr std::uint32_t kFlagCarrying = 1u << 2;  // a monster holding loot (thieves; dropped on death)
 inline constexpr std::uint32_t kFlagAfraid = 1u << 3;    // a monster currently fleeing (set by the NPC system)
 inline constexpr std::uint32_t kFlagHurt = 1u << 4;      // took damage this tick (display flash)
+inline constexpr std::uint32_t kFlagLod = 1u << 5;       // a monster out of the Box2D step, moving on the grid (lod_radius)
+/// A monster leaves the Box2D step beyond lod_radius + this from every hero and rejoins within lod_radius:
+/// the gap keeps one at the edge from flickering in and out (each change makes or destroys a body).
+inline constexpr float kLodHysteresis = 2.0f;
 
 /// How the run stands. Anything but Running is final.
 enum class Outcome : std::uint8_t { Running, Completed, Died, TimeUp };

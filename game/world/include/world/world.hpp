@@ -18,6 +18,8 @@
 
 namespace deixis::game {
 
+class TaskPool;
+
 struct WorldState;
 
 /// Targets of the shared grid distance fields (World::field). One BFS per target, rebuilt lazily.
@@ -51,7 +53,11 @@ public:
     void beginTick();                  // forgets the last tick's events
     void applyInput(TickInput input);  // player 1's velocity, facing, firing, pushing
     void applyInputs(const PlayerInputs& inputs);  // every living hero's, in player order
-    void physics();                    // b2World::Step(1/60, 8, 3), the movers read back
+    /// Level of detail, b2World::Step(1/60, the level's iterations), the movers read back. With a pool,
+    /// the level of detail's per-monster work (distances, moves on the grid) runs in its parts; what
+    /// makes or destroys bodies stays on this thread, in slot order, so any thread count gives the same
+    /// hashes.
+    void physics(TaskPool* pool = nullptr);
     void mechanics();                  // contacts, damage, pickups, doors, sliding ice, timers, the
                                        // outcome; then the tick's births; then tickCount + 1
     /// Everything that happened since beginTick (at tick 0: the level's own spawns), in order.
