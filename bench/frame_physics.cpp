@@ -324,10 +324,11 @@ void writePhysicsPlot(const PhysicsBenchOptions& o, const std::vector<PhysicsRow
        << "plot " << d << " u 1:6 w lp lw 2 t 'lod', '' u 1:7 w lp dt 2 t 'baseline', 50 w l dt 3 t 'target 50%'\n"
        << "unset multiplot\n";
     std::string error;
+    // On stderr: with --json, stdout holds the JSON object alone.
     if (game::runGnuplot(gp.str(), o.plot, &error))
-        std::printf("wrote %s\n", o.plot.c_str());
+        std::fprintf(stderr, "wrote %s and %s\n", o.plot.c_str(), dat.c_str());
     else
-        std::printf("no plot %s: %s\n", o.plot.c_str(), error.c_str());
+        std::fprintf(stderr, "no plot %s: %s\n", o.plot.c_str(), error.c_str());
 }
 
 }  // namespace deixis::bench

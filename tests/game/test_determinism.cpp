@@ -124,3 +124,24 @@ TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[det
     INFO("final hash 0x" << std::hex << h);
     CHECK(h == 0x21f71dcf95ab5fecull);  // struck/1: grunts and sno-bees attack through the melee; routes round walls
 }
+
+TEST_CASE("with level of detail, a fixed scenario reaches a committed hash in every build type", "[determinism][lod]") {
+    // The dungeon with lod_radius 10: monsters leave the Box2D step and rejoin it as the hero walks.
+    // Release and Debug must agree here too (the moves on the grid are floats like Box2D's).
+    Level level = shipped("levels/dungeon.lvl");
+    level.params.lodRadius = 10.0f;
+    auto sim = testing::thinking(level);
+    std::uint64_t h = 0;
+    int changes = 0;
+    bool wasLod = false;
+    for (const TickInput& in : scriptedInputs(600, 99)) {
+        h = sim->tick(in);
+        const std::uint32_t m = testing::firstOf(sim->world(), EntityKind::Monster);
+        const bool lod = m != EntityId::kNone && (sim->world().entity(m).flags & kFlagLod) != 0;
+        changes += lod != wasLod;
+        wasLod = lod;
+    }
+    INFO("final hash 0x" << std::hex << h);
+    CHECK(changes > 0);
+    CHECK(h == 0x8ff4f9531e0831dcull);  // lod_radius 10 on the dungeon: the level of detail as first built
+}
