@@ -208,6 +208,15 @@ deixis_cli_test(replay.verify_fresh_process EXIT 0 STDOUT_RE "^verified [0-9]+ t
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify)
 deixis_cli_test(replay.verify_script EXIT 0 STDOUT_RE "^verified 300 ticks, 5 checkpoints"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/script.replay --verify)
+# A level with level of detail and its own solver iterations (lod_radius, velocity_iterations,
+# position_iterations): recorded on one thread, it verifies on two (the header carries the iterations).
+configure_file(${PROJECT_SOURCE_DIR}/tests/replays/lod_room.lvl ${DEIXIS_REPLAY_OUT}/lod_room.lvl COPYONLY)
+deixis_cli_test(replay.lod_record EXIT 0 STDOUT_RE "recorded 600 ticks of .*lod_room.lvl"
+                COMMAND ${DEIXIS_BIN} record ${DEIXIS_REPLAY_OUT}/lod_room.lvl --autopilot --ticks 600
+                        --out ${DEIXIS_REPLAY_OUT}/lod_room.replay)
+deixis_cli_test(replay.lod_verify_two_threads EXIT 0 STDOUT_RE "^verified 600 ticks"
+                COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/lod_room.replay --verify --threads 2)
+set_tests_properties(replay.lod_verify_two_threads PROPERTIES DEPENDS replay.lod_record)
 # Drawing frames during playback reads a const world: every hash still matches.
 deixis_cli_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify --render ${DEIXIS_REPLAY_OUT}/frames --every 100)

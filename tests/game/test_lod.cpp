@@ -7,6 +7,7 @@
 
 #include "scenarios/arena.hpp"
 #include "sim_fixture.hpp"
+#include "tiled_fixture.hpp"
 
 namespace deixis::game {
 namespace {
@@ -144,6 +145,22 @@ TEST_CASE("lod: the same hashes on 1 and 2 threads, and the level of detail is i
     }
     // The same arena without level of detail (and with today's iterations) is another run.
     CHECK(arenaHashes(0.0f, 1, 2).back() != one[1]);
+}
+
+TEST_CASE("lod: lod_radius and the solver iterations are level keys and Tiled map properties", "[lod][level]") {
+    const LevelParse bad = parseLevel("lod_radius = -1\nvelocity_iterations = 0\nmap:\n###\n#@#\n###\n", "bad.lvl");
+    REQUIRE(bad.diagnostics.size() >= 2);
+    CHECK_THAT(ai::format(bad.diagnostics[0]), Catch::Contains("bad.lvl:1:") && Catch::Contains("0..10000"));
+    CHECK_THAT(ai::format(bad.diagnostics[1]), Catch::Contains("bad.lvl:2:") && Catch::Contains("1..20"));
+    CHECK_FALSE(bad.level);
+    const Level tmx = testing::tiledLevel(testing::tmxMap({{"######", "#@.$g#", "#..kX#", "######"}},
+                                                          "  <property name=\"lod_radius\" type=\"float\" value=\"12.5\"/>\n"
+                                                          "  <property name=\"position_iterations\" type=\"int\" value=\"2\"/>\n"),
+                                          "lod.tmx");
+    CHECK(tmx.params.lodRadius == 12.5f);
+    CHECK(tmx.params.positionIterations == 2);
+    CHECK(tmx.params.velocityIterations == kVelocityIterations);
+    CHECK(Level{}.params.lodRadius == 0.0f);  // off unless a level asks
 }
 
 }  // namespace
