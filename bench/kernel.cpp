@@ -140,7 +140,15 @@ int runKernelBench(int argc, char** argv) {
     report.goalSpec.slots = o.spec.slots;
     report.goalSpec.seed = o.spec.seed;
     report.goalSpec.repetitions = o.repetitions;
-    report.rows = runProjectEngines(o, w, cw, report.disagreeWithNaive);
+    // What the goals read: the only derived predicates batched (and end_to_end) write back to memory.
+    const std::vector<int> keep =
+        goalReads(remapNetwork(endToEndNetwork(w, report.goalSpec), cw.reg, static_cast<int>(cw.brain.spec.predicates.size())));
+    progress("floor (the same lane operations in L1)");
+    report.rows.push_back(runFloor(o, cw));
+    std::vector<Row> project = runProjectEngines(o, w, cw, keep, report.disagreeWithNaive);
+    report.rows.insert(report.rows.end(), project.begin(), project.end());
+    report.keptPredicates = static_cast<int>(keep.size());
+    report.scratchBytes = ai::BatchedExecutor(cw.brain.program, 1, o.spec.slots, keep).scratchBytes();
     progress("end to end (sensors, closure, goals, slots)");
     report.rows.push_back(runEndToEnd(o, w, cw, report.goalSpec));
     if (o.peers) runPeers(o, w, report.goalSpec, report.rows);

@@ -59,10 +59,18 @@ struct SensorColumns {
 };
 SensorColumns sensorColumns(const Workload& w);
 
-/// batched (with its three input paths), scalar and naive, each verified against the reference.
-/// disagreeWithNaive: project NPCs whose closure differs from naive's (last tick).
+/// batched (writing back only `keep`, the derived predicates the goals read; with its three input paths),
+/// batched_all (writing back every predicate), scalar and naive, each verified against the reference: every
+/// predicate an engine returns, every NPC tick. disagreeWithNaive: NPCs whose closure (batched_all's)
+/// differs from naive's (last tick).
 std::vector<Row> runProjectEngines(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw,
-                                   int& disagreeWithNaive);
+                                   const std::vector<int>& keep, int& disagreeWithNaive);
+
+/// The floor: the closure's lane operations on data that stays in L1 (kernel_floor.cpp says how).
+Row runFloor(const KernelOptions& o, const CompiledWorkload& cw);
+
+/// Every predicate a goal network reads (goals, their preconditions, assertions' conditions), ascending.
+std::vector<int> goalReads(const ai::GoalNetworkSpec& spec);
 
 /// The end-to-end network: the goal case's shape over the workload's predicates (sensors = base predicates,
 /// goal i = a derived predicate spread over the strata). Workload indices (for references and peers).
@@ -82,6 +90,8 @@ struct KernelReport {
     GoalCaseSpec goalSpec;
     GoalCaseResult goals;
     std::size_t ruleBytes = 0, wmBytes = 0, small30Bytes = 0;
+    std::size_t scratchBytes = 0;  // the executor's per-thread scratch (kept in L1)
+    int keptPredicates = 0;        // predicates batched writes back (what the goals read)
     double loadAverage = -1;
 };
 
@@ -96,6 +106,9 @@ struct Target {
     bool met = false;
 };
 std::vector<Target> kernelTargets(const KernelReport& r);
+
+/// The SSE/AVX/FMA flags of /proc/cpuinfo (empty where there is none), for the report.
+std::string cpuVectorExtensions();
 
 /// Whether any engine was wrong (exit 1) or failed to run (exit 1, after printing what).
 bool anyWrong(const KernelReport& r);

@@ -22,6 +22,21 @@ ai::GoalNetworkSpec endToEndNetwork(const Workload& w, const GoalCaseSpec& shape
     return remapNetwork(goalCaseNetwork(s), map, w.predicateCount());
 }
 
+std::vector<int> goalReads(const ai::GoalNetworkSpec& spec) {
+    std::vector<int> out;
+    for (const ai::GoalPredicateSpec& g : spec.goals) {
+        out.push_back(g.predicate);
+        for (const ai::Precondition& c : g.preconditions) out.push_back(c.predicate);
+    }
+    for (const ai::GoalAssertionSpec& a : spec.assertions) {
+        out.push_back(a.predicate);
+        if (a.whenPredicate >= 0) out.push_back(a.whenPredicate);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
 namespace {
 
 // The path a host runs every tick, in the game's order (NpcSystem: a sense phase, then a think phase):
@@ -41,8 +56,9 @@ struct Path {
     std::vector<int> allPredicates;       // beyond 8 slots: what copyMasks copies for the goals
     std::vector<ai::RuleMask> rows;
 
-    Path(const Workload& work, const CompiledWorkload& cw, const ai::GoalNetwork& network)
-        : w(work), reg(cw.reg), exec(cw.brain.program, work.spec.npcs, work.spec.slots), net(network),
+    // The executor writes back what the goals read (keep), nothing else of the closure.
+    Path(const Workload& work, const CompiledWorkload& cw, const ai::GoalNetwork& network, const std::vector<int>& keep)
+        : w(work), reg(cw.reg), exec(cw.brain.program, work.spec.npcs, work.spec.slots, keep), net(network),
           lastUsed(randomRecency(work.spec.npcs, work.spec.slots, work.spec.seed)),
           choices(static_cast<std::size_t>(work.spec.npcs) * static_cast<std::size_t>(network.behaviorCount())) {
         if (exec.laneBytes() != 1) {
@@ -111,18 +127,19 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
     row.r.engine = "end_to_end";
     row.npcs = o.spec.npcs;
     const ai::GoalNetworkSpec reference = endToEndNetwork(w, shape);
-    const ai::GoalNetworkBuild built =
-        ai::GoalNetwork::build(remapNetwork(reference, cw.reg, static_cast<int>(cw.brain.spec.predicates.size())));
+    const ai::GoalNetworkSpec remapped = remapNetwork(reference, cw.reg, static_cast<int>(cw.brain.spec.predicates.size()));
+    const ai::GoalNetworkBuild built = ai::GoalNetwork::build(remapped);
     if (!built.network) {
         row.r.error = "end to end: GoalNetwork::build failed" +
                       (built.diagnostics.empty() ? std::string() : ": " + ai::format(built.diagnostics.front()));
         return row;
     }
     row.r.method = "sense phase: setMasks (a call per sensor column) of each 512-NPC block just sensed; think phase, "
-                   "per block: BatchedExecutor::run + GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
+                   "per block: BatchedExecutor::run (writing back only the predicates the goals read) + "
+                   "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
                    " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
                    "behavior's slot";
-    Path path(w, cw, *built.network);
+    Path path(w, cw, *built.network, goalReads(remapped));
     const int blocks = path.exec.blocks();
     long active = 0;
     for (int t = 0; t < w.spec.ticks; ++t) {  // warm-up pass, checked

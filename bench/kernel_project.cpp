@@ -19,10 +19,12 @@ constexpr double kItemNs = 50e3;        // shortest measured item (see measurePr
 // Runs one project engine: `load(tick)` writes the inputs of every NPC, `run()` computes the closure,
 // `derived(npc, p)` reads a result. Verifies every NPC of every tick against the reference, then
 // times `repetitions` (or more) passes over all ticks and keeps each tick's best.
+// `returned` (workload predicate index -> 1) limits the check to the predicates the engine hands back
+// (null: all derived ones).
 template <class Load, class Run, class Derived>
 Row measureProject(const std::string& engine, const std::string& method, const Workload& w, int npcs,
                    int repetitions, Load&& load, Run&& run, Derived&& derived,
-                   std::vector<std::vector<std::uint64_t>>* keep = nullptr) {
+                   std::vector<std::vector<std::uint64_t>>* keep = nullptr, const std::vector<char>* returned = nullptr) {
     Row row;
     row.r.engine = engine;
     row.r.method = method;
@@ -38,6 +40,7 @@ Row measureProject(const std::string& engine, const std::string& method, const W
             referenceClosure(w, t, n, ref);
             bool same = true;
             for (int p = w.spec.basePredicates; p < w.predicateCount(); ++p) {
+                if (returned && !(*returned)[static_cast<std::size_t>(p)]) continue;
                 const std::uint64_t got = derived(n, p);
                 if (got != ref[static_cast<std::size_t>(p)]) same = false;
                 if (keep) (*keep)[static_cast<std::size_t>(t * npcs + n)].push_back(got);
@@ -123,9 +126,11 @@ std::pair<double, double> hotInput(const KernelOptions& o, const CompiledWorkloa
     return {best.wall() / npcTicks, best.cpu() / npcTicks};
 }
 
-// batched: every NPC in one predicate-major executor. Its inputs go in a column per call (setMasks, the
-// row's input figure); the other two ways a host can write them are timed on the same data too.
-Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw, ai::BatchedExecutor& batched) {
+// batched: every NPC in one predicate-major executor that writes back only what the goals read (keep).
+// Its inputs go in a column per call (setMasks, the row's input figure); the other two ways a host can
+// write them are timed on the same data too.
+Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw, ai::BatchedExecutor& batched,
+               const std::vector<int>& keep) {
     const int npcs = o.spec.npcs;
     const int base = o.spec.basePredicates;
     const std::vector<int>& reg = cw.reg;
@@ -138,12 +143,16 @@ Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload
                 batched.setMasks(reg[static_cast<std::size_t>(p)], b * kBlock, std::span<const ai::RuleMask>(columns.column(t, b, p), count));
         }
     };
+    std::vector<char> returned(static_cast<std::size_t>(w.predicateCount()), 0);
+    for (int p = 0; p < w.predicateCount(); ++p)
+        returned[static_cast<std::size_t>(p)] = std::binary_search(keep.begin(), keep.end(), reg[static_cast<std::size_t>(p)]) ? 1 : 0;
     Row row = measureProject(
         "batched",
         "ai::BatchedExecutor, all NPCs in " + std::to_string(ai::BatchedExecutor::kBatchBlock) +
-            "-NPC predicate-major blocks; input: setMasks, one call per sensor column of a block just sensed",
+            "-NPC predicate-major blocks, each closure in an L1 scratch, writing back the " + std::to_string(keep.size()) +
+            " predicates the goals read (each verified); input: setMasks, one call per sensor column of a block just sensed",
         w, npcs, o.repetitions, bulk, [&] { batched.run(); },
-        [&](int n, int p) { return batched.mask(n, reg[static_cast<std::size_t>(p)]); });
+        [&](int n, int p) { return batched.mask(n, reg[static_cast<std::size_t>(p)]); }, nullptr, &returned);
     // The load above read the columns of a whole tick, 20 MB over the ticks: as often from memory as from
     // the shared cache. Reported, but the row's figure is the API's cost on masks just sensed.
     row.parts.emplace_back("input_cold_ns_per_npc_tick", row.inputNs);
@@ -170,6 +179,25 @@ Row batchedRow(const KernelOptions& o, const Workload& w, const CompiledWorkload
             for (int p = 0; p < base; ++p) batched.setMask(n, reg[static_cast<std::size_t>(p)], w.baseMask(t, n, p));
     }));
     return row;
+}
+
+// batched_all: the same executor writing back every predicate (as the game's NpcSystem builds it):
+// every derived mask of every NPC verified, and the cost of streaming all of them out.
+Row batchedAllRow(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw, ai::BatchedExecutor& batched) {
+    const SensorColumns columns = sensorColumns(w);
+    constexpr int kBlock = ai::BatchedExecutor::kBatchBlock;
+    const std::vector<int>& reg = cw.reg;
+    return measureProject(
+        "batched_all", "ai::BatchedExecutor writing back every predicate's mask; input as batched", w, o.spec.npcs,
+        o.repetitions,
+        [&](int t) {
+            for (int b = 0; b < batched.blocks(); ++b) {
+                const std::size_t count = static_cast<std::size_t>(std::min(kBlock, o.spec.npcs - b * kBlock));
+                for (int p = 0; p < o.spec.basePredicates; ++p)
+                    batched.setMasks(reg[static_cast<std::size_t>(p)], b * kBlock, std::span<const ai::RuleMask>(columns.column(t, b, p), count));
+            }
+        },
+        [&] { batched.run(); }, [&](int n, int p) { return batched.mask(n, reg[static_cast<std::size_t>(p)]); });
 }
 
 // scalar: one NPC at a time over its own register file (the host owns the state, as the API allows).
@@ -271,14 +299,17 @@ SensorColumns sensorColumns(const Workload& w) {
 }
 
 std::vector<Row> runProjectEngines(const KernelOptions& o, const Workload& w, const CompiledWorkload& cw,
-                                   int& disagreeWithNaive) {
+                                   const std::vector<int>& keep, int& disagreeWithNaive) {
     auto progress = [&](const char* what) {
         if (!o.json) std::fprintf(stderr, "kernel: %s\n", what);
     };
     std::vector<Row> rows;
     progress("batched");
+    ai::BatchedExecutor kept(cw.brain.program, o.spec.npcs, o.spec.slots, keep);
+    rows.push_back(batchedRow(o, w, cw, kept, keep));
+    progress("batched_all");
     ai::BatchedExecutor batched(cw.brain.program, o.spec.npcs, o.spec.slots);
-    rows.push_back(batchedRow(o, w, cw, batched));
+    rows.push_back(batchedAllRow(o, w, cw, batched));
     progress("scalar");
     rows.push_back(scalarRow(o, w, cw));
     progress("naive");

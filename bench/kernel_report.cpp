@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstring>
 
 namespace deixis::bench {
 
@@ -65,6 +66,7 @@ nlohmann::ordered_json rowJson(const KernelReport& r, const Row& row) {
     e["verified_npc_ticks"] = row.r.verifiedNpcTicks;
     e["mismatches"] = row.r.mismatches;
     if (b) e["x_batched"] = row.r.nsPerNpcTick / b->r.nsPerNpcTick;
+    if (const Row* floor = findRow(r, "floor")) e["x_floor_cpu"] = row.r.cpuNsPerNpcTick / floor->r.cpuNsPerNpcTick;
     if (row.r.engine == "end_to_end" && clipsE2e) {
         e["x_clips_end_to_end"] = clipsE2e->r.nsPerNpcTick / row.r.nsPerNpcTick;
         e["x_clips_end_to_end_cpu"] = clipsE2e->r.cpuNsPerNpcTick / row.r.cpuNsPerNpcTick;
@@ -74,6 +76,25 @@ nlohmann::ordered_json rowJson(const KernelReport& r, const Row& row) {
 }
 
 }  // namespace
+
+std::string cpuVectorExtensions() {
+    std::string out;
+    std::FILE* f = std::fopen("/proc/cpuinfo", "r");
+    if (!f) return out;
+    char line[8192];
+    while (std::fgets(line, sizeof line, f)) {
+        if (std::strncmp(line, "flags", 5) != 0) continue;
+        char* colon = std::strchr(line, ':');
+        for (char* tok = std::strtok(colon ? colon + 1 : line, " \n"); tok; tok = std::strtok(nullptr, " \n")) {
+            const std::string t = tok;
+            if (t.rfind("sse", 0) == 0 || t.rfind("ssse", 0) == 0 || t.rfind("avx", 0) == 0 || t == "fma")
+                out += (out.empty() ? "" : " ") + t;
+        }
+        break;  // every core lists the same flags
+    }
+    std::fclose(f);
+    return out;
+}
 
 std::vector<Target> kernelTargets(const KernelReport& r) {
     std::vector<Target> out;
@@ -85,6 +106,11 @@ std::vector<Target> kernelTargets(const KernelReport& r) {
     const Row* clips = findRow(r, "clips");
     const Row* swipl = findRow(r, "swipl");
     const Row* e2e = findRow(r, "end_to_end");
+    if (const Row* floor = findRow(r, "floor")) {
+        const double f = floor->r.cpuNsPerNpcTick;
+        if (b) add("batched_x_floor", "rule kernel, batched / floor_ns_per_npc_tick", b->r.cpuNsPerNpcTick / f, 1.5, true);
+        if (e2e) add("end_to_end_x_floor", "end to end / floor_ns_per_npc_tick", e2e->r.cpuNsPerNpcTick / f, 5, true);
+    }
     if (b) {
         const double cpu = b->r.cpuNsPerNpcTick;
         add("batched_ns_per_npc_tick", "rule kernel, batched ns per NPC tick", cpu, 100, true);
@@ -118,6 +144,13 @@ void printJson(const KernelReport& r) {
     j["conjuncts"] = o.spec.conjuncts;
     j["npcs"] = o.spec.npcs;
     j["slots"] = o.spec.slots;
+    if (const Row* floor = findRow(r, "floor")) {
+        j["floor_ns_per_npc_tick"] = floor->r.nsPerNpcTick;
+        j["floor_cpu_ns_per_npc_tick"] = floor->r.cpuNsPerNpcTick;
+    }
+    j["cpu_vector_extensions"] = cpuVectorExtensions();
+    j["scratch_bytes"] = r.scratchBytes;
+    j["kept_predicates"] = r.keptPredicates;
     j["results"] = nlohmann::ordered_json::array();
     for (const Row& row : r.rows) j["results"].push_back(rowJson(r, row));
     j["ai_state_bytes_per_npc"] = r.ruleBytes + r.wmBytes;
@@ -197,6 +230,11 @@ void printTable(const KernelReport& r) {
                         fmtRatio(c->r.cpuNsPerNpcTick / e2e->r.cpuNsPerNpcTick).c_str());
         std::printf("\n");
     }
+    if (const Row* floor = findRow(r, "floor"))
+        std::printf("floor_ns_per_npc_tick: %s (cpu %s): the same lane operations on a 4 KB window in L1; batched writes "
+                    "back %d predicates from a %zu-byte scratch; cpu: %s\n",
+                    fmtNs(floor->r.nsPerNpcTick).c_str(), fmtNs(floor->r.cpuNsPerNpcTick).c_str(), r.keptPredicates,
+                    r.scratchBytes, cpuVectorExtensions().c_str());
     std::printf("AI state per NPC: %zu bytes (rule registers %zu + working memory %zu); 30-predicate brain: %zu bytes\n",
                 r.ruleBytes + r.wmBytes, r.ruleBytes, r.wmBytes, r.small30Bytes);
     if (r.goals.ok)
@@ -211,7 +249,7 @@ void printTable(const KernelReport& r) {
     if (targets.empty()) std::printf("targets: stated for --npcs 10000 and the default workload; none checked here\n");
     else std::printf("targets (times on the thread's CPU clock, beside the wall-clock figures above):\n");
     for (const Target& t : targets)
-        std::printf("target: %-62s %10.1f  bar %s %5.0f  %s\n", t.text.c_str(), t.value, t.atMost ? "<=" : ">=", t.bar,
+        std::printf("target: %-62s %10.2f  bar %s %5.1f  %s\n", t.text.c_str(), t.value, t.atMost ? "<=" : ">=", t.bar,
                     t.met ? "met" : "MISSED");
 }
 

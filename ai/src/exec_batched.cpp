@@ -1,8 +1,10 @@
 // The batched executor: every instruction is a branch-free loop over a block of NPC lanes (SSE2-vectorized).
 #include <algorithm>
 #include <cstring>
+#include <memory>
 
 #include "deixis/ai/rules.hpp"
+#include "batched_plan.hpp"
 
 namespace deixis::ai {
 namespace {
@@ -16,6 +18,15 @@ using Kernel = void (*)(L* base, const std::uint32_t* off, std::uint32_t dst, in
 template <class L>
 constexpr int kChunk = 64 / static_cast<int>(sizeof(L));
 
+// Bytes of lanes per sub-block: the closure of kSubBytes / laneBytes NPCs (256 up to 8 slots) runs at
+// once in a scratch of ClosurePlan::rows rows of kSubBytes; the block's storage only sees its sensor rows
+// read and its kept rows written. Measured on the 1000-rule bench brain (400 rows), AVX-512, cpu ns per
+// NPC tick: 64 bytes 71 (a 25 KB scratch, in L1, but a kernel call per vector), 128 bytes 51 (50 KB),
+// 256 bytes 39 (100 KB, in L2: four vectors per call hide its latency), against 64 before any scratch.
+constexpr int kSubBytes = 256;
+// Row pitch of the scratch. Padding it by a cache line (against 4K aliasing) measured no faster.
+constexpr int kRowStride = kSubBytes;
+
 // dst (|)= p0 & ... & p{NP-1} & ~(n0 | ... | n{NN-1}) over `lanes` lanes (a multiple of kChunk). The
 // fixed operand counts and chunk length let GCC unroll the operand loops and vectorize across lanes;
 // ivdep because dst may be an operand (recursive rules), which is harmless: lane v only reads lane v.
@@ -23,8 +34,9 @@ constexpr int kChunk = 64 / static_cast<int>(sizeof(L));
 // run time. Only bitwise integer operations, so all give identical bits (determinism does not depend on
 // the CPU).
 #define DEIXIS_CONJ_KERNEL(NAME, ATTR)                                                     \
-    template <class L, int NP, int NN, bool Acc>                                           \
-    ATTR void NAME(L* base, const std::uint32_t* off, std::uint32_t dst, int lanes) {      \
+    template <class L, int NP, int NN, bool Acc, int Fixed>                                \
+    ATTR void NAME(L* base, const std::uint32_t* off, std::uint32_t dst, int lanesArg) {   \
+        const int lanes = Fixed > 0 ? Fixed : lanesArg;                                    \
         const L* p[NP > 0 ? NP : 1];                                                       \
         const L* q[NN > 0 ? NN : 1];                                                       \
         for (int i = 0; i < NP; ++i) p[i] = base + off[i];                                 \
@@ -56,24 +68,25 @@ struct KernelSet {
     Kernel<L> k[2][kMaxInstrOperands + 1][kMaxInstrOperands + 1] = {};  // [accumulate][positives][negatives]
 };
 
-// Isa: 0 SSE2, 1 AVX2, 2 AVX-512 (BW).
-template <class L, int Isa>
+// Isa: 0 SSE2, 1 AVX2, 2 AVX-512 (BW). Fixed > 0: kernels for exactly that many lanes (the sub-block),
+// fully unrolled; 0: any multiple of kChunk (the floor's 512-lane blocks).
+template <class L, int Isa, int Fixed>
 struct KernelTable : KernelSet<L> {
     template <int NP, int NN>
     constexpr void put() {
         if constexpr (NP + NN <= kMaxInstrOperands) {
 #ifdef DEIXIS_HAVE_AVX2_KERNELS
             if constexpr (Isa == 2) {
-                this->k[0][NP][NN] = &conjKernelAvx512<L, NP, NN, false>;
-                this->k[1][NP][NN] = &conjKernelAvx512<L, NP, NN, true>;
+                this->k[0][NP][NN] = &conjKernelAvx512<L, NP, NN, false, Fixed>;
+                this->k[1][NP][NN] = &conjKernelAvx512<L, NP, NN, true, Fixed>;
             } else if constexpr (Isa == 1) {
-                this->k[0][NP][NN] = &conjKernelAvx2<L, NP, NN, false>;
-                this->k[1][NP][NN] = &conjKernelAvx2<L, NP, NN, true>;
+                this->k[0][NP][NN] = &conjKernelAvx2<L, NP, NN, false, Fixed>;
+                this->k[1][NP][NN] = &conjKernelAvx2<L, NP, NN, true, Fixed>;
             } else
 #endif
             {
-                this->k[0][NP][NN] = &conjKernel<L, NP, NN, false>;
-                this->k[1][NP][NN] = &conjKernel<L, NP, NN, true>;
+                this->k[0][NP][NN] = &conjKernel<L, NP, NN, false, Fixed>;
+                this->k[1][NP][NN] = &conjKernel<L, NP, NN, true, Fixed>;
             }
         }
         if constexpr (NN < kMaxInstrOperands) put<NP, NN + 1>();
@@ -100,58 +113,133 @@ int& chosenIsa() {
 
 int cpuIsa() { return chosenIsa(); }
 
-template <class L>
-void runAll(const Program& prog, const std::uint32_t* offsets, unsigned char* storage, int npcs, int firstBlock,
-            int lastBlock) {
-    static constexpr KernelTable<L, 0> sse2;
-    static constexpr KernelTable<L, 1> avx2;
-    static constexpr KernelTable<L, 2> avx512;
+template <class L, int Fixed>
+const KernelSet<L>& kernels() {
+    static constexpr KernelTable<L, 0, Fixed> sse2;
+    static constexpr KernelTable<L, 1, Fixed> avx2;
+    static constexpr KernelTable<L, 2, Fixed> avx512;
     const int isa = cpuIsa();
-    const KernelSet<L>& table = isa == 2 ? static_cast<const KernelSet<L>&>(avx512)
-                                : isa == 1 ? static_cast<const KernelSet<L>&>(avx2)
-                                           : sse2;
-    const std::size_t regs = static_cast<std::size_t>(prog.numRegisters);
-    std::vector<L> before;
-    for (int b = firstBlock; b < lastBlock; ++b) {
-        L* base = reinterpret_cast<L*>(storage) + static_cast<std::size_t>(b) * regs * kBlock;
-        // A partial last block only runs the lanes it uses, rounded up to whole chunks.
-        int lanes = std::min(kBlock, npcs - b * kBlock);
-        lanes = (lanes + kChunk<L> - 1) / kChunk<L> * kChunk<L>;
-        auto runInstr = [&](const Instr& in) {
-            const std::uint32_t dst = in.dst * static_cast<std::uint32_t>(kBlock);
-            if (in.clear) {
-                std::memset(base + dst, 0, sizeof(L) * static_cast<std::size_t>(lanes));
-                return;
-            }
-            table.k[in.accumulate][in.numPositive][in.numNegative](base, offsets + in.firstOperand, dst, lanes);
-        };
-        for (const ProgramBlock& blk : prog.blocks) {
-            const Instr* first = prog.instrs.data() + blk.firstInstr;
-            if (!blk.recursive) {
-                for (std::uint32_t i = 0; i < blk.numInstrs; ++i) runInstr(first[i]);
-                continue;
-            }
-            // Fixpoint per block of NPCs: monotone, so each pass adds a bit or ends the loop.
+    return isa == 2 ? static_cast<const KernelSet<L>&>(avx512) : isa == 1 ? static_cast<const KernelSet<L>&>(avx2) : sse2;
+}
+
+// A thread's scratch, 64-byte aligned: threads run disjoint blocks at once (run(first, last)), each in its own.
+unsigned char* threadScratch(std::size_t bytes) {
+    thread_local std::vector<unsigned char> buffer;
+    if (buffer.size() < bytes + 64) buffer.assign(bytes + 64, 0);
+    const auto at = reinterpret_cast<std::uintptr_t>(buffer.data());
+    return buffer.data() + ((64 - at % 64) % 64);
+}
+
+// The closure of one sub-block (kSubBytes of lanes) in the scratch `base`: instructions in program order,
+// a recursive block to its fixpoint, each block's kept predicates copied out to `column` once it is done.
+template <class L>
+void runSub(const detail::ClosurePlan& plan, const KernelSet<L>& table, const std::uint32_t* offsets, L* base,
+            L* before, unsigned char* column) {
+    constexpr int kLanes = kSubBytes / static_cast<int>(sizeof(L));
+    constexpr int kStride = kRowStride / static_cast<int>(sizeof(L));
+    constexpr std::size_t kRowBytes = sizeof(L) * kBlock;  // a storage row: one predicate of a block
+    unsigned char* scratch = reinterpret_cast<unsigned char*>(base);
+    for (const detail::RowCopy& c : plan.inputs) {
+        if (c.predicate == detail::kZeroRow) std::memset(scratch + c.row * kRowStride, 0, kSubBytes);
+        else std::memcpy(scratch + c.row * kRowStride, column + c.predicate * kRowBytes, kSubBytes);
+    }
+    auto runInstr = [&](const Instr& in) {
+        const std::uint32_t dst = in.dst * static_cast<std::uint32_t>(kStride);
+        if (in.clear) std::memset(base + dst, 0, kSubBytes);
+        else table.k[in.accumulate][in.numPositive][in.numNegative](base, offsets + in.firstOperand, dst, kLanes);
+    };
+    for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
+        const ProgramBlock& blk = plan.blocks[b];
+        const Instr* first = plan.instrs.data() + blk.firstInstr;
+        if (!blk.recursive) {
+            for (std::uint32_t i = 0; i < blk.numInstrs; ++i) runInstr(first[i]);
+        } else {
+            // Fixpoint per sub-block: monotone, so each pass adds a bit or ends the loop.
             const std::size_t maxPasses = blk.heads.size() * kMaxRuleSlots + 2;
-            before.resize(blk.heads.size() * kBlock);
             bool changed = true;
             for (std::size_t pass = 0; changed && pass < maxPasses; ++pass) {
                 for (std::size_t h = 0; h < blk.heads.size(); ++h)
-                    std::memcpy(before.data() + h * kBlock, base + blk.heads[h] * kBlock, sizeof(L) * kBlock);
+                    std::memcpy(before + h * kLanes, base + blk.heads[h] * kStride, kSubBytes);
                 for (std::uint32_t i = 0; i < blk.numInstrs; ++i)
                     if (pass == 0 || !first[i].clear) runInstr(first[i]);
                 changed = pass == 0;
                 for (std::size_t h = 0; h < blk.heads.size() && !changed; ++h)
-                    changed = std::memcmp(before.data() + h * kBlock, base + blk.heads[h] * kBlock,
-                                          sizeof(L) * static_cast<std::size_t>(lanes)) != 0;
+                    changed = std::memcmp(before + h * kLanes, base + blk.heads[h] * kStride, kSubBytes) != 0;
             }
         }
+        for (std::uint32_t k = plan.outputStart[b]; k < plan.outputStart[b + 1]; ++k) {
+            const detail::RowCopy& c = plan.outputs[k];
+            std::memcpy(column + c.predicate * kRowBytes, scratch + c.row * kRowStride, kSubBytes);
+        }
+    }
+}
+
+// Blocks [firstBlock, lastBlock) of `storage` (rowsPerBlock predicate rows each), a sub-block at a time.
+template <class L>
+void runAll(const detail::ClosurePlan& plan, const std::uint32_t* offsets, unsigned char* storage, std::size_t rowsPerBlock,
+            int npcs, int firstBlock, int lastBlock) {
+    constexpr int kLanes = kSubBytes / static_cast<int>(sizeof(L));
+    const KernelSet<L>& table = kernels<L, kLanes>();
+    unsigned char* scratch = threadScratch(static_cast<std::size_t>(plan.rows) * kRowStride + plan.maxHeads * kSubBytes);
+    L* base = reinterpret_cast<L*>(scratch);
+    L* before = base + static_cast<std::size_t>(plan.rows) * kRowStride / sizeof(L);
+    for (int b = firstBlock; b < lastBlock; ++b) {
+        unsigned char* block = storage + static_cast<std::size_t>(b) * rowsPerBlock * kBlock * sizeof(L);
+        // A partial last block only runs the sub-blocks holding NPCs.
+        const int lanes = std::min(kBlock, npcs - b * kBlock);
+        for (int s = 0; s < lanes; s += kLanes) runSub(plan, table, offsets, base, before, block + static_cast<std::size_t>(s) * sizeof(L));
     }
 }
 
 }  // namespace
 
+namespace {
+// The floor's two shapes over a 4 KB window (L1-resident on any core, and within one 4 KB span, so no
+// load is held back by a store to an address 4 KB apart: "4K aliasing" made a 16 KB window 1.8x
+// slower). Lanes = kBlock: each instruction over a whole block in one call; Lanes = the sub-block:
+// run()'s own loop (per sub-block, every instruction). Both do the same lane operations.
+// Operands fold into the window's first three quarters and destinations into its last quarter, so the
+// folding adds no dependency through memory that the program does not have (an instruction never reads
+// what an unrelated one just stored; `|=` still reads its own destination).
+template <class L, int Lanes>
+std::uint64_t floorPasses(const Program& program, int passes) {
+    const std::uint32_t rows = static_cast<std::uint32_t>(std::max<std::size_t>(4, 4096 / (sizeof(L) * Lanes)));
+    const std::uint32_t reads = rows - rows / 4, writes = rows / 4;
+    std::vector<L> storage(static_cast<std::size_t>(rows) * Lanes + 4096 / sizeof(L));
+    const auto at = reinterpret_cast<std::uintptr_t>(storage.data());
+    std::span<L> regs(storage.data() + (4096 - at % 4096) % 4096 / sizeof(L), static_cast<std::size_t>(rows) * Lanes);
+    for (std::size_t i = 0; i < regs.size(); ++i) regs[i] = static_cast<L>(0x9e3779b97f4a7c15ull * (i + 1) >> 17);
+    std::vector<std::uint32_t> offsets;
+    offsets.reserve(program.operands.size());
+    for (std::uint32_t r : program.operands) offsets.push_back(r % reads * static_cast<std::uint32_t>(Lanes));
+    const KernelSet<L>& table = kernels<L, Lanes>();
+    for (int pass = 0; pass < passes; ++pass)
+        for (int sub = 0; sub < kBlock / Lanes; ++sub)
+            for (const Instr& in : program.instrs) {
+                const std::uint32_t dst = (reads + in.dst % writes) * static_cast<std::uint32_t>(Lanes);
+                if (in.clear) std::memset(regs.data() + dst, 0, sizeof(L) * Lanes);
+                else table.k[in.accumulate][in.numPositive][in.numNegative](regs.data(), offsets.data() + in.firstOperand, dst, Lanes);
+            }
+    std::uint64_t sum = 0;
+    for (L v : regs) sum = sum * 31 + v;
+    return sum;
+}
+
+template <class L>
+std::uint64_t floorOf(const Program& program, int passes, bool wholeBlocks) {
+    return wholeBlocks ? floorPasses<L, kBlock>(program, passes)
+                       : floorPasses<L, kSubBytes / static_cast<int>(sizeof(L))>(program, passes);
+}
+}  // namespace
+
 namespace detail {
+std::uint64_t runRuleFloor(const Program& program, int slots, int passes, bool wholeBlocks) {
+    if (slots <= 8) return floorOf<std::uint8_t>(program, passes, wholeBlocks);
+    if (slots <= 16) return floorOf<std::uint16_t>(program, passes, wholeBlocks);
+    if (slots <= 32) return floorOf<std::uint32_t>(program, passes, wholeBlocks);
+    return floorOf<std::uint64_t>(program, passes, wholeBlocks);
+}
+
 void useRuleKernels(int which) {
     const int widest = widestIsa();
     chosenIsa() = which <= 0 ? widest : std::min(which - 1, widest);
@@ -159,24 +247,35 @@ void useRuleKernels(int which) {
 }  // namespace detail
 
 BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots)
+    : BatchedExecutor(program, npcs, slots, {}, true) {}
+
+BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots, std::span<const int> keep)
+    : BatchedExecutor(program, npcs, slots, keep, false) {}
+
+BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots, std::span<const int> keep, bool keepAll)
     : program_(&program),
       npcs_(npcs < 0 ? 0 : npcs),
       slots_(slots < 1 ? 1 : (slots > kMaxRuleSlots ? kMaxRuleSlots : slots)),
       laneBytes_(slots_ <= 8 ? 1 : slots_ <= 16 ? 2 : slots_ <= 32 ? 4 : 8),
-      numBlocks_((npcs_ + kBlock - 1) / kBlock) {
-    const std::size_t bytes = static_cast<std::size_t>(numBlocks_) * static_cast<std::size_t>(program.numRegisters) *
+      numBlocks_((npcs_ + kBlock - 1) / kBlock),
+      rows_(program.numPredicates),
+      plan_(std::make_shared<const detail::ClosurePlan>(detail::planClosure(program, keep, keepAll))) {
+    const std::size_t bytes = static_cast<std::size_t>(numBlocks_) * static_cast<std::size_t>(rows_) *
                               kBlock * static_cast<std::size_t>(laneBytes_);
     storage_.assign(bytes, 0);
-    offsets_.reserve(program.operands.size());
-    for (std::uint32_t r : program.operands) offsets_.push_back(r * static_cast<std::uint32_t>(kBlock));
+    const auto lanes = static_cast<std::uint32_t>(kRowStride / laneBytes_);
+    offsets_.reserve(plan_->operands.size());
+    for (std::uint32_t r : plan_->operands) offsets_.push_back(r * lanes);
 }
+
+std::size_t BatchedExecutor::scratchBytes() const { return static_cast<std::size_t>(plan_->rows) * kRowStride + plan_->maxHeads * kSubBytes; }
 
 namespace {
 inline RuleMask lowBits(int slots) { return slots >= 64 ? ~RuleMask{0} : (RuleMask{1} << slots) - 1; }
 }  // namespace
 
 void BatchedExecutor::setMask(int npc, int predicate, RuleMask mask) {
-    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(program_->numRegisters) +
+    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(rows_) +
                            static_cast<std::size_t>(predicate)) * kBlock + static_cast<std::size_t>(npc % kBlock);
     mask &= lowBits(slots_);
     unsigned char* bytes = storage_.data();
@@ -199,7 +298,7 @@ void narrowInto(Lane* dst, const Source* src, std::size_t n, RuleMask keep) {
 
 template <class Source>
 void BatchedExecutor::setColumn(int predicate, int first, std::span<const Source> masks) {
-    if (predicate < 0 || predicate >= program_->numRegisters) return;
+    if (predicate < 0 || predicate >= rows_) return;
     int begin = std::max(first, 0);
     const int end = static_cast<int>(std::min<long long>(static_cast<long long>(first) + static_cast<long long>(masks.size()), npcs_));
     const RuleMask keep = lowBits(slots_);
@@ -230,14 +329,14 @@ void BatchedExecutor::setMasks(int predicate, int first, std::span<const std::ui
 BatchedExecutor::MaskWriter BatchedExecutor::writer() {
     MaskWriter w;
     w.base_ = storage_.data();
-    w.registers_ = static_cast<std::size_t>(program_->numRegisters);
+    w.registers_ = static_cast<std::size_t>(rows_);
     w.keep_ = lowBits(slots_);
     w.laneBytes_ = laneBytes_;
     return w;
 }
 
 RuleMask BatchedExecutor::mask(int npc, int predicate) const {
-    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(program_->numRegisters) +
+    const std::size_t i = (static_cast<std::size_t>(npc / kBlock) * static_cast<std::size_t>(rows_) +
                            static_cast<std::size_t>(predicate)) * kBlock + static_cast<std::size_t>(npc % kBlock);
     const unsigned char* bytes = storage_.data();
     RuleMask m = 0;
@@ -271,7 +370,7 @@ void BatchedExecutor::copyMasks(std::span<const int> predicates, RuleMask* rows,
     first = std::max(first, 0);
     last = std::min(last, npcs_);
     const RuleMask keep = lowBits(slots_);
-    const int nr = program_->numRegisters;
+    const int nr = rows_;
     const unsigned char* bytes = storage_.data();
     for (int p : predicates) {
         switch (laneBytes_) {
@@ -292,15 +391,15 @@ void BatchedExecutor::run(int first, int last) {
     const int b0 = first / kBlock, b1 = (last - 1) / kBlock + 1;
     unsigned char* st = storage_.data();
     switch (laneBytes_) {
-        case 1: runAll<std::uint8_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
-        case 2: runAll<std::uint16_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
-        case 4: runAll<std::uint32_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
-        default: runAll<std::uint64_t>(*program_, offsets_.data(), st, npcs_, b0, b1); break;
+        case 1: runAll<std::uint8_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;
+        case 2: runAll<std::uint16_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;
+        case 4: runAll<std::uint32_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;
+        default: runAll<std::uint64_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;
     }
 }
 
 std::size_t BatchedExecutor::bytesPerNpc() const {
-    return static_cast<std::size_t>(program_->numRegisters) * static_cast<std::size_t>(laneBytes_);
+    return static_cast<std::size_t>(rows_) * static_cast<std::size_t>(laneBytes_);
 }
 
 }  // namespace deixis::ai

@@ -1,6 +1,7 @@
 // Rule executors: naive, scalar and batched agree bit for bit; fixpoints, broadcast, CSE, dead code, brains.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -209,4 +210,42 @@ TEST_CASE("brain: one call gives rules plus a goal network that sequences sit-on
     CHECK(chosen(0b100, 0) == "turn@2 ");
     CHECK(chosen(0b100, 0b100) == "sit@2 ");
     CHECK(chosen(0, 0b100) == "goto@2 ");  // near clobbered mid-sequence: goto fires again
+}
+
+TEST_CASE("executors: a batched executor that keeps some predicates returns the same masks for those", "[rules][exec]") {
+    // The closure runs in a scratch; only the kept derived predicates come back (the others read 0).
+    std::mt19937_64 rng(77);
+    int compared = 0;
+    for (std::uint64_t seed = 2000; seed < 2040; ++seed) {
+        CompiledBrain b = plain(deixis::test::generateProgram(seed).rules);
+        const int slots = 1 + static_cast<int>(rng() % 64);
+        const int npcs = BatchedExecutor::kBatchBlock + 300;  // a whole block, then a partial one
+        std::vector<int> keep;
+        for (std::size_t p = 0; p < b.spec.predicates.size(); ++p)
+            if (b.spec.predicates[p].kind == PredicateKind::Derived && rng() % 2 == 0) keep.push_back(static_cast<int>(p));
+        BatchedExecutor all(b.program, npcs, slots), some(b.program, npcs, slots, keep);
+        for (int n = 0; n < npcs; ++n)
+            for (std::size_t p = 0; p < b.spec.predicates.size(); ++p) {
+                const PredicateInfo& info = b.spec.predicates[p];
+                if (!isInput(info)) continue;
+                const RuleMask m = info.kind == PredicateKind::Nullary ? ((rng() & 1u) ? ~RuleMask{0} : 0) : rng() & rng();
+                all.setMask(n, static_cast<int>(p), m);
+                some.setMask(n, static_cast<int>(p), m);
+            }
+        all.run();
+        some.run();
+        for (int n = 0; n < npcs; n += 7)
+            for (std::size_t p = 0; p < b.spec.predicates.size(); ++p) {
+                INFO("seed " << seed << " npc " << n << " predicate " << b.spec.predicates[p].name);
+                const bool kept = std::find(keep.begin(), keep.end(), static_cast<int>(p)) != keep.end();
+                if (isInput(b.spec.predicates[p]) || kept) {
+                    REQUIRE(some.mask(n, static_cast<int>(p)) == all.mask(n, static_cast<int>(p)));
+                    ++compared;
+                } else if (b.spec.predicates[p].kind == PredicateKind::Derived) {
+                    REQUIRE(some.mask(n, static_cast<int>(p)) == 0);
+                }
+            }
+        CHECK(some.scratchBytes() <= all.scratchBytes());
+    }
+    CHECK(compared > 1000);
 }

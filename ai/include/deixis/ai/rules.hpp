@@ -56,6 +56,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <span>
@@ -247,20 +248,32 @@ private:
     std::vector<std::uint8_t> truth_;  // [slot][predicate]
 };
 
+namespace detail {
+struct ClosurePlan;  // the executor's schedule (batched_plan.hpp, private)
+}
+
 /// All NPCs sharing a brain at once. Layout: blocks of kBatchBlock NPCs, inside a block predicate-major
-/// (`lane[register][npc]`), so every instruction is one branch-free loop over adjacent lanes that GCC
-/// vectorizes (SSE2 baseline; AVX2 and AVX-512 copies of the kernels are picked at run time when the CPU
-/// has them; all are bitwise integer code, so results are identical). Measured at 1000 rules x 5 conjuncts, 8 slots:
-/// 64-NPC blocks ~120 ns per NPC tick (dispatch not amortised), 512-NPC blocks ~65-75 ns with AVX2.
+/// (`lane[predicate][npc]`). run() computes the closure of 256 bytes of lanes at a time (256 NPCs up to
+/// 8 slots) in a per-thread scratch that stays in cache: the registers are renamed onto scratch rows by
+/// live range, so the scratch holds what is alive at once (400 rows, 100 KB, for 1000 rules), not every
+/// register. Only sensor rows are read from the block and only kept predicates written back; temporaries
+/// and unkept derived predicates never reach memory. Every instruction is one branch-free loop over the
+/// lanes that GCC vectorizes (SSE2 baseline; AVX2 and AVX-512 copies are picked at run time when the CPU
+/// has them; all bitwise integer code, so results are identical). Measured by `deixis bench kernel`
+/// against its floor_ns_per_npc_tick (see the README's benchmark section).
 /// Lane width follows the slot count: 1 byte up to 8 slots, then 2, 4, 8 bytes.
-/// Memory: numRegisters * laneBytes per NPC, rounded up to whole blocks.
+/// Memory: numPredicates * laneBytes per NPC, rounded up to whole blocks.
 class BatchedExecutor {
 public:
     /// NPCs per block (lanes processed by one instruction).
     static constexpr int kBatchBlock = 512;
 
     /// `npcs` NPCs of `slots` slots (1..64). All masks start at 0. The program must outlive the executor.
+    /// run() writes back every predicate's mask (mask(), byteLanes() and copyMasks() see all of them).
     BatchedExecutor(const Program& program, int npcs, int slots = 8);
+    /// The same, writing back only the derived predicates in `keep` (those the host's goals read): the
+    /// masks of the other derived predicates stay 0 in the block's lanes. Sensors are always kept.
+    BatchedExecutor(const Program& program, int npcs, int slots, std::span<const int> keep);
     int npcs() const { return npcs_; }
     int slots() const { return slots_; }
     /// Host writes a sensory mask of one NPC (bits >= slots are dropped). One call per mask: for many
@@ -295,7 +308,7 @@ public:
     template <class L>
     std::span<L> lanes(int block, int predicate) {
         if (sizeof(L) != static_cast<std::size_t>(laneBytes_) || block < 0 || block >= numBlocks_ || predicate < 0 ||
-            predicate >= program_->numRegisters)
+            predicate >= rows_)
             return {};
         return {reinterpret_cast<L*>(laneAddress(block, predicate)), static_cast<std::size_t>(kBatchBlock)};
     }
@@ -304,7 +317,7 @@ public:
     /// as GoalBatch::byteMasks with byteMaskStride = kBatchBlock: goals then read the closure in place.
     const std::uint8_t* byteLanes(int block) const {
         if (laneBytes_ != 1 || block < 0 || block >= numBlocks_) return nullptr;
-        return storage_.data() + static_cast<std::size_t>(block) * static_cast<std::size_t>(program_->numRegisters) * kBatchBlock;
+        return storage_.data() + static_cast<std::size_t>(block) * static_cast<std::size_t>(rows_) * kBatchBlock;
     }
 
     /// Inline stores into the lanes, for a host that writes NPC by NPC: set() is setMask without the call
@@ -351,12 +364,15 @@ public:
     /// that share no block touch disjoint memory, so threads may run them at once: split on multiples of
     /// kBatchBlock. Results are identical to run().
     void run(int first, int last);
-    /// AI rule state per NPC in bytes (all registers, temporaries included).
+    /// AI rule state per NPC in bytes (every predicate's lane; temporaries live in the scratch only).
     std::size_t bytesPerNpc() const;
+    /// Bytes of the per-thread scratch run() computes a sub-block in (kept in the L1 cache).
+    std::size_t scratchBytes() const;
 
 private:
+    BatchedExecutor(const Program& program, int npcs, int slots, std::span<const int> keep, bool keepAll);
     unsigned char* laneAddress(int block, int predicate) {
-        return storage_.data() + (static_cast<std::size_t>(block) * static_cast<std::size_t>(program_->numRegisters) +
+        return storage_.data() + (static_cast<std::size_t>(block) * static_cast<std::size_t>(rows_) +
                                   static_cast<std::size_t>(predicate)) * kBatchBlock * static_cast<std::size_t>(laneBytes_);
     }
     template <class Source>
@@ -367,8 +383,10 @@ private:
     int slots_;
     int laneBytes_;
     int numBlocks_;
+    int rows_;                            // predicate rows per block (Program::numPredicates)
+    std::shared_ptr<const detail::ClosurePlan> plan_;
     std::vector<unsigned char> storage_;  // lanes of laneBytes_ (operator new aligns to 16)
-    std::vector<std::uint32_t> offsets_;  // operand register * kBatchBlock, precomputed
+    std::vector<std::uint32_t> offsets_;  // operand scratch row * sub-block lanes, precomputed
 };
 
 namespace detail {
@@ -376,6 +394,14 @@ namespace detail {
 /// 3 = AVX-512 (capped at what the CPU has). All give the same bits; this exists so tests can check that
 /// on one machine. Not thread-safe: call it while no executor runs.
 void useRuleKernels(int which);
+/// The rule kernel's compute floor, for `deixis bench kernel`: every instruction of `program`, in order,
+/// for one block of BatchedExecutor::kBatchBlock lanes (of `slots`' lane width), `passes` times, with
+/// run()'s kernels (fully unrolled for their lane count, picked at run time, called through pointers)
+/// and operand counts, but every register folded into a 4 KB window that never leaves the L1 cache: the
+/// same lane operations as run() on one block with no memory traffic. wholeBlocks: each instruction over
+/// the whole block in one call; else run()'s own sub-block loop. Recursive blocks run one pass. Returns a
+/// checksum of the window, so no pass can be optimised away.
+std::uint64_t runRuleFloor(const Program& program, int slots, int passes, bool wholeBlocks);
 }  // namespace detail
 
 /// Which executor `brain eval` uses (all give identical results; tests compare them).
