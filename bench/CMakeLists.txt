@@ -16,7 +16,7 @@ if(DEIXIS_BENCH)
   file(GLOB DEIXIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_executable(deixis-bench ${DEIXIS_BENCH_SOURCES})
   target_link_libraries(deixis-bench PRIVATE deixis_sim deixis_audio deixis_input deixis_scenarios deixis_soak deixis_cli nlohmann_json::nlohmann_json
-                                             deixis_warnings /usr/lib/libclips.a m Threads::Threads)
+                                             deixis_warnings /usr/lib/libclips.a m Threads::Threads ZLIB::ZLIB)
   # CLIPS headers are C and not warning-clean under -Wpedantic: system includes.
   target_include_directories(deixis-bench SYSTEM PRIVATE /usr/include/clips)
   set_target_properties(deixis-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

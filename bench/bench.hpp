@@ -1,6 +1,8 @@
 // Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot|soak|audio ...`, run by `./deixis bench`).
 #pragma once
 
+#include <string>
+
 namespace deixis::bench {
 
 /// Exit codes, as every deixis command (docs/architecture.md): 0 ok, 1 a check failed (an engine computed a wrong closure), 2 bad usage.
@@ -24,5 +26,10 @@ int runSoakBench(int argc, char** argv);
 /// `audio`: sound's cost per tick on the simulation thread and per buffer in the mixer (bench/audio.cpp).
 /// argv[0] is "audio".
 int runAudioBench(int argc, char** argv);
+
+/// `deixis-bench level_memory`: time and peak RSS of reading big zlib Tiled maps (level_memory.cpp).
+int runLevelMemoryBench(int argc, char** argv);
+/// Writes a side x side TMX map of `layers` zlib tile layers to `path`; an error, or "".
+std::string writeBigTmx(const std::string& path, int side, int layers);
 
 }  // namespace deixis::bench

@@ -14,7 +14,8 @@ void printUsage(std::FILE* out) {
                  "  frame    whole game ticks with many NPCs\n"
                  "  pilot    the autopilot's cost on a large map, against the hero standing still\n"
                  "  soak     simulated minutes of a crowded arena, invariants checked every tick, memory kept flat\n"
-                 "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n");
+                 "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n"
+                 "  level_memory  time and peak memory of reading big zlib Tiled maps (1, 4, 32 layers)\n");
 }
 
 }  // namespace
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(name, "pilot")) return runPilotBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "soak")) return runSoakBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "audio")) return runAudioBench(argc - 1, argv + 1);
+    if (!std::strcmp(name, "level_memory")) return runLevelMemoryBench(argc - 1, argv + 1);
     std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
     return kBenchUsage;
 }

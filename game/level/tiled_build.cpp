@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include "files/files.hpp"
 #include "files/named_path.hpp"
@@ -125,18 +126,66 @@ const char* typeWanted(HeaderKeyType want) {
     return "string";
 }
 
+std::size_t layerCells(const Layer& l) {
+    return static_cast<std::size_t>(std::max(0, l.width)) * static_cast<std::size_t>(std::max(0, l.height));
+}
+
+/// A tile data error: where, and what.
+using DataError = std::pair<Where, std::string>;
+
+/// Whether the map's base64 layers decode to at most kMaxDecodedTiles in all; else the error at the
+/// first layer past the cap (nothing needs decoding to know: the sizes are in the layers' headers).
+std::optional<DataError> pastDecodeCap(const Map& m) {
+    std::uint64_t total = 0;
+    for (const Layer& l : m.layers) {
+        if (!l.deferred) continue;
+        total += layerCells(l);
+        if (total > kMaxDecodedTiles)
+            return DataError{l.dataAt, "tile layer " + quoteToken(l.name) + ": the map's tile layers would decode to more than " +
+                                           std::to_string(kMaxDecodedTiles) + " tiles (64 layers of " + std::to_string(kMaxMapSide) +
+                                           " x " + std::to_string(kMaxMapSide) + "); this layer and the rest are refused"};
+    }
+    return std::nullopt;
+}
+
+/// Decodes base64 layers [first, end) one at a time into `gids`, only for their errors.
+void dataErrors(std::vector<Layer>& layers, std::size_t first, std::vector<std::uint32_t>& gids, std::vector<DataError>& out) {
+    for (std::size_t k = first; k < layers.size(); ++k) {
+        Layer& l = layers[k];
+        if (!l.deferred) continue;
+        std::string why;
+        if (!decodeTileDataInto(l.encoded, l.compression, layerCells(l), gids, &why))
+            out.emplace_back(l.dataAt, "tile layer " + quoteToken(l.name) + ": " + why);
+    }
+}
+
 class Builder {
 public:
     Builder(Reading& reading, Map& map, std::string_view path, LevelChecks checks)
         : r_(reading), m_(map), path_(path), checks_(checks) {}
 
     LevelParse run() {
-        if (checkMap() && loadTilesets()) {
-            things_.resize(static_cast<std::size_t>(m_.width) * static_cast<std::size_t>(m_.height));
-            terrain_.assign(things_.size(), nullptr);
-            for (const Layer& l : m_.layers) l.objects ? objectLayer(l) : tileLayer(l);
-            finishCells();
-            headerProperties();
+        // Tile data errors were the readers' when they decoded every layer up front: a map with one
+        // reports those alone, so what the builder said before finding it is dropped.
+        const std::size_t mark = r_.mark();
+        if (const std::optional<DataError> cap = pastDecodeCap(m_)) {
+            dataErrors_.push_back(*cap);
+        } else if (checkMap() && loadTilesets()) {
+            cells_ = static_cast<std::size_t>(m_.width) * static_cast<std::size_t>(m_.height);
+            thingIndex_.assign(cells_, 0);
+            terrain_.assign(cells_, nullptr);
+            for (std::size_t k = 0; k < m_.layers.size() && dataErrors_.empty(); ++k)
+                m_.layers[k].objects ? objectLayer(m_.layers[k]) : tileLayer(m_.layers[k], k);
+            if (dataErrors_.empty()) {
+                finishCells();
+                headerProperties();
+            }
+        } else {
+            dataErrors(m_.layers, 0, gids_, dataErrors_);
+        }
+        if (!dataErrors_.empty()) {
+            r_.dropSince(mark);
+            for (const auto& [at, message] : dataErrors_) r_.error(at, message);
         }
         LevelParse out;
         if (!r_.failed()) out.level = buildLevel();
@@ -254,31 +303,73 @@ private:
         return nullptr;
     }
 
-    void tileLayer(const Layer& l) {
-        const std::size_t cells = things_.size();
+    // A tile layer onto the cells. Base64 data is decoded here, into one buffer every layer reuses, so a
+    // map of 32 layers costs one layer's tile numbers, not 32.
+    void tileLayer(Layer& l, std::size_t index) {
+        if (l.deferred) {
+            std::string why;
+            const bool ok = decodeTileDataInto(l.encoded, l.compression, layerCells(l), gids_, &why);
+            std::string().swap(l.encoded);  // decoded once: the text is no longer needed
+            if (!ok) {  // the map fails: the rest of the layers only for their data errors
+                dataErrors_.emplace_back(l.dataAt, "tile layer " + quoteToken(l.name) + ": " + why);
+                dataErrors(m_.layers, index + 1, gids_, dataErrors_);
+                return;
+            }
+            paintLayer(l, gids_);
+        } else {
+            paintLayer(l, l.gids);
+        }
+    }
+
+    void paintLayer(const Layer& l, const std::vector<std::uint32_t>& gids) {
+        const std::size_t cells = cells_;
         if (l.width != m_.width || l.height != m_.height) {
             r_.error(l.at, "tile layer " + quoteToken(l.name) + " is " + std::to_string(l.width) + " x " + std::to_string(l.height) +
                                ", the map " + std::to_string(m_.width) + " x " + std::to_string(m_.height));
             return;
         }
-        if (l.gids.size() != cells) {
-            r_.error(l.dataAt, "tile layer " + quoteToken(l.name) + " holds " + std::to_string(l.gids.size()) + " tiles, expected " +
+        if (gids.size() != cells) {
+            r_.error(l.dataAt, "tile layer " + quoteToken(l.name) + " holds " + std::to_string(gids.size()) + " tiles, expected " +
                                    std::to_string(cells) + " (width x height)");
             return;
         }
+        // A gid that resolved once resolves the same everywhere: only a new or bad gid takes the path
+        // that builds messages (bad ones every time, so each bad cell is still reported where it is).
+        std::uint32_t lastGid = 0;
+        Resolved last;
         for (std::size_t i = 0; i < cells; ++i) {
-            const std::uint32_t gid = l.gids[i] & kGidMask;
+            const std::uint32_t gid = gids[i] & kGidMask;
             if (gid == 0) continue;
-            const Where at = cellWhere(l, i);
             const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
-            const TileData* tile = tileOf(gid, at, "in layer " + quoteToken(l.name) + " at " + tileText(col, row));
-            if (!tile) continue;
-            const LegendName* name = legendOf(tile->cls, tile->clsAt, "of tile " + std::to_string(tile->id));
-            if (!name) continue;
-            Thing t{name, at, {}};
-            for (const Property& p : tile->properties) t.properties.push_back(&p);
+            if (gid != lastGid) {
+                last = resolveGid(l, gid, i, col, row);
+                lastGid = last.name ? gid : 0;
+                if (!last.name) continue;
+            }
+            const Cell cell = last.name->entry.cell;
+            if (cell == Cell::Floor || cell == Cell::Wall || cell == Cell::Door) {
+                terrain_[i] = last.name;  // an upper layer paints over a lower one
+                continue;
+            }
+            Thing t{last.name, cellWhere(l, i), {}};
+            for (const Property& p : last.tile->properties) t.properties.push_back(&p);
             place(col, row, std::move(t));
         }
+    }
+
+    struct Resolved {
+        const LegendName* name = nullptr;
+        const TileData* tile = nullptr;
+    };
+
+    // The legend name of a gid, from the cache or (first use, or an error) the full path with messages.
+    Resolved resolveGid(const Layer& l, std::uint32_t gid, std::size_t i, int col, int row) {
+        if (const auto it = resolved_.find(gid); it != resolved_.end()) return it->second;
+        const TileData* tile = tileOf(gid, cellWhere(l, i), "in layer " + quoteToken(l.name) + " at " + tileText(col, row));
+        if (!tile) return {};
+        const LegendName* name = legendOf(tile->cls, tile->clsAt, "of tile " + std::to_string(tile->id));
+        if (!name) return {};
+        return resolved_[gid] = Resolved{name, tile};
     }
 
     void objectLayer(const Layer& l) {
@@ -337,32 +428,33 @@ private:
                 heroRow_ = row;
             }
         }
-        if (things_[i].name) {
+        if (thingAt(i).name) {
             r_.error(t.at, std::string("two things on ") + tileText(col, row) + ": " + t.name->name + " and " +
-                               things_[i].name->name + " (one per tile)");
+                               thingAt(i).name->name + " (one per tile)");
             return;
         }
-        things_[i] = std::move(t);
+        thingList_.push_back(std::move(t));
+        thingIndex_[i] = static_cast<std::uint32_t>(thingList_.size());
     }
 
     void finishCells() {
-        for (std::size_t i = 0; i < things_.size(); ++i) {
-            const Thing& t = things_[i];
+        for (std::size_t i = 0; i < cells_; ++i) {
+            const Thing& t = thingAt(i);
             if (!t.name || !terrain_[i] || terrain_[i]->entry.cell == Cell::Floor) continue;
             const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
             r_.error(t.at, std::string("a ") + t.name->name + " on a " + terrain_[i]->name + " at " + tileText(col, row) +
                                " (things stand on floor)");
         }
         if (heroes_ == 0) r_.error(m_.at, "no hero: paint one 'hero' tile or place one 'hero' object");
-        for (std::size_t i = 0; i < things_.size(); ++i)
-            if (things_[i].name) checkProperties(things_[i], placementAt(i));
+        for (std::size_t i = 0; i < cells_; ++i)
+            if (thingIndex_[i]) checkProperties(thingAt(i), placementAt(i));
     }
 
     Placement placementAt(std::size_t i) const {
         const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
         Placement p;
-        p.cell = things_[i].name->entry.cell;
-        p.kind = things_[i].name->entry.kind;
+        p.cell = thingAt(i).name->entry.cell;
+        p.kind = thingAt(i).name->entry.kind;
         p.x = col;
         p.y = m_.height - 1 - row;
         return p;
@@ -407,8 +499,8 @@ private:
         level.file = path_;
         level.width = m_.width;
         level.height = m_.height;
-        level.tiles.assign(things_.size(), Tile::Floor);
-        for (std::size_t i = 0; i < things_.size(); ++i) {
+        level.tiles.assign(cells_, Tile::Floor);
+        for (std::size_t i = 0; i < cells_; ++i) {
             const int col = static_cast<int>(i % static_cast<std::size_t>(m_.width)), row = static_cast<int>(i / static_cast<std::size_t>(m_.width));
             const std::size_t at = static_cast<std::size_t>(m_.height - 1 - row) * static_cast<std::size_t>(m_.width) + static_cast<std::size_t>(col);
             const Cell c = terrain_[i] ? terrain_[i]->entry.cell : Cell::Floor;
@@ -450,7 +542,7 @@ private:
             if (f.x >= 0) {
                 const std::size_t i = static_cast<std::size_t>(level.height - 1 - f.y) * static_cast<std::size_t>(m_.width) +
                                       static_cast<std::size_t>(f.x);
-                if (things_[i].name) at = things_[i].at;
+                if (thingAt(i).name) at = thingAt(i).at;
                 for (const auto& [cell, where] : exits_)
                     if (cell == i && f.kind == LevelFinding::Kind::UnreachableExit) at = where;
             } else if (f.kind == LevelFinding::Kind::Starvation) {
@@ -465,8 +557,19 @@ private:
     Reading& r_;
     Map& m_;
     std::string path_;
-    std::vector<Thing> things_;                 // per cell, row-major from the top-left
+    // Things by cell, row-major from the top-left: most cells hold none, so a cell keeps an index into
+    // thingList_ (+1; 0 = none), 4 bytes, rather than a Thing (80).
+    const Thing& thingAt(std::size_t i) const {
+        static const Thing none;
+        return thingIndex_[i] ? thingList_[thingIndex_[i] - 1] : none;
+    }
+    std::size_t cells_ = 0;
+    std::vector<std::uint32_t> thingIndex_;
+    std::vector<Thing> thingList_;
     std::vector<const LegendName*> terrain_;    // per cell; nullptr = nothing painted (floor)
+    std::vector<std::uint32_t> gids_;           // the layer being painted (every base64 layer reuses it)
+    std::vector<DataError> dataErrors_;         // tile data that does not decode, or past the cap
+    std::unordered_map<std::uint32_t, Resolved> resolved_;  // gids that resolved to a legend name
     std::vector<std::pair<std::size_t, Where>> exits_;
     std::vector<Placement> placed_;          // every thing as a placement, in cell order
     Level header_;                              // map properties land here
@@ -485,6 +588,15 @@ LevelParse readTiledLevel(std::string_view bytes, std::string_view path, bool js
     Map map;
     const bool ok = json ? readJsonMap(reading, 0, map) : readTmxMap(reading, 0, map);
     if (!ok || reading.failed()) {
+        if (ok) {  // the readers' errors, and the tile data's, as when the readers decoded it
+            std::vector<DataError> errors;
+            if (const std::optional<DataError> cap = pastDecodeCap(map)) errors.push_back(*cap);
+            else {
+                std::vector<std::uint32_t> gids;
+                dataErrors(map.layers, 0, gids, errors);
+            }
+            for (const auto& [at, message] : errors) reading.error(at, message);
+        }
         LevelParse out;
         out.diagnostics = reading.takeDiagnostics();
         return out;

@@ -1,6 +1,8 @@
 // Tiled tile data in base64, optionally zlib/gzip- or zstd-compressed: decoding to gids, and base64 for writers.
 #include "level/tiled_map.hpp"
 
+#include <bit>
+
 #include <zlib.h>
 #include <zstd.h>
 
@@ -47,67 +49,96 @@ std::optional<std::string> base64Decode(std::string_view text, std::string* erro
     return out;
 }
 
-/// zlib or gzip stream (told apart by its header) to exactly `size` bytes.
-std::optional<std::string> inflateExactly(const std::string& in, std::size_t size, std::string* error) {
-    std::string out(size + 1, '\0');  // one spare byte tells "too much data" from "exactly enough"
+/// Little-endian gids from `bytes` into `gids` (x86 and ARM are little-endian: a copy, else a swap).
+void storeGids(const unsigned char* bytes, std::vector<std::uint32_t>& gids) {
+    for (std::size_t i = 0; i < gids.size(); ++i)
+        gids[i] = static_cast<std::uint32_t>(bytes[i * 4]) | static_cast<std::uint32_t>(bytes[i * 4 + 1]) << 8 |
+                  static_cast<std::uint32_t>(bytes[i * 4 + 2]) << 16 | static_cast<std::uint32_t>(bytes[i * 4 + 3]) << 24;
+}
+
+void littleEndianInPlace(std::vector<std::uint32_t>& gids) {
+    if constexpr (std::endian::native != std::endian::little) {
+        std::vector<std::uint32_t> raw = gids;
+        storeGids(reinterpret_cast<const unsigned char*>(raw.data()), gids);
+    }
+}
+
+/// zlib or gzip stream (told apart by its header) straight into the gids' storage, which must hold
+/// exactly `gids.size()` tiles: a spare byte after them tells "too much data" from "exactly enough".
+bool inflateInto(const std::string& in, std::vector<std::uint32_t>& gids, std::string* error) {
     z_stream s{};
     if (inflateInit2(&s, 15 + 32) != Z_OK) {
         *error = "zlib cannot start";
-        return std::nullopt;
+        return false;
     }
+    const std::size_t size = gids.size() * 4;
     s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
     s.avail_in = static_cast<uInt>(in.size());
-    s.next_out = reinterpret_cast<Bytef*>(out.data());
-    s.avail_out = static_cast<uInt>(out.size());
-    const int rc = inflate(&s, Z_FINISH);
-    const std::size_t produced = out.size() - s.avail_out;
-    inflateEnd(&s);
-    if (rc != Z_STREAM_END) {
-        *error = rc == Z_BUF_ERROR && produced > size ? "the compressed data holds more tiles than the layer"
-                                                      : "corrupt zlib/gzip data";
-        return std::nullopt;
+    s.next_out = reinterpret_cast<Bytef*>(gids.data());
+    s.avail_out = static_cast<uInt>(size);
+    int rc = inflate(&s, Z_FINISH);
+    std::size_t produced = size - s.avail_out;
+    unsigned char spare = 0;
+    if (rc != Z_STREAM_END && s.avail_out == 0) {  // full: the stream must end right here
+        s.next_out = &spare;
+        s.avail_out = 1;
+        rc = inflate(&s, Z_FINISH);
+        produced += 1 - s.avail_out;
     }
-    out.resize(produced);
-    return out;
+    inflateEnd(&s);
+    if (rc != Z_STREAM_END || produced > size) {
+        *error = produced > size ? "the compressed data holds more tiles than the layer" : "corrupt zlib/gzip data";
+        return false;
+    }
+    if (produced != size) {
+        *error = "tile data holds " + std::to_string(produced / 4) + " tiles, expected " + std::to_string(gids.size()) + " (width x height)";
+        return false;
+    }
+    littleEndianInPlace(gids);
+    return true;
 }
 
-std::optional<std::string> zstdExactly(const std::string& in, std::size_t size, std::string* error) {
-    std::string out(size, '\0');
-    const std::size_t rc = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
+bool zstdInto(const std::string& in, std::vector<std::uint32_t>& gids, std::string* error) {
+    const std::size_t rc = ZSTD_decompress(gids.data(), gids.size() * 4, in.data(), in.size());
     if (ZSTD_isError(rc)) {
         *error = std::string("corrupt zstd data (") + ZSTD_getErrorName(rc) + ")";
-        return std::nullopt;
+        return false;
     }
-    out.resize(rc);
-    return out;
+    if (rc != gids.size() * 4) {
+        *error = "tile data holds " + std::to_string(rc / 4) + " tiles, expected " + std::to_string(gids.size()) + " (width x height)";
+        return false;
+    }
+    littleEndianInPlace(gids);
+    return true;
 }
 
 }  // namespace
 
-std::optional<std::vector<std::uint32_t>> decodeTileData(std::string_view base64, std::string_view compression,
-                                                         std::size_t count, std::string* error) {
+bool decodeTileDataInto(std::string_view base64, std::string_view compression, std::size_t count,
+                        std::vector<std::uint32_t>& gids, std::string* error) {
     std::optional<std::string> bytes = base64Decode(base64, error);
-    if (!bytes) return std::nullopt;
-    const std::size_t size = count * 4;
-    if (compression == "zlib" || compression == "gzip")
-        bytes = inflateExactly(*bytes, size, error);
-    else if (compression == "zstd")
-        bytes = zstdExactly(*bytes, size, error);
-    else if (!compression.empty()) {
+    if (!bytes) return false;
+    const bool packed = compression == "zlib" || compression == "gzip" || compression == "zstd";
+    if (!packed && !compression.empty()) {
         *error = "unknown compression '" + std::string(compression) + "' (expected zlib, gzip or zstd)";
-        return std::nullopt;
+        return false;
     }
-    if (!bytes) return std::nullopt;
-    if (bytes->size() != size) {
+    gids.resize(count);  // reuses the storage of the previous layer: one layer's tiles at a time
+    if (compression == "zstd") return zstdInto(*bytes, gids, error);
+    if (packed) return inflateInto(*bytes, gids, error);
+    if (bytes->size() != count * 4) {
         *error = "tile data holds " + std::to_string(bytes->size() / 4) + " tiles, expected " + std::to_string(count) +
                  " (width x height)";
-        return std::nullopt;
+        return false;
     }
-    std::vector<std::uint32_t> gids(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        const auto b = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>((*bytes)[i * 4 + k])); };
-        gids[i] = b(0) | (b(1) << 8) | (b(2) << 16) | (b(3) << 24);
-    }
+    storeGids(reinterpret_cast<const unsigned char*>(bytes->data()), gids);
+    return true;
+}
+
+std::optional<std::vector<std::uint32_t>> decodeTileData(std::string_view base64, std::string_view compression,
+                                                         std::size_t count, std::string* error) {
+    std::vector<std::uint32_t> gids;
+    if (!decodeTileDataInto(base64, compression, count, gids, error)) return std::nullopt;
     return gids;
 }
 

@@ -312,14 +312,13 @@ private:
             std::string encoding, compression;
             if (const Json* e = member(l, path, "encoding", Json::value_t::string)) encoding = e->get<std::string>();
             if (const Json* c = member(l, path, "compression", Json::value_t::string)) compression = c->get<std::string>();
-            std::string why;
             if (encoding != "base64")
                 r_.error(where(join(path, "encoding")), "tile data is a string but \"encoding\" is not \"base64\"");
-            else if (auto gids = decodeTileData(data->get<std::string>(), compression,
-                                                static_cast<std::size_t>(std::max(0, layer.width)) * static_cast<std::size_t>(std::max(0, layer.height)), &why))
-                layer.gids = std::move(*gids);
-            else
-                r_.error(layer.dataAt, "tile layer " + quoteToken(layer.name) + ": " + why);
+            else {  // decoded by the builder, one layer at a time
+                layer.deferred = true;
+                layer.encoded = data->get<std::string>();
+                layer.compression = compression;
+            }
         } else {
             r_.error(layer.dataAt, "expected an array of tile numbers or a base64 string");
         }

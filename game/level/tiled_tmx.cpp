@@ -206,13 +206,10 @@ private:
         if (encoding == "csv") {
             csv(data, l);
         } else if (encoding == "base64") {
-            std::string why;
-            const std::string_view text = data.text().get();
-            if (auto gids = decodeTileData(text, data.attribute("compression").value(),
-                                           static_cast<std::size_t>(std::max(0, l.width)) * static_cast<std::size_t>(std::max(0, l.height)), &why))
-                l.gids = std::move(*gids);
-            else
-                r_.error(l.dataAt, "tile layer " + quoteToken(l.name) + ": " + why);
+            // Decoded by the builder, one layer at a time (a 4096 x 4096 layer is 64 MiB of tile numbers).
+            l.deferred = true;
+            l.encoded = data.text().get();
+            l.compression = data.attribute("compression").value();
         } else if (encoding.empty()) {
             for (pugi::xml_node tile : data.children("tile")) {
                 l.gids.push_back(static_cast<std::uint32_t>(tile.attribute("gid").as_ullong(0)));

@@ -22,6 +22,11 @@ inline constexpr int kMaxMapSide = 4096;
 /// reader's recursion (a file of 100,000 nested groups overflowed the stack).
 inline constexpr int kMaxGroupDepth = 64;
 
+/// Tiles that a map's base64 layers may decode to in all (64 layers of 4096 x 4096, 4 GiB of tile
+/// numbers): layers are decoded one at a time, so memory stays one layer's, but a small file of
+/// compressed empty layers could ask for hours of inflating. Past it the layer is refused, positioned.
+inline constexpr std::uint64_t kMaxDecodedTiles = 64ull * kMaxMapSide * kMaxMapSide;
+
 /// True when a layer of width x height may be decoded (1..kMaxMapSide on each side).
 inline bool sideOk(int width, int height) { return width >= 1 && height >= 1 && width <= kMaxMapSide && height <= kMaxMapSide; }
 
@@ -78,7 +83,9 @@ struct Layer {
     std::string name;
     Where at;
     int width = 0, height = 0;
-    std::vector<std::uint32_t> gids;         // raw, flip bits included
+    std::vector<std::uint32_t> gids;         // raw, flip bits included (empty while `deferred`)
+    bool deferred = false;                   // base64 data kept encoded: the builder decodes it, one layer at a time
+    std::string encoded, compression;        // when deferred: the base64 text and its compression ("" = none)
     Where dataAt;                            // the data element / value
     std::vector<std::size_t> gidOffsets;     // XML: byte offset of each gid (CSV or <tile> data); else empty
     bool jsonArray = false;                  // JSON: gids are the array dataAt.path[i]
@@ -116,6 +123,13 @@ public:
     bool failed() const { return ai::hasErrors(diagnostics_); }
     /// The line and byte column of `where` in its document (0, 0 when it has none).
     TextPos position(const Where& where) const;
+    /// Diagnostics so far, and dropping those added since: a map whose tile data does not decode
+    /// reports the data errors alone, as when the readers decoded it (the builder decodes it now).
+    std::size_t mark() const { return diagnostics_.size(); }
+    void dropSince(std::size_t mark) {
+        diagnostics_.resize(mark);
+        diagnosticDocs_.resize(mark);
+    }
     /// Every diagnostic in file order: the map's by position, then each tileset's.
     std::vector<ai::Diagnostic> takeDiagnostics();
 
@@ -147,6 +161,9 @@ std::size_t jsonPathOffset(std::string_view text, std::string_view path);
 /// `count` little-endian gids. nullopt and a reason in *error otherwise.
 std::optional<std::vector<std::uint32_t>> decodeTileData(std::string_view base64, std::string_view compression,
                                                          std::size_t count, std::string* error);
+/// The same into `gids` (resized to `count`, its storage reused): false and a reason in *error otherwise.
+bool decodeTileDataInto(std::string_view base64, std::string_view compression, std::size_t count,
+                        std::vector<std::uint32_t>& gids, std::string* error);
 /// Base64 of bytes (the writers and tests use it to produce encoded data).
 std::string base64Encode(std::string_view bytes);
 
