@@ -105,6 +105,67 @@ struct Case {
     nlohmann::ordered_json result;
 };
 
+// Writes each case's map, measures it in a fresh process (so one map's peak is not another's), removes it.
+bool measureCases(std::vector<Case>& cases, bool json) {
+    const fs::path dir = fs::temp_directory_path() / ("deixis-level-memory-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    bool ok = true;
+    for (Case& c : cases) {
+        const std::string file = (dir / ("big_" + std::to_string(c.side) + "_" + std::to_string(c.layers) + ".tmx")).string();
+        if (const std::string err = writeBigTmx(file, c.side, c.layers); !err.empty()) {
+            std::fprintf(stderr, "deixis bench level_memory: %s\n", err.c_str());
+            ok = false;
+            break;
+        }
+        if (!json) std::fprintf(stderr, "level_memory: %d x %d, %d layers\n", c.side, c.side, c.layers);
+        game::ProgramOptions po;
+        po.captureOutput = true;
+        const game::ProgramResult r = game::runProgram({"/proc/self/exe", "level_memory", "--parse", file}, po);
+        fs::remove(file);
+        if (!r.ok()) {
+            std::fprintf(stderr, "deixis bench level_memory: the measured child failed: %s%s\n", r.failure.c_str(), r.errors.c_str());
+            ok = false;
+            break;
+        }
+        c.result = nlohmann::ordered_json::parse(r.output, nullptr, false);
+        c.result["bytes_per_cell"] = c.result.value("peak_rss_bytes", 0.0) / (static_cast<double>(c.side) * c.side);
+    }
+    fs::remove_all(dir);
+    return ok;
+}
+
+int runCases(bool json) {
+    std::vector<Case> cases;
+    for (int s : {256, 4096})
+        for (int l : {1, 4, 32}) cases.push_back({s, l, {}});
+    if (!measureCases(cases, json)) return kBenchCheckFailed;
+    nlohmann::ordered_json j, rows = nlohmann::ordered_json::array();
+    for (const Case& c : cases) {
+        nlohmann::ordered_json row{{"side", c.side}, {"layers", c.layers}};
+        row.update(c.result);
+        rows.push_back(row);
+    }
+    j["maps"] = rows;
+    const nlohmann::ordered_json &one = cases[3].result, &many = cases[5].result;
+    auto target = [](double value, double bar) { return nlohmann::ordered_json{{"value", value}, {"bar", bar}, {"met", value <= bar}}; };
+    j["targets"] = {{"layers32_x_layers1_peak_rss", target(many.value("peak_rss_bytes", 0.0) / one.value("peak_rss_bytes", 1.0), 1.2)},
+                    {"layers32_x_layers1_seconds", target(many.value("seconds", 0.0) / one.value("seconds", 1.0), 3.0)},
+                    {"layers32_bytes_per_cell", target(many.value("bytes_per_cell", 0.0), 64.0)}};
+    if (json) {
+        std::printf("%s\n", j.dump(2).c_str());
+        return kBenchOk;
+    }
+    for (const auto& row : rows)
+        std::printf("%4d x %-4d %2d layers: %8.3f s  peak %7.1f MB  %6.1f bytes/cell  file %zu bytes  %s\n",
+                    row["side"].get<int>(), row["side"].get<int>(), row["layers"].get<int>(), row.value("seconds", 0.0),
+                    row.value("peak_rss_bytes", 0.0) / 1e6, row.value("bytes_per_cell", 0.0), row.value("file_bytes", std::size_t{0}),
+                    row.value("ok", false) ? "ok" : row.value("first_diagnostic", std::string()).c_str());
+    for (const auto& [name, t] : j["targets"].items())
+        std::printf("target: %-34s %8.2f  bar <= %5.1f  %s\n", name.c_str(), t["value"].get<double>(), t["bar"].get<double>(),
+                    t["met"].get<bool>() ? "met" : "MISSED");
+    return kBenchOk;
+}
+
 }  // namespace
 
 int runLevelMemoryBench(int argc, char** argv) {
@@ -130,60 +191,7 @@ int runLevelMemoryBench(int argc, char** argv) {
         if (!err.empty()) std::fprintf(stderr, "deixis bench level_memory: %s\n", err.c_str());
         return err.empty() ? kBenchOk : kBenchCheckFailed;
     }
-    const fs::path dir = fs::temp_directory_path() / ("deixis-level-memory-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    std::vector<Case> cases;
-    for (int s : {256, 4096})
-        for (int l : {1, 4, 32}) cases.push_back({s, l, {}});
-    bool ok = true;
-    for (Case& c : cases) {
-        const std::string file = (dir / ("big_" + std::to_string(c.side) + "_" + std::to_string(c.layers) + ".tmx")).string();
-        if (const std::string err = writeBigTmx(file, c.side, c.layers); !err.empty()) {
-            std::fprintf(stderr, "deixis bench level_memory: %s\n", err.c_str());
-            ok = false;
-            break;
-        }
-        if (!json) std::fprintf(stderr, "level_memory: %d x %d, %d layers\n", c.side, c.side, c.layers);
-        game::ProgramOptions po;
-        po.captureOutput = true;
-        const game::ProgramResult r = game::runProgram({"/proc/self/exe", "level_memory", "--parse", file}, po);
-        fs::remove(file);
-        if (!r.ok()) {
-            std::fprintf(stderr, "deixis bench level_memory: the measured child failed: %s%s\n", r.failure.c_str(), r.errors.c_str());
-            ok = false;
-            break;
-        }
-        c.result = nlohmann::ordered_json::parse(r.output, nullptr, false);
-        const double cells = static_cast<double>(c.side) * c.side;
-        c.result["bytes_per_cell"] = c.result.value("peak_rss_bytes", 0.0) / cells;
-    }
-    fs::remove_all(dir);
-    if (!ok) return kBenchCheckFailed;
-    nlohmann::ordered_json j, rows = nlohmann::ordered_json::array();
-    for (const Case& c : cases) {
-        nlohmann::ordered_json row{{"side", c.side}, {"layers", c.layers}};
-        row.update(c.result);
-        rows.push_back(row);
-    }
-    j["maps"] = rows;
-    const nlohmann::ordered_json &one = cases[3].result, &many = cases[5].result;
-    auto target = [](double value, double bar) { return nlohmann::ordered_json{{"value", value}, {"bar", bar}, {"met", value <= bar}}; };
-    j["targets"] = {{"layers32_x_layers1_peak_rss", target(many.value("peak_rss_bytes", 0.0) / one.value("peak_rss_bytes", 1.0), 1.2)},
-                    {"layers32_x_layers1_seconds", target(many.value("seconds", 0.0) / one.value("seconds", 1.0), 3.0)},
-                    {"layers32_bytes_per_cell", target(many.value("bytes_per_cell", 0.0), 64.0)}};
-    if (json) {
-        std::printf("%s\n", j.dump(2).c_str());
-    } else {
-        for (const auto& row : rows)
-            std::printf("%4d x %-4d %2d layers: %8.3f s  peak %7.1f MB  %6.1f bytes/cell  file %zu bytes  %s\n",
-                        row["side"].get<int>(), row["side"].get<int>(), row["layers"].get<int>(), row.value("seconds", 0.0),
-                        row.value("peak_rss_bytes", 0.0) / 1e6, row.value("bytes_per_cell", 0.0), row.value("file_bytes", std::size_t{0}),
-                        row.value("ok", false) ? "ok" : row.value("first_diagnostic", std::string()).c_str());
-        for (const auto& [name, t] : j["targets"].items())
-            std::printf("target: %-34s %8.2f  bar <= %5.1f  %s\n", name.c_str(), t["value"].get<double>(), t["bar"].get<double>(),
-                        t["met"].get<bool>() ? "met" : "MISSED");
-    }
-    return kBenchOk;
+    return runCases(json);
 }
 
 }  // namespace deixis::bench
