@@ -1,4 +1,4 @@
-// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot`, `soak` and `audio` (see bench.hpp).
+// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot`, `soak`, `audio` and `level_memory` (see bench.hpp).
 #include "bench.hpp"
 
 #include <cstdio>
