@@ -1,6 +1,8 @@
 // Entry points of the deixis-bench subcommands (`deixis-bench kernel|frame|pilot|soak|audio ...`, run by `./deixis bench`).
 #pragma once
 
+#include <string>
+
 namespace deixis::bench {
 
 /// Exit codes, as every deixis command (docs/architecture.md): 0 ok, 1 a check failed (an engine computed a wrong closure), 2 bad usage.
@@ -28,5 +30,9 @@ int runAudioBench(int argc, char** argv);
 /// `seek`: indexing and seeking a 10-minute dungeon replay (fork-based checkpoints), seek and `why`
 /// latencies against the targets (bench/seek.cpp). argv[0] is "seek".
 int runSeekBench(int argc, char** argv);
+/// `deixis-bench level_memory`: time and peak RSS of reading big zlib Tiled maps (level_memory.cpp).
+int runLevelMemoryBench(int argc, char** argv);
+/// Writes a side x side TMX map of `layers` zlib tile layers to `path`; an error, or "".
+std::string writeBigTmx(const std::string& path, int side, int layers);
 
 }  // namespace deixis::bench

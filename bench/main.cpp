@@ -1,4 +1,4 @@
-// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot`, `soak` and `audio` (see bench.hpp).
+// Entry point of deixis-bench: dispatches `kernel`, `frame`, `pilot`, `soak`, `audio` and `level_memory` (see bench.hpp).
 #include "bench.hpp"
 
 #include <cstdio>
@@ -15,7 +15,8 @@ void printUsage(std::FILE* out) {
                  "  pilot    the autopilot's cost on a large map, against the hero standing still\n"
                  "  soak     simulated minutes of a crowded arena, invariants checked every tick, memory kept flat\n"
                  "  audio    what sound costs: per tick on the simulation thread, per buffer in the mixer\n"
-                 "  seek     indexing a 10-minute dungeon replay, then seeking in it and asking why, against the targets\n");
+                 "  seek     indexing a 10-minute dungeon replay, then seeking in it and asking why, against the targets\n"
+                 "  level_memory  time and peak memory of reading big zlib Tiled maps (1, 4, 32 layers)\n");
 }
 
 }  // namespace
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(name, "soak")) return runSoakBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "audio")) return runAudioBench(argc - 1, argv + 1);
     if (!std::strcmp(name, "seek")) return runSeekBench(argc - 1, argv + 1);
+    if (!std::strcmp(name, "level_memory")) return runLevelMemoryBench(argc - 1, argv + 1);
     std::fprintf(stderr, "deixis-bench: unknown benchmark '%s' (try deixis-bench --help)\n", name);
     return kBenchUsage;
 }
