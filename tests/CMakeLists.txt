@@ -6,6 +6,7 @@ function(deixis_test_suite name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_executable(${name} ${_src} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} Catch2::Catch2 deixis_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_spawn.hpp, shared by all suites
   target_compile_definitions(${name} PRIVATE
     DEIXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEIXIS_BINARY_DIR="${PROJECT_BINARY_DIR}"
     DEIXIS_EXE="${PROJECT_BINARY_DIR}/deixis")

@@ -11,6 +11,7 @@
 
 #include "deixis/ai/rules.hpp"
 #include "test_rule_gen.hpp"
+#include "test_spawn.hpp"
 
 namespace fs = std::filesystem;
 using namespace deixis;
@@ -78,17 +79,19 @@ void runOracle(std::uint64_t firstSeed, int count) {
     driver += "    true.\n";
     spit(dir / "driver.pl", driver);
 
-    const std::string swipl = "swipl " + dir.string() + "/driver.pl > " + dir.string() + "/swipl.log 2>&1";
+    deixis::testing::RunOptions toLog;  // stdout and stderr both into swipl.log, as `> log 2>&1`
+    toLog.stdoutFile = toLog.stderrFile = dir.string() + "/swipl.log";
     INFO("swipl (swi-prolog-nox) is the oracle; log in " << dir.string() << "/swipl.log");
-    REQUIRE(std::system(swipl.c_str()) == 0);
+    REQUIRE(deixis::testing::run({"swipl", dir.string() + "/driver.pl"}, toLog) == 0);
 
     for (int i = 0; i < count; ++i) {
         const std::uint64_t seed = firstSeed + static_cast<std::uint64_t>(i);
         const std::string stem = (dir / test::cat("s", std::to_string(seed))).string();
-        const std::string cmd = std::string(DEIXIS_EXE) + " brain eval " + stem + ".rules.pl " + stem +
-                                ".facts.pl > " + stem + ".deixis.out 2> " + stem + ".deixis.err";
+        deixis::testing::RunOptions toFiles;
+        toFiles.stdoutFile = stem + ".deixis.out";
+        toFiles.stderrFile = stem + ".deixis.err";
         INFO("seed " << seed << ": files " << stem << ".*");
-        REQUIRE(std::system(cmd.c_str()) == 0);
+        REQUIRE(deixis::testing::run({DEIXIS_EXE, "brain", "eval", stem + ".rules.pl", stem + ".facts.pl"}, toFiles) == 0);
         const std::string ours = slurp(stem + ".deixis.out");
         const std::string theirs = slurp(stem + ".swi.out");
         REQUIRE(ours == theirs);

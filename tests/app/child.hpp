@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "test_spawn.hpp"
 
 namespace deixis::testing {
 
@@ -35,9 +35,7 @@ public:
         posix_spawn_file_actions_addclose(&fa, out[0]);
         posix_spawn_file_actions_addclose(&fa, err[0]);
         posix_spawn_file_actions_addchdir_np(&fa, workdir.c_str());
-        std::vector<char*> args;
-        for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
+        std::vector<char*> args = detail::cArgs(argv);
         if (posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
         posix_spawn_file_actions_destroy(&fa);
         close(out[1]);
@@ -115,9 +113,7 @@ public:
         if (pipe(fds) != 0) return;
         const std::string fd = std::to_string(fds[1]);
         std::vector<std::string> argv{"/usr/bin/Xvfb", "-displayfd", fd, "-screen", "0", "1280x720x24", "-nolisten", "tcp"};
-        std::vector<char*> args;
-        for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
+        std::vector<char*> args = detail::cArgs(argv);
         if (posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ) != 0) pid_ = -1;
         close(fds[1]);
         std::string number;
@@ -144,8 +140,18 @@ private:
     std::string display_;
 };
 
-/// Runs a shell command (xdotool, with this process's DISPLAY); its exit code.
-inline int sh(const std::string& command) { return std::system(command.c_str()); }
+/// Runs xdotool (on this process's DISPLAY) with these arguments, e.g. xdotool("key", "Escape", "q"); its exit code.
+template <typename... Args>
+int xdotool(const Args&... args) {
+    return run({"xdotool", std::string(args)...});
+}
+
+/// Waits until a window whose title matches `nameRegex` exists and has the keyboard focus; 0 when it has.
+inline int focusWindow(const std::string& nameRegex) {
+    RunOptions quiet;
+    quiet.stdoutFile = "/dev/null";  // xdotool prints the window id
+    return run({"xdotool", "search", "--sync", "--name", nameRegex, "windowfocus", "--sync"}, quiet);
+}
 
 /// The bytes of a file, or empty.
 inline std::string slurp(const std::filesystem::path& p) {

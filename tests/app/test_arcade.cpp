@@ -16,7 +16,8 @@
 
 namespace fs = std::filesystem;
 using deixis::testing::Child;
-using deixis::testing::sh;
+using deixis::testing::focusWindow;
+using deixis::testing::xdotool;
 
 namespace {
 
@@ -35,7 +36,7 @@ struct Arcade {
         : game((setenv("XDG_DATA_HOME", (dir / "xdg").c_str(), 1), withExe(std::move(args))), dir.string()) {
         REQUIRE(x.ok());
         REQUIRE(game.started());
-        REQUIRE(sh("xdotool search --sync --name '^Deixis' windowfocus --sync >/dev/null") == 0);
+        REQUIRE(focusWindow("^Deixis") == 0);
         std::this_thread::sleep_for(std::chrono::milliseconds(300));
     }
     static std::vector<std::string> withExe(std::vector<std::string> args) {
@@ -83,24 +84,24 @@ TEST_CASE("title -> Start campaign plays the first level, pause -> Quit to title
     const std::optional<std::string> shot = a.game.waitFor("^screenshot .*shot-deixis\\.png$");
     REQUIRE(shot);
     CHECK(goldPixels(dir / shot->substr(11)) > 2000);  // the DEIXIS banner and the selected item, drawn
-    sh("xdotool key Return");
+    xdotool("key", "Return");
     REQUIRE(a.game.waitFor("^ui level .*levels/tutorial\\.lvl$"));
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
-    sh("xdotool key Escape");
+    xdotool("key", "Escape");
     const std::optional<std::string> paused = a.game.waitFor("^paused at tick [0-9]+$");
     REQUIRE(paused);
     CHECK(std::stoul(paused->substr(paused->rfind(' ') + 1)) > 5);  // the level was playing
     REQUIRE(a.game.waitFor("^ui pause: Resume \\| Restart level \\| Quit to title$"));
-    sh("xdotool key Down Return");  // Restart level: tick 0 again, playing
+    xdotool("key", "Down", "Return");  // Restart level: tick 0 again, playing
     REQUIRE(a.game.waitFor("^restarted .*levels/tutorial\\.lvl at tick [0-9]+$"));
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
-    sh("xdotool key p");
+    xdotool("key", "p");
     REQUIRE(a.game.waitFor("^paused at tick [0-9]+$"));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    sh("xdotool key Down Down Return");
+    xdotool("key", "Down", "Down", "Return");
     REQUIRE(a.game.waitFor("^ui quit to title$"));
     REQUIRE(a.game.waitFor("^ui title: "));
-    sh("xdotool key Escape");
+    xdotool("key", "Escape");
     REQUIRE(a.game.wait() == 0);
 }
 
@@ -108,7 +109,7 @@ TEST_CASE("Choose level lists every shipped level by its name, and plays the one
     const fs::path dir = scratch("arcade_choose");
     Arcade a(dir, {});
     REQUIRE(a.game.waitFor("^ui title: "));
-    sh("xdotool key Down Return");
+    xdotool("key", "Down", "Return");
     const std::optional<std::string> listed = a.game.waitFor("^ui choose level: ");
     REQUIRE(listed);
     std::set<std::string> items;
@@ -116,9 +117,9 @@ TEST_CASE("Choose level lists every shipped level by its name, and plays the one
     for (std::size_t bar; (bar = rest.find(" | ")) != std::string::npos; rest = rest.substr(bar + 3)) items.insert(rest.substr(0, bar));
     CHECK(rest == "Back");
     CHECK(items == shippedLevelNames());
-    sh("xdotool key Return");  // the first: a level plays
+    xdotool("key", "Return");  // the first: a level plays
     REQUIRE(a.game.waitFor("^ui level .*levels/.*$"));
-    sh("xdotool key Escape q");
+    xdotool("key", "Escape", "q");
     REQUIRE(a.game.wait() == 0);
 }
 
@@ -130,16 +131,16 @@ TEST_CASE("a won campaign shows the victory screen, takes three letters and keep
     REQUIRE(a.game.waitFor("^ui level .*campaign_two\\.lvl$"));  // on by itself after LEVEL COMPLETE
     REQUIRE(a.game.waitFor("^ui level end: completed, score 300$"));  // started with level 1's 200
     REQUIRE(a.game.waitFor("^ui victory: Continue$"));
-    sh("xdotool key Return");
+    xdotool("key", "Return");
     REQUIRE(a.game.waitFor("^ui name entry campaign:campaign_two, score 300$"));
-    sh("xdotool key Up Return Down Return Up Up Return");  // B, Z, C
+    xdotool("key", "Up", "Return", "Down", "Return", "Up", "Up", "Return");  // B, Z, C
     REQUIRE(a.game.waitFor("^ui name BZC$"));
     const fs::path table = dir / "xdg" / "deixis" / "scores.json";
     REQUIRE(a.game.waitFor("^high score: BZC 300 is number 1 of campaign:campaign_two \\(" + table.string() + "\\)$"));
     REQUIRE(a.game.waitFor("^ui high scores campaign:campaign_two$"));
-    sh("xdotool key Return");
+    xdotool("key", "Return");
     REQUIRE(a.game.waitFor("^ui title: "));
-    sh("xdotool key Escape");
+    xdotool("key", "Escape");
     REQUIRE(a.game.wait() == 0);
     const nlohmann::json j = nlohmann::json::parse(deixis::testing::slurp(table));
     REQUIRE(j["tables"]["campaign:campaign_two"].size() == 1);
@@ -153,14 +154,14 @@ TEST_CASE("an XDG_DATA_HOME that cannot be written: the name is taken, one line 
     // A file where the data folder should be: no one, not even root, can make deixis/ under it.
     std::ofstream(dir / "xdg") << "not a folder\n";
     REQUIRE(a.game.waitFor("^ui victory: Continue$", false, 40));
-    sh("xdotool key Return");
+    xdotool("key", "Return");
     REQUIRE(a.game.waitFor("^ui name entry campaign:campaign_two, score 300$"));
-    sh("xdotool key Return Return Return");
+    xdotool("key", "Return", "Return", "Return");
     REQUIRE(a.game.waitFor("^ui name AAA$"));
     REQUIRE(a.game.waitFor("^ui high scores campaign:campaign_two$"));
-    sh("xdotool key Return");
+    xdotool("key", "Return");
     REQUIRE(a.game.waitFor("^ui title: "));
-    sh("xdotool key Escape");
+    xdotool("key", "Escape");
     REQUIRE(a.game.wait() == 0);
     const std::string err = a.game.err();
     INFO(err);

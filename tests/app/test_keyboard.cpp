@@ -10,16 +10,17 @@
 
 namespace fs = std::filesystem;
 using deixis::testing::Child;
-using deixis::testing::sh;
+using deixis::testing::focusWindow;
+using deixis::testing::xdotool;
 
 namespace {
 
 /// Holds a key down for a while: the game samples held keys once per tick, so a bare tap can fall
 /// between two samples.
 void hold(const std::string& key, double seconds) {
-    sh("xdotool keydown " + key);
+    xdotool("keydown", key);
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    sh("xdotool keyup " + key);
+    xdotool("keyup", key);
 }
 
 fs::path scratch(const std::string& name) {
@@ -39,7 +40,7 @@ struct WindowGame {
                dir.string()) {
         REQUIRE(x.ok());
         REQUIRE(game.started());
-        REQUIRE(sh("xdotool search --sync --name 'Deixis - Tutorial Arena' windowfocus --sync >/dev/null") == 0);
+        REQUIRE(focusWindow("Deixis - Tutorial Arena") == 0);
         std::this_thread::sleep_for(std::chrono::milliseconds(300));
     }
 };
@@ -51,19 +52,19 @@ TEST_CASE("arrows move the hero, space fires, F1 toggles the overlay, P pauses, 
     WindowGame w(dir);
     hold("Right", 0.8);  // the tutorial's hero starts in the top-left corner, facing east
     hold("space", 0.3);
-    sh("xdotool key F1");
+    xdotool("key", "F1");
     CHECK(w.game.waitFor("^overlay on at tick [0-9]+$"));
-    sh("xdotool key F1");
+    xdotool("key", "F1");
     CHECK(w.game.waitFor("^overlay off at tick [0-9]+$"));
-    sh("xdotool key p");
+    xdotool("key", "p");
     const std::optional<std::string> paused = w.game.waitFor("^paused at tick [0-9]+$");
     REQUIRE(paused);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // paused: no tick passes
-    sh("xdotool key p");
+    xdotool("key", "p");
     const std::optional<std::string> resumed = w.game.waitFor("^resumed at tick [0-9]+$");
     REQUIRE(resumed);
     CHECK(resumed->substr(resumed->find("tick")) == paused->substr(paused->find("tick")));
-    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
+    xdotool("key", "Escape", "q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     INFO(stats.dump());
@@ -76,10 +77,10 @@ TEST_CASE("R restarts the level from tick 0, and Esc then Q still quits with 0",
     const fs::path dir = scratch("keys_restart");
     WindowGame w(dir);
     hold("Right", 0.5);
-    sh("xdotool key r");
+    xdotool("key", "r");
     const std::optional<std::string> restarted = w.game.waitFor("^restarted .*tutorial\\.lvl at tick [0-9]+$");
     REQUIRE(restarted);
-    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
+    xdotool("key", "Escape", "q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     const unsigned before = static_cast<unsigned>(std::stoul(restarted->substr(restarted->rfind(' ') + 1)));
@@ -95,7 +96,7 @@ TEST_CASE("two players on one keyboard: WASD moves player 1, arrows and right Ct
     hold("Down", 0.6);       // player 2 (east of player 1) walks south, out of player 1's way
     hold("d", 0.8);          // player 1 walks east
     hold("Control_R", 0.3);  // player 2 fires
-    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
+    xdotool("key", "Escape", "q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(w.game.wait() == 0);
     const nlohmann::json stats = nlohmann::json::parse(deixis::testing::slurp(dir / "stats.json"));
     INFO(stats.dump());

@@ -195,9 +195,9 @@ TEST_CASE("live editing in a window under Xvfb: the same walk-through, quit with
     REQUIRE(x.ok());
     const Scratch s("live_window");
     Child game({kDeixis, "play", "live.lvl", "--input", "idle.txt", "--trace", "1", "trace.jsonl"}, s.dir.string());
-    REQUIRE(deixis::testing::sh("xdotool search --sync --name 'Deixis - Live arena' windowfocus --sync >/dev/null") == 0);
-    liveEditWalkthrough(game, s, [] { deixis::testing::sh("xdotool key F12"); });
-    deixis::testing::sh("xdotool key Escape q");  // the pause menu, then quit
+    REQUIRE(deixis::testing::focusWindow("Deixis - Live arena") == 0);
+    liveEditWalkthrough(game, s, [] { deixis::testing::xdotool("key", "F12"); });
+    deixis::testing::xdotool("key", "Escape", "q");  // the pause menu, then quit
     CHECK(game.wait() == 0);
     CHECK(game.out().find("play live.lvl (window)") != std::string::npos);
 }
@@ -258,9 +258,9 @@ TEST_CASE("a window started on a broken brain shows the panel over the level and
     const std::string original = s.brain();
     breakBrain(s);
     Child game({kDeixis, "play", "live.lvl", "--input", "idle.txt", "--trace", "1", "trace.jsonl"}, s.dir.string());
-    REQUIRE(deixis::testing::sh("xdotool search --sync --name 'Deixis - live.lvl' windowfocus --sync >/dev/null") == 0);
-    startBrokenThenFix(game, s, original, [] { deixis::testing::sh("xdotool key F12"); });
-    deixis::testing::sh("xdotool key Escape q");  // the pause menu, then quit
+    REQUIRE(deixis::testing::focusWindow("Deixis - live.lvl") == 0);
+    startBrokenThenFix(game, s, original, [] { deixis::testing::xdotool("key", "F12"); });
+    deixis::testing::xdotool("key", "Escape", "q");  // the pause menu, then quit
     CHECK(game.wait() == 0);
 }
 

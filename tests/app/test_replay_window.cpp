@@ -14,7 +14,10 @@
 
 namespace fs = std::filesystem;
 using deixis::testing::Child;
-using deixis::testing::sh;
+using deixis::testing::focusWindow;
+using deixis::testing::RunOptions;
+using deixis::testing::run;
+using deixis::testing::xdotool;
 using nlohmann::json;
 
 namespace {
@@ -42,13 +45,13 @@ TEST_CASE("replay window: pause, ten ticks back, click a monster: the panel is w
     // From the source tree, so the brain files are named as `deixis why` run there names them.
     Child replay({DEIXIS_EXE, "replay", "tests/replays/dungeon.replay", "--mute", "--panel-json", panel.string()}, DEIXIS_SOURCE_DIR);
     REQUIRE(replay.started());
-    REQUIRE(sh("xdotool search --sync --name 'Deixis replay' windowfocus --sync >/dev/null") == 0);
+    REQUIRE(focusWindow("Deixis replay") == 0);
     REQUIRE(panelWhen(panel, [](const json& j) { return j["tick"].get<int>() >= 120; }));  // two seconds of play
-    sh("xdotool key space");
+    xdotool("key", "space");
     const std::optional<json> paused = panelWhen(panel, [](const json& j) { return !j["playing"].get<bool>(); });
     REQUIRE(paused);
     const int t0 = (*paused)["tick"];
-    for (int i = 0; i < 10; ++i) sh("xdotool key Left");
+    for (int i = 0; i < 10; ++i) xdotool("key", "Left");
     const int t = t0 - 10;
     const std::optional<json> back = panelWhen(panel, [&](const json& j) { return j["tick"].get<int>() == t; });
     REQUIRE(back);
@@ -59,8 +62,9 @@ TEST_CASE("replay window: pause, ten ticks back, click a monster: the panel is w
     std::optional<json> clicked;
     for (const json& monster : (*back)["monsters"]) {
         const int id = monster["id"];
-        sh("xdotool search --name 'Deixis replay' mousemove --window %1 " + std::to_string(static_cast<int>(monster["x"].get<double>())) +
-           " " + std::to_string(static_cast<int>(monster["y"].get<double>())) + " click 1");
+        xdotool("search", "--name", "Deixis replay", "mousemove", "--window", "%1",
+                std::to_string(static_cast<int>(monster["x"].get<double>())),
+                std::to_string(static_cast<int>(monster["y"].get<double>())), "click", "1");
         clicked = panelWhen(panel, [&](const json& j) {
             return j["selected"] == id && j.contains("mind") && j["mind"]["tick"] == t && j["mind"]["npc"] == id;
         });
@@ -76,15 +80,18 @@ TEST_CASE("replay window: pause, ten ticks back, click a monster: the panel is w
     CHECK(mind["inspector"].get<std::string>().find("memory (") != std::string::npos);
 
     const fs::path whyOut = dir / "why.json";
-    REQUIRE(sh("cd '" DEIXIS_SOURCE_DIR "' && '" DEIXIS_EXE "' why tests/replays/dungeon.replay --npc " + std::to_string(npc) +
-               " --tick " + std::to_string(t) + " --json > '" + whyOut.string() + "'") == 0);
+    RunOptions inSource;
+    inSource.workdir = DEIXIS_SOURCE_DIR;
+    inSource.stdoutFile = whyOut.string();
+    REQUIRE(run({DEIXIS_EXE, "why", "tests/replays/dungeon.replay", "--npc", std::to_string(npc), "--tick", std::to_string(t), "--json"},
+                inSource) == 0);
     json why = json::parse(deixis::testing::slurp(whyOut));
     why.erase("checked");  // how the CLI checked its state; the window checks each frame against the index
     CHECK(mind["why"] == why);
     CHECK(why["tick"] == t);
     CHECK(why["entity"] == npc);
 
-    sh("xdotool key Escape");
+    xdotool("key", "Escape");
     CHECK(replay.wait(20) == 0);
 }
 

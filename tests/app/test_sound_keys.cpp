@@ -11,7 +11,10 @@
 
 namespace fs = std::filesystem;
 using deixis::testing::Child;
-using deixis::testing::sh;
+using deixis::testing::focusWindow;
+using deixis::testing::RunOptions;
+using deixis::testing::run;
+using deixis::testing::xdotool;
 
 TEST_CASE("a window starts muted with --mute, M unmutes, minus and equals step the volume, and fire is heard", "[app][window][sound]") {
     const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / "sound_keys";
@@ -24,28 +27,28 @@ TEST_CASE("a window starts muted with --mute, M unmutes, minus and equals step t
     REQUIRE(x.ok());
     Child game({DEIXIS_EXE, "play", std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/audio_room.lvl", "--mute"}, dir.string());
     REQUIRE(game.started());
-    REQUIRE(sh("xdotool search --sync --name 'Deixis - Audio room' windowfocus --sync >/dev/null") == 0);
+    REQUIRE(focusWindow("Deixis - Audio room") == 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     // Muted: firing makes no sound.
-    sh("xdotool keydown space");
+    xdotool("keydown", "space");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    sh("xdotool keyup space");
+    xdotool("keyup", "space");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     const std::uintmax_t mutedBytes = fs::file_size(pcm);
-    sh("xdotool key m");
+    xdotool("key", "m");
     CHECK(game.waitFor("^sound on at tick [0-9]+$"));
-    sh("xdotool key equal");
+    xdotool("key", "equal");
     CHECK(game.waitFor("^volume 90% at tick [0-9]+$"));
-    sh("xdotool key equal equal");
+    xdotool("key", "equal", "equal");
     CHECK(game.waitFor("^volume 100% at tick [0-9]+$"));
     CHECK(game.waitFor("^volume 100% at tick [0-9]+$"));  // the top: a press more stays there
-    sh("xdotool key minus");
+    xdotool("key", "minus");
     CHECK(game.waitFor("^volume 90% at tick [0-9]+$"));
-    sh("xdotool keydown space");
+    xdotool("keydown", "space");
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    sh("xdotool keyup space");
+    xdotool("keyup", "space");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    sh("xdotool key Escape q");  // Esc opens the pause menu, Q in it quits
+    xdotool("key", "Escape", "q");  // Esc opens the pause menu, Q in it quits
     REQUIRE(game.wait() == 0);
     CHECK(game.err().find("playing silent") == std::string::npos);
     const std::string bytes = deixis::testing::slurp(pcm);
@@ -63,8 +66,12 @@ TEST_CASE("replay in a window is heard, and silent with --mute", "[app][window][
     fs::remove_all(dir);
     fs::create_directories(dir);
     // The sound test's script fires at ticks 31 and 91: two seconds of it are enough.
-    REQUIRE(sh("cd '" + dir.string() + "' && '" DEIXIS_EXE "' record '" DEIXIS_SOURCE_DIR "/tests/levels/audio_room.lvl' --input '"
-               DEIXIS_SOURCE_DIR "/tests/levels/audio_room.txt' --ticks 120 --out run.replay >/dev/null") == 0);
+    RunOptions inDir;
+    inDir.workdir = dir.string();
+    inDir.stdoutFile = "/dev/null";
+    REQUIRE(run({DEIXIS_EXE, "record", DEIXIS_SOURCE_DIR "/tests/levels/audio_room.lvl", "--input",
+                 DEIXIS_SOURCE_DIR "/tests/levels/audio_room.txt", "--ticks", "120", "--out", "run.replay"},
+                inDir) == 0);
     deixis::testing::Xvfb x;
     REQUIRE(x.ok());
     setenv("SDL_AUDIODRIVER", "disk", 1);

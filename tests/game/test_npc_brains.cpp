@@ -13,6 +13,7 @@
 #include "scenarios/arena.hpp"
 #include "sim/run_files.hpp"
 #include "sim/simulation.hpp"
+#include "test_spawn.hpp"
 
 namespace deixis::game {
 namespace {
@@ -151,13 +152,12 @@ namespace {
 
 /// The goal network section of `deixis brain dump FILE`, run as a user would.
 std::string dumpedNetwork(const std::string& path) {
-    const std::string command = std::string(DEIXIS_EXE) + " brain dump '" + path + "' 2>/dev/null";
-    std::FILE* pipe = popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-    REQUIRE(pclose(pipe) == 0);
+    deixis::testing::RunOptions quiet;
+    quiet.stderrFile = "/dev/null";
+    quiet.captureOut = true;
+    const deixis::testing::RunResult dump = deixis::testing::Process({DEIXIS_EXE, "brain", "dump", path}, quiet).wait();
+    REQUIRE(dump.code == 0);
+    const std::string& out = dump.out;
     const std::string marker = "% goal network (8 slots)\n";
     const auto at = out.find(marker);
     REQUIRE(at != std::string::npos);
