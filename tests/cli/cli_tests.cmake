@@ -390,6 +390,19 @@ add_test(NAME layout.private_headers_are_private
          COMMAND ${CMAKE_COMMAND} "-DCXX=${CMAKE_CXX_COMPILER}" "-DINCLUDES=${_published}"
                  "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/private_headers" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/private_headers.cmake)
 
+# No string is handed to a shell from C or C++ (std::system, popen): programs are spawned from an
+# argument vector (runProgram in game/files, run() in tests/test_spawn.hpp). The second test shows the
+# check does catch both calls, at their lines, and leaves longer names (filesystem, posix_spawn) alone.
+add_test(NAME layout.no_shell_strings
+         COMMAND ${CMAKE_COMMAND} "-DROOTS=${PROJECT_SOURCE_DIR}/game|${PROJECT_SOURCE_DIR}/ai|${PROJECT_SOURCE_DIR}/bench|${PROJECT_SOURCE_DIR}/tests"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_shell.cmake)
+add_test(NAME layout.no_shell_strings_catches_calls
+         COMMAND ${CMAKE_COMMAND} "-DROOTS=${CMAKE_CURRENT_SOURCE_DIR}/cli/no_shell_fixture" "-DGLOBS=*.in"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_shell.cmake)
+set_tests_properties(layout.no_shell_strings_catches_calls PROPERTIES
+  PASS_REGULAR_EXPRESSION "shell_calls\\.cpp\\.in:8: error:[^:]*system\\(\\)[^:]*shell_calls\\.cpp\\.in:12: error:[^:]*popen\\(\\)"
+  FAIL_REGULAR_EXPRESSION "shell_calls\\.cpp\\.in:[0-79]: ")
+
 # --- co-op: players, per-player scripts, bad input --------------------------------------------------
 deixis_cli_test(cli.coop_players_five EXIT 2 STDERR_RE "deixis play: --players: Value 5 not in range 1 to 4"
                 COMMAND ${DEIXIS_BIN} play --headless --players 5)
