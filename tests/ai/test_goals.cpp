@@ -239,7 +239,7 @@ TEST_CASE("Summing: a precondition shared by two goals receives the sum of their
     }
 }
 
-TEST_CASE("Two goals on different slots: the behavior takes the stronger; equal strength goes to recency", "[goals]") {
+TEST_CASE("Two goals on different slots: the behavior takes the stronger, equal strength goes to recency", "[goals]") {
     using namespace sit;
     GoalNetworkSpec s = spec();
     s.assertions.clear();

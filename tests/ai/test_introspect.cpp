@@ -124,7 +124,7 @@ TEST_CASE("JSON dump carries the same content and parses", "[introspect]") {
     CHECK(parsed["slots"][0]["pinned"] == true);
 }
 
-TEST_CASE("Partial views omit sections; unnamed things get index names", "[introspect]") {
+TEST_CASE("Partial views omit sections, unnamed things get index names", "[introspect]") {
     NpcView v;
     v.npc = 3;
     std::array<SlotMask, 3> masks = {0, 0b100, 0};

@@ -26,7 +26,7 @@ std::vector<Handle> handles(const WorkingMemoryPool& wm, int npc) {
 
 }  // namespace
 
-TEST_CASE("Objects worth a slot load into empty slots in order; unworthy ones are ignored", "[wm]") {
+TEST_CASE("Objects worth a slot load into empty slots in order, unworthy ones are ignored", "[wm]") {
     WorkingMemoryPool wm = pool(2, 4);
     const std::vector<Appraisal> seen = {{101, 0.95f, 0.0f}, {102, 0.0f, 0.05f}, {103, 0.0f, -0.9f}, {0, 1.0f, 0.0f}};
     const OfferResult r = wm.offer(0, seen, 10);
@@ -105,7 +105,7 @@ TEST_CASE("Objects seen in the same offer are never evicted by it: no thrashing 
     }
 }
 
-TEST_CASE("Pinned slots are never evicted; when everything is pinned newcomers are dropped", "[wm]") {
+TEST_CASE("Pinned slots are never evicted, when everything is pinned newcomers are dropped", "[wm]") {
     WorkingMemoryPool wm = pool(1, 2);
     const int chair = wm.load(0, 77, 0, true);  // a higher level asserted "sit on chair 77"
     CHECK(chair == 0);

@@ -175,7 +175,7 @@ void liveEditWalkthrough(Child& game, const Scratch& s, const std::function<void
 
 }  // namespace
 
-TEST_CASE("live editing headless: brain rewritten, broken, undone, warned, fixed; level edited; exit 0", "[app][live]") {
+TEST_CASE("live editing headless: brain rewritten, broken, undone, warned, fixed, level edited, exit 0", "[app][live]") {
     const Scratch s("live_headless");
     Child game({kDeixis, "play", "live.lvl", "--headless", "--watch", "--input", "idle.txt", "--trace", "1",
                 "trace.jsonl", "--screenshot", "shot.png", "--stats", "stats.json"},

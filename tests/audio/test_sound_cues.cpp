@@ -61,7 +61,7 @@ TEST_CASE("a key, the door it opens and the exit sound in that order", "[audio][
     CHECK(effects(heard) == std::vector<Effect>{Effect::Key, Effect::Door, Effect::LevelComplete});  // two door tiles: one sound
 }
 
-TEST_CASE("bolts hit a generator, then destroy it; the fire is heard each time", "[audio][cues]") {
+TEST_CASE("bolts hit a generator, then destroy it, the fire is heard each time", "[audio][cues]") {
     const std::vector<Heard> heard =
         hear("time_limit = 0\nhealth_drain = 0\ngenerator_health = 3\ngenerator_interval = 3600\nfire_interval = 0.5\n"
              "map:\n########\n#@...G.#\n########\n",

@@ -416,6 +416,10 @@ set_tests_properties(layout.no_shell_strings_catches_calls PROPERTIES
   PASS_REGULAR_EXPRESSION "shell_calls\\.cpp\\.in:8: error:[^:]*system\\(\\)[^:]*shell_calls\\.cpp\\.in:12: error:[^:]*popen\\(\\)"
   FAIL_REGULAR_EXPRESSION "shell_calls\\.cpp\\.in:[0-79]: ")
 
+# Catch2 test names hold no ';': CTest's discovery cuts a name there, and the cut name runs nothing.
+add_test(NAME layout.test_names_whole
+         COMMAND ${CMAKE_COMMAND} "-DROOT=${PROJECT_SOURCE_DIR}/tests" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_names.cmake)
+
 # --- co-op: players, per-player scripts, bad input --------------------------------------------------
 deixis_cli_test(cli.coop_players_five EXIT 2 STDERR_RE "deixis play: --players: Value 5 not in range 1 to 4"
                 COMMAND ${DEIXIS_BIN} play --headless --players 5)

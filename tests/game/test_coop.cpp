@@ -73,7 +73,7 @@ TEST_CASE("extra players take the level's extra starts, then free floor next to 
     }
 }
 
-TEST_CASE("each hero has its own input, score and keys; the run ends when all are dead or one leaves", "[coop]") {
+TEST_CASE("each hero has its own input, score and keys, the run ends when all are dead or one leaves", "[coop]") {
     // Player 1 walks east onto the treasure; player 2 stands. Their scores are their own.
     const Level level = levelFrom("health_drain = 0\nmap:\n#######\n#@.$..#\n#..@.X#\n#######\n");
     auto sim = testing::mindless(level);
@@ -223,7 +223,7 @@ TEST_CASE("a 4-hero run is the same on 1 and 2 threads, tick for tick", "[coop][
     }
 }
 
-TEST_CASE("input scripts address players; a replay holds one input stream per player", "[coop][replay]") {
+TEST_CASE("input scripts address players, a replay holds one input stream per player", "[coop][replay]") {
     const InputScript s = parseInputScript("30 E\np2 10 W fire\n5 N\nP2 -\n", "s.txt");
     REQUIRE(s.errors.empty());
     CHECK(s.players() == 2);

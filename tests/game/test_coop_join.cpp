@@ -77,7 +77,7 @@ TEST_CASE("a player who joins mid-level gets a hero on free floor next to player
     CHECK(sim.joinPlayer() == -1);  // four at most
 }
 
-TEST_CASE("a mid-level join replays bit-exactly; older replays read as before", "[coop][join][replay]") {
+TEST_CASE("a mid-level join replays bit-exactly, older replays read as before", "[coop][join][replay]") {
     Level level;
     const RunFiles files = arenaFiles(level);
     const std::vector<std::uint8_t> bytes = recordJoin(level, files, 150, 600);

@@ -145,7 +145,7 @@ TEST_CASE("cli: converting a level whose name is not UTF-8 to a Tiled map is ref
     fs::remove_all(scratch());
 }
 
-TEST_CASE("cli: an --input script may be standard input, /dev/null or a pipe; a directory or an endless device is refused", "[cli][files]") {
+TEST_CASE("cli: an --input script may be standard input, /dev/null or a pipe, a directory or an endless device is refused", "[cli][files]") {
     const fs::path dir = scratch();
     const std::string level = std::string(DEIXIS_SOURCE_DIR) + "/levels/tutorial.lvl";
     // `-` is standard input, piped in: the hero walks east for 30 ticks, and the run is the script's length.

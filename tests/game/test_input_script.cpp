@@ -48,7 +48,7 @@ TEST_CASE("equal lines merge only up to what one run holds", "[input][script]") 
     CHECK(s.runs[0].count == 4'290'000'000u);
 }
 
-TEST_CASE("readUserStream reads what a user names: files, /dev/null, FIFOs; a cap ends endless ones", "[input][files]") {
+TEST_CASE("readUserStream reads what a user names: files, /dev/null, FIFOs, a cap ends endless ones", "[input][files]") {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-tmp" / ("stream-" + std::to_string(getpid()));
     fs::create_directories(dir);

@@ -104,7 +104,7 @@ TEST_CASE("a map without a hero start is an error at the map line", "[level]") {
     CHECK_THAT(d.message, Catch::Contains("missing hero start"));
 }
 
-TEST_CASE("up to four hero starts in reading order; a fifth is an error at the fifth '@'", "[level][coop]") {
+TEST_CASE("up to four hero starts in reading order, a fifth is an error at the fifth '@'", "[level][coop]") {
     const LevelParse four = parseLevel("map:\n#######\n#@.@..#\n#..@.@#\n#######\n", "four.lvl");
     REQUIRE(four.level);
     CHECK(four.level->heroX == 1);

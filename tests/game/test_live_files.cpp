@@ -109,7 +109,7 @@ TEST_CASE("LiveFiles: a good brain save swaps, a broken one leaves a positioned 
     CHECK(live.files().brainSources[static_cast<int>(MonsterKind::Grunt)].hash == hashBytes(grunt + "\n% an edit that changes nothing a grunt does\n"));
 }
 
-TEST_CASE("LiveFiles: a level save restarts; a broken level keeps the old one and says where", "[live]") {
+TEST_CASE("LiveFiles: a level save restarts, a broken level keeps the old one and says where", "[live]") {
     const fs::path dir = scratch("live_files_level");
     const std::string text = testing::readSource("tests/levels/live_arena.lvl");
     write(dir / "live.lvl", text);
@@ -193,7 +193,7 @@ TEST_CASE("a swapped brain keeps every monster's body and memory, and leaves oth
 
 namespace deixis::game {
 
-TEST_CASE("LiveFiles: back to the running version is Unchanged and says it was broken; warnings stay while they run", "[live]") {
+TEST_CASE("LiveFiles: back to the running version is Unchanged and says it was broken, warnings stay while they run", "[live]") {
     const fs::path dir = scratch("live_files_warnings");
     fs::copy_file(std::string(DEIXIS_SOURCE_DIR) + "/tests/levels/live_arena.lvl", dir / "live.lvl");
     const std::string grunt = testing::readSource("assets/brains/grunt.pl");

@@ -55,7 +55,7 @@ TEST_CASE("default brains resolve to assets/brains and load with content hashes"
     CHECK(files.brains[0].hash != files.brains[1].hash);
 }
 
-TEST_CASE("a level's brain.<kind> overrides the default; a missing file is an error naming it", "[npc][brains]") {
+TEST_CASE("a level's brain.<kind> overrides the default, a missing file is an error naming it", "[npc][brains]") {
     Level level;
     level.file = std::string(DEIXIS_SOURCE_DIR) + "/levels/none.lvl";
     level.brains[static_cast<int>(MonsterKind::Grunt)] = "../assets/brains/ghost.pl";  // relative to the level

@@ -279,7 +279,7 @@ std::unique_ptr<Simulation> gruntWithGoalOn(const Level& level, const std::strin
 
 }  // namespace
 
-TEST_CASE("a goal on \\+ calm keeps a grunt off the calm hero; on calm it chases", "[npc][brains]") {
+TEST_CASE("a goal on \\+ calm keeps a grunt off the calm hero, on calm it chases", "[npc][brains]") {
     // The game runs the goal network the library builds, so a negated condition means "where it does
     // not hold": the hero is calm, so `\+ calm` asserts nothing on it and the grunt stays put.
     const Level level = loadLevel("tests/levels/npc_open.lvl");

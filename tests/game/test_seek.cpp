@@ -109,7 +109,7 @@ TEST_CASE("a frame stream from a seek is the linear run tick after tick", "[scru
     CHECK_FALSE(got.frames.front().scene.entities.empty());
 }
 
-TEST_CASE("a mind at a tick is what why computes there; a monster not alive then is an error", "[scrub][seek]") {
+TEST_CASE("a mind at a tick is what why computes there, a monster not alive then is an error", "[scrub][seek]") {
     Fixture fx;
     auto server = fx.server(100);
     std::string error;

@@ -153,7 +153,7 @@ TEST_CASE("generators take their own interval and cap from object or tile proper
     CHECK(l.dependencies.size() == 1);  // the embedded tileset's image
 }
 
-TEST_CASE("map properties set header keys; Tiled 1.8 `type` and 1.9 `class` both name classes", "[tiled]") {
+TEST_CASE("map properties set header keys, Tiled 1.8 `type` and 1.9 `class` both name classes", "[tiled]") {
     const std::string props =
         "  <property name=\"name\">Tiled &amp; Co # one</property>\n"
         "  <property name=\"seed\" type=\"int\" value=\"77\"/>\n"
@@ -290,7 +290,7 @@ TEST_CASE("TMX errors: property types, unknown keys and properties, ranges", "[t
     CHECK(errors[2].message == "interval = 0.01 is out of range (expected 0.05..3600)");
 }
 
-TEST_CASE("TMX errors: a misspelt key or property suggests the nearest name; long tokens are cut", "[tiled][errors]") {
+TEST_CASE("TMX errors: a misspelt key or property suggests the nearest name, long tokens are cut", "[tiled][errors]") {
     std::string t = tmxMap({kRoom}, "  <property name=\"time_limt\" type=\"float\" value=\"90\"/>\n",
                            objectLayer("  <object id=\"1\" type=\"generator.ghost\" x=\"40\" y=\"72\"><point/><properties>\n"
                                        "   <property name=\"intervall\" type=\"float\" value=\"2\"/>\n  </properties></object>\n"

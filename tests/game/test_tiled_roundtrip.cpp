@@ -88,7 +88,7 @@ TEST_CASE("a map beyond .lvl loads: tile layers in three encodings, grouped obje
     CHECK(playable(tiledLevel(writeTmj(l, "../../assets/tiled/deixis.tsx"), "rich2.json")) == playable(l));
 }
 
-TEST_CASE("a generator's own interval and cap drive its spawns; unset ones follow the level", "[tiled][world]") {
+TEST_CASE("a generator's own interval and cap drive its spawns, unset ones follow the level", "[tiled][world]") {
     const std::vector<std::string> room = {"##########", "#........#", "#.G....G.#", "#........#", "#@......X#", "##########"};
     std::string t = tmxMap({room}, "  <property name=\"hero_health\" type=\"int\" value=\"100000\"/>\n");
     // Replace the first generator tile by an object with its own interval (0.5 s) and cap (2).

@@ -197,7 +197,7 @@ TEST_CASE("a pushed ice block slides, crushes a monster in its way and stops at 
     CHECK(w.hero().score == 5 * w.params().killScore);
 }
 
-TEST_CASE("a sliding block blocks sight while it passes; the tile grid alone cannot see it", "[world][blocks][sight]") {
+TEST_CASE("a sliding block blocks sight while it passes, the tile grid alone cannot see it", "[world][blocks][sight]") {
     // The block slides east along row 2, between an observer at (5.5, 3.5) and a target at (5.5, 0.5)...
     auto sim = testing::thinking(levelFrom("health_drain = 0\nmap:\n##########\n#........#\n#@=......#\n#........#\n##########\n"));
     World& w = sim->world();
@@ -236,7 +236,7 @@ TEST_CASE("a block pushed by a hero leaning on it slides away", "[world][blocks]
 
 }
 
-TEST_CASE("a block pushed against another block shatters; an unfaced block does not move", "[world][blocks]") {
+TEST_CASE("a block pushed against another block shatters, an unfaced block does not move", "[world][blocks]") {
     auto sim = testing::thinking(levelFrom("health_drain = 0\nmap:\n######\n#@==.#\n#....#\n######\n"));
     World& w = sim->world();
     sim->tick(TickInput{7, 0});  // face south: nothing to push there
@@ -259,7 +259,7 @@ TEST_CASE("a sliding block crushes eggs it passes over", "[world][blocks]") {
     CHECK(w.positionAt(firstOf(w, EntityKind::Block)).x == 7.5f);
 }
 
-TEST_CASE("health drains over time and food restores it; running out of health ends the run", "[world][health]") {
+TEST_CASE("health drains over time and food restores it, running out of health ends the run", "[world][health]") {
     auto sim = testing::thinking(levelFrom("hero_health = 20\nhealth_drain = 6\nfood_health = 10\nmap:\n#######\n#@...f#\n#######\n"));
     World& w = sim->world();
     run(*sim, 60);
@@ -276,7 +276,7 @@ TEST_CASE("health drains over time and food restores it; running out of health e
     CHECK(w.tickCount() == t);
 }
 
-TEST_CASE("monsters touching the hero hurt it; while powered the hero tramples them", "[world][monsters]") {
+TEST_CASE("monsters touching the hero hurt it, while powered the hero tramples them", "[world][monsters]") {
     SECTION("melee hits repeat at the hit interval") {
         auto sim = testing::thinking(levelFrom("health_drain = 0\nmonster_damage = 5\nmonster_hit_interval = 0.5\nhero_health = 100\n"
                           "map:\n#######\n#@g...#\n#######\n"));
@@ -371,7 +371,7 @@ TEST_CASE("eggs hatch sno-bees after their time", "[world][eggs]") {
     CHECK(w.monsterCounts()[static_cast<int>(MonsterKind::SnoBee)] == 1);
 }
 
-TEST_CASE("reaching the exit completes the level; the time limit ends it otherwise", "[world][outcome]") {
+TEST_CASE("reaching the exit completes the level, the time limit ends it otherwise", "[world][outcome]") {
     auto doneSim = testing::thinking(levelFrom("map:\n#####\n#@.X#\n#####\n"));
     World& done = doneSim->world();
     for (int i = 0; i < 60 && done.outcome() == Outcome::Running; ++i) doneSim->tick(kEast);
@@ -411,7 +411,7 @@ TEST_CASE("queries: radius results sorted by distance then id, line of sight blo
     CHECK(near.empty());
 }
 
-TEST_CASE("a closed door blocks sight and bolts; an opened one neither", "[world][doors][sight]") {
+TEST_CASE("a closed door blocks sight and bolts, an opened one neither", "[world][doors][sight]") {
     auto shoot = [](Simulation& sim) {
         sim.tick(kEast);                                  // face east
         for (int t = 0; t < 40; ++t) sim.tick(kFire);     // a few bolts at the grunt 6 m away

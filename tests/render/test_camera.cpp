@@ -57,7 +57,7 @@ TEST_CASE("at the smallest tile the camera follows the heroes' centre and the fa
     CHECK_FALSE(onScreen(cam, heroes[1]));
 }
 
-TEST_CASE("a map that fits at the co-op zoom is shown whole; one hero keeps the old camera", "[render][camera]") {
+TEST_CASE("a map that fits at the co-op zoom is shown whole, one hero keeps the old camera", "[render][camera]") {
     Scene scene = bigMap({{2, 2}, {138, 78}});
     scene.mapWidth = 140;  // 9.1 px per tile would show it all
     scene.mapHeight = 80;

@@ -167,7 +167,7 @@ TEST_CASE("virtual controllers: Start claims a player, the stick moves it, unplu
     CHECK(has(seen, Gamepads::Action::NoFreePlayer, -1));
 }
 
-TEST_CASE("hot-plug: Start on a new controller mid-level adds a hero next to player 1; unplugged it stands", "[gamepad][coop]") {
+TEST_CASE("hot-plug: Start on a new controller mid-level adds a hero next to player 1, unplugged it stands", "[gamepad][coop]") {
     game::LevelParse lp = game::parseLevel("health_drain = 0\ntime_limit = 0\nmap:\n############\n#..........#\n#.@......X.#\n#..........#\n############\n",
                                            "hotplug.lvl");
     REQUIRE(lp.level);
