@@ -216,7 +216,10 @@ deixis_cli_test(replay.lod_record EXIT 0 STDOUT_RE "recorded 600 ticks of .*lod_
                         --out ${DEIXIS_REPLAY_OUT}/lod_room.replay)
 deixis_cli_test(replay.lod_verify_two_threads EXIT 0 STDOUT_RE "^verified 600 ticks"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/lod_room.replay --verify --threads 2)
-set_tests_properties(replay.lod_verify_two_threads PROPERTIES DEPENDS replay.lod_record)
+# A fixture, not only DEPENDS: a run that selects the verify alone (CI's TSan run, -R 'thread|...') then
+# records first instead of finding no replay.
+set_tests_properties(replay.lod_record PROPERTIES FIXTURES_SETUP lod_replay_recorded)
+set_tests_properties(replay.lod_verify_two_threads PROPERTIES FIXTURES_REQUIRED lod_replay_recorded)
 # Drawing frames during playback reads a const world: every hash still matches.
 deixis_cli_test(replay.render_keeps_hashes EXIT 0 STDOUT_RE "wrote [0-9]+ frames to .*verified [0-9]+ ticks"
                 COMMAND ${DEIXIS_BIN} replay ${DEIXIS_REPLAY_OUT}/arena.replay --verify --render ${DEIXIS_REPLAY_OUT}/frames --every 100)
