@@ -2,6 +2,7 @@
 // draws the debug layer. Shapes are signed-distance functions in the fragment shader, so 10,000 monsters
 // cost one draw call and one 48-byte instance each.
 #include "render/renderer.hpp"
+#include "hud_shapes.hpp"
 #include "shaders.hpp"
 
 #include "render/font.hpp"
@@ -100,6 +101,18 @@ void worldTransform(const Camera& cam, float scale[2], float offset[2]) {
     offset[1] = 1.0f - (cam.originY + cam.viewTop * cam.pixelsPerMetre) * 2.0f / h;
 }
 
+/// Text colour of a tone: green, amber, red.
+Colour toneColour(Tone tone) {
+    switch (tone) {
+        case Tone::Good: return {0.6f, 1.0f, 0.6f, 1};
+        case Tone::Warning: return {1.0f, 0.72f, 0.2f, 1};
+        case Tone::Error: return {1.0f, 0.45f, 0.4f, 1};
+    }
+    return {1, 1, 1, 1};
+}
+
+}  // namespace
+
 Instance panel(float x, float y, float w, float h, Colour colour) {
     Instance inst;
     inst.x = x + w * 0.5f;
@@ -111,21 +124,9 @@ Instance panel(float x, float y, float w, float h, Colour colour) {
     return inst;
 }
 
-/// Text colour of a tone: green, amber, red.
-Colour toneColour(Tone tone) {
-    switch (tone) {
-        case Tone::Good: return {0.6f, 1.0f, 0.6f, 1};
-        case Tone::Warning: return {1.0f, 0.72f, 0.2f, 1};
-        case Tone::Error: return {1.0f, 0.45f, 0.4f, 1};
-    }
-    return {1, 1, 1, 1};
-}
-
 float textWidth(std::string_view text, int scale) {
     return text.empty() ? 0.0f : static_cast<float>((static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale);
 }
-
-}  // namespace
 
 std::unique_ptr<Renderer> Renderer::create(const GlApi& gl, std::string* error) {
     std::unique_ptr<Renderer> r(new Renderer(gl));
