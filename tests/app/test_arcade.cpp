@@ -12,21 +12,16 @@
 #include <set>
 #include <string>
 
+#include "test_scratch.hpp"
 #include "child.hpp"
 
 namespace fs = std::filesystem;
+using deixis::testing::scratch;
 using deixis::testing::Child;
 using deixis::testing::focusWindow;
 using deixis::testing::xdotool;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 /// `deixis play ARGS...` in a window of its own X server, focused, its high scores in `dir`/xdg.
 struct Arcade {

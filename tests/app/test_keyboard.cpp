@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <string>
 
+#include "test_scratch.hpp"
 #include "child.hpp"
 
 namespace fs = std::filesystem;
+using deixis::testing::scratch;
 using deixis::testing::Child;
 using deixis::testing::focusWindow;
 using deixis::testing::xdotool;
@@ -21,13 +23,6 @@ void hold(const std::string& key, double seconds) {
     xdotool("keydown", key);
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
     xdotool("keyup", key);
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
 }
 
 /// `deixis play` on the tutorial in a window of its own X server, focused.

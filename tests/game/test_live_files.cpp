@@ -6,22 +6,17 @@
 #include <fstream>
 #include <thread>
 
+#include "test_scratch.hpp"
 #include "files/watch.hpp"
 #include "input/autopilot.hpp"
 #include "sim/live_files.hpp"
 #include "sim_fixture.hpp"
 
 namespace fs = std::filesystem;
+using deixis::testing::scratch;
 
 namespace deixis::game {
 namespace {
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(DEIXIS_BINARY_DIR) / "test-out" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary | std::ios::trunc) << text; }
 
