@@ -126,10 +126,10 @@ std::vector<Job> planJobs(const PhysicsBenchOptions& o) {
     const std::vector<int> npcs = o.plot.empty() ? o.npcs : std::vector<int>{1000, 2000, 5000, 10000, 20000};
     for (const int n : npcs)
         for (const int t : o.threads)
-            for (const char* config : {"lod", "baseline"}) jobs.push_back({"arena", config, n, t});
+            for (const std::string& config : o.configs) jobs.push_back({"arena", config, n, t});
     if (o.hordeMonsters > 0)
         for (const int t : o.threads)
-            for (const char* config : {"lod", "baseline"}) jobs.push_back({"big_horde", config, o.hordeMonsters, t});
+            for (const std::string& config : o.configs) jobs.push_back({"big_horde", config, o.hordeMonsters, t});
     return jobs;
 }
 
@@ -153,6 +153,9 @@ std::string countName(int n) { return n % 1000 == 0 ? std::to_string(n / 1000) +
 void addPhysicsOptions(CLI::App& app, PhysicsBenchOptions& o) {
     app.add_option("--physics-npcs", o.npcs, "arena NPC counts of the physics rows (lod and baseline)")->capture_default_str();
     app.add_option("--physics-threads", o.threads, "NPC threads of the physics rows")->capture_default_str();
+    app.add_option("--physics-configs", o.configs, "configurations of the physics rows (lod, baseline; targets need both)")
+        ->check(CLI::IsMember({"lod", "baseline"}))
+        ->capture_default_str();
     app.add_option("--physics-ticks", o.ticks, "timed ticks per physics row")->capture_default_str();
     app.add_option("--physics-warmup", o.warmup, "untimed ticks first, per physics row")->capture_default_str();
     app.add_option("--horde", o.hordeMonsters, "big_horde: monsters over a 400 x 300 map (0 = skip the scenario)")

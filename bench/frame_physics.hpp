@@ -34,6 +34,7 @@ struct PhysicsBenchOptions {
     std::uint64_t seed = 1;
     std::vector<int> npcs{5000, 10000, 20000};  // arena sizes
     std::vector<int> threads{1, 2};
+    std::vector<std::string> configs{"lod", "baseline"};  // --physics-configs: one alone, for profiling
     int hordeMonsters = 20000;                  // big_horde: monsters spread over a 400 x 300 map (0 = skip)
     float lodRadius = 20.0f;
     int velocityIterations = 8;                 // measured: 4/2 or 2/1 save under 10% of the step (README)

@@ -280,30 +280,63 @@ void NpcSystem::thinkBlock(NpcPopulation& p, int part, int first, int last) {
     d.brain.goals->evaluateBatch(batch, p.partGoals[static_cast<std::size_t>(part)]);
 }
 
+template <typename H>
+void NpcSystem::hashNpc(H& into, const NpcPopulation& p, int n) const {
+    // On a local copy: the rows read below are words like the hasher's state, so through the reference
+    // every step would store and reload it (a store-to-load round trip per word on the chain).
+    H h = into;
+    const NpcBody& body = p.body[static_cast<std::size_t>(n)];
+    h.u32(p.entity[static_cast<std::size_t>(n)].index);
+    h.u64(p.visible[static_cast<std::size_t>(n)]);
+    h.u32(static_cast<std::uint32_t>(body.carrying) | static_cast<std::uint32_t>(body.wanderDir) << 8);
+    h.i32(body.wanderTicks);
+    h.i32(body.pushTicks);
+    h.u32(body.struck.index);
+    // Read only in co-op appraisal and by hurt_by/1: other runs keep their hashes.
+    if (coop_ || p.brain().sensor[kSenseHurtBy] >= 0) h.u32(body.hurtBy.index);
+    const ai::Handle* hr = p.memory.handleRow(n);
+    const ai::Tick* lu = p.memory.lastUsedRow(n);
+    for (int s = 0; s < p.slots; ++s) {
+        h.u64(hr[s]);
+        h.u32(lu[s]);
+    }
+    for (int r = 0; r < p.arbiter.resources(); ++r) h.i32(p.arbiter.holder(n, r));
+    into = h;
+}
+
 void NpcSystem::hashInto(Hasher& h) const {
+    // A chain through every record costs its length in dependent multiplies (about 1 ms at 20,000
+    // NPCs, a quarter of the tick, on one core whatever the thread count). PerNpc hashes each record
+    // on its own, on the pool, and chains only the words: the same value for any number of threads.
+    TaskPool* const pool = options_.mindHash == MindHash::PerNpc ? this->pool() : nullptr;
     for (const auto& pp : kinds_) {
         if (!pp) continue;
         const NpcPopulation& p = *pp;
         h.u32(static_cast<std::uint32_t>(p.live));
-        for (int n = 0; n < p.capacity; ++n) {
-            if (!p.used[static_cast<std::size_t>(n)]) continue;
-            const NpcBody& body = p.body[static_cast<std::size_t>(n)];
-            h.u32(p.entity[static_cast<std::size_t>(n)].index);
-            h.u64(p.visible[static_cast<std::size_t>(n)]);
-            h.u32(static_cast<std::uint32_t>(body.carrying) | static_cast<std::uint32_t>(body.wanderDir) << 8);
-            h.i32(body.wanderTicks);
-            h.i32(body.pushTicks);
-            h.u32(body.struck.index);
-            // Read only in co-op appraisal and by hurt_by/1: other runs keep their hashes.
-            if (coop_ || p.brain().sensor[kSenseHurtBy] >= 0) h.u32(body.hurtBy.index);
-            const ai::Handle* hr = p.memory.handleRow(n);
-            const ai::Tick* lu = p.memory.lastUsedRow(n);
-            for (int s = 0; s < p.slots; ++s) {
-                h.u64(hr[s]);
-                h.u32(lu[s]);
-            }
-            for (int r = 0; r < p.arbiter.resources(); ++r) h.i32(p.arbiter.holder(n, r));
+        if (options_.mindHash == MindHash::Chained) {
+            for (int n = 0; n < p.capacity; ++n)
+                if (p.used[static_cast<std::size_t>(n)]) hashNpc(h, p, n);
+            continue;
         }
+        mindWords_.resize(static_cast<std::size_t>(p.capacity));
+        auto words = [&](int begin, int end) {
+            for (int n = begin; n < end; ++n) {
+                if (!p.used[static_cast<std::size_t>(n)]) continue;
+                LaneHasher e;
+                hashNpc(e, p, n);
+                mindWords_[static_cast<std::size_t>(n)] = e.value();
+            }
+        };
+        if (pool) {
+            pool->run([&](int part) {
+                const auto [begin, end] = TaskPool::range(p.capacity, part, pool->threads(), 8);
+                words(begin, end);
+            });
+        } else {
+            words(0, p.capacity);
+        }
+        for (int n = 0; n < p.capacity; ++n)
+            if (p.used[static_cast<std::size_t>(n)]) h.u64(mindWords_[static_cast<std::size_t>(n)]);
     }
     h.i32(shovesHeard_);
     h.i32(shoveWatch_);

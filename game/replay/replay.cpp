@@ -1,6 +1,7 @@
 // Encoding and bounds-checked decoding of the *.replay format described in replay.hpp.
 #include "replay/replay.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -301,7 +302,10 @@ std::vector<std::uint8_t> encodeReplay(const Replay& replay) {
 
     Writer out;
     out.out.assign(kReplayMagic, kReplayMagic + sizeof kReplayMagic);
-    out.u16(kReplayFormatVersion);
+    // Versions 2 and 3 share the layout and differ in the hashes they hold: a replay read from an older
+    // file keeps its version, so its hashes are verified the way they were made (version 1 is written
+    // as 2: the same run, with its player count).
+    out.u16(replay.formatVersion >= 3 ? kReplayFormatVersion : std::uint16_t{2});
     out.u16(0);
     out.u32(static_cast<std::uint32_t>(p.out.size()));
     out.bytes(p.out);
@@ -453,6 +457,7 @@ ReplayParse parseReplay(std::span<const std::uint8_t> bytes, std::string_view fi
     rp.initialHash = r.u64("initial hash");
     rp.finalTick = r.u32("final tick");
     const auto version = static_cast<std::uint16_t>(readLe(bytes, 8, 2));
+    rp.formatVersion = std::max<std::uint16_t>(version, 2);  // 1 is 2 with one player implied
     const std::uint8_t players = version >= 2 ? r.u8("player count") : 1;
     if (r.ok() && (players < 1 || players > kMaxPlayers))
         r.fail("player count", "declares " + std::to_string(players) + " players, expected 1 to " + std::to_string(kMaxPlayers));

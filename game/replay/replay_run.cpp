@@ -296,6 +296,7 @@ ReplayRunner::ReplayRunner(const Replay& replay, const Level& level, std::shared
     : replay_(&replay), level_(level), stopAtMismatch_(stopAtMismatch) {
     level_.params.seed = replay.header.seed;
     for (int player = 0; player < replay.players(); ++player) cursors_.emplace_back(replay.inputsOf(player));
+    options.mindHash = replay.formatVersion >= 3 ? MindHash::PerNpc : MindHash::Chained;  // as it was recorded
     sim_ = std::make_unique<Simulation>(level_, std::move(brains), options, replay.startingPlayers());
     report_.finalHash = sim_->lastHash();
     if (report_.finalHash != replay.initialHash)

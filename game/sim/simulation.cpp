@@ -75,7 +75,7 @@ void Simulation::hashMindsInto(Hasher& h) const {
 
 std::uint64_t Simulation::stateHash() const {
     Hasher h;
-    world_->hashInto(h);
+    world_->hashInto(h, npcs_->pool());
     hashMindsInto(h);
     return h.value();
 }

@@ -218,7 +218,7 @@ std::uint64_t EntityTable::entityHash(std::uint32_t i) const {
     return h.value();
 }
 
-void EntityTable::hashInto(Hasher& h, bool useCache) const {
+void EntityTable::hashInto(Hasher& h, bool useCache, TaskPool* pool) const {
     // Resting entities by slot group, then the moving ones one by one: every live entity is exactly
     // one of the two, and both parts go in slot order.
     const auto groups = static_cast<std::uint32_t>(cache_.group.size());
@@ -234,7 +234,18 @@ void EntityTable::hashInto(Hasher& h, bool useCache) const {
         }
         h.u64(word);
     }
-    for (const std::uint32_t i : rosters_.movers) h.u64(entityHash(i));
+    const std::vector<std::uint32_t>& movers = rosters_.movers;
+    if (!pool) {
+        for (const std::uint32_t i : movers) h.u64(entityHash(i));
+        return;
+    }
+    // Each mover's hash is its own chain: those run on the pool, and only the words are chained here.
+    moverHashes_.resize(movers.size());
+    pool->run([&](int part) {
+        const auto [begin, end] = TaskPool::range(static_cast<int>(movers.size()), part, pool->threads(), 8);
+        for (int k = begin; k < end; ++k) moverHashes_[static_cast<std::size_t>(k)] = entityHash(movers[static_cast<std::size_t>(k)]);
+    });
+    for (const std::uint64_t e : moverHashes_) h.u64(e);
 }
 
 std::uint64_t EntityTable::groupHash(std::uint32_t g, bool useCache) const {

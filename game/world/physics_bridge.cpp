@@ -364,12 +364,16 @@ void PhysicsBridge::activateNearMovers(std::uint32_t tick, float margin) {
         if (chunks_[activeChunks_[k]].neededUntil < tick) deactivateChunk(activeChunks_[k]);
 }
 
-void PhysicsBridge::step(std::uint32_t tick, float margin, const std::vector<std::uint32_t>& heroes) {
+void PhysicsBridge::beginStep(std::uint32_t tick, float margin, const std::vector<std::uint32_t>& heroes) {
     activateNearMovers(tick, margin);
     listener_->events.clear();
     for (const std::uint32_t h : heroes)
         if (h < body_.size() && body_[h]) stepStart_[h] = body_[h]->GetTransform();
-    world_->Step(kTickSeconds, params_.velocityIterations, params_.positionIterations);
+}
+
+void PhysicsBridge::solve() { world_->Step(kTickSeconds, params_.velocityIterations, params_.positionIterations); }
+
+void PhysicsBridge::endStep() {
     if (forcesApplied_) {
         world_->ClearForces();
         forcesApplied_ = false;

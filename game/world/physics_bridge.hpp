@@ -94,11 +94,14 @@ public:
     /// writes the table (and is all a monster out of the step gets; it feels no forces).
     void setVelocity(std::uint32_t i, Vec2 velocity);
     void applyForce(std::uint32_t i, Vec2 force);
-    /// Activates the chunks near movers, remembers each hero's transform (pickups are tested there:
-    /// see overlapsAtStepStart), steps b2World(1/60) with the level's iterations (8, 3 by default),
-    /// then copies the movers' positions and velocities back into the table (those out of the step
-    /// are the world's to move).
-    void step(std::uint32_t tick, float activationMargin, const std::vector<std::uint32_t>& heroes);
+    /// A step in three calls (World::physics runs other threads' work beside solve):
+    /// beginStep activates the chunks near movers and remembers each hero's transform (pickups are
+    /// tested there: see overlapsAtStepStart); solve steps b2World(1/60) with the level's iterations
+    /// (8, 3 by default) and touches nothing outside Box2D but the contact list; endStep copies the
+    /// bodies' positions and velocities back into the table (movers out of the step are the world's).
+    void beginStep(std::uint32_t tick, float activationMargin, const std::vector<std::uint32_t>& heroes);
+    void solve();
+    void endStep();
 
     /// The begin-contacts of the last step, sorted by the pair of ids (so the order never depends on
     /// Box2D's internal pair order). Cleared by the next step.

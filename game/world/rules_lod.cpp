@@ -1,5 +1,6 @@
 // Simulation level of detail: monsters far from every hero leave the Box2D step and move on the grid.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "world_rules.hpp"
@@ -122,14 +123,32 @@ void updateLod(WorldState& w, TaskPool* pool) {
     }
 }
 
-void moveLodMonsters(WorldState& w, TaskPool* pool) {
-    if (!(w.params.lodRadius > 0.0f)) return;
+void solveBesideLodMoves(WorldState& w, TaskPool* pool) {
+    if (!(w.params.lodRadius > 0.0f)) {
+        w.physics.solve();
+        return;
+    }
     const std::vector<std::uint32_t>& movers = w.entities.movers();
-    overMovers(w, pool, [&](int begin, int end) {
+    const int n = static_cast<int>(movers.size());
+    auto moveRange = [&](int begin, int end) {
         for (int k = begin; k < end; ++k) {
             const std::uint32_t i = movers[static_cast<std::size_t>(k)];
             if (w.entities.kind(i) == EntityKind::Monster && (w.entities.flags(i) & kFlagLod)) moveOnGrid(w, i);
         }
+    };
+    if (!pool) {
+        w.physics.solve();
+        moveRange(0, n);
+        return;
+    }
+    // Chunks of 512 movers (whole cache lines of their rows) taken in turn by whoever is free: the
+    // step is one thread's, and the moves fill the others' time and then the caller's.
+    constexpr int kChunk = 512;
+    std::atomic<int> next{0};
+    pool->run([&](int part) {
+        if (part == 0) w.physics.solve();
+        for (int c = next.fetch_add(1, std::memory_order_relaxed); c * kChunk < n; c = next.fetch_add(1, std::memory_order_relaxed))
+            moveRange(c * kChunk, std::min(n, (c + 1) * kChunk));
     });
 }
 

@@ -153,8 +153,9 @@ void World::physics(TaskPool* pool) {
     assertUnlocked();
     WorldState& w = *state_;
     rules::updateLod(w, pool);
-    w.physics.step(w.tick, activationMargin(w.params), w.heroSlots());
-    rules::moveLodMonsters(w, pool);
+    w.physics.beginStep(w.tick, activationMargin(w.params), w.heroSlots());
+    rules::solveBesideLodMoves(w, pool);  // b2World::Step, and the monsters out of it on the grid
+    w.physics.endStep();
     for (const std::uint32_t i : entities_.movers())  // sliding ice has its own list
         if (entities_.kind(i) != EntityKind::Block) w.index.moving.move(i, entities_.position(i).x, entities_.position(i).y);
 }
@@ -312,10 +313,10 @@ bool World::breakBlock(EntityId by, EntityId block) {
 
 // --- Hashing -------------------------------------------------------------------------------------------
 
-void World::hashInto(Hasher& h) const { hashWorld(h, true); }
-void World::hashIntoUncached(Hasher& h) const { hashWorld(h, false); }
+void World::hashInto(Hasher& h, TaskPool* pool) const { hashWorld(h, true, pool); }
+void World::hashIntoUncached(Hasher& h) const { hashWorld(h, false, nullptr); }
 
-void World::hashWorld(Hasher& h, bool useCache) const {
+void World::hashWorld(Hasher& h, bool useCache, TaskPool* pool) const {
     assertUnlocked();
     const WorldState& w = *state_;
     h.u32(w.tick);
@@ -332,7 +333,7 @@ void World::hashWorld(Hasher& h, bool useCache) const {
     }
     h.i32(w.doorsOpened);
     h.u32(entities_.capacity());
-    entities_.hashInto(h, useCache);
+    entities_.hashInto(h, useCache, pool);
 }
 
 std::vector<EntityState> World::entityStates() const {

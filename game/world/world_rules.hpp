@@ -45,9 +45,11 @@ void updateBlocks(WorldState& w);
 /// those within lod_radius rejoin it. Does nothing when lod_radius is 0. With a pool the distances
 /// are measured in its parts; the bodies change on this thread, in slot order.
 void updateLod(WorldState& w, TaskPool* pool);
-/// After the step: every monster out of it moves by its velocity, stopped by the grid (each writes
-/// only its own row, so the pool's parts split the movers).
-void moveLodMonsters(WorldState& w, TaskPool* pool);
+/// The Box2D step (PhysicsBridge::solve) and, after it on one thread or beside it on a pool, every
+/// monster out of the step moving by its velocity, stopped by the grid. The two touch disjoint state
+/// (those monsters have no bodies; each writes only its own row), so on a pool the caller solves while
+/// the other threads take the moves in chunks, then takes what is left: any thread count, one result.
+void solveBesideLodMoves(WorldState& w, TaskPool* pool);
 
 /// The 4-way direction (E, N, W, S) nearest to a facing vector; horizontal wins ties.
 Direction cardinal(Vec2 facing);

@@ -117,12 +117,21 @@ TEST_CASE("a fixed scenario reaches a committed hash in every build type", "[det
     // Release and the Debug+ASan/UBSan build must agree bit for bit (replays cross between them).
     // When a change alters the simulation on purpose, update the constant and say why in the commit.
     // The monsters think with the shipped brains, as in the game.
+    // Both layouts of the minds' part: Chained (replays of format 1 and 2) keeps the value it had before
+    // PerNpc existed, which shows the simulation itself did not change with the hash's layout.
     const Level level = shipped("levels/dungeon.lvl");
-    auto sim = testing::thinking(level);
-    std::uint64_t h = 0;
-    for (const TickInput& in : scriptedInputs(600, 99)) h = sim->tick(in);
-    INFO("final hash 0x" << std::hex << h);
-    CHECK(h == 0x21f71dcf95ab5fecull);  // struck/1: grunts and sno-bees attack through the melee; routes round walls
+    const auto finalHash = [&](MindHash layout) {
+        NpcOptions options;
+        options.mindHash = layout;
+        auto sim = testing::thinking(level, options);
+        std::uint64_t h = 0;
+        for (const TickInput& in : scriptedInputs(600, 99)) h = sim->tick(in);
+        return h;
+    };
+    const std::uint64_t chained = finalHash(MindHash::Chained), perNpc = finalHash(MindHash::PerNpc);
+    INFO("final hashes 0x" << std::hex << chained << " (chained), 0x" << perNpc << " (per NPC)");
+    CHECK(chained == 0x21f71dcf95ab5fecull);  // struck/1: grunts and sno-bees attack through the melee; routes round walls
+    CHECK(perNpc == 0x660524bdd82272c5ull);   // the minds hashed one NPC at a time (replay format 3)
 }
 
 TEST_CASE("with level of detail, a fixed scenario reaches a committed hash in every build type", "[determinism][lod]") {
@@ -130,7 +139,9 @@ TEST_CASE("with level of detail, a fixed scenario reaches a committed hash in ev
     // Release and Debug must agree here too (the moves on the grid are floats like Box2D's).
     Level level = shipped("levels/dungeon.lvl");
     level.params.lodRadius = 10.0f;
-    auto sim = testing::thinking(level);
+    NpcOptions options;
+    options.mindHash = MindHash::Chained;  // the layout the constant was first committed in
+    auto sim = testing::thinking(level, options);
     std::uint64_t h = 0;
     int changes = 0;
     bool wasLod = false;

@@ -84,7 +84,7 @@ TEST_CASE("damaged replays are refused with the reason", "[replay]") {
         b[8] = 99;
         const ReplayParse p = parseReplay(b, "old.replay");
         CHECK(p.kind == ReplayError::Version);
-        CHECK_THAT(p.error.message, Catch::Contains("format version 99") && Catch::Contains("reads versions 1 to 2"));
+        CHECK_THAT(p.error.message, Catch::Contains("format version 99") && Catch::Contains("reads versions 1 to 3"));
     }
     SECTION("every truncation") {
         for (std::size_t n = 0; n < good.size(); ++n) {

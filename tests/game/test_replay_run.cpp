@@ -89,6 +89,36 @@ TEST_CASE("a recording verifies in the same process", "[replay]") {
     CHECK(bytes.size() < 2 * kTicks);
 }
 
+TEST_CASE("a replay's version says how its hashes take in the minds, and each verifies its own way", "[replay]") {
+    // Format 3 hashes each monster's mind on its own (MindHash::PerNpc); 1 and 2 chained them. A file
+    // keeps the version it was read in when written again, and the runner verifies it that way.
+    const std::string text = readText(kArena);
+    const Level level = parse(text);
+    const std::vector<std::uint8_t> bytes = record(level, text, kTicks);
+    REQUIRE(bytes[8] == 3);  // the version, little-endian, after the magic
+    const Replay replay = decode(bytes);
+    CHECK(replay.formatVersion == 3);
+    CHECK(decode(encodeReplay(replay)) == replay);
+
+    // The same file claiming version 2: its hashes are now read as chained ones and no longer agree.
+    std::vector<std::uint8_t> claimed = bytes;
+    claimed[8] = 2;
+    reseal(claimed);
+    const Replay old = decode(claimed);
+    CHECK(old.formatVersion == 2);
+    ReplayRunner wrong(old, level, brainsOf(level));
+    wrong.run();
+    CHECK_FALSE(wrong.report().ok);
+    CHECK(wrong.report().mismatchTick == kDefaultCheckpointInterval);  // the first checkpoint: minds start at the first sense
+
+    // An old file written again stays version 2 (its hashes were made chained).
+    const std::vector<std::uint8_t> again = encodeReplay(old);
+    CHECK(again[8] == 2);
+    ReplayRunner right(replay, level, brainsOf(level));
+    right.run();
+    CHECK(right.report().ok);
+}
+
 TEST_CASE("flipping one input byte makes verify fail at the next checkpoint, naming the hero", "[replay]") {
     const std::string text = readText(kArena);
     const Level level = parse(text);

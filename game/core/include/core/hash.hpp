@@ -40,6 +40,40 @@ private:
     std::uint64_t state_ = kOffset;
 };
 
+/// A Hasher in four lanes: words go to the lanes in turn and value() chains the four states. The same
+/// mixing with a quarter of the dependent chain, for records hashed one by one into words (the minds'
+/// part of the state hash: NpcSystem::hashInto), where the chain's latency, not the words, is the cost.
+class LaneHasher {
+public:
+    /// Into the front lane, which then goes to the back: the lanes rotate as values, not through an
+    /// index, so a compiler keeps all four in registers.
+    void u64(std::uint64_t v) {
+        Hasher fed = a_;
+        fed.u64(v);
+        a_ = b_;
+        b_ = c_;
+        c_ = d_;
+        d_ = fed;
+        ++count_;
+    }
+    void u32(std::uint32_t v) { u64(v); }
+    void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
+
+    std::uint64_t value() const {
+        Hasher h;
+        h.u32(count_);
+        h.u64(a_.value());
+        h.u64(b_.value());
+        h.u64(c_.value());
+        h.u64(d_.value());
+        return h.value();
+    }
+
+private:
+    Hasher a_, b_, c_, d_;
+    std::uint32_t count_ = 0;
+};
+
 /// FNV-1a 64 of a byte buffer (level and brain file content hashes in replay headers).
 inline std::uint64_t hashBytes(std::string_view data) {
     Hasher h;

@@ -24,6 +24,9 @@
 namespace deixis::game {
 
 /// Settings of the NPC system (Box2D-style definition struct).
+/// The state hash's layout of the minds (NpcOptions::mindHash).
+enum class MindHash : std::uint8_t { Chained, PerNpc };
+
 struct NpcOptions {
     /// Full perception (AABB query, appraisal, ray casts, working-memory offer) runs for each NPC every
     /// `senseInterval` ticks, staggered by NPC index so the cost is spread evenly; distance-based
@@ -35,7 +38,8 @@ struct NpcOptions {
     /// directly and remembered objects keep their last sighting. Sliding blocks already in memory are
     /// tracked every tick. Rounded up to a multiple of senseInterval. Usually 8..32.
     int scanInterval = 16;
-    /// Threads for sense, think and act (the caller's included; physics stays single-threaded). Each
+    /// Threads for sense, think, act and the hash (the caller's included; the Box2D step stays on one,
+    /// with the moves of monsters out of it beside it: World::physics). Each
     /// phase splits every kind's NPCs into contiguous parts; what touches shared state (the RNG, kills,
     /// loot) runs afterwards in NPC order, so the hashes are the same for any thread count.
     int threads = 1;
@@ -43,6 +47,11 @@ struct NpcOptions {
     /// another on the calling thread (waking workers costs more than a few hundred NPCs' work). The same
     /// parts either way, so the same hashes. Tests set 0 to run the workers on small levels.
     int minParallelNpcs = 512;
+    /// How the state hash takes in the minds (NpcSystem::hashInto). PerNpc: each NPC's record is hashed
+    /// on its own (on the pool's threads), then those words go in, in slot order, so the hash phase
+    /// scales with threads like the others. Chained: one chain through every record, the hash replays of
+    /// format 1 and 2 were recorded with (ReplayRunner picks it for them).
+    MindHash mindHash = MindHash::PerNpc;
 };
 
 /// Every NPC of one monster kind, structure-of-arrays, running that kind's brain. NPCs are addressed by
@@ -106,7 +115,8 @@ public:
     /// the next sense: a monster's mind starts with its first sense, and the hash at the end of a tick
     /// is of the minds that tick thought with) and shoved ice (heard at the next sense).
     void track(const World& world);
-    /// Mixes every NPC's persistent state (working memory, arbiter holders, timers) into the hash.
+    /// Mixes every NPC's persistent state (working memory, arbiter holders, timers) into the hash, in
+    /// the options' MindHash layout; PerNpc hashes the records on the pool. Any thread count, one value.
     void hashInto(Hasher& hasher) const;
 
     /// Live editing: from the next tick on, monsters of `def->kind` think with `def`. Each keeps its body
@@ -259,6 +269,10 @@ private:
     std::vector<std::pair<std::string, std::uint64_t>> retiredTicks_;  // behavior totals of replaced brains
     std::vector<Departure> departures_;  // noted by track, applied at the next sense
     std::vector<EntityId> arrivals_;
+    /// One NPC's part of the mind hash, fed into `h`: a Hasher (Chained) or a LaneHasher (PerNpc).
+    template <typename H>
+    void hashNpc(H& h, const NpcPopulation& p, int npc) const;
+    mutable std::vector<std::uint64_t> mindWords_;  // hashInto, PerNpc: each NPC's word, by slot
 };
 
 }  // namespace deixis::game

@@ -39,7 +39,7 @@
 //   u32  checkpoint interval K (ticks), u32 entity digest interval D (ticks, a multiple of K, 0 = none)
 //   u64  state hash at tick 0 (after the world is built, before any input)
 //   u32  final tick T (number of ticks simulated)
-//   u8   player count N, 1..4 (version 2 only; a version 1 file has one player)
+//   u8   player count N, 1..4 (versions 2 and 3; a version 1 file has one player)
 //   N x  (u32 input stream length in bytes, then the input stream), player 1 first; each stream:
 //        records; one record = one byte `m | b << 4 | r << 6` (m = move 0..8, b = buttons 0..3,
 //        r = run length 1..3) or, when r = 0, that byte followed by a var run length (>= 4).
@@ -59,7 +59,10 @@
 //        moving entity per digest (resting items cost nothing after tick 0).
 //   u64  final state hash (after tick T), u8 outcome, i64 score
 //
-// Versioning: any change to this layout bumps kReplayFormatVersion. Version 1 (one input stream, no
+// Versioning: any change to this layout, or to what its state hashes cover, bumps kReplayFormatVersion.
+// Version 3 has version 2's layout; its hashes take in the minds one NPC record at a time
+// (MindHash::PerNpc, so the hash phase runs on every NPC thread), where versions 1 and 2 chained every
+// record (MindHash::Chained: ReplayRunner verifies them that way). Version 1 (one input stream, no
 // player count) is still read, as a one-player replay; older or newer versions are refused by name.
 // Recordings are always written in the current version.
 
@@ -76,7 +79,7 @@
 namespace deixis::game {
 
 inline constexpr char kReplayMagic[8] = {'D', 'X', 'R', 'E', 'P', 'L', 'A', 'Y'};
-inline constexpr std::uint16_t kReplayFormatVersion = 2;
+inline constexpr std::uint16_t kReplayFormatVersion = 3;
 /// The oldest format version this build still reads.
 inline constexpr std::uint16_t kOldestReplayFormatVersion = 1;
 /// Default ticks between state-hash checkpoints (one second at 60 Hz).
@@ -147,6 +150,10 @@ struct Checkpoint {
 
 /// One decoded replay. `inputs` sums to finalTick; checkpoints[i] is the state after tick (i+1)*K.
 struct Replay {
+    /// The version the file was read in (a new recording: the current one; a version 1 file reads as 2,
+    /// the same run with its one player implied). Before 3 its state hashes chain the minds
+    /// (MindHash::Chained); serializing keeps that (writes 2).
+    std::uint16_t formatVersion = kReplayFormatVersion;
     ReplayHeader header;
     std::uint64_t initialHash = 0;
     std::uint32_t finalTick = 0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/hash.hpp"
+#include "core/task_pool.hpp"
 #include "core/tick_input.hpp"
 #include "world/entity.hpp"
 #include "world/grid.hpp"
@@ -162,8 +163,9 @@ public:
     /// Every live entity into `hasher`, in hashInto's layout: per group of kHashGroupSlots slots in slot
     /// order, one word combining the hashes of the group's resting entities; then each mover's hash in
     /// slot order. With `useCache`, a group's word and a resting entity's hash are reused until one of
-    /// the setters writes that entity (the caches are filled here: one thread at a time).
-    void hashInto(Hasher& hasher, bool useCache) const;
+    /// the setters writes that entity (the caches are filled here: one thread at a time). With a pool,
+    /// the movers' hashes are computed on its threads first: the same value, any thread count.
+    void hashInto(Hasher& hasher, bool useCache, TaskPool* pool = nullptr) const;
 
 private:
     struct Rosters {
@@ -206,6 +208,7 @@ private:
     KindRows<LootRow> lootRows_;
     Rosters rosters_;
     mutable HashCache cache_;
+    mutable std::vector<std::uint64_t> moverHashes_;  // hashInto with a pool: entityHash of movers()[k]
 };
 
 }  // namespace deixis::game

@@ -194,7 +194,8 @@ public:
     /// Feeds everything about the world that matters into `hasher`: tick, outcome, RNG, the heroes'
     /// rows, doors opened, then every live entity (EntityTable::hashInto's layout, its caches filled here:
     /// one thread at a time). The Simulation adds the NPCs' minds after it (Simulation::stateHash).
-    void hashInto(Hasher& hasher) const;
+    /// With a pool the moving entities are hashed on its threads: the same value.
+    void hashInto(Hasher& hasher, TaskPool* pool = nullptr) const;
     /// hashInto with every entity rehashed from scratch (tests: the cache must never differ).
     void hashIntoUncached(Hasher& hasher) const;
     /// The per-entity parts of the hash, in slot order (replay verify names the entities that differ).
@@ -204,7 +205,7 @@ public:
     int box2dBodyCount() const;
 
 private:
-    void hashWorld(Hasher& hasher, bool useCache) const;
+    void hashWorld(Hasher& hasher, bool useCache, TaskPool* pool) const;
     bool robHero(EntityId thief, EntityId hero);
     std::optional<CellPos> freeCellNear(CellPos from) const;
     void assertUnlocked() const;
