@@ -307,36 +307,42 @@ void NpcSystem::hashNpc(H& into, const NpcPopulation& p, int n) const {
 void NpcSystem::hashInto(Hasher& h) const {
     // A chain through every record costs its length in dependent multiplies (about 1 ms at 20,000
     // NPCs, a quarter of the tick, on one core whatever the thread count). PerNpc hashes each record
-    // on its own, on the pool, and chains only the words: the same value for any number of threads.
-    TaskPool* const pool = options_.mindHash == MindHash::PerNpc ? this->pool() : nullptr;
+    // on its own, every kind's in one run of the pool, and chains only the words: the same value for
+    // any number of threads.
+    if (options_.mindHash == MindHash::PerNpc) {
+        std::size_t total = 0;
+        for (const auto& pp : kinds_)
+            if (pp) total += static_cast<std::size_t>(pp->capacity);
+        mindWords_.resize(total);
+        auto words = [&](int part, int parts) {
+            std::size_t base = 0;
+            for (const auto& pp : kinds_) {
+                if (!pp) continue;
+                const NpcPopulation& p = *pp;
+                const auto [begin, end] = TaskPool::range(p.capacity, part, parts, 8);
+                for (int n = begin; n < end; ++n) {
+                    if (!p.used[static_cast<std::size_t>(n)]) continue;
+                    LaneHasher e;
+                    hashNpc(e, p, n);
+                    mindWords_[base + static_cast<std::size_t>(n)] = e.value();
+                }
+                base += static_cast<std::size_t>(p.capacity);
+            }
+        };
+        if (TaskPool* const pool = this->pool()) pool->run([&](int part) { words(part, pool->threads()); });
+        else words(0, 1);
+    }
+    std::size_t base = 0;
     for (const auto& pp : kinds_) {
         if (!pp) continue;
         const NpcPopulation& p = *pp;
         h.u32(static_cast<std::uint32_t>(p.live));
-        if (options_.mindHash == MindHash::Chained) {
-            for (int n = 0; n < p.capacity; ++n)
-                if (p.used[static_cast<std::size_t>(n)]) hashNpc(h, p, n);
-            continue;
+        for (int n = 0; n < p.capacity; ++n) {
+            if (!p.used[static_cast<std::size_t>(n)]) continue;
+            if (options_.mindHash == MindHash::PerNpc) h.u64(mindWords_[base + static_cast<std::size_t>(n)]);
+            else hashNpc(h, p, n);
         }
-        mindWords_.resize(static_cast<std::size_t>(p.capacity));
-        auto words = [&](int begin, int end) {
-            for (int n = begin; n < end; ++n) {
-                if (!p.used[static_cast<std::size_t>(n)]) continue;
-                LaneHasher e;
-                hashNpc(e, p, n);
-                mindWords_[static_cast<std::size_t>(n)] = e.value();
-            }
-        };
-        if (pool) {
-            pool->run([&](int part) {
-                const auto [begin, end] = TaskPool::range(p.capacity, part, pool->threads(), 8);
-                words(begin, end);
-            });
-        } else {
-            words(0, p.capacity);
-        }
-        for (int n = 0; n < p.capacity; ++n)
-            if (p.used[static_cast<std::size_t>(n)]) h.u64(mindWords_[static_cast<std::size_t>(n)]);
+        base += static_cast<std::size_t>(p.capacity);
     }
     h.i32(shovesHeard_);
     h.i32(shoveWatch_);
