@@ -5,6 +5,23 @@
 
 namespace deixis::game {
 
+namespace {
+
+/// Pause instructions a waiting thread spins before it sleeps: about 50 us on current x86 cores
+/// (PAUSE takes tens of cycles), longer than the gaps between a tick's jobs, short enough to give a
+/// loaded machine its core back soon.
+constexpr int kSpins = 4096;
+
+inline void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+}
+
+}  // namespace
+
 TaskPool::TaskPool(int threads) {
     const int extra = std::clamp(threads, 1, 64) - 1;
     workers_.reserve(static_cast<std::size_t>(extra));
@@ -14,7 +31,7 @@ TaskPool::TaskPool(int threads) {
 TaskPool::~TaskPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
+        stop_.store(true, std::memory_order_release);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
@@ -25,44 +42,53 @@ void TaskPool::run(const std::function<void(int)>& job) {
         job(0);
         return;
     }
+    // Every worker finished the last job before the last run() returned, so none reads job_ now.
+    job_ = &job;
+    pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     {
+        // Under the mutex, so that a worker deciding to sleep either sees the new generation or is
+        // already waiting when notify_all comes.
         std::lock_guard<std::mutex> lock(mutex_);
-        job_ = &job;
-        pending_ = static_cast<int>(workers_.size());
-        ++generation_;
+        generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     job(0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
-    job_ = nullptr;
+    for (int i = 0; i < kSpins && pending_.load(std::memory_order_acquire) != 0; ++i) relax();
+    if (pending_.load(std::memory_order_acquire) != 0) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+    }
 }
 
 void TaskPool::work(int part) {
     std::uint64_t seen = 0;
     for (;;) {
-        const std::function<void(int)>* job = nullptr;
-        {
+        std::uint64_t now = generation_.load(std::memory_order_acquire);
+        for (int i = 0; i < kSpins && now == seen && !stop_.load(std::memory_order_relaxed); ++i) {
+            relax();
+            now = generation_.load(std::memory_order_acquire);
+        }
+        if (now == seen) {
             std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-            job = job_;
+            wake_.wait(lock, [&] {
+                return stop_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
+            });
+            now = generation_.load(std::memory_order_acquire);
         }
-        (*job)(part);
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            --pending_;
-            ++workerParts_;
+        if (stop_.load(std::memory_order_acquire)) return;
+        seen = now;
+        (*job_)(part);
+        workerParts_.fetch_add(1, std::memory_order_relaxed);
+        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            // The caller may be between its last look at pending_ and its wait: taking the mutex orders
+            // this notify after that wait has begun.
+            { const std::lock_guard<std::mutex> lock(mutex_); }
+            done_.notify_one();
         }
-        done_.notify_one();
     }
 }
 
-std::uint64_t TaskPool::workerParts() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return workerParts_;
-}
+std::uint64_t TaskPool::workerParts() const { return workerParts_.load(std::memory_order_relaxed); }
 
 std::pair<int, int> TaskPool::range(int count, int part, int parts, int align) {
     if (parts <= 1) return {0, count};

@@ -33,19 +33,21 @@ void NpcSystem::sense(const World& world) {
     if (shove) shoveWatch_ = static_cast<std::int32_t>(static_cast<float>(std::max(world.width(), world.height())) /
                                                        std::max(0.5f, world.params().blockSpeed) * kTickRate) + 2;
     else if (shoveWatch_ > 0) --shoveWatch_;
-    gatherBodies(world);
+    fanOut(world, [&](int part) { gatherBodies(world, part); });
     fanOut(world, [&](int part) { senseRange(world, part, shove); });
 }
 
-void NpcSystem::gatherBodies(const World& world) {
-    // A tight gather of every NPC's body state, on this thread (the one that stepped the physics, so the
-    // Box2D bodies are in its cache): the loads do not depend on each other, so the CPU overlaps their
-    // misses, where the per-NPC passes would take them one at a time.
+void NpcSystem::gatherBodies(const World& world, int part) {
+    // A tight gather of the part's body states before anyone senses: the loads do not depend on each
+    // other, so the CPU overlaps their misses, where the per-NPC passes would take them one at a time.
+    // In parts of its own (20,000 NPCs' gather on one thread was most of what kept sense from scaling),
+    // and a job of its own, since sensing may read any NPC's body.
     for (auto& pp : kinds_) {
         if (!pp || pp->live == 0) continue;
         NpcPopulation& p = *pp;
         const bool hurt = p.brain().sensor[kSenseHurt] >= 0;
-        for (int n = 0; n < p.capacity; ++n) {
+        const auto [first, last] = TaskPool::range(p.capacity, part, pool_->threads());
+        for (int n = first; n < last; ++n) {
             if (!p.used[static_cast<std::size_t>(n)]) continue;
             NpcBody& body = p.body[static_cast<std::size_t>(n)];
             const std::uint32_t e = p.entity[static_cast<std::size_t>(n)].index;

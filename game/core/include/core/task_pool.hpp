@@ -16,6 +16,11 @@ namespace deixis::game {
 /// run(job) calls job(part) once for every part 0..threads()-1, part 0 on the caller, and returns when all
 /// have finished. Jobs must write disjoint data; the simulation stays deterministic because no result
 /// depends on which thread ran which part or in what order (see NpcSystem). Not reentrant.
+///
+/// A tick runs about seven jobs a few hundred microseconds apart. Sleeping on a condition variable
+/// between them costs system calls at every hand-over (tens of microseconds each on a virtual machine),
+/// so a worker first spins for a bounded number of pause instructions (about 50 us; no clock is read)
+/// watching for the next job, and only then sleeps; the caller waits for the parts the same way.
 class TaskPool {
 public:
     explicit TaskPool(int threads);
@@ -37,14 +42,14 @@ private:
     void work(int part);
 
     std::vector<std::thread> workers_;
-    mutable std::mutex mutex_;
-    std::condition_variable wake_;
-    std::condition_variable done_;
-    const std::function<void(int)>* job_ = nullptr;
-    std::uint64_t generation_ = 0;  // bumped per run(); workers run each generation once
-    int pending_ = 0;               // workers still running the current job
-    std::uint64_t workerParts_ = 0; // parts run by workers, ever
-    bool stop_ = false;
+    std::mutex mutex_;                // only for sleeping and waking: the hand-over itself is the atomics
+    std::condition_variable wake_;    // workers sleeping for the next generation
+    std::condition_variable done_;    // the caller sleeping for the last part
+    const std::function<void(int)>* job_ = nullptr;  // published by the release of generation_
+    std::atomic<std::uint64_t> generation_{0};        // bumped per run(); workers run each generation once
+    std::atomic<int> pending_{0};                     // workers still running the current job
+    std::atomic<std::uint64_t> workerParts_{0};       // parts run by workers, ever
+    std::atomic<bool> stop_{false};
 };
 
 }  // namespace deixis::game

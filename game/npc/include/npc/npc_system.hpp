@@ -195,7 +195,7 @@ private:
     void fanOut(const World& world, const std::function<void(int)>& job);
 
     // Sense (npc_sense.cpp).
-    void gatherBodies(const World& world);
+    void gatherBodies(const World& world, int part);
     void senseRange(const World& world, int part, bool shove);
     void fullSense(const World& world, NpcPopulation& p, int npc, bool scan, PartScratch& ps);
     void keepWorthwhile(const World& world, const NpcPopulation& p, int npc, PartScratch& ps) const;
