@@ -51,7 +51,10 @@ struct Path {
     const ai::GoalNetwork& net;
     SensorColumns columns = sensorColumns(w);
     std::vector<ai::Tick> lastUsed;
-    std::vector<ai::BehaviorChoice> choices;
+    // The compact output (GoalBatch::active): each NPC's active choices, a few of its behaviors; room for
+    // all of them, of which each tick writes only the active ones. The act phase reads these.
+    std::vector<ai::ActiveChoice> active;
+    std::vector<int> activeEnd;
     ai::GoalScratch scratch = net.makeScratch();
     std::vector<int> allPredicates;       // beyond 8 slots: what copyMasks copies for the goals
     std::vector<ai::RuleMask> rows;
@@ -60,7 +63,8 @@ struct Path {
     Path(const Workload& work, const CompiledWorkload& cw, const ai::GoalNetwork& network, const std::vector<int>& keep)
         : w(work), reg(cw.reg), exec(cw.brain.program, work.spec.npcs, work.spec.slots, keep), net(network),
           lastUsed(randomRecency(work.spec.npcs, work.spec.slots, work.spec.seed)),
-          choices(static_cast<std::size_t>(work.spec.npcs) * static_cast<std::size_t>(network.behaviorCount())) {
+          active(static_cast<std::size_t>(work.spec.npcs) * static_cast<std::size_t>(network.behaviorCount()) + 1000),
+          activeEnd(static_cast<std::size_t>(work.spec.npcs)) {
         if (exec.laneBytes() != 1) {
             allPredicates.resize(static_cast<std::size_t>(cw.brain.program.numPredicates));
             std::iota(allPredicates.begin(), allPredicates.end(), 0);
@@ -95,8 +99,8 @@ struct Path {
             batch.maskStride = allPredicates.size();
         }
         batch.lastUsed = lastUsed.data() + at * slots;
-        batch.choices = choices.data() + at * behaviors;
-        batch.streamChoices = true;  // 800 bytes per NPC, read by nobody this tick: past the caches
+        batch.active = active.data() + at * behaviors;  // each block's list from its first NPC's room
+        batch.activeEnd = activeEnd.data() + at;
         net.evaluateBatch(batch, scratch);
     }
 };
@@ -106,14 +110,27 @@ void verifyTick(const Path& path, const ai::GoalNetworkSpec& reference, int t, R
     std::vector<std::uint64_t> closure;
     std::vector<ai::BehaviorChoice> want;
     const std::size_t behaviors = static_cast<std::size_t>(reference.behaviorCount);
+    std::vector<ai::BehaviorChoice> got(behaviors);
     for (int n = 0; n < path.w.spec.npcs; ++n) {
         referenceClosure(path.w, t, n, closure);
         referenceChoices(reference, closure.data(), &path.lastUsed[static_cast<std::size_t>(n) * static_cast<std::size_t>(path.w.spec.slots)], want);
-        bool same = true;
+        // The NPC's list, back to one choice per behavior: ascending behaviors, each active, in range.
+        const int block = n / Path::kBlock;
+        const std::size_t base = static_cast<std::size_t>(block * Path::kBlock);
+        const int from = n % Path::kBlock == 0 ? 0 : path.activeEnd[static_cast<std::size_t>(n) - 1];
+        const int to = path.activeEnd[static_cast<std::size_t>(n)];
+        std::fill(got.begin(), got.end(), ai::BehaviorChoice{});
+        bool same = from <= to && static_cast<std::size_t>(to) <= static_cast<std::size_t>(path.count(block)) * behaviors;
+        int previous = -1;
+        for (int i = from; same && i < to; ++i) {
+            const ai::ActiveChoice& a = path.active[base * behaviors + static_cast<std::size_t>(i)];
+            same = a.behavior > previous && static_cast<std::size_t>(a.behavior) < behaviors && a.choice.active();
+            if (same) got[static_cast<std::size_t>(a.behavior)] = a.choice;
+            previous = a.behavior;
+        }
         for (std::size_t b = 0; b < behaviors; ++b) {
-            const ai::BehaviorChoice& got = path.choices[static_cast<std::size_t>(n) * behaviors + b];
-            if (got.slot != want[b].slot || got.strength != want[b].strength) same = false;
-            active += got.active();
+            if (got[b].slot != want[b].slot || got[b].strength != want[b].strength) same = false;
+            active += got[b].active();
         }
         ++row.r.verifiedNpcTicks;
         if (!same) ++row.r.mismatches;
@@ -138,7 +155,7 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
                    "per block: BatchedExecutor::run (writing back only the predicates the goals read) + "
                    "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
                    " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
-                   "behavior's slot";
+                   "active behavior's slot (GoalBatch::active: the active choices, NPC by NPC)";
     Path path(w, cw, *built.network, goalReads(remapped));
     const int blocks = path.exec.blocks();
     long active = 0;

@@ -32,6 +32,8 @@ GoalScratch GoalNetwork::makeScratch() const {
         s.laneNpcs.assign(static_cast<std::size_t>(lanes_.rows + behaviorCount_), 0);
         s.laneBytes.assign(detail::laneByteCount(lanes_, predicateCount_), 0);
         s.laneChoices.assign(static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(behaviorCount_), BehaviorChoice{});
+        s.laneList.assign(static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(behaviorCount_), ActiveChoice{});
+        s.laneListCount.assign(static_cast<std::size_t>(kGoalLaneBlock), 0);
     }
     return s;
 }
@@ -236,6 +238,7 @@ void GoalNetwork::evaluateBatchPerNpc(const GoalBatch& batch, GoalScratch& scrat
     const std::size_t functionRow = static_cast<std::size_t>(functionCount_) * slots;
     const std::size_t npcs = static_cast<std::size_t>(std::max(batch.npcs, 0));
     const std::size_t byteStride = batch.byteMaskStride != 0 ? batch.byteMaskStride : npcs;
+    int listed = 0;  // compact output: entries written so far
     for (std::size_t n = 0; n < npcs; ++n) {
         const SlotMask* masks = nullptr;
         if (batch.masks != nullptr) {
@@ -250,17 +253,22 @@ void GoalNetwork::evaluateBatchPerNpc(const GoalBatch& batch, GoalScratch& scrat
                   batch.functions != nullptr ? batch.functions + n * functionRow : nullptr,
                   batch.occupied != nullptr ? batch.occupied[n] : ~SlotMask{0}, scratch);
         const Tick* lastUsed = batch.lastUsed != nullptr ? batch.lastUsed + n * slots : nullptr;
-        BehaviorChoice* out = batch.choices + n * static_cast<std::size_t>(behaviorCount_);
+        BehaviorChoice* out = batch.choices != nullptr ? batch.choices + n * static_cast<std::size_t>(behaviorCount_) : nullptr;
         for (int b = 0; b < behaviorCount_; ++b) {
             const SlotMask active = scratch.behaviorActive[static_cast<std::size_t>(b)];
-            out[b] = active == 0 ? BehaviorChoice{}
-                                 : bestOf(scratch.behaviorStrength.data() + static_cast<std::size_t>(b) * slots, active, lastUsed);
+            const BehaviorChoice c = active == 0 ? BehaviorChoice{}
+                                                 : bestOf(scratch.behaviorStrength.data() + static_cast<std::size_t>(b) * slots, active, lastUsed);
+            if (out != nullptr) out[b] = c;
+            if (batch.active != nullptr && c.active()) batch.active[listed++] = ActiveChoice{b, c};
         }
+        if (batch.active != nullptr) batch.activeEnd[n] = listed;
     }
 }
 
 void GoalNetwork::evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const {
-    if (batch.choices == nullptr || (batch.masks == nullptr && batch.byteMasks == nullptr) || batch.npcs <= 0) return;
+    const bool compact = batch.active != nullptr && batch.activeEnd != nullptr;
+    if ((batch.choices == nullptr && !compact) || (batch.masks == nullptr && batch.byteMasks == nullptr) || batch.npcs <= 0) return;
+    if (!compact && (batch.active != nullptr || batch.activeEnd != nullptr)) return;  // half a compact output
     if (slots_ <= 8)
         detail::evaluateLanes(lanes_, *this, batch, scratch);
     else

@@ -101,6 +101,13 @@ void evaluateLanes(const LaneProgram& program, const GoalNetwork& network, const
     const std::size_t choices = static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(network.behaviorCount());
     if (scratch.laneChoices.size() < choices) scratch.laneChoices.assign(choices, BehaviorChoice{});
     run.choices = scratch.laneChoices.data();
+    run.dense = batch.choices != nullptr;
+    if (batch.active != nullptr) {
+        if (scratch.laneList.size() < choices) scratch.laneList.assign(choices, ActiveChoice{});
+        if (scratch.laneListCount.size() < static_cast<std::size_t>(kGoalLaneBlock)) scratch.laneListCount.assign(kGoalLaneBlock, 0);
+        run.list = scratch.laneList.data();
+        run.listCount = scratch.laneListCount.data();
+    }
     run.streamChoices = batch.streamChoices || static_cast<std::size_t>(batch.npcs) * static_cast<std::size_t>(network.behaviorCount()) *
                             sizeof(BehaviorChoice) >= kStreamChoiceBytes;
     const std::uintptr_t byteAddress = reinterpret_cast<std::uintptr_t>(scratch.laneBytes.data());

@@ -49,6 +49,10 @@ struct LaneRun {
     std::uint8_t* bytes = nullptr;    // 64-byte aligned, laneByteCount bytes
     BehaviorChoice* choices = nullptr;  // kGoalLaneBlock * behaviors, all inactive on entry and exit
     bool streamChoices = false;       // the output is far larger than a cache: write it past the caches
+    bool dense = true;                // batch.choices is given: the block buffer `choices` is filled
+    ActiveChoice* list = nullptr;     // compact output (batch.active), else null: [64][behaviors], each
+                                      //   NPC's active choices as they are made
+    int* listCount = nullptr;         // [64] entries of each list, all 0 on entry and exit
 };
 
 /// GoalNetwork::evaluateBatch for slots <= 8 (the caller checked the batch).

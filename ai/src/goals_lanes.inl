@@ -483,16 +483,26 @@ inline const Tick* recencyOf(const LaneRun& run, const Block& blk, int k) {
     return lastUsed != nullptr ? lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots) : nullptr;
 }
 
+// NPC k's choice for a behavior, into the block buffer (dense output) and/or the NPC's list (compact).
+inline void record(const LaneRun& run, int k, int behavior, BehaviorChoice c) {
+    if (run.dense) run.choices[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(behavior)] = c;
+    if (run.list != nullptr) {
+        // Written always, kept when active (strengths that summed to 0 leave no choice): no branch to
+        // mispredict. Each behavior is recorded once per NPC, so a list never passes `behaviors` entries.
+        int& n = run.listCount[k];
+        run.list[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(n)] = ActiveChoice{behavior, c};
+        n += c.active() ? 1 : 0;
+    }
+}
+
 // The sole node reaching a behavior picks its slots here: the behavior's strength is this node's on the
 // slots that fire (0 + s = s), so its choice needs no row.
 void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int behavior, std::uint64_t npcs) {
-    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
     for (; npcs != 0; npcs &= npcs - 1) {
         const int k = std::countr_zero(npcs);
         const std::size_t lane = static_cast<std::size_t>(k) * 8;
         const V8 s = V8::load(own + lane).select(blk.fire[k]);
-        run.choices[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(behavior)] =
-            bestIn(s, own + lane, recencyOf(run, blk, k), run.slots);
+        record(run, k, behavior, bestIn(s, own + lane, recencyOf(run, blk, k), run.slots));
     }
 }
 
@@ -566,6 +576,25 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     clearEntries(own, todo);
 }
 
+// The compact output of a block: each NPC's list, in ascending behavior order (lists are filled in node
+// order, then the summed behaviors: nearly sorted, and a few entries long), after the previous NPC's.
+// Only the active choices are written, not every behavior's.
+void listActive(const LaneRun& run, const Block& blk) {
+    const GoalBatch& batch = *run.batch;
+    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
+    int listed = blk.first == 0 ? 0 : batch.activeEnd[blk.first - 1];
+    for (int k = 0; k < blk.count; ++k) {
+        ActiveChoice* const mine = run.list + static_cast<std::size_t>(k) * behaviors;
+        const int n = run.listCount[k];
+        for (int i = 1; i < n; ++i)
+            for (int j = i; j > 0 && mine[j - 1].behavior > mine[j].behavior; --j) std::swap(mine[j - 1], mine[j]);
+        std::copy(mine, mine + n, batch.active + listed);
+        listed += n;
+        run.listCount[k] = 0;
+        batch.activeEnd[blk.first + k] = listed;
+    }
+}
+
 // Each block's choices are assembled in a buffer that stays in cache (all inactive between blocks) and
 // copied out whole: the output is written once, front to back, instead of filled and then revisited.
 void choices(const LaneRun& run, const Block& blk) {
@@ -579,17 +608,19 @@ void choices(const LaneRun& run, const Block& blk) {
         for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1) {
             const int k = std::countr_zero(todo);
             float* at = lanes + static_cast<std::size_t>(k) * 8;
-            buf[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(b)] =
-                bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots);
+            record(run, k, b, bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots));
             V8::storeZero(at);
         }
     }
-    V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,
-                static_cast<std::size_t>(blk.count) * behaviors, run.streamChoices);
+    if (batch.choices != nullptr)
+        V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,
+                    static_cast<std::size_t>(blk.count) * behaviors, run.streamChoices);
+    if (run.list != nullptr) listActive(run, blk);
     for (int b = 0; b < run.behaviors; ++b) {
         const int row = run.program->rows + b;
-        for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1)
-            buf[static_cast<std::size_t>(std::countr_zero(todo)) * behaviors + static_cast<std::size_t>(b)] = BehaviorChoice{};
+        if (run.dense)
+            for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1)
+                buf[static_cast<std::size_t>(std::countr_zero(todo)) * behaviors + static_cast<std::size_t>(b)] = BehaviorChoice{};
         run.npcsOf[row] = 0;
     }
 }

@@ -318,3 +318,133 @@ TEST_CASE("evaluateBatch equals the per-NPC path on the shipped brains", "[goals
     }
     CHECK(brains >= 4);
 }
+
+namespace {
+
+// A compact output back to one choice per behavior, checking its form on the way: each NPC's entries
+// after the previous NPC's, in ascending behavior order, every one active and in range.
+std::vector<BehaviorChoice> expand(const std::vector<ActiveChoice>& active, const std::vector<int>& end, int npcs, int behaviors) {
+    std::vector<BehaviorChoice> dense(static_cast<std::size_t>(npcs) * static_cast<std::size_t>(behaviors));
+    int from = 0;
+    for (int n = 0; n < npcs; ++n) {
+        const int to = end[static_cast<std::size_t>(n)];
+        INFO("npc " << n << " entries " << from << ".." << to);
+        REQUIRE(from <= to);
+        REQUIRE(to - from <= behaviors);
+        int previous = -1;
+        for (int i = from; i < to; ++i) {
+            const ActiveChoice& a = active[static_cast<std::size_t>(i)];
+            REQUIRE(a.behavior > previous);
+            REQUIRE(a.behavior < behaviors);
+            REQUIRE(a.choice.active());
+            dense[static_cast<std::size_t>(n) * static_cast<std::size_t>(behaviors) + static_cast<std::size_t>(a.behavior)] = a.choice;
+            previous = a.behavior;
+        }
+        from = to;
+    }
+    return dense;
+}
+
+}  // namespace
+
+TEST_CASE("The compact output lists exactly the active choices of the dense output, on every kernel", "[goals][batch][compact]") {
+    std::mt19937 rng(29);
+    int listed = 0;
+    for (int round = 0; round < 90; ++round) {
+        const int slots = 1 + round % 10;  // 9 and 10: the per-NPC path
+        const int behaviors = 1 + static_cast<int>(rng() % 70);
+        const GoalNetworkSpec spec = randomNetwork(rng, 14 + static_cast<int>(rng() % 40), behaviors, slots);
+        const GoalNetwork net = buildOrFail(spec);
+        const int sizes[] = {1, 63, 64, 65, 130, 200};
+        const int npcs = sizes[round % 6];
+        const Inputs in = randomInputs(rng, spec, net, npcs);
+        const bool hostGoals = round % 3 == 0;
+        const std::vector<BehaviorChoice> want = perNpc(net, in, npcs, hostGoals, true, true);
+        const std::size_t room = static_cast<std::size_t>(npcs) * static_cast<std::size_t>(behaviors);
+        for (int kernel = slots <= 8 ? 1 : 0; kernel <= 3; ++kernel) {
+            for (const bool alsoDense : {false, true}) {
+                INFO("round " << round << " slots " << slots << " npcs " << npcs << " behaviors " << behaviors << " kernel "
+                              << kernel << (alsoDense ? " with the dense output" : ""));
+                detail::useLaneKernel(kernel);
+                std::vector<ActiveChoice> active(room, ActiveChoice{7, BehaviorChoice{7, 7.0f}});  // stale entries
+                std::vector<int> end(static_cast<std::size_t>(npcs), -7);
+                std::vector<BehaviorChoice> dense(alsoDense ? room : 0, BehaviorChoice{7, 7.0f});
+                GoalScratch scratch = net.makeScratch();
+                GoalBatch batch;
+                batch.npcs = npcs;
+                if (slots <= 8 && round % 2 == 0) {
+                    batch.byteMasks = in.bytes.data();
+                    batch.byteMaskStride = in.byteStride;
+                } else {
+                    batch.masks = in.masks.data();
+                    batch.maskStride = in.stride;
+                }
+                batch.lastUsed = in.lastUsed.data();
+                batch.occupied = in.occupied.data();
+                batch.functions = in.functions.data();
+                batch.hostGoals = hostGoals ? in.hostGoals.data() : nullptr;
+                batch.active = active.data();
+                batch.activeEnd = end.data();
+                if (alsoDense) batch.choices = dense.data();
+                net.evaluateBatch(batch, scratch);
+                // The same scratch again: nothing may linger in the per-block lists.
+                net.evaluateBatch(batch, scratch);
+                detail::useLaneKernel(0);
+                requireSame(expand(active, end, npcs, behaviors), want, behaviors);
+                if (alsoDense) requireSame(dense, want, behaviors);
+                listed += end.back();
+            }
+        }
+    }
+    CHECK(listed > 5000);  // the lists are not empty
+}
+
+TEST_CASE("Compact outputs of NPC ranges, as threads split them, each start at their own first entry", "[goals][batch][compact]") {
+    std::mt19937 rng(31);
+    const GoalNetworkSpec spec = randomNetwork(rng, 40, 9, 8);
+    const GoalNetwork net = buildOrFail(spec);
+    constexpr int kNpcs = 300;
+    const Inputs in = randomInputs(rng, spec, net, kNpcs);
+    const std::vector<BehaviorChoice> want = perNpc(net, in, kNpcs, false, false, true);
+    GoalScratch scratch = net.makeScratch();
+    for (const auto& [first, last] : {std::pair{0, 100}, std::pair{100, 229}, std::pair{229, kNpcs}}) {
+        const int npcs = last - first;
+        std::vector<ActiveChoice> active(static_cast<std::size_t>(npcs) * 9);
+        std::vector<int> end(static_cast<std::size_t>(npcs));
+        GoalBatch batch;
+        batch.npcs = npcs;
+        batch.masks = in.masks.data() + static_cast<std::size_t>(first) * in.stride;
+        batch.maskStride = in.stride;
+        batch.lastUsed = in.lastUsed.data() + static_cast<std::size_t>(first) * 8;
+        batch.occupied = in.occupied.data() + first;
+        batch.active = active.data();
+        batch.activeEnd = end.data();
+        net.evaluateBatch(batch, scratch);
+        requireSame(expand(active, end, npcs, 9),
+                    std::vector<BehaviorChoice>(want.begin() + first * 9, want.begin() + last * 9), 9);
+    }
+}
+
+TEST_CASE("Half a compact output (a list without its ends, or the reverse) writes nothing", "[goals][batch][compact]") {
+    std::mt19937 rng(37);
+    const GoalNetworkSpec spec = randomNetwork(rng, 30, 5, 8);
+    const GoalNetwork net = buildOrFail(spec);
+    const Inputs in = randomInputs(rng, spec, net, 70);
+    GoalScratch scratch = net.makeScratch();
+    std::vector<ActiveChoice> active(70 * 5, ActiveChoice{7, BehaviorChoice{7, 7.0f}});
+    std::vector<int> end(70, -7);
+    std::vector<BehaviorChoice> dense(70 * 5, BehaviorChoice{7, 7.0f});
+    GoalBatch batch;
+    batch.npcs = 70;
+    batch.masks = in.masks.data();
+    batch.maskStride = in.stride;
+    batch.choices = dense.data();
+    batch.active = active.data();
+    net.evaluateBatch(batch, scratch);
+    batch.active = nullptr;
+    batch.activeEnd = end.data();
+    net.evaluateBatch(batch, scratch);
+    for (const BehaviorChoice& c : dense) REQUIRE(c.slot == 7);
+    for (const ActiveChoice& a : active) REQUIRE(a.behavior == 7);
+    for (int e : end) REQUIRE(e == -7);
+}

@@ -74,6 +74,12 @@ struct BehaviorChoice {
     bool active() const { return slot >= 0; }
 };
 
+/// One behavior an NPC chose a target for (GoalBatch's compact output): the behavior and its choice.
+struct ActiveChoice {
+    int behavior = -1;
+    BehaviorChoice choice;  // always active here
+};
+
 struct GoalNetworkBuild;
 
 /// Per-call working arrays of GoalNetwork::evaluate (strength per network node and per behavior, one float
@@ -93,6 +99,8 @@ struct GoalScratch {
     std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row
     std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
     std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
+    std::vector<ActiveChoice> laneList;              // evaluateBatch, compact output: [NPC of the block][behaviors]
+    std::vector<int> laneListCount;                  //   entries of each NPC's list (all 0 between calls)
 };
 
 /// NPCs evaluateBatch takes through the network at once (up to 8 slots): one 64-bit word says which of
@@ -100,7 +108,9 @@ struct GoalScratch {
 inline constexpr int kGoalLaneBlock = 64;
 
 /// Inputs and outputs of GoalNetwork::evaluateBatch (all NPCs sharing a brain). Pointers not marked
-/// "required" may be null. Exactly one of masks / byteMasks must be given.
+/// "required" may be null. Exactly one of masks / byteMasks must be given, and at least one of the two
+/// outputs: the dense `choices` (every behavior of every NPC) and/or the compact `active` + `activeEnd`
+/// (only the active choices; a host whose NPCs act on a few of many behaviors reads and writes far less).
 struct GoalBatch {
     int npcs = 0;                           // in
     const SlotMask* masks = nullptr;        // in: NPC n's predicate p mask at masks[n * maskStride + p]
@@ -112,7 +122,13 @@ struct GoalBatch {
                                             //     null = every slot. Asserted goals never land outside it.
     const float* hostGoals = nullptr;       // in: [n * nodeCount * slots + node * slots + slot]
     const float* functions = nullptr;       // in: [n * functionCount * slots + f * slots + slot]
-    BehaviorChoice* choices = nullptr;      // out, required: [n * behaviorCount + b]
+    BehaviorChoice* choices = nullptr;      // out: [n * behaviorCount + b], every behavior (inactive: slot -1)
+    /// out, compact: NPC n's active choices, in ascending behavior order, are active[activeEnd[n - 1] ..
+    /// activeEnd[n]) (from 0 for n = 0), each the same choice `choices` would hold. Room for
+    /// npcs * behaviorCount entries must be there (each NPC may have every behavior active); entries past
+    /// activeEnd[npcs - 1] may be overwritten. Both pointers or neither (one alone: the call writes nothing).
+    ActiveChoice* active = nullptr;
+    int* activeEnd = nullptr;               // out, with `active`: [n]
     /// in: write choices with non-temporal stores, past the caches. For outputs far larger than a cache
     /// that are not read back at once (thousands of NPCs x dozens of behaviors); it halves their memory
     /// traffic. Calls writing 4 MB or more do it anyway. Same results either way.
@@ -234,9 +250,10 @@ public:
     /// The behavior's target after evaluate; lastUsed = the NPC's slots recency ticks, or null.
     BehaviorChoice best(const GoalScratch& scratch, int behavior, const Tick* lastUsed) const;
 
-    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices (the same
-    /// slots and the same strength bits, about 10x faster at 100 goals). Disjoint ranges of NPCs may be
-    /// evaluated on several threads at once, each with its own scratch. The closure can be read in place:
+    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices and/or the
+    /// compact batch.active list (the same slots and the same strength bits, about 10x faster at 100
+    /// goals). Disjoint ranges of NPCs may be evaluated on several threads at once, each with its own
+    /// scratch. The closure can be read in place:
     /// byteMasks = BatchedExecutor::byteLanes(block), byteMaskStride = kBatchBlock, one call per block.
     void evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const;
 
