@@ -74,14 +74,27 @@ struct Path {
     int first(int block) const { return block * kBlock; }
     int count(int block) const { return std::min(kBlock, w.spec.npcs - first(block)); }
     std::vector<ai::RuleMask> sensed = std::vector<ai::RuleMask>(static_cast<std::size_t>(w.spec.basePredicates * kBlock));
+    // Up to 8 slots a sensor's mask is one byte, and a host senses into 8-bit columns (the executor's own
+    // lane width: setMasks then copies bytes, with no narrowing); more slots take 64-bit masks.
+    bool bytes = exec.laneBytes() == 1;
+    std::vector<std::uint8_t> sensedBytes = std::vector<std::uint8_t>(sensed.size());
     // What the host's sensing of one block leaves in its buffer (untimed: sensing is not the library's).
     void sense(int t, int block) {
-        std::copy(columns.column(t, block, 0), columns.column(t, block, 0) + sensed.size(), sensed.begin());
+        const ai::RuleMask* from = columns.column(t, block, 0);
+        if (bytes)
+            std::transform(from, from + sensed.size(), sensedBytes.begin(), [](ai::RuleMask m) { return static_cast<std::uint8_t>(m); });
+        else
+            std::copy(from, from + sensed.size(), sensed.begin());
     }
     void input(int block) {
-        for (int p = 0; p < w.spec.basePredicates; ++p)
-            exec.setMasks(reg[static_cast<std::size_t>(p)], first(block),
-                          std::span<const ai::RuleMask>(sensed.data() + static_cast<std::size_t>(p * kBlock), static_cast<std::size_t>(count(block))));
+        const std::size_t n = static_cast<std::size_t>(count(block));
+        for (int p = 0; p < w.spec.basePredicates; ++p) {
+            const std::size_t at = static_cast<std::size_t>(p * kBlock);
+            if (bytes)
+                exec.setMasks(reg[static_cast<std::size_t>(p)], first(block), std::span<const std::uint8_t>(sensedBytes.data() + at, n));
+            else
+                exec.setMasks(reg[static_cast<std::size_t>(p)], first(block), std::span<const ai::RuleMask>(sensed.data() + at, n));
+        }
     }
     void closure(int block) { exec.run(first(block), first(block) + count(block)); }
     void goals(int block) {
@@ -151,12 +164,14 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
                       (built.diagnostics.empty() ? std::string() : ": " + ai::format(built.diagnostics.front()));
         return row;
     }
-    row.r.method = "sense phase: setMasks (a call per sensor column) of each 512-NPC block just sensed; think phase, "
+    Path path(w, cw, *built.network, goalReads(remapped));
+    row.r.method = std::string("sense phase: setMasks (a call per sensor column, ") +
+                   (path.exec.laneBytes() == 1 ? "8-bit masks up to 8 slots" : "64-bit masks") +
+                   ") of each 512-NPC block just sensed; think phase, "
                    "per block: BatchedExecutor::run (writing back only the predicates the goals read) + "
                    "GoalNetwork::evaluateBatch on the block's lanes (byteLanes), " + std::to_string(reference.goals.size()) +
                    " goals x " + std::to_string(shape.preconditions) + " preconditions on derived predicates, every "
                    "active behavior's slot (GoalBatch::active: the active choices, NPC by NPC)";
-    Path path(w, cw, *built.network, goalReads(remapped));
     const int blocks = path.exec.blocks();
     long active = 0;
     for (int t = 0; t < w.spec.ticks; ++t) {  // warm-up pass, checked

@@ -44,7 +44,8 @@ struct LaneRun {
     int nodes = 0;                 // GoalNetwork::nodeCount (hostGoals rows)
     int behaviors = 0;
     int functions = 0;
-    float* rows = nullptr;         // 32-byte aligned, (program->rows + behaviors) rows, all 0 on entry and exit
+    float* rows = nullptr;         // 32-byte aligned, (program->rows + behaviors) rows; an NPC's entry of a
+                                   //   row means something only while its npcsOf bit is set (never cleared)
     std::uint64_t* npcsOf = nullptr;  // per row, all 0 on entry and exit
     std::uint8_t* bytes = nullptr;    // 64-byte aligned, laneByteCount bytes
     BehaviorChoice* choices = nullptr;  // kGoalLaneBlock * behaviors, all inactive on entry and exit

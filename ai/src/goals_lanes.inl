@@ -308,6 +308,11 @@ inline float finiteOr0(float v) { return std::isfinite(v) ? v : 0.0f; }
 
 inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast<std::size_t>(row) * kLaneRowFloats; }
 
+// The lanes to keep of NPC k's entry in a row whose NPCs `held` hold strength: all of them, or none (a
+// stale entry, left by an earlier block, counts as 0). Rows are never cleared: a first contribution
+// reads its entry as +0.0 exactly as a cleared one (0 + s), so the sums keep their bits.
+inline unsigned heldBy(std::uint64_t held, int k) { return (held >> k & 1) != 0 ? 0xffu : 0u; }
+
 // One block's byte columns: column(p)[k] = the slot bits of predicate p for NPC k of the block.
 struct Block {
     int first = 0;
@@ -436,20 +441,35 @@ void assertions(const LaneRun& run, const Block& blk) {
                 add = V8::load(lanes);
             }
             float* target = row + static_cast<std::size_t>(k) * 8;
-            (V8::load(target) + add.select(blk.when[k])).store(target);
+            (V8::load(target).select(heldBy(run.npcsOf[a.row], k)) + add.select(blk.when[k])).store(target);
         }
         run.npcsOf[a.row] |= touched;
     }
 }
 
-// row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0).
+// row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0);
+// `held`: the NPCs whose entry of `row` holds strength already (the others are stale: they count as 0).
 template <bool Negate>
-void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs) {
+void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs, std::uint64_t held) {
+    if (std::popcount(npcs) > kGoalLaneBlock / 2) {
+        // Most NPCs receive: every entry of the block, with no bit scan. An NPC outside `npcs` has column 0
+        // (its own entry, stale or not, is masked to +0.0), so its entry gets +0.0 added: a held value keeps
+        // its bits (x + 0 = x, NaN stays that NaN) but for -0.0, which turns +0.0 -- a zero, which no sign
+        // test and no choice can tell apart. A stale entry becomes +0.0 and stays unheld.
+        for (int k = 0; k < kGoalLaneBlock; ++k) {
+            const std::size_t lane = static_cast<std::size_t>(k) * 8;
+            V8 s = V8::load(own + lane);
+            if constexpr (Negate) s = s.negated();
+            (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
+        }
+        return;
+    }
     for (; npcs != 0; npcs &= npcs - 1) {
-        const std::size_t lane = static_cast<std::size_t>(std::countr_zero(npcs)) * 8;
+        const int k = std::countr_zero(npcs);
+        const std::size_t lane = static_cast<std::size_t>(k) * 8;
         V8 s = V8::load(own + lane);
         if constexpr (Negate) s = s.negated();
-        (V8::load(row + lane) + s.select(column[lane / 8])).store(row + lane);
+        (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
     }
 }
 
@@ -506,16 +526,6 @@ void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int be
     }
 }
 
-// Zeroes a row's entries of the NPCs in `npcs`: for many of them, the whole row in straight stores (no
-// bit scan), else one entry at a time.
-inline void clearEntries(float* row, std::uint64_t npcs) {
-    if (std::popcount(npcs) > kGoalLaneBlock / 4) {
-        for (std::size_t i = 0; i < kLaneRowFloats; i += 8) V8::storeZero(row + i);
-        return;
-    }
-    for (; npcs != 0; npcs &= npcs - 1) V8::storeZero(row + static_cast<std::size_t>(std::countr_zero(npcs)) * 8);
-}
-
 // One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
 // strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
 // the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
@@ -556,24 +566,25 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         give.store(blk.give);
         (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
         const std::uint64_t npcs = ~give.zeroBits() & todo;
-        run.npcsOf[pre[i].childRow] |= npcs;
+        const std::uint64_t held = run.npcsOf[pre[i].childRow];
+        run.npcsOf[pre[i].childRow] = held | npcs;
         if (pre[i].negated)
-            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
         else
-            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
     }
     if (node.behavior >= 0) {
         const B64 fire = pending | undo;
         fire.store(blk.fire);
         const int row = run.program->rows + node.behavior;
         const std::uint64_t npcs = ~fire.zeroBits() & todo;
-        run.npcsOf[row] |= npcs;  // for a sole source: which choices to reset after the block
+        const std::uint64_t held = run.npcsOf[row];
+        run.npcsOf[row] = held | npcs;  // for a sole source: which choices to reset after the block
         if (node.soleSource)
             chooseDirect(run, blk, own, node.behavior, npcs);
         else
-            addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
+            addSelected<false>(rowOf(run, row), own, blk.fire, npcs, held);
     }
-    clearEntries(own, todo);
 }
 
 // The compact output of a block: each NPC's list, in ascending behavior order (lists are filled in node
@@ -609,7 +620,6 @@ void choices(const LaneRun& run, const Block& blk) {
             const int k = std::countr_zero(todo);
             float* at = lanes + static_cast<std::size_t>(k) * 8;
             record(run, k, b, bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots));
-            V8::storeZero(at);
         }
     }
     if (batch.choices != nullptr)

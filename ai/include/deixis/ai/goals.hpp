@@ -95,8 +95,8 @@ struct GoalScratch {
     std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks and more than 8 slots: one NPC's masks
     std::vector<float> lanes;             // evaluateBatch up to 8 slots: [row][kGoalLaneBlock NPCs][8 slots]
                                           //   (rows: the nodes that can reach a behavior, then the behaviors;
-                                          //   all 0 between calls; the first 32-byte aligned float is used)
-    std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row
+                                          //   stale between blocks, see laneNpcs; the first 32-byte aligned float is used)
+    std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row (its entry counts)
     std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
     std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
     std::vector<ActiveChoice> laneList;              // evaluateBatch, compact output: [NPC of the block][behaviors]
