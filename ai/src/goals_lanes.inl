@@ -383,7 +383,7 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     return b;
 }
 
-// Host-asserted strengths start the rows (assignment: the rows are 0 here); non-finite ones count as 0.
+// Host-asserted strengths start the rows (assignment: no NPC holds strength yet); non-finite ones count as 0.
 void hostGoals(const LaneRun& run, const Block& blk) {
     const LaneProgram& prog = *run.program;
     const std::size_t slots = static_cast<std::size_t>(run.slots);
@@ -397,8 +397,8 @@ void hostGoals(const LaneRun& run, const Block& blk) {
                               static_cast<std::size_t>(node) * slots;
             float* out = rowOf(run, row) + static_cast<std::size_t>(k) * 8;
             bool any = false;
-            for (std::size_t i = 0; i < slots; ++i) {
-                out[i] = finiteOr0(in[i]);
+            for (std::size_t i = 0; i < 8; ++i) {  // lanes past the slots too: rows are never cleared
+                out[i] = i < slots ? finiteOr0(in[i]) : 0.0f;
                 any = any || out[i] != 0.0f;
             }
             touched |= static_cast<std::uint64_t>(any) << k;
@@ -540,6 +540,18 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     B64 negative = zero;
     if (node.sign != 0 && run.batch->hostGoals == nullptr) {
         (node.sign > 0 ? positive : negative) = B64::load(blk.activeOf(node.row));
+    } else if (std::popcount(todo) > kGoalLaneBlock / 2) {
+        // Most NPCs hold strength: every entry's signs, with no bit scan (a stale entry's are dropped).
+        for (int k = 0; k < kGoalLaneBlock; ++k) {
+            const V8 s = V8::load(own + static_cast<std::size_t>(k) * 8);
+            const unsigned held = heldBy(todo, k);
+            blk.pos[k] = static_cast<std::uint8_t>(s.positive() & held);
+            blk.neg[k] = static_cast<std::uint8_t>(s.negative() & held);
+        }
+        positive = B64::load(blk.pos);
+        negative = B64::load(blk.neg);
+        zero.store(blk.pos);
+        zero.store(blk.neg);
     } else {
         for (std::uint64_t t = todo; t != 0; t &= t - 1) {
             const int k = std::countr_zero(t);

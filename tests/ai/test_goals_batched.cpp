@@ -448,3 +448,32 @@ TEST_CASE("Half a compact output (a list without its ends, or the reverse) write
     for (const ActiveChoice& a : active) REQUIRE(a.behavior == 7);
     for (int e : end) REQUIRE(e == -7);
 }
+
+TEST_CASE("A scratch left by a wider network gives a narrower one, host goals and all, the same choices", "[goals][batch]") {
+    // Lane rows are never cleared between blocks or calls: what an 8-slot network leaves in them must
+    // not leak into the slots a 3-slot network does not have, nor into its NPCs that hold no strength.
+    std::mt19937 rng(41);
+    for (int round = 0; round < 30; ++round) {
+        INFO("round " << round);
+        const GoalNetworkSpec wide = randomNetwork(rng, 40, 8, 8);
+        const GoalNetworkSpec narrow = randomNetwork(rng, 40, 8, 3);
+        const GoalNetwork netWide = buildOrFail(wide);
+        const GoalNetwork netNarrow = buildOrFail(narrow);
+        const Inputs inWide = randomInputs(rng, wide, netWide, 64);
+        const Inputs inNarrow = randomInputs(rng, narrow, netNarrow, 64);
+        GoalScratch scratch = netWide.makeScratch();
+        for (const auto& [net, in, host] : {std::tuple{&netWide, &inWide, false}, std::tuple{&netNarrow, &inNarrow, true}}) {
+            GoalBatch batch;
+            batch.npcs = 64;
+            batch.masks = in->masks.data();
+            batch.maskStride = in->stride;
+            batch.lastUsed = in->lastUsed.data();
+            batch.functions = in->functions.data();
+            batch.hostGoals = host ? in->hostGoals.data() : nullptr;
+            std::vector<BehaviorChoice> got(64 * 8);
+            batch.choices = got.data();
+            net->evaluateBatch(batch, scratch);
+            requireSame(got, perNpc(*net, *in, 64, host, true, false), 8);
+        }
+    }
+}
