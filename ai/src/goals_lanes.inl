@@ -16,7 +16,6 @@ struct V8 {
     __m256 v;
     static V8 load(const float* p) { return {_mm256_load_ps(p)}; }
     static V8 broadcast(float x) { return {_mm256_set1_ps(x)}; }
-    static void storeZero(float* p) { _mm256_store_ps(p, _mm256_setzero_ps()); }
     void store(float* p) const { _mm256_store_ps(p, v); }
     V8 operator+(V8 o) const { return {_mm256_add_ps(v, o.v)}; }
     V8 select(unsigned mask) const {
@@ -98,10 +97,6 @@ struct V8 {
     __m128 lo, hi;
     static V8 load(const float* p) { return {_mm_load_ps(p), _mm_load_ps(p + 4)}; }
     static V8 broadcast(float x) { return {_mm_set1_ps(x), _mm_set1_ps(x)}; }
-    static void storeZero(float* p) {
-        _mm_store_ps(p, _mm_setzero_ps());
-        _mm_store_ps(p + 4, _mm_setzero_ps());
-    }
     void store(float* p) const {
         _mm_store_ps(p, lo);
         _mm_store_ps(p + 4, hi);
@@ -217,7 +212,6 @@ struct V8 {
         for (float& f : r.v) f = x;
         return r;
     }
-    static void storeZero(float* p) { std::fill(p, p + 8, 0.0f); }
     void store(float* p) const { std::memcpy(p, v, sizeof v); }
     V8 operator+(V8 o) const {
         V8 r;
@@ -424,7 +418,7 @@ void assertions(const LaneRun& run, const Block& blk) {
         const V8 strength = V8::broadcast(a.strength);
         const bool scaled = a.scaleFunction >= 0 && batch.functions != nullptr;
         if (!scaled && run.npcsOf[a.row] == 0) {
-            // The row's first contribution this block (its entries are all 0): store every NPC's entry,
+            // The row's first contribution this block (no NPC holds strength on it): store every NPC's entry,
             // 0 where the goal does not land, with no bit scan and no read.
             for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(blk.when[k]).store(row + static_cast<std::size_t>(k) * 8);
             run.npcsOf[a.row] = touched;
@@ -529,7 +523,7 @@ void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int be
 // One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
 // strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
 // the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
-// The row is left 0 for the next block.
+// The row is left as it is: its NPC word is 0, so the next block reads none of its entries.
 void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     const std::uint64_t todo = run.npcsOf[node.row];
     if (todo == 0) return;
