@@ -48,6 +48,24 @@ static_assert(sizeof(BehaviorChoice) == 8 && offsetof(BehaviorChoice, slot) == 0
 #else
 #pragma GCC pop_options
 #endif
+
+// AVX-512F for the loops over a whole block (two NPCs per instruction), AVX2 everywhere else.
+#ifdef __clang__
+#pragma clang attribute push(__attribute__((target("avx2,avx512f"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f")
+#endif
+#define DEIXIS_LANES_NS avx512
+#define DEIXIS_LANES_ISA 3
+#include "goals_lanes.inl"
+#undef DEIXIS_LANES_NS
+#undef DEIXIS_LANES_ISA
+#ifdef __clang__
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
 #endif
 
 namespace {
@@ -61,9 +79,11 @@ using RunBlocks = void (*)(const LaneRun&);
 RunBlocks pickKernel(int which) {
 #ifdef DEIXIS_LANES_X86
     const bool avx = __builtin_cpu_supports("avx2");
+    const bool avx512 = avx && __builtin_cpu_supports("avx512f");
     if (which == 1) return &generic::runBlocks;
     if (which == 2 || !avx) return &sse2::runBlocks;
-    return &avx2::runBlocks;
+    if (which == 3 || !avx512) return &avx2::runBlocks;
+    return &avx512::runBlocks;
 #else
     (void)which;
     return &generic::runBlocks;
@@ -96,7 +116,7 @@ void evaluateLanes(const LaneProgram& program, const GoalNetwork& network, const
     run.behaviors = network.behaviorCount();
     run.functions = network.functionCount();
     const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(scratch.lanes.data());
-    run.rows = scratch.lanes.data() + ((32 - address % 32) % 32) / sizeof(float);
+    run.rows = scratch.lanes.data() + ((64 - address % 64) % 64) / sizeof(float);
     run.npcsOf = scratch.laneNpcs.data();
     const std::size_t choices = static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(network.behaviorCount());
     if (scratch.laneChoices.size() < choices) scratch.laneChoices.assign(choices, BehaviorChoice{});

@@ -22,9 +22,9 @@ inline constexpr LaneTable kLaneMasks;
 /// Floats per lane row: kGoalLaneBlock NPCs x 8 slots.
 inline constexpr std::size_t kLaneRowFloats = static_cast<std::size_t>(kGoalLaneBlock) * 8;
 
-/// GoalScratch::lanes size for a program (node rows and behavior rows, plus room to align to 32 bytes).
+/// GoalScratch::lanes size for a program (node rows and behavior rows, plus room to align to 64 bytes).
 inline std::size_t laneFloats(const LaneProgram& program, int behaviors) {
-    return static_cast<std::size_t>(program.rows + behaviors) * kLaneRowFloats + 8;
+    return static_cast<std::size_t>(program.rows + behaviors) * kLaneRowFloats + 16;
 }
 
 /// GoalScratch::laneBytes size: byte columns of one block (signs, routing, occupancy, staged masks, slots
@@ -44,7 +44,7 @@ struct LaneRun {
     int nodes = 0;                 // GoalNetwork::nodeCount (hostGoals rows)
     int behaviors = 0;
     int functions = 0;
-    float* rows = nullptr;         // 32-byte aligned, (program->rows + behaviors) rows; an NPC's entry of a
+    float* rows = nullptr;         // 64-byte aligned, (program->rows + behaviors) rows; an NPC's entry of a
                                    //   row means something only while its npcsOf bit is set (never cleared)
     std::uint64_t* npcsOf = nullptr;  // per row, all 0 on entry and exit
     std::uint8_t* bytes = nullptr;    // 64-byte aligned, laneByteCount bytes
@@ -64,5 +64,6 @@ void evaluateLanes(const LaneProgram& program, const GoalNetwork& network, const
 namespace generic { void runBlocks(const LaneRun& run); }
 namespace sse2 { void runBlocks(const LaneRun& run); }
 namespace avx2 { void runBlocks(const LaneRun& run); }
+namespace avx512 { void runBlocks(const LaneRun& run); }
 
 }  // namespace deixis::ai::detail

@@ -1,6 +1,7 @@
 // The block kernel of evaluateBatch, written once and compiled per instruction set by goals_lanes.cpp.
 // No include guard on purpose: goals_lanes.cpp includes this file once per ISA, with DEIXIS_LANES_NS naming
-// the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2; the AVX2 copy
+// the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2, 3 AVX-512F for
+// the loops over a whole block; the vector copies
 // inside a region with the avx2 target: `#pragma GCC target`, or `#pragma clang attribute` for clang).
 // Every version performs the same IEEE additions, negations and comparisons in the same order (no
 // multiply-add, no reassociation), so all give identical bits.
@@ -11,7 +12,7 @@
 
 namespace DEIXIS_LANES_NS {
 
-#if DEIXIS_LANES_ISA == 2
+#if DEIXIS_LANES_ISA >= 2  // 3: AVX-512, the AVX2 vectors plus the dense loops below, two NPCs at a time
 struct V8 {
     __m256 v;
     static V8 load(const float* p) { return {_mm256_load_ps(p)}; }
@@ -307,6 +308,19 @@ inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast
 // reads its entry as +0.0 exactly as a cleared one (0 + s), so the sums keep their bits.
 inline unsigned heldBy(std::uint64_t held, int k) { return (held >> k & 1) != 0 ? 0xffu : 0u; }
 
+#if DEIXIS_LANES_ISA == 3
+// heldBy for NPCs k and k + 1 (k even) as one 16-lane mask; and their two bytes of a byte column.
+inline __mmask16 heldPair(std::uint64_t held, int k) {
+    const unsigned two = static_cast<unsigned>(held >> k) & 3u;
+    return _cvtu32_mask16((two & 1u ? 0x00ffu : 0u) | (two & 2u ? 0xff00u : 0u));
+}
+inline __mmask16 columnPair(const std::uint8_t* column, int k) {
+    std::uint16_t two;
+    std::memcpy(&two, column + k, 2);
+    return _cvtu32_mask16(two);
+}
+#endif
+
 // One block's byte columns: column(p)[k] = the slot bits of predicate p for NPC k of the block.
 struct Block {
     int first = 0;
@@ -420,7 +434,13 @@ void assertions(const LaneRun& run, const Block& blk) {
         if (!scaled && run.npcsOf[a.row] == 0) {
             // The row's first contribution this block (no NPC holds strength on it): store every NPC's entry,
             // 0 where the goal does not land, with no bit scan and no read.
+#if DEIXIS_LANES_ISA == 3
+            const __m512 wide = _mm512_set1_ps(a.strength);
+            for (int k = 0; k < kGoalLaneBlock; k += 2)
+                _mm512_store_ps(row + static_cast<std::size_t>(k) * 8, _mm512_maskz_mov_ps(columnPair(blk.when, k), wide));
+#else
             for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(blk.when[k]).store(row + static_cast<std::size_t>(k) * 8);
+#endif
             run.npcsOf[a.row] = touched;
             continue;
         }
@@ -450,12 +470,25 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
         // (its own entry, stale or not, is masked to +0.0), so its entry gets +0.0 added: a held value keeps
         // its bits (x + 0 = x, NaN stays that NaN) but for -0.0, which turns +0.0 -- a zero, which no sign
         // test and no choice can tell apart. A stale entry becomes +0.0 and stays unheld.
+#if DEIXIS_LANES_ISA == 3
+        // Two NPCs per instruction: their two column bytes are the 16-lane mask (a zeroed lane is +0.0,
+        // as an AND with a clear mask gives), the same additions.
+        const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+        for (int k = 0; k < kGoalLaneBlock; k += 2) {
+            const std::size_t lane = static_cast<std::size_t>(k) * 8;
+            __m512 s = _mm512_load_ps(own + lane);
+            if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
+            const __m512 kept = _mm512_maskz_mov_ps(heldPair(held, k), _mm512_load_ps(row + lane));
+            _mm512_store_ps(row + lane, _mm512_add_ps(kept, _mm512_maskz_mov_ps(columnPair(column, k), s)));
+        }
+#else
         for (int k = 0; k < kGoalLaneBlock; ++k) {
             const std::size_t lane = static_cast<std::size_t>(k) * 8;
             V8 s = V8::load(own + lane);
             if constexpr (Negate) s = s.negated();
             (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
         }
+#endif
         return;
     }
     for (; npcs != 0; npcs &= npcs - 1) {
@@ -536,12 +569,23 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         (node.sign > 0 ? positive : negative) = B64::load(blk.activeOf(node.row));
     } else if (std::popcount(todo) > kGoalLaneBlock / 2) {
         // Most NPCs hold strength: every entry's signs, with no bit scan (a stale entry's are dropped).
+#if DEIXIS_LANES_ISA == 3
+        for (int k = 0; k < kGoalLaneBlock; k += 2) {
+            const __m512 s = _mm512_load_ps(own + static_cast<std::size_t>(k) * 8);
+            const __mmask16 held = heldPair(todo, k);
+            const auto pos = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_GT_OQ));
+            const auto neg = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_LT_OQ));
+            std::memcpy(blk.pos + k, &pos, 2);  // NPC k's slots in the low byte, k + 1's in the high one
+            std::memcpy(blk.neg + k, &neg, 2);
+        }
+#else
         for (int k = 0; k < kGoalLaneBlock; ++k) {
             const V8 s = V8::load(own + static_cast<std::size_t>(k) * 8);
             const unsigned held = heldBy(todo, k);
             blk.pos[k] = static_cast<std::uint8_t>(s.positive() & held);
             blk.neg[k] = static_cast<std::uint8_t>(s.negative() & held);
         }
+#endif
         positive = B64::load(blk.pos);
         negative = B64::load(blk.neg);
         zero.store(blk.pos);

@@ -190,7 +190,7 @@ TEST_CASE("evaluateBatch equals evaluate + best per NPC on random networks and i
     CHECK(overflowed > 0);        // sums that overflow to inf were exercised
 }
 
-TEST_CASE("Every lane kernel (plain C++, SSE2, AVX2) gives the same bits", "[goals][batch]") {
+TEST_CASE("Every lane kernel (plain C++, SSE2, AVX2, AVX-512) gives the same bits", "[goals][batch]") {
     std::mt19937 rng(21);
     for (int round = 0; round < 24; ++round) {
         const int slots = 1 + round % 8;
@@ -199,7 +199,7 @@ TEST_CASE("Every lane kernel (plain C++, SSE2, AVX2) gives the same bits", "[goa
         const int npcs = 64 + round * 7;
         const Inputs in = randomInputs(rng, spec, net, npcs);
         const std::vector<BehaviorChoice> want = perNpc(net, in, npcs, round % 2 == 0, true, true);
-        for (int kernel = 1; kernel <= 3; ++kernel) {
+        for (int kernel = 1; kernel <= 4; ++kernel) {
             INFO("round " << round << " kernel " << kernel);
             detail::useLaneKernel(kernel);
             std::vector<BehaviorChoice> got(want.size());
@@ -361,7 +361,7 @@ TEST_CASE("The compact output lists exactly the active choices of the dense outp
         const bool hostGoals = round % 3 == 0;
         const std::vector<BehaviorChoice> want = perNpc(net, in, npcs, hostGoals, true, true);
         const std::size_t room = static_cast<std::size_t>(npcs) * static_cast<std::size_t>(behaviors);
-        for (int kernel = slots <= 8 ? 1 : 0; kernel <= 3; ++kernel) {
+        for (int kernel = slots <= 8 ? 1 : 0; kernel <= 4; ++kernel) {
             for (const bool alsoDense : {false, true}) {
                 INFO("round " << round << " slots " << slots << " npcs " << npcs << " behaviors " << behaviors << " kernel "
                               << kernel << (alsoDense ? " with the dense output" : ""));

@@ -95,7 +95,7 @@ struct GoalScratch {
     std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks and more than 8 slots: one NPC's masks
     std::vector<float> lanes;             // evaluateBatch up to 8 slots: [row][kGoalLaneBlock NPCs][8 slots]
                                           //   (rows: the nodes that can reach a behavior, then the behaviors;
-                                          //   stale between blocks, see laneNpcs; the first 32-byte aligned float is used)
+                                          //   stale between blocks, see laneNpcs; the first 64-byte aligned float is used)
     std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row (its entry counts)
     std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
     std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
@@ -178,8 +178,8 @@ struct LaneProgram {
 };
 
 /// Which lane kernel evaluateBatch runs: 0 = the fastest this CPU has (the default), 1 = plain C++,
-/// 2 = SSE2, 3 = AVX2 (ignored when the CPU or build lacks it). All give the same bits; this exists so
-/// tests can check that on one machine. Not thread-safe: call it while no evaluateBatch runs.
+/// 2 = SSE2, 3 = AVX2, 4 = AVX2 with AVX-512F loops over whole blocks (ignored when the CPU or build
+/// lacks it). All give the same bits; this exists so tests can check that on one machine. Not thread-safe: call it while no evaluateBatch runs.
 void useLaneKernel(int which);
 }  // namespace detail
 
@@ -205,8 +205,9 @@ void useLaneKernel(int which);
 /// - *Layout*: evaluate() keeps flat arrays, one float row per node and behavior; at 8 slots propagation is
 ///   branch-free (masks select whole lanes), other sizes loop over set bits. evaluateBatch() up to 8 slots
 ///   runs blocks of kGoalLaneBlock NPCs through the network node by node (8 float lanes per NPC and node,
-///   SSE2, or AVX2 when the CPU has it: the same IEEE additions in the same order, no fused multiply-add),
-///   visiting only the NPCs a node received strength for. Beyond 8 slots it runs evaluate() per NPC. All
+///   SSE2, or AVX2 and AVX-512F when the CPU has them: the same IEEE additions in the same order, no fused
+///   multiply-add), visiting only the NPCs a node received strength for, or all of a block's entries at
+///   once when most of them did. Beyond 8 slots it runs evaluate() per NPC. All
 ///   of these agree bit for bit on every input, overflowing sums included (tested).
 /// Re-firing when a precondition is clobbered needs no state: every tick recomputes from the masks.
 ///
