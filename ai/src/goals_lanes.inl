@@ -1,7 +1,8 @@
 // The block kernel of evaluateBatch, written once and compiled per instruction set by goals_lanes.cpp.
 // No include guard on purpose: goals_lanes.cpp includes this file once per ISA, with DEIXIS_LANES_NS naming
-// the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2; the AVX2 copy
-// inside a region with the avx2 target: `#pragma GCC target`, or `#pragma clang attribute` for clang).
+// the namespace and DEIXIS_LANES_ISA choosing the vector types (0 plain C++, 1 SSE2, 2 AVX2, 3 AVX2 plus
+// AVX-512F loops over whole blocks; the AVX2 and AVX-512 copies inside a region with their target:
+// `#pragma GCC target`, or `#pragma clang attribute` for clang). The vector types: goals_lanes_vectors.inl.
 // Every version performs the same IEEE additions, negations and comparisons in the same order (no
 // multiply-add, no reassociation), so all give identical bits.
 //
@@ -11,302 +12,29 @@
 
 namespace DEIXIS_LANES_NS {
 
-#if DEIXIS_LANES_ISA == 2
-struct V8 {
-    __m256 v;
-    static V8 load(const float* p) { return {_mm256_load_ps(p)}; }
-    static V8 broadcast(float x) { return {_mm256_set1_ps(x)}; }
-    static void storeZero(float* p) { _mm256_store_ps(p, _mm256_setzero_ps()); }
-    void store(float* p) const { _mm256_store_ps(p, v); }
-    V8 operator+(V8 o) const { return {_mm256_add_ps(v, o.v)}; }
-    V8 select(unsigned mask) const {
-        return {_mm256_and_ps(v, _mm256_load_ps(reinterpret_cast<const float*>(kLaneMasks.lanes[mask])))};
-    }
-    V8 negated() const { return {_mm256_xor_ps(v, _mm256_set1_ps(-0.0f))}; }
-    V8 magnitude() const { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), v)}; }
-    unsigned positive() const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_GT_OQ))); }
-    unsigned negative() const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_setzero_ps(), _CMP_LT_OQ))); }
-    unsigned equal(float x) const { return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(v, _mm256_set1_ps(x), _CMP_EQ_OQ))); }
-    float max() const {  // of lanes that are not NaN (the caller passes none)
-        __m128 m = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-        m = _mm_max_ps(m, _mm_movehl_ps(m, m));
-        m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
-        return _mm_cvtss_f32(m);
-    }
-    // Of the `tied` slots, the lowest one whose recency is the largest (8 recency values at r).
-    static int mostRecent(const Tick* r, unsigned tied) {
-        const __m256i all = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r));
-        const __m256i keep = _mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneMasks.lanes[tied]));
-        const __m256i ticks = _mm256_and_si256(all, keep);
-        __m128i m = _mm_max_epu32(_mm256_castsi256_si128(ticks), _mm256_extracti128_si256(ticks, 1));
-        m = _mm_max_epu32(m, _mm_shuffle_epi32(m, 0x4e));
-        m = _mm_max_epu32(m, _mm_shuffle_epi32(m, 0xb1));
-        const __m256i top = _mm256_broadcastd_epi32(m);
-        const unsigned at = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ticks, top))));
-        return std::countr_zero(at & tied);
-    }
-    // n choices from the block buffer to the caller's array; `stream`: with non-temporal stores, which do
-    // not read the destination lines first (a large output is written to memory anyway).
-    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool stream) {
-        if (!stream) {
-            std::memcpy(out, from, n * sizeof(BehaviorChoice));
-            return;
-        }
-        std::size_t i = 0;
-        for (; i < n && reinterpret_cast<std::uintptr_t>(out + i) % 32 != 0; ++i) out[i] = from[i];
-        for (; i + 4 <= n; i += 4)
-            _mm256_stream_si256(reinterpret_cast<__m256i*>(out + i), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(from + i)));
-        for (; i < n; ++i) out[i] = from[i];
-        _mm_sfence();
-    }
-};
-
-struct B64 {
-    __m256i a, b;
-    static B64 load(const std::uint8_t* p) {
-        return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 32))};
-    }
-    static B64 splat(unsigned x) {
-        const __m256i v = _mm256_set1_epi8(static_cast<char>(x));
-        return {v, v};
-    }
-    void store(std::uint8_t* p) const {
-        _mm256_store_si256(reinterpret_cast<__m256i*>(p), a);
-        _mm256_store_si256(reinterpret_cast<__m256i*>(p + 32), b);
-    }
-    B64 operator&(B64 o) const { return {_mm256_and_si256(a, o.a), _mm256_and_si256(b, o.b)}; }
-    B64 operator|(B64 o) const { return {_mm256_or_si256(a, o.a), _mm256_or_si256(b, o.b)}; }
-    B64 operator~() const {
-        const __m256i ones = _mm256_set1_epi8(-1);
-        return {_mm256_xor_si256(a, ones), _mm256_xor_si256(b, ones)};
-    }
-    B64 without(B64 o) const { return {_mm256_andnot_si256(o.a, a), _mm256_andnot_si256(o.b, b)}; }
-    std::uint64_t zeroBits() const {
-        const __m256i z = _mm256_setzero_si256();
-        const auto lo = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(a, z)));
-        const auto hi = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(b, z)));
-        return static_cast<std::uint64_t>(hi) << 32 | lo;
-    }
-    B64 nonzeroToOne() const {  // 1 where a byte is nonzero, else 0
-        const __m256i z = _mm256_setzero_si256();
-        const __m256i one = _mm256_set1_epi8(1);
-        return {_mm256_andnot_si256(_mm256_cmpeq_epi8(a, z), one), _mm256_andnot_si256(_mm256_cmpeq_epi8(b, z), one)};
-    }
-};
-#elif DEIXIS_LANES_ISA == 1
-struct V8 {
-    __m128 lo, hi;
-    static V8 load(const float* p) { return {_mm_load_ps(p), _mm_load_ps(p + 4)}; }
-    static V8 broadcast(float x) { return {_mm_set1_ps(x), _mm_set1_ps(x)}; }
-    static void storeZero(float* p) {
-        _mm_store_ps(p, _mm_setzero_ps());
-        _mm_store_ps(p + 4, _mm_setzero_ps());
-    }
-    void store(float* p) const {
-        _mm_store_ps(p, lo);
-        _mm_store_ps(p + 4, hi);
-    }
-    V8 operator+(V8 o) const { return {_mm_add_ps(lo, o.lo), _mm_add_ps(hi, o.hi)}; }
-    V8 select(unsigned mask) const {
-        const float* m = reinterpret_cast<const float*>(kLaneMasks.lanes[mask]);
-        return {_mm_and_ps(lo, _mm_load_ps(m)), _mm_and_ps(hi, _mm_load_ps(m + 4))};
-    }
-    V8 negated() const {
-        const __m128 sign = _mm_set1_ps(-0.0f);
-        return {_mm_xor_ps(lo, sign), _mm_xor_ps(hi, sign)};
-    }
-    V8 magnitude() const {
-        const __m128 sign = _mm_set1_ps(-0.0f);
-        return {_mm_andnot_ps(sign, lo), _mm_andnot_ps(sign, hi)};
-    }
-    static unsigned bits(__m128 a, __m128 b) {
-        return static_cast<unsigned>(_mm_movemask_ps(a)) | static_cast<unsigned>(_mm_movemask_ps(b)) << 4;
-    }
-    unsigned positive() const { return bits(_mm_cmpgt_ps(lo, _mm_setzero_ps()), _mm_cmpgt_ps(hi, _mm_setzero_ps())); }
-    unsigned negative() const { return bits(_mm_cmplt_ps(lo, _mm_setzero_ps()), _mm_cmplt_ps(hi, _mm_setzero_ps())); }
-    unsigned equal(float x) const {
-        const __m128 b = _mm_set1_ps(x);
-        return bits(_mm_cmpeq_ps(lo, b), _mm_cmpeq_ps(hi, b));
-    }
-    float max() const {
-        __m128 m = _mm_max_ps(lo, hi);
-        m = _mm_max_ps(m, _mm_movehl_ps(m, m));
-        m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
-        return _mm_cvtss_f32(m);
-    }
-    static int mostRecent(const Tick* r, unsigned tied) {  // SSE2 has no unsigned 32-bit max: a short scan
-        int slot = std::countr_zero(tied);
-        for (tied &= tied - 1; tied != 0; tied &= tied - 1) {
-            const int i = std::countr_zero(tied);
-            if (r[i] > r[slot]) slot = i;
-        }
-        return slot;
-    }
-    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool stream) {
-        if (!stream) {
-            std::memcpy(out, from, n * sizeof(BehaviorChoice));
-            return;
-        }
-        std::size_t i = 0;
-        for (; i < n && reinterpret_cast<std::uintptr_t>(out + i) % 16 != 0; ++i) out[i] = from[i];
-        for (; i + 2 <= n; i += 2)
-            _mm_stream_si128(reinterpret_cast<__m128i*>(out + i), _mm_loadu_si128(reinterpret_cast<const __m128i*>(from + i)));
-        for (; i < n; ++i) out[i] = from[i];
-        _mm_sfence();
-    }
-};
-
-struct B64 {
-    __m128i v[4];
-    static B64 load(const std::uint8_t* p) {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i));
-        return r;
-    }
-    static B64 splat(unsigned x) {
-        B64 r;
-        for (__m128i& q : r.v) q = _mm_set1_epi8(static_cast<char>(x));
-        return r;
-    }
-    void store(std::uint8_t* p) const {
-        for (int i = 0; i < 4; ++i) _mm_store_si128(reinterpret_cast<__m128i*>(p + 16 * i), v[i]);
-    }
-    B64 operator&(B64 o) const {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_and_si128(v[i], o.v[i]);
-        return r;
-    }
-    B64 operator|(B64 o) const {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_or_si128(v[i], o.v[i]);
-        return r;
-    }
-    B64 operator~() const {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_xor_si128(v[i], _mm_set1_epi8(-1));
-        return r;
-    }
-    B64 without(B64 o) const {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_andnot_si128(o.v[i], v[i]);
-        return r;
-    }
-    std::uint64_t zeroBits() const {
-        std::uint64_t m = 0;
-        for (int i = 0; i < 4; ++i)
-            m |= static_cast<std::uint64_t>(static_cast<std::uint16_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v[i], _mm_setzero_si128()))))
-                 << (16 * i);
-        return m;
-    }
-    B64 nonzeroToOne() const {
-        B64 r;
-        for (int i = 0; i < 4; ++i) r.v[i] = _mm_andnot_si128(_mm_cmpeq_epi8(v[i], _mm_setzero_si128()), _mm_set1_epi8(1));
-        return r;
-    }
-};
-#else
-struct V8 {
-    float v[8];
-    static V8 load(const float* p) {
-        V8 r;
-        std::memcpy(r.v, p, sizeof r.v);
-        return r;
-    }
-    static V8 broadcast(float x) {
-        V8 r;
-        for (float& f : r.v) f = x;
-        return r;
-    }
-    static void storeZero(float* p) { std::fill(p, p + 8, 0.0f); }
-    void store(float* p) const { std::memcpy(p, v, sizeof v); }
-    V8 operator+(V8 o) const {
-        V8 r;
-        for (int i = 0; i < 8; ++i) r.v[i] = v[i] + o.v[i];
-        return r;
-    }
-    V8 select(unsigned mask) const {
-        V8 r;
-        for (int i = 0; i < 8; ++i) r.v[i] = ((mask >> i) & 1u) ? v[i] : 0.0f;
-        return r;
-    }
-    V8 negated() const {
-        V8 r;
-        for (int i = 0; i < 8; ++i) r.v[i] = -v[i];
-        return r;
-    }
-    V8 magnitude() const {
-        V8 r;
-        for (int i = 0; i < 8; ++i) r.v[i] = std::fabs(v[i]);
-        return r;
-    }
-    unsigned positive() const {
-        unsigned m = 0;
-        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] > 0.0f) << i;
-        return m;
-    }
-    unsigned negative() const {
-        unsigned m = 0;
-        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] < 0.0f) << i;
-        return m;
-    }
-    unsigned equal(float x) const {
-        unsigned m = 0;
-        for (int i = 0; i < 8; ++i) m |= static_cast<unsigned>(v[i] == x) << i;
-        return m;
-    }
-    float max() const {
-        float m = v[0];
-        for (int i = 1; i < 8; ++i) m = v[i] > m ? v[i] : m;
-        return m;
-    }
-    static int mostRecent(const Tick* r, unsigned tied) {
-        int slot = std::countr_zero(tied);
-        for (tied &= tied - 1; tied != 0; tied &= tied - 1) {
-            const int i = std::countr_zero(tied);
-            if (r[i] > r[slot]) slot = i;
-        }
-        return slot;
-    }
-    static void copyOut(BehaviorChoice* out, const BehaviorChoice* from, std::size_t n, bool) {
-        std::memcpy(out, from, n * sizeof(BehaviorChoice));
-    }
-};
-
-struct B64 {
-    std::uint8_t v[64];
-    static B64 load(const std::uint8_t* p) {
-        B64 r;
-        std::memcpy(r.v, p, sizeof r.v);
-        return r;
-    }
-    static B64 splat(unsigned x) {
-        B64 r;
-        std::memset(r.v, static_cast<int>(x & 0xffu), sizeof r.v);
-        return r;
-    }
-    void store(std::uint8_t* p) const { std::memcpy(p, v, sizeof v); }
-    template <class F>
-    B64 map(B64 o, F f) const {
-        B64 r;
-        for (int i = 0; i < 64; ++i) r.v[i] = static_cast<std::uint8_t>(f(v[i], o.v[i]));
-        return r;
-    }
-    B64 operator&(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x & y; }); }
-    B64 operator|(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x | y; }); }
-    B64 operator~() const { return map(*this, [](unsigned x, unsigned) { return ~x; }); }
-    B64 without(B64 o) const { return map(o, [](unsigned x, unsigned y) { return x & ~y; }); }
-    std::uint64_t zeroBits() const {
-        std::uint64_t m = 0;
-        for (int i = 0; i < 64; ++i) m |= static_cast<std::uint64_t>(v[i] == 0) << i;
-        return m;
-    }
-    B64 nonzeroToOne() const { return map(*this, [](unsigned x, unsigned) { return x != 0 ? 1u : 0u; }); }
-};
-#endif
+#include "goals_lanes_vectors.inl"  // V8 and B64 for this DEIXIS_LANES_ISA
 
 inline float finiteOr0(float v) { return std::isfinite(v) ? v : 0.0f; }
 
 inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast<std::size_t>(row) * kLaneRowFloats; }
+
+// The lanes to keep of NPC k's entry in a row whose NPCs `held` hold strength: all of them, or none (a
+// stale entry, left by an earlier block, counts as 0). Rows are never cleared: a first contribution
+// reads its entry as +0.0 exactly as a cleared one (0 + s), so the sums keep their bits.
+inline unsigned heldBy(std::uint64_t held, int k) { return (held >> k & 1) != 0 ? 0xffu : 0u; }
+
+#if DEIXIS_LANES_ISA == 3
+// heldBy for NPCs k and k + 1 (k even) as one 16-lane mask; and their two bytes of a byte column.
+inline __mmask16 heldPair(std::uint64_t held, int k) {
+    const unsigned two = static_cast<unsigned>(held >> k) & 3u;
+    return _cvtu32_mask16((two & 1u ? 0x00ffu : 0u) | (two & 2u ? 0xff00u : 0u));
+}
+inline __mmask16 columnPair(const std::uint8_t* column, int k) {
+    std::uint16_t two;
+    std::memcpy(&two, column + k, 2);
+    return _cvtu32_mask16(two);
+}
+#endif
 
 // One block's byte columns: column(p)[k] = the slot bits of predicate p for NPC k of the block.
 struct Block {
@@ -378,7 +106,7 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     return b;
 }
 
-// Host-asserted strengths start the rows (assignment: the rows are 0 here); non-finite ones count as 0.
+// Host-asserted strengths start the rows (assignment: no NPC holds strength yet); non-finite ones count as 0.
 void hostGoals(const LaneRun& run, const Block& blk) {
     const LaneProgram& prog = *run.program;
     const std::size_t slots = static_cast<std::size_t>(run.slots);
@@ -392,8 +120,8 @@ void hostGoals(const LaneRun& run, const Block& blk) {
                               static_cast<std::size_t>(node) * slots;
             float* out = rowOf(run, row) + static_cast<std::size_t>(k) * 8;
             bool any = false;
-            for (std::size_t i = 0; i < slots; ++i) {
-                out[i] = finiteOr0(in[i]);
+            for (std::size_t i = 0; i < 8; ++i) {  // lanes past the slots too: rows are never cleared
+                out[i] = i < slots ? finiteOr0(in[i]) : 0.0f;
                 any = any || out[i] != 0.0f;
             }
             touched |= static_cast<std::uint64_t>(any) << k;
@@ -419,9 +147,15 @@ void assertions(const LaneRun& run, const Block& blk) {
         const V8 strength = V8::broadcast(a.strength);
         const bool scaled = a.scaleFunction >= 0 && batch.functions != nullptr;
         if (!scaled && run.npcsOf[a.row] == 0) {
-            // The row's first contribution this block (its entries are all 0): store every NPC's entry,
+            // The row's first contribution this block (no NPC holds strength on it): store every NPC's entry,
             // 0 where the goal does not land, with no bit scan and no read.
+#if DEIXIS_LANES_ISA == 3
+            const __m512 wide = _mm512_set1_ps(a.strength);
+            for (int k = 0; k < kGoalLaneBlock; k += 2)
+                _mm512_store_ps(row + static_cast<std::size_t>(k) * 8, _mm512_maskz_mov_ps(columnPair(blk.when, k), wide));
+#else
             for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(blk.when[k]).store(row + static_cast<std::size_t>(k) * 8);
+#endif
             run.npcsOf[a.row] = touched;
             continue;
         }
@@ -436,20 +170,48 @@ void assertions(const LaneRun& run, const Block& blk) {
                 add = V8::load(lanes);
             }
             float* target = row + static_cast<std::size_t>(k) * 8;
-            (V8::load(target) + add.select(blk.when[k])).store(target);
+            (V8::load(target).select(heldBy(run.npcsOf[a.row], k)) + add.select(blk.when[k])).store(target);
         }
         run.npcsOf[a.row] |= touched;
     }
 }
 
-// row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0).
+// row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0);
+// `held`: the NPCs whose entry of `row` holds strength already (the others are stale: they count as 0).
 template <bool Negate>
-void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs) {
+void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs, std::uint64_t held) {
+    if (std::popcount(npcs) > kGoalLaneBlock / 2) {
+        // Most NPCs receive: every entry of the block, with no bit scan. An NPC outside `npcs` has column 0
+        // (its own entry, stale or not, is masked to +0.0), so its entry gets +0.0 added: a held value keeps
+        // its bits (x + 0 = x, NaN stays that NaN) but for -0.0, which turns +0.0 -- a zero, which no sign
+        // test and no choice can tell apart. A stale entry becomes +0.0 and stays unheld.
+#if DEIXIS_LANES_ISA == 3
+        // Two NPCs per instruction: their two column bytes are the 16-lane mask (a zeroed lane is +0.0,
+        // as an AND with a clear mask gives), the same additions.
+        const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+        for (int k = 0; k < kGoalLaneBlock; k += 2) {
+            const std::size_t lane = static_cast<std::size_t>(k) * 8;
+            __m512 s = _mm512_load_ps(own + lane);
+            if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
+            const __m512 kept = _mm512_maskz_mov_ps(heldPair(held, k), _mm512_load_ps(row + lane));
+            _mm512_store_ps(row + lane, _mm512_add_ps(kept, _mm512_maskz_mov_ps(columnPair(column, k), s)));
+        }
+#else
+        for (int k = 0; k < kGoalLaneBlock; ++k) {
+            const std::size_t lane = static_cast<std::size_t>(k) * 8;
+            V8 s = V8::load(own + lane);
+            if constexpr (Negate) s = s.negated();
+            (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
+        }
+#endif
+        return;
+    }
     for (; npcs != 0; npcs &= npcs - 1) {
-        const std::size_t lane = static_cast<std::size_t>(std::countr_zero(npcs)) * 8;
+        const int k = std::countr_zero(npcs);
+        const std::size_t lane = static_cast<std::size_t>(k) * 8;
         V8 s = V8::load(own + lane);
         if constexpr (Negate) s = s.negated();
-        (V8::load(row + lane) + s.select(column[lane / 8])).store(row + lane);
+        (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
     }
 }
 
@@ -483,33 +245,33 @@ inline const Tick* recencyOf(const LaneRun& run, const Block& blk, int k) {
     return lastUsed != nullptr ? lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots) : nullptr;
 }
 
+// NPC k's choice for a behavior, into the block buffer (dense output) and/or the NPC's list (compact).
+inline void record(const LaneRun& run, int k, int behavior, BehaviorChoice c) {
+    if (run.dense) run.choices[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(behavior)] = c;
+    if (run.list != nullptr) {
+        // Written always, kept when active (strengths that summed to 0 leave no choice): no branch to
+        // mispredict. Each behavior is recorded once per NPC, so a list never passes `behaviors` entries.
+        int& n = run.listCount[k];
+        run.list[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(n)] = ActiveChoice{behavior, c};
+        n += c.active() ? 1 : 0;
+    }
+}
+
 // The sole node reaching a behavior picks its slots here: the behavior's strength is this node's on the
 // slots that fire (0 + s = s), so its choice needs no row.
 void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int behavior, std::uint64_t npcs) {
-    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
     for (; npcs != 0; npcs &= npcs - 1) {
         const int k = std::countr_zero(npcs);
         const std::size_t lane = static_cast<std::size_t>(k) * 8;
         const V8 s = V8::load(own + lane).select(blk.fire[k]);
-        run.choices[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(behavior)] =
-            bestIn(s, own + lane, recencyOf(run, blk, k), run.slots);
+        record(run, k, behavior, bestIn(s, own + lane, recencyOf(run, blk, k), run.slots));
     }
-}
-
-// Zeroes a row's entries of the NPCs in `npcs`: for many of them, the whole row in straight stores (no
-// bit scan), else one entry at a time.
-inline void clearEntries(float* row, std::uint64_t npcs) {
-    if (std::popcount(npcs) > kGoalLaneBlock / 4) {
-        for (std::size_t i = 0; i < kLaneRowFloats; i += 8) V8::storeZero(row + i);
-        return;
-    }
-    for (; npcs != 0; npcs &= npcs - 1) V8::storeZero(row + static_cast<std::size_t>(std::countr_zero(npcs)) * 8);
 }
 
 // One node for the NPCs that received strength on it (goals.hpp): its signs per NPC, then where each slot's
 // strength goes -- nothing (satisfied), the first unsatisfied precondition, or the behavior -- decided for
 // the whole block at once in byte columns, then one float addition per NPC and destination it reaches.
-// The row is left 0 for the next block.
+// The row is left as it is: its NPC word is 0, so the next block reads none of its entries.
 void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     const std::uint64_t todo = run.npcsOf[node.row];
     if (todo == 0) return;
@@ -520,6 +282,29 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     B64 negative = zero;
     if (node.sign != 0 && run.batch->hostGoals == nullptr) {
         (node.sign > 0 ? positive : negative) = B64::load(blk.activeOf(node.row));
+    } else if (std::popcount(todo) > kGoalLaneBlock / 2) {
+        // Most NPCs hold strength: every entry's signs, with no bit scan (a stale entry's are dropped).
+#if DEIXIS_LANES_ISA == 3
+        for (int k = 0; k < kGoalLaneBlock; k += 2) {
+            const __m512 s = _mm512_load_ps(own + static_cast<std::size_t>(k) * 8);
+            const __mmask16 held = heldPair(todo, k);
+            const auto pos = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_GT_OQ));
+            const auto neg = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_LT_OQ));
+            std::memcpy(blk.pos + k, &pos, 2);  // NPC k's slots in the low byte, k + 1's in the high one
+            std::memcpy(blk.neg + k, &neg, 2);
+        }
+#else
+        for (int k = 0; k < kGoalLaneBlock; ++k) {
+            const V8 s = V8::load(own + static_cast<std::size_t>(k) * 8);
+            const unsigned held = heldBy(todo, k);
+            blk.pos[k] = static_cast<std::uint8_t>(s.positive() & held);
+            blk.neg[k] = static_cast<std::uint8_t>(s.negative() & held);
+        }
+#endif
+        positive = B64::load(blk.pos);
+        negative = B64::load(blk.neg);
+        zero.store(blk.pos);
+        zero.store(blk.neg);
     } else {
         for (std::uint64_t t = todo; t != 0; t &= t - 1) {
             const int k = std::countr_zero(t);
@@ -546,24 +331,44 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         give.store(blk.give);
         (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
         const std::uint64_t npcs = ~give.zeroBits() & todo;
-        run.npcsOf[pre[i].childRow] |= npcs;
+        const std::uint64_t held = run.npcsOf[pre[i].childRow];
+        run.npcsOf[pre[i].childRow] = held | npcs;
         if (pre[i].negated)
-            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
         else
-            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs);
+            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
     }
     if (node.behavior >= 0) {
         const B64 fire = pending | undo;
         fire.store(blk.fire);
         const int row = run.program->rows + node.behavior;
         const std::uint64_t npcs = ~fire.zeroBits() & todo;
-        run.npcsOf[row] |= npcs;  // for a sole source: which choices to reset after the block
+        const std::uint64_t held = run.npcsOf[row];
+        run.npcsOf[row] = held | npcs;  // for a sole source: which choices to reset after the block
         if (node.soleSource)
             chooseDirect(run, blk, own, node.behavior, npcs);
         else
-            addSelected<false>(rowOf(run, row), own, blk.fire, npcs);
+            addSelected<false>(rowOf(run, row), own, blk.fire, npcs, held);
     }
-    clearEntries(own, todo);
+}
+
+// The compact output of a block: each NPC's list, in ascending behavior order (lists are filled in node
+// order, then the summed behaviors: nearly sorted, and a few entries long), after the previous NPC's.
+// Only the active choices are written, not every behavior's.
+void listActive(const LaneRun& run, const Block& blk) {
+    const GoalBatch& batch = *run.batch;
+    const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
+    int listed = blk.first == 0 ? 0 : batch.activeEnd[blk.first - 1];
+    for (int k = 0; k < blk.count; ++k) {
+        ActiveChoice* const mine = run.list + static_cast<std::size_t>(k) * behaviors;
+        const int n = run.listCount[k];
+        for (int i = 1; i < n; ++i)
+            for (int j = i; j > 0 && mine[j - 1].behavior > mine[j].behavior; --j) std::swap(mine[j - 1], mine[j]);
+        std::copy(mine, mine + n, batch.active + listed);
+        listed += n;
+        run.listCount[k] = 0;
+        batch.activeEnd[blk.first + k] = listed;
+    }
 }
 
 // Each block's choices are assembled in a buffer that stays in cache (all inactive between blocks) and
@@ -579,17 +384,18 @@ void choices(const LaneRun& run, const Block& blk) {
         for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1) {
             const int k = std::countr_zero(todo);
             float* at = lanes + static_cast<std::size_t>(k) * 8;
-            buf[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(b)] =
-                bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots);
-            V8::storeZero(at);
+            record(run, k, b, bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots));
         }
     }
-    V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,
-                static_cast<std::size_t>(blk.count) * behaviors, run.streamChoices);
+    if (batch.choices != nullptr)
+        V8::copyOut(batch.choices + static_cast<std::size_t>(blk.first) * behaviors, buf,
+                    static_cast<std::size_t>(blk.count) * behaviors, run.streamChoices);
+    if (run.list != nullptr) listActive(run, blk);
     for (int b = 0; b < run.behaviors; ++b) {
         const int row = run.program->rows + b;
-        for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1)
-            buf[static_cast<std::size_t>(std::countr_zero(todo)) * behaviors + static_cast<std::size_t>(b)] = BehaviorChoice{};
+        if (run.dense)
+            for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1)
+                buf[static_cast<std::size_t>(std::countr_zero(todo)) * behaviors + static_cast<std::size_t>(b)] = BehaviorChoice{};
         run.npcsOf[row] = 0;
     }
 }

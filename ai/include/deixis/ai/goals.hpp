@@ -74,6 +74,12 @@ struct BehaviorChoice {
     bool active() const { return slot >= 0; }
 };
 
+/// One behavior an NPC chose a target for (GoalBatch's compact output): the behavior and its choice.
+struct ActiveChoice {
+    int behavior = -1;
+    BehaviorChoice choice;  // always active here
+};
+
 struct GoalNetworkBuild;
 
 /// Per-call working arrays of GoalNetwork::evaluate (strength per network node and per behavior, one float
@@ -89,10 +95,12 @@ struct GoalScratch {
     std::vector<SlotMask> maskRow;        // evaluateBatch with byteMasks and more than 8 slots: one NPC's masks
     std::vector<float> lanes;             // evaluateBatch up to 8 slots: [row][kGoalLaneBlock NPCs][8 slots]
                                           //   (rows: the nodes that can reach a behavior, then the behaviors;
-                                          //   all 0 between calls; the first 32-byte aligned float is used)
-    std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row
+                                          //   stale between blocks, see laneNpcs; the first 64-byte aligned float is used)
+    std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row (its entry counts)
     std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
     std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
+    std::vector<ActiveChoice> laneList;              // evaluateBatch, compact output: [NPC of the block][behaviors]
+    std::vector<int> laneListCount;                  //   entries of each NPC's list (all 0 between calls)
 };
 
 /// NPCs evaluateBatch takes through the network at once (up to 8 slots): one 64-bit word says which of
@@ -100,7 +108,9 @@ struct GoalScratch {
 inline constexpr int kGoalLaneBlock = 64;
 
 /// Inputs and outputs of GoalNetwork::evaluateBatch (all NPCs sharing a brain). Pointers not marked
-/// "required" may be null. Exactly one of masks / byteMasks must be given.
+/// "required" may be null. Exactly one of masks / byteMasks must be given, and at least one of the two
+/// outputs: the dense `choices` (every behavior of every NPC) and/or the compact `active` + `activeEnd`
+/// (only the active choices; a host whose NPCs act on a few of many behaviors reads and writes far less).
 struct GoalBatch {
     int npcs = 0;                           // in
     const SlotMask* masks = nullptr;        // in: NPC n's predicate p mask at masks[n * maskStride + p]
@@ -112,7 +122,13 @@ struct GoalBatch {
                                             //     null = every slot. Asserted goals never land outside it.
     const float* hostGoals = nullptr;       // in: [n * nodeCount * slots + node * slots + slot]
     const float* functions = nullptr;       // in: [n * functionCount * slots + f * slots + slot]
-    BehaviorChoice* choices = nullptr;      // out, required: [n * behaviorCount + b]
+    BehaviorChoice* choices = nullptr;      // out: [n * behaviorCount + b], every behavior (inactive: slot -1)
+    /// out, compact: NPC n's active choices, in ascending behavior order, are active[activeEnd[n - 1] ..
+    /// activeEnd[n]) (from 0 for n = 0), each the same choice `choices` would hold. Room for
+    /// npcs * behaviorCount entries must be there (each NPC may have every behavior active); entries past
+    /// activeEnd[npcs - 1] may be overwritten. Both pointers or neither (one alone: the call writes nothing).
+    ActiveChoice* active = nullptr;
+    int* activeEnd = nullptr;               // out, with `active`: [n]
     /// in: write choices with non-temporal stores, past the caches. For outputs far larger than a cache
     /// that are not read back at once (thousands of NPCs x dozens of behaviors); it halves their memory
     /// traffic. Calls writing 4 MB or more do it anyway. Same results either way.
@@ -162,8 +178,8 @@ struct LaneProgram {
 };
 
 /// Which lane kernel evaluateBatch runs: 0 = the fastest this CPU has (the default), 1 = plain C++,
-/// 2 = SSE2, 3 = AVX2 (ignored when the CPU or build lacks it). All give the same bits; this exists so
-/// tests can check that on one machine. Not thread-safe: call it while no evaluateBatch runs.
+/// 2 = SSE2, 3 = AVX2, 4 = AVX2 with AVX-512F loops over whole blocks (ignored when the CPU or build
+/// lacks it). All give the same bits; this exists so tests can check that on one machine. Not thread-safe: call it while no evaluateBatch runs.
 void useLaneKernel(int which);
 }  // namespace detail
 
@@ -189,8 +205,9 @@ void useLaneKernel(int which);
 /// - *Layout*: evaluate() keeps flat arrays, one float row per node and behavior; at 8 slots propagation is
 ///   branch-free (masks select whole lanes), other sizes loop over set bits. evaluateBatch() up to 8 slots
 ///   runs blocks of kGoalLaneBlock NPCs through the network node by node (8 float lanes per NPC and node,
-///   SSE2, or AVX2 when the CPU has it: the same IEEE additions in the same order, no fused multiply-add),
-///   visiting only the NPCs a node received strength for. Beyond 8 slots it runs evaluate() per NPC. All
+///   SSE2, or AVX2 and AVX-512F when the CPU has them: the same IEEE additions in the same order, no fused
+///   multiply-add), visiting only the NPCs a node received strength for, or all of a block's entries at
+///   once when most of them did. Beyond 8 slots it runs evaluate() per NPC. All
 ///   of these agree bit for bit on every input, overflowing sums included (tested).
 /// Re-firing when a precondition is clobbered needs no state: every tick recomputes from the masks.
 ///
@@ -234,9 +251,10 @@ public:
     /// The behavior's target after evaluate; lastUsed = the NPC's slots recency ticks, or null.
     BehaviorChoice best(const GoalScratch& scratch, int behavior, const Tick* lastUsed) const;
 
-    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices (the same
-    /// slots and the same strength bits, about 10x faster at 100 goals). Disjoint ranges of NPCs may be
-    /// evaluated on several threads at once, each with its own scratch. The closure can be read in place:
+    /// All NPCs sharing this brain: evaluate + best() for every behavior, into batch.choices and/or the
+    /// compact batch.active list (the same slots and the same strength bits, about 10x faster at 100
+    /// goals). Disjoint ranges of NPCs may be evaluated on several threads at once, each with its own
+    /// scratch. The closure can be read in place:
     /// byteMasks = BatchedExecutor::byteLanes(block), byteMaskStride = kBatchBlock, one call per block.
     void evaluateBatch(const GoalBatch& batch, GoalScratch& scratch) const;
 
