@@ -42,6 +42,9 @@ foreach(root ${ROOTS})
   endforeach()
 endforeach()
 if(found)
-  message(FATAL_ERROR "${found}")
+  # NOTICE prints as is: a FATAL_ERROR's text is wrapped as a paragraph, which splits "file:line:"
+  # from its "error:" once the clone's path is long enough.
+  message(NOTICE "${found}")
+  message(FATAL_ERROR "the lines above")
 endif()
 message(STATUS "no std::system or popen in ${ROOTS}")

@@ -14,6 +14,9 @@ foreach(f ${files})
   endforeach()
 endforeach()
 if(found)
-  message(FATAL_ERROR "${found}")
+  # NOTICE prints as is: a FATAL_ERROR's text is wrapped as a paragraph, which splits "file:line:"
+  # from its "error:" once the clone's path is long enough.
+  message(NOTICE "${found}")
+  message(FATAL_ERROR "the lines above")
 endif()
 message(STATUS "no ';' in the test names under ${ROOT}")
