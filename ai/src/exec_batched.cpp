@@ -5,6 +5,7 @@
 
 #include "deixis/ai/rules.hpp"
 #include "batched_plan.hpp"
+#include "exec_jit.hpp"
 
 namespace deixis::ai {
 namespace {
@@ -96,7 +97,7 @@ struct KernelTable : KernelSet<L> {
 };
 
 // The widest kernels this CPU runs: 0 SSE2, 1 AVX2, 2 AVX-512 (F and BW).
-int widestIsa() {
+int widestKernels() {
 #ifdef DEIXIS_HAVE_AVX2_KERNELS
     return __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512f") ? 2
            : __builtin_cpu_supports("avx2")                                          ? 1
@@ -106,12 +107,22 @@ int widestIsa() {
 #endif
 }
 
+// What run() may use: the kernels, or 3, the closure compiled to machine code (exec_jit.hpp).
+int widestIsa() { return detail::columnCodeAvailable() ? 3 : widestKernels(); }
+
 int& chosenIsa() {
     static int isa = widestIsa();
     return isa;
 }
 
-int cpuIsa() { return chosenIsa(); }
+// The kernel set: the chosen one, or the widest when run() takes the compiled code (the floor's shapes
+// and any executor without code still use kernels).
+int cpuIsa() {
+    static const int widest = widestKernels();
+    return std::min(chosenIsa(), widest);
+}
+
+bool columnCodeChosen() { return chosenIsa() == 3; }
 
 template <class L, int Fixed>
 const KernelSet<L>& kernels() {
@@ -220,6 +231,18 @@ void runAll(const detail::ClosurePlan& plan, const std::uint32_t* offsets, unsig
     }
 }
 
+// Blocks [firstBlock, lastBlock) through the compiled closure, a 64-byte column at a time (a partial last
+// block: only the columns holding NPCs).
+void runColumns(const detail::ColumnProgram& code, unsigned char* storage, std::size_t rowsPerBlock, std::size_t laneBytes,
+                int npcs, int firstBlock, int lastBlock) {
+    unsigned char* scratch = threadScratch((static_cast<std::size_t>(code.rows) + code.maxHeads) * detail::kJitColumnBytes);
+    for (int b = firstBlock; b < lastBlock; ++b) {
+        unsigned char* block = storage + static_cast<std::size_t>(b) * rowsPerBlock * kBlock * laneBytes;
+        const std::size_t bytes = static_cast<std::size_t>(std::min(kBlock, npcs - b * kBlock)) * laneBytes;
+        for (std::size_t c = 0; c < bytes; c += detail::kJitColumnBytes) detail::runColumn(code, scratch, block + c);
+    }
+}
+
 }  // namespace
 
 namespace {
@@ -273,6 +296,29 @@ void useRuleKernels(int which) {
     const int widest = widestIsa();
     chosenIsa() = which <= 0 ? widest : std::min(which - 1, widest);
 }
+
+RuleFloorColumns::RuleFloorColumns(const Program& program, int slots) : code_(compileFloorColumns(program)) {
+    // The window as floorPasses fills it; a block's lanes are kBlock lanes of the slots' width, one
+    // 64-byte column at a time, every column on the same window.
+    const std::size_t laneBytes = slots <= 8 ? 1 : slots <= 16 ? 2 : slots <= 32 ? 4 : 8;
+    columns_ = static_cast<std::size_t>(kBlock) * laneBytes / kJitColumnBytes;
+    storage_.assign(4096 + 64, 0);
+    const auto at = reinterpret_cast<std::uintptr_t>(storage_.data());
+    window_ = storage_.data() + (64 - at % 64) % 64;
+    for (std::size_t i = 0; i < 4096; ++i) window_[i] = static_cast<unsigned char>(0x9e3779b97f4a7c15ull * (i + 1) >> 17);
+}
+
+RuleFloorColumns::~RuleFloorColumns() = default;
+
+std::uint64_t RuleFloorColumns::run(int passes) {
+    if (!code_) return 0;
+    const ColumnSegment::Fn fn = code_->segments.front().fn;
+    for (int pass = 0; pass < passes; ++pass)
+        for (std::size_t c = 0; c < columns_; ++c) callColumnCode(fn, window_, nullptr);
+    std::uint64_t sum = 0;
+    for (std::size_t i = 0; i < 4096; ++i) sum = sum * 31 + window_[i];
+    return sum;
+}
 }  // namespace detail
 
 BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots)
@@ -288,7 +334,8 @@ BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots, st
       laneBytes_(slots_ <= 8 ? 1 : slots_ <= 16 ? 2 : slots_ <= 32 ? 4 : 8),
       numBlocks_((npcs_ + kBlock - 1) / kBlock),
       rows_(program.numPredicates),
-      plan_(std::make_shared<const detail::ClosurePlan>(detail::planClosure(program, keep, keepAll))) {
+      plan_(std::make_shared<const detail::ClosurePlan>(detail::planClosure(program, keep, keepAll))),
+      columns_(detail::compileColumns(*plan_, static_cast<std::size_t>(kBlock) * static_cast<std::size_t>(laneBytes_))) {
     const std::size_t bytes = static_cast<std::size_t>(numBlocks_) * static_cast<std::size_t>(rows_) *
                               kBlock * static_cast<std::size_t>(laneBytes_);
     storage_.assign(bytes, 0);
@@ -297,7 +344,10 @@ BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots, st
     for (std::uint32_t r : plan_->operands) offsets_.push_back(r * lanes);
 }
 
-std::size_t BatchedExecutor::scratchBytes() const { return static_cast<std::size_t>(plan_->rows) * kRowStride + plan_->maxHeads * kSubBytes; }
+std::size_t BatchedExecutor::scratchBytes() const {
+    if (columns_ && columnCodeChosen()) return (static_cast<std::size_t>(plan_->rows) + plan_->maxHeads) * detail::kJitColumnBytes;
+    return static_cast<std::size_t>(plan_->rows) * kRowStride + plan_->maxHeads * kSubBytes;
+}
 
 namespace {
 inline RuleMask lowBits(int slots) { return slots >= 64 ? ~RuleMask{0} : (RuleMask{1} << slots) - 1; }
@@ -419,6 +469,10 @@ void BatchedExecutor::run(int first, int last) {
     if (first >= last) return;
     const int b0 = first / kBlock, b1 = (last - 1) / kBlock + 1;
     unsigned char* st = storage_.data();
+    if (columns_ && columnCodeChosen()) {
+        runColumns(*columns_, st, static_cast<std::size_t>(rows_), static_cast<std::size_t>(laneBytes_), npcs_, b0, b1);
+        return;
+    }
     switch (laneBytes_) {
         case 1: runAll<std::uint8_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;
         case 2: runAll<std::uint16_t>(*plan_, offsets_.data(), st, static_cast<std::size_t>(rows_), npcs_, b0, b1); break;

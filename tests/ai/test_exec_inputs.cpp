@@ -176,7 +176,7 @@ TEST_CASE("Goals read the closure in place through byteLanes, with the choices o
     CHECK(active > npcs);
 }
 
-TEST_CASE("Every rule kernel set (SSE2, AVX2, AVX-512) computes the naive executor's closure", "[rules][exec]") {
+TEST_CASE("Every rule kernel set (SSE2, AVX2, AVX-512, compiled code) computes the naive executor's closure", "[rules][exec]") {
     std::mt19937_64 rng(123);
     for (std::uint64_t seed = 5000; seed < 5030; ++seed) {
         const deixis::test::GenProgram g = deixis::test::generateProgram(seed);
@@ -192,7 +192,7 @@ TEST_CASE("Every rule kernel set (SSE2, AVX2, AVX-512) computes the naive execut
                 if (info.kind == PredicateKind::Sensory) row[static_cast<std::size_t>(p)] = rng() & rng();
                 if (info.kind == PredicateKind::Nullary) row[static_cast<std::size_t>(p)] = (rng() & 1u) ? ~RuleMask{0} : 0;
             }
-        for (int kernels = 1; kernels <= 3; ++kernels) {
+        for (int kernels = 1; kernels <= 4; ++kernels) {
             detail::useRuleKernels(kernels);
             BatchedExecutor e(b.program, npcs, slots);
             for (int n = 0; n < npcs; ++n)

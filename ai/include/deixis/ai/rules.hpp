@@ -250,6 +250,7 @@ private:
 
 namespace detail {
 struct ClosurePlan;  // the executor's schedule (batched_plan.hpp, private)
+struct ColumnProgram;  // the schedule compiled to machine code (exec_jit.hpp, private)
 }
 
 /// All NPCs sharing a brain at once. Layout: blocks of kBatchBlock NPCs, inside a block predicate-major
@@ -385,15 +386,34 @@ private:
     int numBlocks_;
     int rows_;                            // predicate rows per block (Program::numPredicates)
     std::shared_ptr<const detail::ClosurePlan> plan_;
+    std::shared_ptr<const detail::ColumnProgram> columns_;  // null where the CPU or OS cannot run it
     std::vector<unsigned char> storage_;  // lanes of laneBytes_ (operator new aligns to 16)
     std::vector<std::uint32_t> offsets_;  // operand scratch row * sub-block lanes, precomputed
 };
 
 namespace detail {
 /// Which kernels BatchedExecutor runs: 0 = the widest this CPU has (the default), 1 = SSE2, 2 = AVX2,
-/// 3 = AVX-512 (capped at what the CPU has). All give the same bits; this exists so tests can check that
-/// on one machine. Not thread-safe: call it while no executor runs.
+/// 3 = AVX-512, 4 = the closure compiled to AVX-512 machine code when the executor is made (x86-64 Linux;
+/// capped at what the CPU has). All give the same bits; this exists so tests can check that on one
+/// machine. Not thread-safe: call it while no executor runs.
 void useRuleKernels(int which);
+/// The floor's shape of the compiled code: every instruction of `program` as machine code over one
+/// 64-byte column, registers folded into the same 4 KB window as runRuleFloor. Compiled once; run(passes)
+/// runs it for each column of a block `passes` times and returns a checksum of the window. ok() is false
+/// where the compiled code cannot run (then BatchedExecutor::run does not use it either).
+class RuleFloorColumns {
+public:
+    RuleFloorColumns(const Program& program, int slots);
+    ~RuleFloorColumns();
+    bool ok() const { return code_ != nullptr; }
+    std::uint64_t run(int passes);
+
+private:
+    std::unique_ptr<ColumnProgram> code_;
+    std::vector<unsigned char> storage_;
+    unsigned char* window_ = nullptr;
+    std::size_t columns_ = 0;
+};
 /// The rule kernel's compute floor, for `deixis bench kernel`: every instruction of `program`, in order,
 /// for one block of BatchedExecutor::kBatchBlock lanes (of `slots`' lane width), `passes` times, with
 /// run()'s kernels (fully unrolled for their lane count, picked at run time, called through pointers)
