@@ -24,15 +24,24 @@ inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast
 inline unsigned heldBy(std::uint64_t held, int k) { return (held >> k & 1) != 0 ? 0xffu : 0u; }
 
 #if DEIXIS_LANES_ISA == 3
-// heldBy for NPCs k and k + 1 (k even) as one 16-lane mask; and their two bytes of a byte column.
-inline __mmask16 heldPair(std::uint64_t held, int k) {
-    const unsigned two = static_cast<unsigned>(held >> k) & 3u;
-    return _cvtu32_mask16((two & 1u ? 0x00ffu : 0u) | (two & 2u ? 0xff00u : 0u));
-}
+// NPCs k and k + 1's two bytes of a byte column (k even) as one 16-lane mask.
 inline __mmask16 columnPair(const std::uint8_t* column, int k) {
     std::uint16_t two;
     std::memcpy(&two, column + k, 2);
     return _cvtu32_mask16(two);
+}
+// A word of NPCs as a byte column (0xff where its bit is set), so each pair's lane mask is columnPair's
+// one load rather than a shift, two tests and two selects: once per loop over a block, not per pair.
+inline void npcColumn(std::uint64_t npcs, std::uint8_t* column) {
+    // Byte j of each 16-byte lane takes byte j / 8 of its half word (the low lane bytes 0-1, the high 2-3).
+    const __m256i spread = _mm256_setr_epi8(0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1,
+                                            2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3);
+    const __m256i bit = _mm256_set1_epi64x(static_cast<long long>(0x8040201008040201ull));
+    for (int half = 0; half < 2; ++half) {
+        const __m256i word = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(npcs >> (32 * half))));
+        const __m256i bits = _mm256_and_si256(_mm256_shuffle_epi8(word, spread), bit);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(column + 32 * half), _mm256_cmpeq_epi8(bits, bit));
+    }
 }
 #endif
 
@@ -189,11 +198,13 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
         // Two NPCs per instruction: their two column bytes are the 16-lane mask (a zeroed lane is +0.0,
         // as an AND with a clear mask gives), the same additions.
         const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+        alignas(64) std::uint8_t heldColumn[64];
+        npcColumn(held, heldColumn);
         for (int k = 0; k < kGoalLaneBlock; k += 2) {
             const std::size_t lane = static_cast<std::size_t>(k) * 8;
             __m512 s = _mm512_load_ps(own + lane);
             if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
-            const __m512 kept = _mm512_maskz_mov_ps(heldPair(held, k), _mm512_load_ps(row + lane));
+            const __m512 kept = _mm512_maskz_mov_ps(columnPair(heldColumn, k), _mm512_load_ps(row + lane));
             _mm512_store_ps(row + lane, _mm512_add_ps(kept, _mm512_maskz_mov_ps(columnPair(column, k), s)));
         }
 #else
@@ -285,9 +296,11 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     } else if (std::popcount(todo) > kGoalLaneBlock / 2) {
         // Most NPCs hold strength: every entry's signs, with no bit scan (a stale entry's are dropped).
 #if DEIXIS_LANES_ISA == 3
+        alignas(64) std::uint8_t todoColumn[64];
+        npcColumn(todo, todoColumn);
         for (int k = 0; k < kGoalLaneBlock; k += 2) {
             const __m512 s = _mm512_load_ps(own + static_cast<std::size_t>(k) * 8);
-            const __mmask16 held = heldPair(todo, k);
+            const __mmask16 held = columnPair(todoColumn, k);
             const auto pos = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_GT_OQ));
             const auto neg = static_cast<std::uint16_t>(_mm512_mask_cmp_ps_mask(held, s, _mm512_setzero_ps(), _CMP_LT_OQ));
             std::memcpy(blk.pos + k, &pos, 2);  // NPC k's slots in the low byte, k + 1's in the high one
