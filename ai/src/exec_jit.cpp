@@ -2,6 +2,7 @@
 #include "exec_jit.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__)
@@ -54,9 +55,9 @@ public:
         evex(0xF3, 0x01, ~zmm & 0xF, zmm, 0x25, base, disp);
         code.push_back(0x50);
     }
-    void zero(int zmm) { evexReg(0xF1, zmm, 0xEF, 0); }  // vpxorq zmm, zmm, zmm
+    void zero(int zmm) { evexReg(0xF1, zmm, 0xEF); }  // vpxorq zmm, zmm, zmm
     void ones(int zmm) {                                  // vpternlogq zmm, zmm, zmm, 0xff
-        evexReg(0xF3, zmm, 0x25, 0);
+        evexReg(0xF3, zmm, 0x25);
         code.push_back(0xFF);
     }
     void ret() {
@@ -73,7 +74,7 @@ private:
         for (int i = 0; i < 4; ++i) code.push_back(static_cast<std::uint8_t>(d >> (8 * i)));
     }
     // Register form, every operand zmm: 66 prefix, W1, both sources `zmm`.
-    void evexReg(std::uint8_t p0, int zmm, std::uint8_t opcode, int) {
+    void evexReg(std::uint8_t p0, int zmm, std::uint8_t opcode) {
         code.insert(code.end(), {0x62, p0, static_cast<std::uint8_t>(0x80 | (~zmm & 0xF) << 3 | 0x04 | 0x01), 0x48, opcode,
                                  static_cast<std::uint8_t>(0xC0 | (zmm & 7) << 3 | (zmm & 7))});
     }
@@ -113,6 +114,12 @@ bool columnCodeAvailable() {
 
 std::shared_ptr<const ColumnProgram> compileColumns(const ClosurePlan& plan, std::size_t rowBytes) {
     if (!columnCodeAvailable()) return nullptr;
+    // Every operand is [base + disp32]: a brain whose rows lie farther apart keeps the kernels.
+    std::uint64_t farthest = static_cast<std::uint64_t>(plan.rows) * kJitColumnBytes;
+    for (const RowCopy& c : plan.inputs)
+        if (c.predicate != kZeroRow) farthest = std::max<std::uint64_t>(farthest, (c.predicate + std::uint64_t{1}) * rowBytes);
+    for (const RowCopy& c : plan.outputs) farthest = std::max<std::uint64_t>(farthest, (c.predicate + std::uint64_t{1}) * rowBytes);
+    if (farthest > static_cast<std::uint64_t>(INT32_MAX)) return nullptr;
     auto out = std::make_shared<ColumnProgram>();
     out->rows = plan.rows;
     out->maxHeads = plan.maxHeads;
