@@ -251,6 +251,37 @@ BehaviorChoice bestIn(V8 s, const float* values, const Tick* lastUsed, int slots
     return c;
 }
 
+#if DEIXIS_LANES_ISA == 3
+// bestIn of the slots in `lanes` of the 8 strengths at `values` (the rest count as 0), the same choice:
+// with mask registers where bestIn's dependency chain loads three lane masks from a table, and a masked
+// load of the recency of just the tied slots (so fewer than 8 slots need no copy).
+BehaviorChoice bestInLanes(const float* values, unsigned lanes, const Tick* lastUsed) {
+    const __mmask16 in = _cvtu32_mask16(lanes & 0xffu);
+    const __m512 mag = _mm512_abs_ps(_mm512_maskz_loadu_ps(in, values));
+    const __mmask16 valid = _mm512_mask_cmp_ps_mask(in, mag, _mm512_setzero_ps(), _CMP_GT_OQ);  // not 0, not NaN
+    BehaviorChoice c;
+    if (_cvtmask16_u32(valid) == 0) return c;
+    const __m512 kept = _mm512_maskz_mov_ps(valid, mag);
+    // The low 8 lanes, by masked extracts: GCC 12's casts pass an undefined vector through and warn.
+    const __m256 low = _mm256_castpd_ps(_mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xf, _mm512_castps_pd(kept), 0));
+    __m128 m = _mm_max_ps(_mm256_castps256_ps128(low), _mm256_extractf128_ps(low, 1));
+    m = _mm_max_ps(m, _mm_movehl_ps(m, m));
+    m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
+    __mmask16 tied = _mm512_mask_cmp_ps_mask(valid, kept, _mm512_set1_ps(_mm_cvtss_f32(m)), _CMP_EQ_OQ);
+    if (lastUsed != nullptr) {
+        const __m512i ticks = _mm512_maskz_loadu_epi32(tied, lastUsed);
+        const __m256i t = _mm512_mask_extracti64x4_epi64(_mm256_setzero_si256(), 0xf, ticks, 0);
+        __m128i x = _mm_max_epu32(_mm256_castsi256_si128(t), _mm256_extracti128_si256(t, 1));
+        x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0x4e));
+        x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0xb1));
+        tied = _mm512_mask_cmpeq_epi32_mask(tied, ticks, _mm512_set1_epi32(_mm_cvtsi128_si32(x)));
+    }
+    c.slot = std::countr_zero(_cvtmask16_u32(tied));
+    c.strength = values[c.slot];
+    return c;
+}
+#endif
+
 inline const Tick* recencyOf(const LaneRun& run, const Block& blk, int k) {
     const Tick* lastUsed = run.batch->lastUsed;
     return lastUsed != nullptr ? lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots) : nullptr;
@@ -274,8 +305,12 @@ void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int be
     for (; npcs != 0; npcs &= npcs - 1) {
         const int k = std::countr_zero(npcs);
         const std::size_t lane = static_cast<std::size_t>(k) * 8;
+#if DEIXIS_LANES_ISA == 3
+        record(run, k, behavior, bestInLanes(own + lane, blk.fire[k], recencyOf(run, blk, k)));
+#else
         const V8 s = V8::load(own + lane).select(blk.fire[k]);
         record(run, k, behavior, bestIn(s, own + lane, recencyOf(run, blk, k), run.slots));
+#endif
     }
 }
 
@@ -397,7 +432,11 @@ void choices(const LaneRun& run, const Block& blk) {
         for (std::uint64_t todo = run.npcsOf[row]; todo != 0; todo &= todo - 1) {
             const int k = std::countr_zero(todo);
             float* at = lanes + static_cast<std::size_t>(k) * 8;
+#if DEIXIS_LANES_ISA == 3
+            record(run, k, b, bestInLanes(at, 0xffu, recencyOf(run, blk, k)));
+#else
             record(run, k, b, bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots));
+#endif
         }
     }
     if (batch.choices != nullptr)
