@@ -30,6 +30,7 @@ GoalScratch GoalNetwork::makeScratch() const {
     if (slots_ <= 8) {
         s.lanes.assign(detail::laneFloats(lanes_, behaviorCount_), 0.0f);
         s.laneNpcs.assign(static_cast<std::size_t>(lanes_.rows + behaviorCount_), 0);
+        s.laneConstant.assign(static_cast<std::size_t>(lanes_.rows), 0);
         s.laneBytes.assign(detail::laneByteCount(lanes_, predicateCount_), 0);
         s.laneChoices.assign(static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(behaviorCount_), BehaviorChoice{});
         s.laneList.assign(static_cast<std::size_t>(kGoalLaneBlock) * static_cast<std::size_t>(behaviorCount_), ActiveChoice{});

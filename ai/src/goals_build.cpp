@@ -272,6 +272,12 @@ struct GoalNetworkCompiler {
                 ln.soleSource = true;
                 lanes.soleBehavior[at(ln.behavior)] = 1;
             }
+        std::vector<int> made;  // behaviors in the order evaluateBatch chooses them (goals_lanes.inl)
+        for (const detail::LaneNode& ln : lanes.nodes)
+            if (ln.soleSource) made.push_back(ln.behavior);
+        for (int b = 0; b < net.behaviorCount_; ++b)
+            if (!lanes.soleBehavior[at(b)]) made.push_back(b);
+        lanes.listsMadeSorted = std::is_sorted(made.begin(), made.end());
         std::vector<char> read(at(net.predicateCount_), 0);
         for (const detail::LaneNode& ln : lanes.nodes) read[at(ln.predicate)] = 1;
         for (const detail::LanePre& lp : lanes.pres) read[at(lp.predicate)] = 1;

@@ -132,6 +132,10 @@ void evaluateLanes(const LaneProgram& program, const GoalNetwork& network, const
                             sizeof(BehaviorChoice) >= kStreamChoiceBytes;
     const std::uintptr_t byteAddress = reinterpret_cast<std::uintptr_t>(scratch.laneBytes.data());
     run.bytes = scratch.laneBytes.data() + (64 - byteAddress % 64) % 64;
+    // Per node row, all 0 between calls (like laneNpcs), so a scratch left by another network serves too.
+    if (scratch.laneConstant.size() < static_cast<std::size_t>(program.rows)) scratch.laneConstant.assign(static_cast<std::size_t>(program.rows), 0);
+    run.constant = scratch.laneConstant.data();
+    run.constants = run.rows + rows * kLaneRowFloats;
     kernel()(run);
 }
 

@@ -22,9 +22,14 @@ inline constexpr LaneTable kLaneMasks;
 /// Floats per lane row: kGoalLaneBlock NPCs x 8 slots.
 inline constexpr std::size_t kLaneRowFloats = static_cast<std::size_t>(kGoalLaneBlock) * 8;
 
-/// GoalScratch::lanes size for a program (node rows and behavior rows, plus room to align to 64 bytes).
+/// Floats of a constant row (LaneRun::constants): two NPCs' lanes, what one 512-bit load reads.
+inline constexpr std::size_t kConstantFloats = 16;
+
+/// GoalScratch::lanes size for a program (node rows and behavior rows, each node row's constant, plus room
+/// to align to 64 bytes).
 inline std::size_t laneFloats(const LaneProgram& program, int behaviors) {
-    return static_cast<std::size_t>(program.rows + behaviors) * kLaneRowFloats + 16;
+    return static_cast<std::size_t>(program.rows + behaviors) * kLaneRowFloats +
+           static_cast<std::size_t>(program.rows) * kConstantFloats + 16;
 }
 
 /// GoalScratch::laneBytes size: byte columns of one block (signs, routing, occupancy, staged masks, slots
@@ -47,6 +52,11 @@ struct LaneRun {
     float* rows = nullptr;         // 64-byte aligned, (program->rows + behaviors) rows; an NPC's entry of a
                                    //   row means something only while its npcsOf bit is set (never cleared)
     std::uint64_t* npcsOf = nullptr;  // per row, all 0 on entry and exit
+    // A node row whose only contribution so far is one unscaled asserted goal is not written out: each of
+    // its NPCs' entries is that strength on the NPC's active slots (Block::activeOf) and +0.0 on the
+    // others, so its node reads the strength from one place, with a step of 0 between NPCs.
+    std::uint8_t* constant = nullptr;  // per node row: 1 = constant, all 0 on entry and exit
+    float* constants = nullptr;        // per node row: kConstantFloats copies of its strength, 64-byte aligned
     std::uint8_t* bytes = nullptr;    // 64-byte aligned, laneByteCount bytes
     BehaviorChoice* choices = nullptr;  // kGoalLaneBlock * behaviors, all inactive on entry and exit
     bool streamChoices = false;       // the output is far larger than a cache: write it past the caches

@@ -17,6 +17,7 @@ namespace DEIXIS_LANES_NS {
 inline float finiteOr0(float v) { return std::isfinite(v) ? v : 0.0f; }
 
 inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast<std::size_t>(row) * kLaneRowFloats; }
+inline float* constantOf(const LaneRun& run, int row) { return run.constants + static_cast<std::size_t>(row) * kConstantFloats; }
 
 // The lanes to keep of NPC k's entry in a row whose NPCs `held` hold strength: all of them, or none (a
 // stale entry, left by an earlier block, counts as 0). Rows are never cleared: a first contribution
@@ -115,6 +116,22 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     return b;
 }
 
+// A constant row (LaneRun::constant) written out as the entries it stands for, before anything else adds
+// to it: its strength on each NPC's active slots, +0.0 on the rest, as the first assertion stored it.
+void materialize(const LaneRun& run, const Block& blk, int row) {
+    run.constant[row] = 0;
+    float* const out = rowOf(run, row);
+    const std::uint8_t* const active = blk.activeOf(row);
+#if DEIXIS_LANES_ISA == 3
+    const __m512 wide = _mm512_load_ps(constantOf(run, row));
+    for (int k = 0; k < kGoalLaneBlock; k += 2)
+        _mm512_store_ps(out + static_cast<std::size_t>(k) * 8, _mm512_maskz_mov_ps(columnPair(active, k), wide));
+#else
+    const V8 strength = V8::load(constantOf(run, row));
+    for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(active[k]).store(out + static_cast<std::size_t>(k) * 8);
+#endif
+}
+
 // Host-asserted strengths start the rows (assignment: no NPC holds strength yet); non-finite ones count as 0.
 void hostGoals(const LaneRun& run, const Block& blk) {
     const LaneProgram& prog = *run.program;
@@ -146,6 +163,7 @@ void assertions(const LaneRun& run, const Block& blk) {
     const B64 universe = B64::load(blk.occupied);
     const std::size_t functionRow = static_cast<std::size_t>(run.functions) * static_cast<std::size_t>(run.slots);
     for (const LaneAssertion& a : run.program->assertions) {
+        if (run.constant[a.row]) materialize(run, blk, a.row);  // a second goal on the row
         B64 when = B64::load(blk.column(a.whenPredicate));
         if (a.whenNegated) when = ~when;
         when = a.self ? (when & (a.nullaryWhen ? all : universe)).nonzeroToOne() : when & universe;
@@ -156,15 +174,13 @@ void assertions(const LaneRun& run, const Block& blk) {
         const V8 strength = V8::broadcast(a.strength);
         const bool scaled = a.scaleFunction >= 0 && batch.functions != nullptr;
         if (!scaled && run.npcsOf[a.row] == 0) {
-            // The row's first contribution this block (no NPC holds strength on it): store every NPC's entry,
-            // 0 where the goal does not land, with no bit scan and no read.
-#if DEIXIS_LANES_ISA == 3
-            const __m512 wide = _mm512_set1_ps(a.strength);
-            for (int k = 0; k < kGoalLaneBlock; k += 2)
-                _mm512_store_ps(row + static_cast<std::size_t>(k) * 8, _mm512_maskz_mov_ps(columnPair(blk.when, k), wide));
-#else
-            for (int k = 0; k < kGoalLaneBlock; ++k) strength.select(blk.when[k]).store(row + static_cast<std::size_t>(k) * 8);
-#endif
+            // The row's first contribution this block (no NPC holds strength on it): a constant row, its
+            // strength on the slots in activeOf (which is `when` now), not 2 KB of entries stored.
+            if (touched != 0) {
+                float* const c = constantOf(run, a.row);
+                for (std::size_t i = 0; i < kConstantFloats; ++i) c[i] = a.strength;
+                run.constant[a.row] = 1;
+            }
             run.npcsOf[a.row] = touched;
             continue;
         }
@@ -187,8 +203,10 @@ void assertions(const LaneRun& run, const Block& blk) {
 
 // row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0);
 // `held`: the NPCs whose entry of `row` holds strength already (the others are stale: they count as 0).
+// NPC k's entry of `own` is at own + k * step (a step of 0: a constant row).
 template <bool Negate>
-void addSelected(float* row, const float* own, const std::uint8_t* column, std::uint64_t npcs, std::uint64_t held) {
+void addSelected(float* row, const float* own, std::size_t step, const std::uint8_t* column, std::uint64_t npcs,
+                 std::uint64_t held) {
     if (std::popcount(npcs) > kGoalLaneBlock / 2) {
         // Most NPCs receive: every entry of the block, with no bit scan. An NPC outside `npcs` has column 0
         // (its own entry, stale or not, is masked to +0.0), so its entry gets +0.0 added: a held value keeps
@@ -202,7 +220,7 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
         npcColumn(held, heldColumn);
         for (int k = 0; k < kGoalLaneBlock; k += 2) {
             const std::size_t lane = static_cast<std::size_t>(k) * 8;
-            __m512 s = _mm512_load_ps(own + lane);
+            __m512 s = _mm512_load_ps(own + static_cast<std::size_t>(k) * step);
             if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
             const __m512 kept = _mm512_maskz_mov_ps(columnPair(heldColumn, k), _mm512_load_ps(row + lane));
             _mm512_store_ps(row + lane, _mm512_add_ps(kept, _mm512_maskz_mov_ps(columnPair(column, k), s)));
@@ -210,7 +228,7 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
 #else
         for (int k = 0; k < kGoalLaneBlock; ++k) {
             const std::size_t lane = static_cast<std::size_t>(k) * 8;
-            V8 s = V8::load(own + lane);
+            V8 s = V8::load(own + static_cast<std::size_t>(k) * step);
             if constexpr (Negate) s = s.negated();
             (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
         }
@@ -220,10 +238,33 @@ void addSelected(float* row, const float* own, const std::uint8_t* column, std::
     for (; npcs != 0; npcs &= npcs - 1) {
         const int k = std::countr_zero(npcs);
         const std::size_t lane = static_cast<std::size_t>(k) * 8;
-        V8 s = V8::load(own + lane);
+        V8 s = V8::load(own + static_cast<std::size_t>(k) * step);
         if constexpr (Negate) s = s.negated();
         (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
     }
+}
+
+// Of the slots in `tied` (not none), the most recently used one (lastUsed: the NPC's `slots` ticks, or
+// null: no recency), the lower one on equal ticks: best()'s tie-break.
+inline int mostRecentIn(unsigned tied, const Tick* lastUsed, int slots) {
+    if (lastUsed == nullptr) return std::countr_zero(tied);
+#if DEIXIS_LANES_ISA == 3
+    // A masked load of just the tied slots' ticks: fewer than 8 slots need no copy.
+    (void)slots;
+    const __mmask16 in = _cvtu32_mask16(tied);
+    const __m512i ticks = _mm512_maskz_loadu_epi32(in, lastUsed);
+    const __m256i t = _mm512_mask_extracti64x4_epi64(_mm256_setzero_si256(), 0xf, ticks, 0);
+    __m128i x = _mm_max_epu32(_mm256_castsi256_si128(t), _mm256_extracti128_si256(t, 1));
+    x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0x4e));
+    x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0xb1));
+    return std::countr_zero(_cvtmask16_u32(_mm512_mask_cmpeq_epi32_mask(in, ticks, _mm512_set1_epi32(_mm_cvtsi128_si32(x)))));
+#else
+    if (slots == 8) return V8::mostRecent(lastUsed, tied);  // branch-free where it is vector code: ties are common
+    if ((tied & (tied - 1)) == 0) return std::countr_zero(tied);
+    alignas(32) Tick recency[8] = {};  // mostRecent reads 8 values; this NPC has fewer
+    std::copy(lastUsed, lastUsed + slots, recency);
+    return V8::mostRecent(recency, tied);
+#endif
 }
 
 // best(): the largest |strength| of s, ties to the more recent slot, then the lower one. The strength
@@ -234,27 +275,15 @@ BehaviorChoice bestIn(V8 s, const float* values, const Tick* lastUsed, int slots
     BehaviorChoice c;
     if (valid != 0) {
         const float top = mag.select(valid).max();
-        const unsigned tied = mag.equal(top) & valid;
-        int slot = std::countr_zero(tied);
-        if (lastUsed != nullptr) {
-            if (slots == 8) {
-                slot = V8::mostRecent(lastUsed, tied);  // branch-free where it is vector code: ties are common
-            } else if ((tied & (tied - 1)) != 0) {
-                alignas(32) Tick recency[8] = {};  // mostRecent reads 8 values; this NPC has fewer
-                std::copy(lastUsed, lastUsed + slots, recency);
-                slot = V8::mostRecent(recency, tied);
-            }
-        }
-        c.slot = slot;
-        c.strength = values[slot];
+        c.slot = mostRecentIn(mag.equal(top) & valid, lastUsed, slots);
+        c.strength = values[c.slot];
     }
     return c;
 }
 
 #if DEIXIS_LANES_ISA == 3
 // bestIn of the slots in `lanes` of the 8 strengths at `values` (the rest count as 0), the same choice:
-// with mask registers where bestIn's dependency chain loads three lane masks from a table, and a masked
-// load of the recency of just the tied slots (so fewer than 8 slots need no copy).
+// with mask registers where bestIn's dependency chain loads three lane masks from a table.
 BehaviorChoice bestInLanes(const float* values, unsigned lanes, const Tick* lastUsed) {
     const __mmask16 in = _cvtu32_mask16(lanes & 0xffu);
     const __m512 mag = _mm512_abs_ps(_mm512_maskz_loadu_ps(in, values));
@@ -267,16 +296,8 @@ BehaviorChoice bestInLanes(const float* values, unsigned lanes, const Tick* last
     __m128 m = _mm_max_ps(_mm256_castps256_ps128(low), _mm256_extractf128_ps(low, 1));
     m = _mm_max_ps(m, _mm_movehl_ps(m, m));
     m = _mm_max_ss(m, _mm_shuffle_ps(m, m, 1));
-    __mmask16 tied = _mm512_mask_cmp_ps_mask(valid, kept, _mm512_set1_ps(_mm_cvtss_f32(m)), _CMP_EQ_OQ);
-    if (lastUsed != nullptr) {
-        const __m512i ticks = _mm512_maskz_loadu_epi32(tied, lastUsed);
-        const __m256i t = _mm512_mask_extracti64x4_epi64(_mm256_setzero_si256(), 0xf, ticks, 0);
-        __m128i x = _mm_max_epu32(_mm256_castsi256_si128(t), _mm256_extracti128_si256(t, 1));
-        x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0x4e));
-        x = _mm_max_epu32(x, _mm_shuffle_epi32(x, 0xb1));
-        tied = _mm512_mask_cmpeq_epi32_mask(tied, ticks, _mm512_set1_epi32(_mm_cvtsi128_si32(x)));
-    }
-    c.slot = std::countr_zero(_cvtmask16_u32(tied));
+    const __mmask16 tied = _mm512_mask_cmp_ps_mask(valid, kept, _mm512_set1_ps(_mm_cvtss_f32(m)), _CMP_EQ_OQ);
+    c.slot = mostRecentIn(_cvtmask16_u32(tied), lastUsed, 8);
     c.strength = values[c.slot];
     return c;
 }
@@ -300,11 +321,20 @@ inline void record(const LaneRun& run, int k, int behavior, BehaviorChoice c) {
 }
 
 // The sole node reaching a behavior picks its slots here: the behavior's strength is this node's on the
-// slots that fire (0 + s = s), so its choice needs no row.
-void chooseDirect(const LaneRun& run, const Block& blk, const float* own, int behavior, std::uint64_t npcs) {
+// slots that fire (0 + s = s), so its choice needs no row. NPC k's entry of `own` is at own + k * step.
+void chooseDirect(const LaneRun& run, const Block& blk, const float* own, std::size_t step, int behavior, std::uint64_t npcs) {
+    if (step == 0) {
+        // A constant row: every slot that fires holds the one strength (not 0: it fired), so all are tied
+        // and the most recent wins, with no magnitudes to compare.
+        for (; npcs != 0; npcs &= npcs - 1) {
+            const int k = std::countr_zero(npcs);
+            record(run, k, behavior, BehaviorChoice{mostRecentIn(blk.fire[k], recencyOf(run, blk, k), run.slots), own[0]});
+        }
+        return;
+    }
     for (; npcs != 0; npcs &= npcs - 1) {
         const int k = std::countr_zero(npcs);
-        const std::size_t lane = static_cast<std::size_t>(k) * 8;
+        const std::size_t lane = static_cast<std::size_t>(k) * step;
 #if DEIXIS_LANES_ISA == 3
         record(run, k, behavior, bestInLanes(own + lane, blk.fire[k], recencyOf(run, blk, k)));
 #else
@@ -322,11 +352,19 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
     const std::uint64_t todo = run.npcsOf[node.row];
     if (todo == 0) return;
     run.npcsOf[node.row] = 0;
-    float* const own = rowOf(run, node.row);
+    const bool constant = run.constant[node.row] != 0;
+    float* const own = constant ? constantOf(run, node.row) : rowOf(run, node.row);
+    const std::size_t step = constant ? 0 : 8;
     const B64 zero = B64::splat(0);
     B64 positive = zero;
     B64 negative = zero;
-    if (node.sign != 0 && run.batch->hostGoals == nullptr) {
+    if (constant) {
+        // One strength on the active slots: its sign is theirs (a 0 has none).
+        run.constant[node.row] = 0;
+        const B64 active = B64::load(blk.activeOf(node.row));
+        if (own[0] > 0.0f) positive = active;
+        else if (own[0] < 0.0f) negative = active;
+    } else if (node.sign != 0 && run.batch->hostGoals == nullptr) {
         (node.sign > 0 ? positive : negative) = B64::load(blk.activeOf(node.row));
     } else if (std::popcount(todo) > kGoalLaneBlock / 2) {
         // Most NPCs hold strength: every entry's signs, with no bit scan (a stale entry's are dropped).
@@ -376,15 +414,16 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         const B64 give = pending & unsatisfied;
         pending = pending.without(unsatisfied);
         if (pre[i].childRow < 0) continue;  // leads to no behavior: only its mask mattered
+        const std::uint64_t npcs = ~give.zeroBits() & todo;
+        if (npcs != 0 && run.constant[pre[i].childRow]) materialize(run, blk, pre[i].childRow);  // before its slots grow
         give.store(blk.give);
         (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
-        const std::uint64_t npcs = ~give.zeroBits() & todo;
         const std::uint64_t held = run.npcsOf[pre[i].childRow];
         run.npcsOf[pre[i].childRow] = held | npcs;
         if (pre[i].negated)
-            addSelected<true>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
+            addSelected<true>(rowOf(run, pre[i].childRow), own, step, blk.give, npcs, held);
         else
-            addSelected<false>(rowOf(run, pre[i].childRow), own, blk.give, npcs, held);
+            addSelected<false>(rowOf(run, pre[i].childRow), own, step, blk.give, npcs, held);
     }
     if (node.behavior >= 0) {
         const B64 fire = pending | undo;
@@ -394,9 +433,9 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         const std::uint64_t held = run.npcsOf[row];
         run.npcsOf[row] = held | npcs;  // for a sole source: which choices to reset after the block
         if (node.soleSource)
-            chooseDirect(run, blk, own, node.behavior, npcs);
+            chooseDirect(run, blk, own, step, node.behavior, npcs);
         else
-            addSelected<false>(rowOf(run, row), own, blk.fire, npcs, held);
+            addSelected<false>(rowOf(run, row), own, step, blk.fire, npcs, held);
     }
 }
 
@@ -410,6 +449,7 @@ void listActive(const LaneRun& run, const Block& blk) {
     for (int k = 0; k < blk.count; ++k) {
         ActiveChoice* const mine = run.list + static_cast<std::size_t>(k) * behaviors;
         const int n = run.listCount[k];
+        if (!run.program->listsMadeSorted)
         for (int i = 1; i < n; ++i)
             for (int j = i; j > 0 && mine[j - 1].behavior > mine[j].behavior; --j) std::swap(mine[j - 1], mine[j]);
         std::copy(mine, mine + n, batch.active + listed);

@@ -97,6 +97,7 @@ struct GoalScratch {
                                           //   (rows: the nodes that can reach a behavior, then the behaviors;
                                           //   stale between blocks, see laneNpcs; the first 64-byte aligned float is used)
     std::vector<std::uint64_t> laneNpcs;  // [row]: bit k = NPC k of the block has a contribution on that row (its entry counts)
+    std::vector<std::uint8_t> laneConstant;  // [node row]: 1 = its entries are one strength, not in `lanes` (all 0 between calls)
     std::vector<std::uint8_t> laneBytes;  // evaluateBatch: per-block byte columns (one byte of slot bits per NPC)
     std::vector<BehaviorChoice> laneChoices;         // evaluateBatch: one block's choices, all inactive between calls
     std::vector<ActiveChoice> laneList;              // evaluateBatch, compact output: [NPC of the block][behaviors]
@@ -174,6 +175,9 @@ struct LaneProgram {
     std::vector<int> nodeRow;               // network node -> lane row or -1 (hostGoals are per node)
     std::vector<int> predicates;            // every predicate whose mask the lanes read, ascending
     std::vector<char> soleBehavior;         // per behavior: 1 = reached from one node only (see soleSource)
+    /// Choices are made in node order (sole sources), then for the other behaviors in ascending order. When
+    /// that order of behaviors ascends, every NPC's compact list is made sorted and needs no sort.
+    bool listsMadeSorted = false;
     int rows = 0;                           // node rows; behavior b's row is rows + b
 };
 
