@@ -49,12 +49,13 @@ static_assert(sizeof(BehaviorChoice) == 8 && offsetof(BehaviorChoice, slot) == 0
 #pragma GCC pop_options
 #endif
 
-// AVX-512F for the loops over a whole block (two NPCs per instruction), AVX2 everywhere else.
+// AVX-512F for the loops over a whole block (two NPCs per instruction) and BW for its byte columns (one
+// register each), AVX2 for one NPC's lanes.
 #ifdef __clang__
-#pragma clang attribute push(__attribute__((target("avx2,avx512f"))), apply_to = function)
+#pragma clang attribute push(__attribute__((target("avx2,avx512f,avx512bw"))), apply_to = function)
 #else
 #pragma GCC push_options
-#pragma GCC target("avx2,avx512f")
+#pragma GCC target("avx2,avx512f,avx512bw")
 #endif
 #define DEIXIS_LANES_NS avx512
 #define DEIXIS_LANES_ISA 3
@@ -79,7 +80,7 @@ using RunBlocks = void (*)(const LaneRun&);
 RunBlocks pickKernel(int which) {
 #ifdef DEIXIS_LANES_X86
     const bool avx = __builtin_cpu_supports("avx2");
-    const bool avx512 = avx && __builtin_cpu_supports("avx512f");
+    const bool avx512 = avx && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
     if (which == 1) return &generic::runBlocks;
     if (which == 2 || !avx) return &sse2::runBlocks;
     if (which == 3 || !avx512) return &avx2::runBlocks;

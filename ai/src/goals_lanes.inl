@@ -46,6 +46,12 @@ inline void npcColumn(std::uint64_t npcs, std::uint8_t* column) {
 }
 #endif
 
+#if DEIXIS_LANES_ISA != 3
+inline void npcColumn(std::uint64_t npcs, std::uint8_t* column) {
+    for (int k = 0; k < 64; ++k) column[k] = static_cast<std::uint8_t>(heldBy(npcs, k));
+}
+#endif
+
 // One block's byte columns: column(p)[k] = the slot bits of predicate p for NPC k of the block.
 struct Block {
     int first = 0;
@@ -85,10 +91,13 @@ Block makeBlock(const LaneRun& run, int first, int count) {
     b.active = bytes + 448;
     b.staged = b.active + static_cast<std::size_t>(run.program->rows) * 64;
     const unsigned all = static_cast<unsigned>(allSlots(run.slots));
-    for (int k = 0; k < 64; ++k) {
-        b.occupied[k] = static_cast<std::uint8_t>(
-            k >= count ? 0u : all & (batch.occupied != nullptr ? static_cast<unsigned>(batch.occupied[first + k] & 0xffu) : 0xffu));
-        b.exists[k] = static_cast<std::uint8_t>(k >= count ? 0u : all);
+    npcColumn(b.valid, b.exists);  // every slot of the block's NPCs, 0 past the last one
+    (B64::load(b.exists) & B64::splat(all)).store(b.exists);
+    if (batch.occupied == nullptr) {
+        B64::load(b.exists).store(b.occupied);
+    } else {
+        for (int k = 0; k < 64; ++k)
+            b.occupied[k] = static_cast<std::uint8_t>(k >= count ? 0u : all & static_cast<unsigned>(batch.occupied[first + k] & 0xffu));
     }
     if (batch.masks == nullptr && first + 64 <= batch.npcs) {
         // The caller's columns are read in place (64 bytes from `first`, lanes past the block are ignored);
@@ -201,6 +210,32 @@ void assertions(const LaneRun& run, const Block& blk) {
     }
 }
 
+// row[k] = kept[k] on the slots in keptSlots[k] + sign * own[k] on the slots in column[k], for every NPC k
+// of the block (a slot left out is +0.0, as an AND with a clear mask gives). NPC k's entries are at
+// kept + k * keptStep and own + k * step: a step of 0 reads a constant row.
+template <bool Negate>
+void addDense(float* row, const float* kept, std::size_t keptStep, const std::uint8_t* keptSlots, const float* own,
+              std::size_t step, const std::uint8_t* column) {
+#if DEIXIS_LANES_ISA == 3
+    // Two NPCs per instruction: their two column bytes are the 16-lane mask, the same additions.
+    const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+    for (int k = 0; k < kGoalLaneBlock; k += 2) {
+        const std::size_t npc = static_cast<std::size_t>(k);
+        __m512 s = _mm512_load_ps(own + npc * step);
+        if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
+        const __m512 held = _mm512_maskz_mov_ps(columnPair(keptSlots, k), _mm512_load_ps(kept + npc * keptStep));
+        _mm512_store_ps(row + npc * 8, _mm512_add_ps(held, _mm512_maskz_mov_ps(columnPair(column, k), s)));
+    }
+#else
+    for (int k = 0; k < kGoalLaneBlock; ++k) {
+        const std::size_t npc = static_cast<std::size_t>(k);
+        V8 s = V8::load(own + npc * step);
+        if constexpr (Negate) s = s.negated();
+        (V8::load(kept + npc * keptStep).select(keptSlots[k]) + s.select(column[k])).store(row + npc * 8);
+    }
+#endif
+}
+
 // row[k] += sign * own[k] on the slots in column[k], for the NPCs k in `npcs` (where the column is not 0);
 // `held`: the NPCs whose entry of `row` holds strength already (the others are stale: they count as 0).
 // NPC k's entry of `own` is at own + k * step (a step of 0: a constant row).
@@ -212,27 +247,9 @@ void addSelected(float* row, const float* own, std::size_t step, const std::uint
         // (its own entry, stale or not, is masked to +0.0), so its entry gets +0.0 added: a held value keeps
         // its bits (x + 0 = x, NaN stays that NaN) but for -0.0, which turns +0.0 -- a zero, which no sign
         // test and no choice can tell apart. A stale entry becomes +0.0 and stays unheld.
-#if DEIXIS_LANES_ISA == 3
-        // Two NPCs per instruction: their two column bytes are the 16-lane mask (a zeroed lane is +0.0,
-        // as an AND with a clear mask gives), the same additions.
-        const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
         alignas(64) std::uint8_t heldColumn[64];
         npcColumn(held, heldColumn);
-        for (int k = 0; k < kGoalLaneBlock; k += 2) {
-            const std::size_t lane = static_cast<std::size_t>(k) * 8;
-            __m512 s = _mm512_load_ps(own + static_cast<std::size_t>(k) * step);
-            if constexpr (Negate) s = _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(s), sign));
-            const __m512 kept = _mm512_maskz_mov_ps(columnPair(heldColumn, k), _mm512_load_ps(row + lane));
-            _mm512_store_ps(row + lane, _mm512_add_ps(kept, _mm512_maskz_mov_ps(columnPair(column, k), s)));
-        }
-#else
-        for (int k = 0; k < kGoalLaneBlock; ++k) {
-            const std::size_t lane = static_cast<std::size_t>(k) * 8;
-            V8 s = V8::load(own + static_cast<std::size_t>(k) * step);
-            if constexpr (Negate) s = s.negated();
-            (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
-        }
-#endif
+        addDense<Negate>(row, row, 8, heldColumn, own, step, column);
         return;
     }
     for (; npcs != 0; npcs &= npcs - 1) {
@@ -242,6 +259,27 @@ void addSelected(float* row, const float* own, std::size_t step, const std::uint
         if constexpr (Negate) s = s.negated();
         (V8::load(row + lane).select(heldBy(held, k)) + s.select(column[k])).store(row + lane);
     }
+}
+
+// A contribution of node row `own` (NPC k's entry at own + k * step) to row `child`, on the slots in
+// blk.give, for the NPCs `npcs` that receive (not none). Constants stay constants where they can: a first
+// contribution from a constant row makes the child one (0 + s = s, and s is not 0: it was pending), and a
+// constant child is written out with its second contribution in the same pass.
+template <bool Negate>
+void contribute(const LaneRun& run, const Block& blk, int child, const float* own, std::size_t step, std::uint64_t npcs) {
+    const std::uint64_t held = run.npcsOf[child];
+    if (held == 0 && step == 0) {
+        float* const c = constantOf(run, child);
+        const float s = Negate ? -own[0] : own[0];
+        for (std::size_t i = 0; i < kConstantFloats; ++i) c[i] = s;
+        run.constant[child] = 1;
+    } else if (run.constant[child]) {
+        run.constant[child] = 0;
+        addDense<Negate>(rowOf(run, child), constantOf(run, child), 0, blk.activeOf(child), own, step, blk.give);
+    } else {
+        addSelected<Negate>(rowOf(run, child), own, step, blk.give, npcs, held);
+    }
+    run.npcsOf[child] = held | npcs;
 }
 
 // Of the slots in `tied` (not none), the most recently used one (lastUsed: the NPC's `slots` ticks, or
@@ -303,32 +341,46 @@ BehaviorChoice bestInLanes(const float* values, unsigned lanes, const Tick* last
 }
 #endif
 
-inline const Tick* recencyOf(const LaneRun& run, const Block& blk, int k) {
-    const Tick* lastUsed = run.batch->lastUsed;
-    return lastUsed != nullptr ? lastUsed + static_cast<std::size_t>(blk.first + k) * static_cast<std::size_t>(run.slots) : nullptr;
-}
-
-// NPC k's choice for a behavior, into the block buffer (dense output) and/or the NPC's list (compact).
-inline void record(const LaneRun& run, int k, int behavior, BehaviorChoice c) {
-    if (run.dense) run.choices[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(behavior)] = c;
-    if (run.list != nullptr) {
-        // Written always, kept when active (strengths that summed to 0 leave no choice): no branch to
-        // mispredict. Each behavior is recorded once per NPC, so a list never passes `behaviors` entries.
-        int& n = run.listCount[k];
-        run.list[static_cast<std::size_t>(k) * static_cast<std::size_t>(run.behaviors) + static_cast<std::size_t>(n)] = ActiveChoice{behavior, c};
-        n += c.active() ? 1 : 0;
+// Where one block's choices go, copied out of the LaneRun into locals: the stores of a choice cannot
+// alias them, so nothing is reloaded between one NPC's choice and the next.
+struct Recorder {
+    BehaviorChoice* dense = nullptr;  // the block buffer (dense output), or null
+    ActiveChoice* list = nullptr;     // the NPCs' lists (compact output), or null
+    int* listCount = nullptr;
+    std::size_t behaviors = 0;
+    const Tick* recency = nullptr;    // the block's first NPC's recency, or null
+    std::size_t slots = 0;
+    Recorder(const LaneRun& run, const Block& blk)
+        : dense(run.dense ? run.choices : nullptr), list(run.list), listCount(run.listCount),
+          behaviors(static_cast<std::size_t>(run.behaviors)),
+          recency(run.batch->lastUsed != nullptr ? run.batch->lastUsed + static_cast<std::size_t>(blk.first) * static_cast<std::size_t>(run.slots) : nullptr),
+          slots(static_cast<std::size_t>(run.slots)) {}
+    const Tick* recencyOf(int k) const { return recency != nullptr ? recency + static_cast<std::size_t>(k) * slots : nullptr; }
+    // NPC k's choice for a behavior, into the block buffer and/or the NPC's list.
+    void operator()(int k, int behavior, BehaviorChoice c) const {
+        if (dense != nullptr) dense[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(behavior)] = c;
+        if (list != nullptr) {
+            // Written always, kept when active (strengths that summed to 0 leave no choice): no branch to
+            // mispredict. Each behavior is recorded once per NPC, so a list never passes `behaviors` entries.
+            int& n = listCount[k];
+            list[static_cast<std::size_t>(k) * behaviors + static_cast<std::size_t>(n)] = ActiveChoice{behavior, c};
+            n += c.active() ? 1 : 0;
+        }
     }
-}
+};
 
 // The sole node reaching a behavior picks its slots here: the behavior's strength is this node's on the
 // slots that fire (0 + s = s), so its choice needs no row. NPC k's entry of `own` is at own + k * step.
 void chooseDirect(const LaneRun& run, const Block& blk, const float* own, std::size_t step, int behavior, std::uint64_t npcs) {
+    const Recorder record(run, blk);
+    const std::uint8_t* const fire = blk.fire;
     if (step == 0) {
         // A constant row: every slot that fires holds the one strength (not 0: it fired), so all are tied
         // and the most recent wins, with no magnitudes to compare.
+        const float strength = own[0];
         for (; npcs != 0; npcs &= npcs - 1) {
             const int k = std::countr_zero(npcs);
-            record(run, k, behavior, BehaviorChoice{mostRecentIn(blk.fire[k], recencyOf(run, blk, k), run.slots), own[0]});
+            record(k, behavior, BehaviorChoice{mostRecentIn(fire[k], record.recencyOf(k), run.slots), strength});
         }
         return;
     }
@@ -336,10 +388,10 @@ void chooseDirect(const LaneRun& run, const Block& blk, const float* own, std::s
         const int k = std::countr_zero(npcs);
         const std::size_t lane = static_cast<std::size_t>(k) * step;
 #if DEIXIS_LANES_ISA == 3
-        record(run, k, behavior, bestInLanes(own + lane, blk.fire[k], recencyOf(run, blk, k)));
+        record(k, behavior, bestInLanes(own + lane, fire[k], record.recencyOf(k)));
 #else
-        const V8 s = V8::load(own + lane).select(blk.fire[k]);
-        record(run, k, behavior, bestIn(s, own + lane, recencyOf(run, blk, k), run.slots));
+        const V8 s = V8::load(own + lane).select(fire[k]);
+        record(k, behavior, bestIn(s, own + lane, record.recencyOf(k), run.slots));
 #endif
     }
 }
@@ -415,15 +467,14 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
         pending = pending.without(unsatisfied);
         if (pre[i].childRow < 0) continue;  // leads to no behavior: only its mask mattered
         const std::uint64_t npcs = ~give.zeroBits() & todo;
-        if (npcs != 0 && run.constant[pre[i].childRow]) materialize(run, blk, pre[i].childRow);  // before its slots grow
+        if (npcs == 0) continue;  // give is 0 outside todo: no slot and no NPC to add
         give.store(blk.give);
-        (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
-        const std::uint64_t held = run.npcsOf[pre[i].childRow];
-        run.npcsOf[pre[i].childRow] = held | npcs;
         if (pre[i].negated)
-            addSelected<true>(rowOf(run, pre[i].childRow), own, step, blk.give, npcs, held);
+            contribute<true>(run, blk, pre[i].childRow, own, step, npcs);
         else
-            addSelected<false>(rowOf(run, pre[i].childRow), own, step, blk.give, npcs, held);
+            contribute<false>(run, blk, pre[i].childRow, own, step, npcs);
+        // After the contribution: a constant child's entries were its strength on the slots active before.
+        (B64::load(blk.activeOf(pre[i].childRow)) | give).store(blk.activeOf(pre[i].childRow));
     }
     if (node.behavior >= 0) {
         const B64 fire = pending | undo;
@@ -465,6 +516,7 @@ void choices(const LaneRun& run, const Block& blk) {
     const GoalBatch& batch = *run.batch;
     const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
     BehaviorChoice* const buf = run.choices;
+    const Recorder record(run, blk);
     for (int b = 0; b < run.behaviors; ++b) {
         if (run.program->soleBehavior[static_cast<std::size_t>(b)]) continue;  // chosen in propagate
         const int row = run.program->rows + b;
@@ -473,9 +525,9 @@ void choices(const LaneRun& run, const Block& blk) {
             const int k = std::countr_zero(todo);
             float* at = lanes + static_cast<std::size_t>(k) * 8;
 #if DEIXIS_LANES_ISA == 3
-            record(run, k, b, bestInLanes(at, 0xffu, recencyOf(run, blk, k)));
+            record(k, b, bestInLanes(at, 0xffu, record.recencyOf(k)));
 #else
-            record(run, k, b, bestIn(V8::load(at), at, recencyOf(run, blk, k), run.slots));
+            record(k, b, bestIn(V8::load(at), at, record.recencyOf(k), run.slots));
 #endif
         }
     }

@@ -1,7 +1,7 @@
 // The vector types of the goal lane kernel (V8: one NPC's 8 float lanes; B64: a byte per NPC of a 64-NPC block),
 // one definition per instruction set. Included by goals_lanes.inl inside its per-ISA namespace, no guard on
 // purpose (see there).
-#if DEIXIS_LANES_ISA >= 2  // 3 (AVX-512F) uses these AVX2 types; its whole-block loops are in goals_lanes.inl
+#if DEIXIS_LANES_ISA >= 2  // 3 (AVX-512) uses this AVX2 V8; its whole-block loops are in goals_lanes.inl
 struct V8 {
     __m256 v;
     static V8 load(const float* p) { return {_mm256_load_ps(p)}; }
@@ -50,6 +50,23 @@ struct V8 {
     }
 };
 
+#if DEIXIS_LANES_ISA == 3
+// A block's byte column in one 512-bit register (AVX-512BW for the byte tests); "which bytes are 0" is a
+// mask register, not two compares and two movemasks.
+struct B64 {
+    __m512i v;
+    static B64 load(const std::uint8_t* p) { return {_mm512_loadu_si512(p)}; }
+    static B64 splat(unsigned x) { return {_mm512_set1_epi8(static_cast<char>(x))}; }
+    void store(std::uint8_t* p) const { _mm512_store_si512(p, v); }
+    B64 operator&(B64 o) const { return {_mm512_and_si512(v, o.v)}; }
+    B64 operator|(B64 o) const { return {_mm512_or_si512(v, o.v)}; }
+    B64 operator~() const { return {_mm512_xor_si512(v, _mm512_set1_epi8(-1))}; }
+    // v AND NOT o as a truth table (GCC 12's _mm512_andnot_si512 passes an undefined vector and warns).
+    B64 without(B64 o) const { return {_mm512_ternarylogic_epi64(v, o.v, o.v, 0x30)}; }
+    std::uint64_t zeroBits() const { return _cvtmask64_u64(_mm512_testn_epi8_mask(v, v)); }
+    B64 nonzeroToOne() const { return {_mm512_maskz_mov_epi8(_mm512_test_epi8_mask(v, v), _mm512_set1_epi8(1))}; }
+};
+#else
 struct B64 {
     __m256i a, b;
     static B64 load(const std::uint8_t* p) {
@@ -82,6 +99,7 @@ struct B64 {
         return {_mm256_andnot_si256(_mm256_cmpeq_epi8(a, z), one), _mm256_andnot_si256(_mm256_cmpeq_epi8(b, z), one)};
     }
 };
+#endif
 #elif DEIXIS_LANES_ISA == 1
 struct V8 {
     __m128 lo, hi;
