@@ -194,18 +194,13 @@ void runSub(const detail::ClosurePlan& plan, const KernelSet<L>& table, RowCopie
         if (!blk.recursive) {
             for (std::uint32_t i = 0; i < blk.numInstrs; ++i) runInstr(first[i]);
         } else {
-            // Fixpoint per sub-block: monotone, so each pass adds a bit or ends the loop.
-            const std::size_t maxPasses = blk.heads.size() * kMaxRuleSlots + 2;
-            bool changed = true;
-            for (std::size_t pass = 0; changed && pass < maxPasses; ++pass) {
-                for (std::size_t h = 0; h < blk.heads.size(); ++h)
-                    std::memcpy(before + h * kLanes, base + blk.heads[h] * kStride, kSubBytes);
-                for (std::uint32_t i = 0; i < blk.numInstrs; ++i)
-                    if (pass == 0 || !first[i].clear) runInstr(first[i]);
-                changed = pass == 0;
-                for (std::size_t h = 0; h < blk.heads.size() && !changed; ++h)
-                    changed = std::memcmp(before + h * kLanes, base + blk.heads[h] * kStride, kSubBytes) != 0;
-            }
+            // Fixpoint per sub-block.
+            detail::runToFixpoint(blk.heads, kSubBytes, reinterpret_cast<unsigned char*>(before),
+                                  [&](std::uint32_t head) { return base + head * kStride; },
+                                  [&](bool firstPass) {
+                                      for (std::uint32_t i = 0; i < blk.numInstrs; ++i)
+                                          if (firstPass || !first[i].clear) runInstr(first[i]);
+                                  });
         }
         if (plan.outputStart[b] != plan.outputStart[b + 1])
             copy(plan.outputs.data() + plan.outputStart[b], plan.outputs.data() + plan.outputStart[b + 1], scratch, column, kRowBytes, false);
@@ -260,7 +255,7 @@ std::uint64_t floorPasses(const Program& program, int passes) {
     std::vector<L> storage(static_cast<std::size_t>(rows) * Lanes + 4096 / sizeof(L));
     const auto at = reinterpret_cast<std::uintptr_t>(storage.data());
     std::span<L> regs(storage.data() + (4096 - at % 4096) % 4096 / sizeof(L), static_cast<std::size_t>(rows) * Lanes);
-    for (std::size_t i = 0; i < regs.size(); ++i) regs[i] = static_cast<L>(0x9e3779b97f4a7c15ull * (i + 1) >> 17);
+    for (std::size_t i = 0; i < regs.size(); ++i) regs[i] = static_cast<L>(detail::floorFill(i));
     std::vector<std::uint32_t> offsets;
     offsets.reserve(program.operands.size());
     for (std::uint32_t r : program.operands) offsets.push_back(r % reads * static_cast<std::uint32_t>(Lanes));
@@ -300,12 +295,11 @@ void useRuleKernels(int which) {
 RuleFloorColumns::RuleFloorColumns(const Program& program, int slots) : code_(compileFloorColumns(program)) {
     // The window as floorPasses fills it; a block's lanes are kBlock lanes of the slots' width, one
     // 64-byte column at a time, every column on the same window.
-    const std::size_t laneBytes = slots <= 8 ? 1 : slots <= 16 ? 2 : slots <= 32 ? 4 : 8;
-    columns_ = static_cast<std::size_t>(kBlock) * laneBytes / kJitColumnBytes;
+    columns_ = static_cast<std::size_t>(kBlock) * laneBytesFor(slots) / kJitColumnBytes;
     storage_.assign(4096 + 64, 0);
     const auto at = reinterpret_cast<std::uintptr_t>(storage_.data());
     window_ = storage_.data() + (64 - at % 64) % 64;
-    for (std::size_t i = 0; i < 4096; ++i) window_[i] = static_cast<unsigned char>(0x9e3779b97f4a7c15ull * (i + 1) >> 17);
+    for (std::size_t i = 0; i < 4096; ++i) window_[i] = static_cast<unsigned char>(floorFill(i));
 }
 
 RuleFloorColumns::~RuleFloorColumns() = default;
@@ -331,7 +325,7 @@ BatchedExecutor::BatchedExecutor(const Program& program, int npcs, int slots, st
     : program_(&program),
       npcs_(npcs < 0 ? 0 : npcs),
       slots_(slots < 1 ? 1 : (slots > kMaxRuleSlots ? kMaxRuleSlots : slots)),
-      laneBytes_(slots_ <= 8 ? 1 : slots_ <= 16 ? 2 : slots_ <= 32 ? 4 : 8),
+      laneBytes_(static_cast<int>(detail::laneBytesFor(slots_))),
       numBlocks_((npcs_ + kBlock - 1) / kBlock),
       rows_(program.numPredicates),
       plan_(std::make_shared<const detail::ClosurePlan>(detail::planClosure(program, keep, keepAll))),

@@ -231,17 +231,8 @@ void runColumn(const ColumnProgram& program, unsigned char* scratch, unsigned ch
             callColumnCode(s.fn, scratch, column);
             continue;
         }
-        // Fixpoint, as the kernels' run(): monotone, so each pass adds a bit or ends the loop.
-        const std::size_t maxPasses = s.heads.size() * kMaxRuleSlots + 2;
-        bool changed = true;
-        for (std::size_t pass = 0; changed && pass < maxPasses; ++pass) {
-            for (std::size_t h = 0; h < s.heads.size(); ++h)
-                std::memcpy(before + h * kJitColumnBytes, scratch + s.heads[h] * kJitColumnBytes, kJitColumnBytes);
-            callColumnCode(pass == 0 ? s.firstPass : s.fn, scratch, column);
-            changed = pass == 0;
-            for (std::size_t h = 0; h < s.heads.size() && !changed; ++h)
-                changed = std::memcmp(before + h * kJitColumnBytes, scratch + s.heads[h] * kJitColumnBytes, kJitColumnBytes) != 0;
-        }
+        runToFixpoint(s.heads, kJitColumnBytes, before, [&](std::uint32_t head) { return scratch + head * kJitColumnBytes; },
+                      [&](bool firstPass) { callColumnCode(firstPass ? s.firstPass : s.fn, scratch, column); });
         for (const RowCopy& c : s.outputs)
             std::memcpy(column + c.predicate * program.rowBytes, scratch + c.row * kJitColumnBytes, kJitColumnBytes);
     }
