@@ -186,11 +186,13 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
         verifyTick(path, reference, t, row, active);
     }
     // Items of (tick, block), for the sense phase and for the think phase: short enough (a fraction of a
-    // millisecond) that most get one undisturbed run. The whole is the sum of the two phases.
+    // millisecond) that most get one undisturbed run. The whole is the sum of the two phases. The think
+    // phase's parts are timed in other repetitions than the whole, so the whole does not pay for its
+    // parts' clock reads (the thread CPU clock is a system call in a VM: about 8 ns per NPC tick here).
     const std::size_t items = static_cast<std::size_t>(w.spec.ticks * blocks);
     ItemBest input(items), think(items), closure(items), goals(items);
     double spent = 0;
-    for (int rep = 0; rep < o.repetitions || (spent < 0.3e9 && rep < 200); ++rep)
+    for (int rep = 0; rep < std::max(2, o.repetitions) || (spent < 0.3e9 && rep < 200); ++rep)
         for (int t = 0; t < w.spec.ticks; ++t) {
             for (int b = 0; b < blocks; ++b) {
                 path.sense(t, b);
@@ -201,15 +203,21 @@ Row runEndToEnd(const KernelOptions& o, const Workload& w, const CompiledWorkloa
             for (int b = 0; b < blocks; ++b) {
                 const std::size_t item = static_cast<std::size_t>(t * blocks + b);
                 const Stopwatch both;
-                Stopwatch part;
-                path.closure(b);
-                closure.add(item, part.wallNs(), part.cpuNs());
-                part = Stopwatch();
-                path.goals(b);
-                goals.add(item, part.wallNs(), part.cpuNs());
-                const double wall = both.wallNs();
-                think.add(item, wall, both.cpuNs());
-                spent += wall;
+                if (rep % 2 == 0) {
+                    path.closure(b);
+                    path.goals(b);
+                    const double wall = both.wallNs();
+                    think.add(item, wall, both.cpuNs());
+                    spent += wall;
+                } else {
+                    Stopwatch part;
+                    path.closure(b);
+                    closure.add(item, part.wallNs(), part.cpuNs());
+                    part = Stopwatch();
+                    path.goals(b);
+                    goals.add(item, part.wallNs(), part.cpuNs());
+                    spent += both.wallNs();
+                }
             }
         }
     verifyTick(path, reference, w.spec.ticks - 1, row, active);  // and the state after the timed runs
