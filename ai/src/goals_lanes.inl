@@ -18,6 +18,12 @@ inline float finiteOr0(float v) { return std::isfinite(v) ? v : 0.0f; }
 
 inline float* rowOf(const LaneRun& run, int row) { return run.rows + static_cast<std::size_t>(row) * kLaneRowFloats; }
 inline float* constantOf(const LaneRun& run, int row) { return run.constants + static_cast<std::size_t>(row) * kConstantFloats; }
+// Row `row` becomes a constant row of `value` (LaneRun::constant): its slots are its activeOf column.
+inline void makeConstant(const LaneRun& run, int row, float value) {
+    float* const c = constantOf(run, row);
+    for (std::size_t i = 0; i < kConstantFloats; ++i) c[i] = value;
+    run.constant[row] = 1;
+}
 
 // The lanes to keep of NPC k's entry in a row whose NPCs `held` hold strength: all of them, or none (a
 // stale entry, left by an earlier block, counts as 0). Rows are never cleared: a first contribution
@@ -185,11 +191,7 @@ void assertions(const LaneRun& run, const Block& blk) {
         if (!scaled && run.npcsOf[a.row] == 0) {
             // The row's first contribution this block (no NPC holds strength on it): a constant row, its
             // strength on the slots in activeOf (which is `when` now), not 2 KB of entries stored.
-            if (touched != 0) {
-                float* const c = constantOf(run, a.row);
-                for (std::size_t i = 0; i < kConstantFloats; ++i) c[i] = a.strength;
-                run.constant[a.row] = 1;
-            }
+            if (touched != 0) makeConstant(run, a.row, a.strength);
             run.npcsOf[a.row] = touched;
             continue;
         }
@@ -269,10 +271,7 @@ template <bool Negate>
 void contribute(const LaneRun& run, const Block& blk, int child, const float* own, std::size_t step, std::uint64_t npcs) {
     const std::uint64_t held = run.npcsOf[child];
     if (held == 0 && step == 0) {
-        float* const c = constantOf(run, child);
-        const float s = Negate ? -own[0] : own[0];
-        for (std::size_t i = 0; i < kConstantFloats; ++i) c[i] = s;
-        run.constant[child] = 1;
+        makeConstant(run, child, Negate ? -own[0] : own[0]);
     } else if (run.constant[child]) {
         run.constant[child] = 0;
         addDense<Negate>(rowOf(run, child), constantOf(run, child), 0, blk.activeOf(child), own, step, blk.give);
@@ -491,8 +490,9 @@ void propagate(const LaneRun& run, const Block& blk, const LaneNode& node) {
 }
 
 // The compact output of a block: each NPC's list, in ascending behavior order (lists are filled in node
-// order, then the summed behaviors: nearly sorted, and a few entries long), after the previous NPC's.
-// Only the active choices are written, not every behavior's.
+// order, then the summed behaviors: nearly sorted, and a few entries long; made sorted when the network
+// allows it, LaneProgram::listsMadeSorted), after the previous NPC's. Only the active choices are written,
+// not every behavior's.
 void listActive(const LaneRun& run, const Block& blk) {
     const GoalBatch& batch = *run.batch;
     const std::size_t behaviors = static_cast<std::size_t>(run.behaviors);
@@ -500,9 +500,10 @@ void listActive(const LaneRun& run, const Block& blk) {
     for (int k = 0; k < blk.count; ++k) {
         ActiveChoice* const mine = run.list + static_cast<std::size_t>(k) * behaviors;
         const int n = run.listCount[k];
-        if (!run.program->listsMadeSorted)
-        for (int i = 1; i < n; ++i)
-            for (int j = i; j > 0 && mine[j - 1].behavior > mine[j].behavior; --j) std::swap(mine[j - 1], mine[j]);
+        if (!run.program->listsMadeSorted) {
+            for (int i = 1; i < n; ++i)
+                for (int j = i; j > 0 && mine[j - 1].behavior > mine[j].behavior; --j) std::swap(mine[j - 1], mine[j]);
+        }
         std::copy(mine, mine + n, batch.active + listed);
         listed += n;
         run.listCount[k] = 0;
